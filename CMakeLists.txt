@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(geofig VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+# The executable lands at build/geofig, as the README promises.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(GEOFIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEOFIG_TESTS "Build the test suite" ON)
+
+include(cmake/warnings.cmake)
+if(GEOFIG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Pixels must not depend on whether the compiler fuses multiply-adds (PLATFORM.md),
+# and the build must not tune itself to the machine it was built on.
+add_compile_options(-ffp-contract=off)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Modules, one way (DESIGN.md): geometry <- scene <- draw <- render <- cli.
+add_subdirectory(src/geometry)
+add_subdirectory(src/cli)
+
+if(GEOFIG_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+# Warnings for geofig's own targets (not for third-party headers, which come in as SYSTEM).
+function(geofig_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+    -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+endfunction()

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's first command: set up, build, and render every scene in
+# scenes/ into figures/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+mkdir -p figures
+./build/geofig render scenes/ -o figures/

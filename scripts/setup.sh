@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs every Debian package geofig needs to build, test and render.
+# Idempotent: packages already installed are skipped, and `apt-get update`
+# runs only when something is missing. Works as root on a fresh Debian 12
+# machine (or through sudo where the user is not root).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake make pkg-config
+  # geometry core
+  libeigen3-dev
+  # tests
+  libgtest-dev
+  # rendering: OSMesa and EGL (surfaceless) on Mesa's llvmpipe
+  libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  # PNG out: stb_image_write with libdeflate as its deflate
+  libstb-dev libdeflate-dev
+  # labels: FreeType and the Latin Modern fonts (Latin Modern Math has the MATH table)
+  libfreetype-dev fonts-lmodern
+  # scenes and meshes
+  libyaml-cpp-dev libassimp-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 2; }
+  sudo="sudo"
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,20 @@
+# geofig::geometry — the mathematics of the notes. Eigen only, no I/O.
+add_library(geofig_geometry STATIC
+  independence.cpp
+  change_of_basis.cpp
+  vector_product.cpp
+  dual_basis.cpp
+  matrix_equations.cpp
+  affine_space.cpp
+  motion.cpp
+  rotation.cpp
+  axis_of_motion.cpp
+  angle_axis.cpp
+  euler_vector.cpp
+  quaternion.cpp
+  rotation_space.cpp
+)
+add_library(geofig::geometry ALIAS geofig_geometry)
+target_include_directories(geofig_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(geofig_geometry PUBLIC Eigen3::Eigen)
+geofig_warnings(geofig_geometry)

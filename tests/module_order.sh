@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Fails when an include runs against the module order of DESIGN.md:
+#   geometry <- scene <- draw <- render <- cli   (golden needs no GL)
+# and when the geometry core does I/O.
+set -u
+src=${1:?usage: module_order.sh SRC_DIR}
+status=0
+forbid() { # module, pattern of modules it must not include
+  [ -d "$src/$1" ] || return 0
+  hits=$(grep -rnE "#include [\"<]($2)/" "$src/$1" 2>/dev/null)
+  if [ -n "$hits" ]; then
+    echo "module order: $1 must not include $2:"; echo "$hits"; status=1
+  fi
+}
+forbid geometry 'scene|draw|render|golden|cli|typeset'
+forbid scene 'draw|render|golden|cli'
+forbid typeset 'scene|draw|render|golden|cli'
+forbid draw 'render|golden|cli'
+forbid render 'scene|geometry|golden|cli'
+forbid golden 'scene|draw|render|cli'
+io=$(grep -rnE '#include <(iostream|fstream|cstdio|stdio\.h)>' "$src/geometry" 2>/dev/null)
+if [ -n "$io" ]; then echo "geometry does I/O:"; echo "$io"; status=1; fi
+[ $status -eq 0 ] && echo "module order: ok"
+exit $status
