@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "draw/primitive_sheet.h"
+#include "render/png.h"
+#include "render/renderer.h"
+
 namespace {
 
 constexpr const char* kUsage =
@@ -12,8 +16,12 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  render FILE_OR_DIR... [-o DIR]   render scenes into DIR (default figures/)\n"
+    "  sheet [-o FILE] [--backend osmesa|egl]\n"
+    "                                   render the primitive sheet (every primitive and style)\n"
     "  --help                           this text\n"
-    "  --version                        print the version\n";
+    "  --version                        print the version\n"
+    "\n"
+    "exit status: 0 success, 1 bad input, 2 environment failure (no context, unwritable output)\n";
 
 int render(const std::vector<std::string>& args) {
   std::vector<std::filesystem::path> scenes;
@@ -37,6 +45,40 @@ int render(const std::vector<std::string>& args) {
   return 0;
 }
 
+int sheet(const std::vector<std::string>& args) {
+  std::string out = "figures/primitive-sheet.png";
+  geofig::render::Backend backend = geofig::render::Backend::osmesa;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "-o" && i + 1 < args.size()) {
+      out = args[++i];
+    } else if (args[i] == "--backend" && i + 1 < args.size()) {
+      const std::string b = args[++i];
+      if (b == "osmesa") backend = geofig::render::Backend::osmesa;
+      else if (b == "egl") backend = geofig::render::Backend::egl;
+      else {
+        std::fprintf(stderr, "geofig sheet: error: unknown backend '%s' (osmesa or egl)\n", b.c_str());
+        return 1;
+      }
+    } else {
+      std::fprintf(stderr, "geofig sheet: error: unknown option '%s'\n", args[i].c_str());
+      return 1;
+    }
+  }
+  try {
+    geofig::render::Renderer renderer(backend);
+    for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
+    const auto list = geofig::draw::primitive_sheet();
+    auto result = renderer.render(list);
+    for (const auto& w : result.warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
+    geofig::render::write_file_atomically(out, geofig::render::encode_png(result.image, list.dpi));
+    std::printf("wrote %s (%s, %s)\n", out.c_str(), geofig::render::to_string(backend), renderer.info().renderer.c_str());
+  } catch (const geofig::render::RenderError& e) {
+    std::fprintf(stderr, "geofig: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -47,6 +89,7 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "--version") { std::puts("geofig 0.1.0"); return 0; }
   if (args[0] == "render") return render({args.begin() + 1, args.end()});
+  if (args[0] == "sheet") return sheet({args.begin() + 1, args.end()});
   std::fprintf(stderr, "geofig: error: unknown command '%s'\n%s", args[0].c_str(), kUsage);
   return 1;
 }

@@ -1,0 +1,112 @@
+// Analytic anti-aliasing: coverage from the distance to the stroke's centre
+// segment (a capsule: round caps and joins for free), to a disc, or to a
+// triangle's edges. Dashes by screen arc length. Depth is moved towards the
+// camera by a small relative amount (so ink on a surface is not hidden by it)
+// and by the primitive's order (so coplanar ink stacks in draw order, and a
+// stroke's overlapping joins resolve to the stronger coverage).
+in vec2 v_pixel;
+flat in vec4 v_geom0;
+flat in vec4 v_geom1;
+flat in vec4 v_style;
+flat in vec4 v_color;
+flat in vec4 v_dash;
+uniform int u_pass;            // 0: hidden parts over the opaque pass; 1: peel depth; 2: peel colour
+uniform int u_first_layer;
+uniform sampler2D u_opaque_depth;
+uniform sampler2D u_prev_depth;
+uniform vec4 u_hidden_dash;    // the dash of hidden strokes, px
+uniform float u_hidden_fade;   // opacity factor of faded hidden parts
+uniform vec3 u_paper;          // the inside of hollow points
+out vec4 o_color;
+
+const int KIND_STROKE = 0;
+const int KIND_POINT = 1;
+const int KIND_TRIANGLE = 2;
+const int HIDDEN_HIDE = 0;
+const int HIDDEN_DASHED = 1;
+const int HIDDEN_FADED = 2;
+const int HIDDEN_ON_TOP = 3;
+
+// Coverage along a dash pattern at arc length s: 1 inside an "on" interval,
+// ramping over one pixel at its ends.
+float dash_coverage(float s, vec4 dash) {
+  float period = dash.x + dash.y + dash.z + dash.w;
+  if (dash.x <= 0.0 || period <= 0.0) return 1.0;
+  float m = mod(s, period);
+  float c1 = clamp(min(m, dash.x - m) + 0.5, 0.0, 1.0);
+  float c2 = 0.0;
+  if (dash.z > 0.0) {
+    float m2 = m - dash.x - dash.y;
+    c2 = clamp(min(m2, dash.z - m2) + 0.5, 0.0, 1.0);
+  }
+  // the wrap-around of the first dash, so a dash is not cut at the period
+  float c0 = clamp(min(m - period, dash.x - (m - period)) + 0.5, 0.0, 1.0);
+  return max(max(c1, c2), c0);
+}
+
+float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
+  vec2 d = normalize(b - a);
+  return (p - a).x * d.y - (p - a).y * d.x;
+}
+
+void main() {
+  int kind = int(v_style.x + 0.5);
+  int hidden = int(v_style.z + 0.5);
+  float order = v_style.w;
+  vec2 p = v_pixel;
+  float coverage;
+  float z_ndc;
+  float along = 0.0;   // arc length for dashes (strokes only)
+  if (kind == KIND_STROKE) {
+    vec2 a = v_geom0.xy, b = v_geom0.zw;
+    vec2 ab = b - a;
+    float len2 = max(dot(ab, ab), 1e-12);
+    float t = clamp(dot(p - a, ab) / len2, 0.0, 1.0);
+    float d = length(p - (a + t * ab));
+    coverage = clamp(v_style.y + 0.5 - d, 0.0, 1.0);
+    along = v_geom1.x + t * sqrt(len2);
+    z_ndc = mix(v_geom1.y, v_geom1.z, t);
+  } else if (kind == KIND_POINT) {
+    float d = length(p - v_geom0.xy);
+    coverage = clamp(v_geom0.z + 0.5 - d, 0.0, 1.0);
+    z_ndc = v_geom1.x;
+  } else {
+    vec2 a = v_geom0.xy, b = v_geom0.zw, c = v_geom1.xy;
+    float s = sign(edge(a, b, c));
+    float d = min(min(s * edge(a, b, p), s * edge(b, c, p)), s * edge(c, a, p));
+    coverage = clamp(d + 0.5, 0.0, 1.0);
+    z_ndc = v_geom1.z;
+  }
+  if (coverage <= 0.0) discard;
+
+  // Relative eye-depth bias: 1e-3 for all ink, 2e-6 per order step, 1e-6 x coverage.
+  float window_z = 0.5 * z_ndc + 0.5;
+  float bias = 1e-3 + 2e-6 * order + 1e-6 * coverage;
+  float z = hidden == HIDDEN_ON_TOP ? clamp(1e-4 * (1.0 + 1e-2 * order) - 1e-7 * coverage, 0.0, 1.0)
+                                    : window_depth(eye_depth(window_z) * (1.0 - bias));
+  gl_FragDepth = z;
+
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  float opaque = texelFetch(u_opaque_depth, px, 0).r;
+  vec4 color = v_color;
+  if (u_pass == 0) {
+    // Only the parts behind an opaque surface, in their hidden style.
+    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < opaque) discard;
+    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
+    else color.a *= u_hidden_fade;
+  } else {
+    if (hidden != HIDDEN_ON_TOP && z >= opaque) discard;
+    if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
+  }
+  if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);
+  vec3 rgb = color.rgb;
+  if (kind == KIND_POINT && v_geom0.w > 0.0) {
+    // hollow: paper inside the ring
+    float d = length(p - v_geom0.xy);
+    float inner = clamp(v_geom0.z - v_geom0.w - d + 0.5, 0.0, 1.0);
+    rgb = mix(rgb, u_paper, inner);
+  }
+  float alpha = color.a * coverage;
+  if (alpha <= 0.0) discard;
+  o_color = vec4(rgb * alpha, alpha);
+}

@@ -1,0 +1,37 @@
+// Opaque and translucent surfaces. Shading is computed here, in sRGB-encoded
+// colour as the style gives it: two soft lights from near the camera, no
+// shadows. Output is premultiplied.
+in vec3 v_world;
+in vec3 v_normal;
+uniform vec4 u_color;         // sRGB, straight alpha
+uniform int u_shading;        // 0 unlit, 1 flat, 2 lit
+uniform vec3 u_eye;
+uniform vec3 u_key_dir;       // towards the key light, world
+uniform vec3 u_fill_dir;      // towards the fill light, world
+uniform int u_peel;           // 0: opaque pass; 1: peel depth pass or colour pass
+uniform sampler2D u_opaque_depth;
+uniform sampler2D u_prev_depth;
+uniform int u_first_layer;
+out vec4 o_color;
+
+void main() {
+  if (u_peel == 1) {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    float z = gl_FragCoord.z;
+    if (z >= texelFetch(u_opaque_depth, px, 0).r) discard;
+    if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
+  }
+  vec3 rgb = u_color.rgb;
+  if (u_shading != 0) {
+    vec3 n = u_shading == 1 ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
+    vec3 view = normalize(u_eye - v_world);
+    if (dot(n, view) < 0.0) n = -n;  // two-sided: the inside of a sphere is lit too
+    float key = max(dot(n, u_key_dir), 0.0);
+    float fill = max(dot(n, u_fill_dir), 0.0);
+    vec3 h = normalize(u_key_dir + view);
+    float spec = pow(max(dot(n, h), 0.0), 48.0);
+    rgb = rgb * (0.42 + 0.50 * key + 0.18 * fill) + vec3(0.16 * spec);
+  }
+  rgb = clamp(rgb, 0.0, 1.0);
+  o_color = vec4(rgb * u_color.a, u_color.a);
+}

@@ -1,0 +1,39 @@
+// The DrawList: everything a figure shows, in world coordinates, with its
+// cameras and panels. The renderer reads this and nothing else.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "draw/camera.h"
+#include "draw/primitives.h"
+
+namespace geofig::draw {
+
+struct Panel {
+  Viewport viewport;           // pixels of the image this panel covers
+  Camera camera;
+  std::vector<Mesh> meshes;
+  std::vector<Polyline> polylines;
+  std::vector<Arrow> arrows;
+  std::vector<Point> points;
+  std::vector<Label> labels;
+};
+
+struct DrawList {
+  int width_px = 1600, height_px = 1200;
+  double dpi = 300;
+  Rgba background = kWhite;
+  std::vector<Panel> panels;
+};
+
+// Points -> pixels at the list's dpi.
+inline double points_to_pixels(double pt, double dpi) { return pt * dpi / 72.0; }
+
+// A panel covering the whole image.
+Panel full_image_panel(const DrawList& list, const Camera& camera);
+
+// n panels side by side, left to right, equal widths.
+std::vector<Viewport> side_by_side(int width_px, int height_px, int n);
+
+}  // namespace geofig::draw

@@ -1,0 +1,106 @@
+#include "draw/dump.h"
+
+#include <cstdio>
+#include <string>
+
+namespace geofig::draw {
+
+namespace {
+
+class Writer {
+ public:
+  Writer& raw(const std::string& s) { out_ += s; return *this; }
+  Writer& num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v == 0.0 ? 0.0 : v);  // no "-0"
+    out_ += b;
+    return *this;
+  }
+  Writer& vec(const Vec3& v) { return raw("(").num(v.x()).raw(", ").num(v.y()).raw(", ").num(v.z()).raw(")"); }
+  Writer& color(const Rgba& c) {
+    return raw("rgba(").num(c.r).raw(", ").num(c.g).raw(", ").num(c.b).raw(", ").num(c.a).raw(")");
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+const char* name(HiddenStyle h) {
+  switch (h) {
+    case HiddenStyle::hide: return "hide";
+    case HiddenStyle::dashed: return "dashed";
+    case HiddenStyle::faded: return "faded";
+    case HiddenStyle::on_top: return "on_top";
+  }
+  return "?";
+}
+const char* name(Shading s) {
+  switch (s) {
+    case Shading::unlit: return "unlit";
+    case Shading::flat: return "flat";
+    case Shading::lit: return "lit";
+  }
+  return "?";
+}
+
+uint32_t fnv1a(const std::vector<uint8_t>& bytes) {
+  uint32_t h = 2166136261u;
+  for (uint8_t b : bytes) h = (h ^ b) * 16777619u;
+  return h;
+}
+
+}  // namespace
+
+std::string dump(const DrawList& list) {
+  Writer w;
+  w.raw("figure ").num(list.width_px).raw("x").num(list.height_px).raw(" dpi ").num(list.dpi)
+      .raw(" background ").color(list.background).raw("\n");
+  for (size_t pi = 0; pi < list.panels.size(); ++pi) {
+    const Panel& p = list.panels[pi];
+    const Camera& c = p.camera;
+    w.raw("panel ").num(double(pi)).raw(" viewport ").num(p.viewport.x).raw(" ").num(p.viewport.y).raw(" ")
+        .num(p.viewport.width).raw(" ").num(p.viewport.height).raw("\n");
+    w.raw("  camera ").raw(c.projection == Projection::perspective ? "perspective" : "orthographic")
+        .raw(" eye ").vec(c.eye).raw(" target ").vec(c.target).raw(" up ").vec(c.up);
+    if (c.projection == Projection::perspective) w.raw(" fov_y ").num(c.fov_y_deg);
+    else w.raw(" height ").num(c.ortho_height);
+    w.raw("\n");
+    for (const Mesh& m : p.meshes) {
+      w.raw("  mesh #").num(m.object_id).raw(" vertices ").num(double(m.positions.size())).raw(" triangles ")
+          .num(double(m.indices.size() / 3)).raw(" ").color(m.color).raw(" ").raw(name(m.shading))
+          .raw(m.outline ? " outline" : "").raw("\n");
+    }
+    for (const Polyline& l : p.polylines) {
+      w.raw("  polyline #").num(l.object_id).raw(l.closed ? " closed" : "").raw(" width ").num(l.width_pt)
+          .raw("pt ").color(l.color).raw(" hidden ").raw(name(l.hidden));
+      if (!l.dash.empty()) {
+        w.raw(" dash");
+        for (float d : l.dash) w.raw(" ").num(d);
+      }
+      w.raw("\n   ");
+      for (const Vec3& q : l.points) w.raw(" ").vec(q);
+      w.raw("\n");
+    }
+    for (const Arrow& a : p.arrows) {
+      w.raw("  arrow #").num(a.object_id).raw(a.head == ArrowHead::flat ? " flat " : " cone ").vec(a.from)
+          .raw(" -> ").vec(a.to).raw(" shaft ").num(a.shaft_width_pt).raw(" head ").num(a.head_length_pt)
+          .raw("x").num(a.head_width_pt).raw(a.world_units ? " world" : "pt").raw(" ").color(a.color)
+          .raw(" hidden ").raw(name(a.hidden)).raw("\n");
+    }
+    for (const Point& q : p.points) {
+      w.raw("  point #").num(q.object_id).raw(" ").vec(q.position).raw(" r ").num(q.radius_pt).raw("pt ")
+          .color(q.color).raw(q.hollow ? " hollow" : "").raw(" hidden ").raw(name(q.hidden)).raw("\n");
+    }
+    for (const Label& l : p.labels) {
+      char hash[16];
+      std::snprintf(hash, sizeof hash, "%08x", fnv1a(l.bitmap.coverage));
+      w.raw("  label #").num(l.object_id).raw(" \"").raw(l.text).raw("\" at ").vec(l.anchor)
+          .raw(l.in_pixels ? " px" : "").raw(" offset ").num(l.offset_pt).raw("pt bitmap ").num(l.bitmap.width)
+          .raw("x").num(l.bitmap.height).raw(" baseline ").num(l.bitmap.baseline).raw(" hash ").raw(hash).raw("\n");
+    }
+  }
+  return w.take();
+}
+
+}  // namespace geofig::draw

@@ -1,0 +1,98 @@
+// The primitives of a DrawList: plain data in world coordinates, no GL.
+// Sizes of strokes, arrowheads, points and labels are in points (1/72 inch),
+// so they follow the figure's dpi and not the scene's scale.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "draw/camera.h"
+#include "draw/color.h"
+
+namespace geofig::draw {
+
+// How the parts of a primitive hidden behind an opaque surface are drawn.
+// Parts behind a translucent surface are not hidden: they show through it.
+enum class HiddenStyle { hide, dashed, faded, on_top };
+
+// A dash pattern in points: on, off, on, off...; empty = solid.
+using DashPattern = std::vector<float>;
+
+struct Polyline {
+  std::vector<Vec3> points;
+  bool closed = false;
+  float width_pt = 0.8f;
+  Rgba color = kBlack;
+  DashPattern dash;
+  HiddenStyle hidden = HiddenStyle::dashed;
+  int object_id = 0;
+};
+
+enum class ArrowHead { flat, cone };
+
+// A bound vector drawn from `from` to `to`; the tip is exactly at `to`.
+// Flat: line art, a stroked shaft and a filled triangular head, sizes in
+// points. Cone: shaded 3D, a cylinder shaft and a cone head; sizes in points
+// too unless `world_units` is set (a workload may fix them in the world).
+struct Arrow {
+  Vec3 from, to;
+  ArrowHead head = ArrowHead::flat;
+  float shaft_width_pt = 1.0f;  // flat: stroke width; cone: shaft diameter
+  float head_length_pt = 7.0f;
+  float head_width_pt = 4.5f;   // full width of the head at its base
+  bool world_units = false;     // cone only: the three sizes above are world lengths
+  Rgba color = kBlack;
+  HiddenStyle hidden = HiddenStyle::dashed;
+  int object_id = 0;
+};
+
+struct Point {
+  Vec3 position;
+  float radius_pt = 2.0f;
+  Rgba color = kBlack;
+  bool hollow = false;          // a ring of stroke width `ring_pt` with a white inside
+  float ring_pt = 0.8f;
+  HiddenStyle hidden = HiddenStyle::faded;
+  int object_id = 0;
+};
+
+enum class Shading { unlit, flat, lit };
+
+struct Mesh {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;         // per vertex; empty = face normals
+  std::vector<uint32_t> indices;     // triangles
+  Rgba color{0.6f, 0.7f, 0.85f, 1.0f};  // a < 1: translucent, correct in any order
+  Shading shading = Shading::lit;
+  bool outline = false;              // draw silhouette and boundary edges as strokes
+  float outline_width_pt = 0.6f;
+  Rgba outline_color = kBlack;
+  HiddenStyle outline_hidden = HiddenStyle::hide;
+  int object_id = 0;
+};
+
+// Where a label sits relative to its anchor's projected point.
+enum class Anchor { center, above, below, left, right, above_left, above_right, below_left, below_right };
+
+// A typeset label: coverage in [0, 255], rows top to bottom; the baseline and
+// the ink box are in bitmap pixels, for placement and for tests.
+struct LabelBitmap {
+  int width = 0, height = 0;
+  int baseline = 0;  // pixel row of the baseline, from the top
+  std::vector<uint8_t> coverage;
+};
+
+struct Label {
+  std::string text;            // the source string, for dumps and reports
+  Vec3 anchor;                 // world point (or pixel position if `in_pixels`)
+  bool in_pixels = false;      // anchor.x(), anchor.y() are image pixels (panel tags)
+  Anchor placement = Anchor::above_right;
+  float offset_pt = 3.0f;
+  LabelBitmap bitmap;
+  Rgba color = kBlack;
+  float halo_pt = 1.5f;        // white halo so the label stays legible over strokes
+  int object_id = 0;
+};
+
+}  // namespace geofig::draw

@@ -1,0 +1,31 @@
+# geofig::render — DrawList -> pixels: OSMesa / EGL on llvmpipe, passes, labels, PNG.
+file(GLOB GEOFIG_SHADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*)
+set(GEOFIG_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/render/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${GEOFIG_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${GEOFIG_SHADER_CPP} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${GEOFIG_SHADERS} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders/")
+
+add_library(geofig_render STATIC
+  gl_api.cpp
+  gl_object.cpp
+  dynamic_library.cpp
+  context.cpp
+  osmesa_context.cpp
+  egl_context.cpp
+  program.cpp
+  ink_builder.cpp
+  mesh_outline.cpp
+  label_compositor.cpp
+  renderer.cpp
+  png.cpp
+  ${GEOFIG_SHADER_CPP}
+)
+add_library(geofig::render ALIAS geofig_render)
+target_include_directories(geofig_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(geofig_render PUBLIC geofig::draw PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
+geofig_warnings(geofig_render)

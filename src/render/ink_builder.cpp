@@ -1,0 +1,155 @@
+#include "render/ink_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geofig::render {
+
+using draw::Vec2;
+using draw::Vec3;
+using draw::Vec4;
+
+float hidden_code(draw::HiddenStyle h) {
+  switch (h) {
+    case draw::HiddenStyle::hide: return 0;
+    case draw::HiddenStyle::dashed: return 1;
+    case draw::HiddenStyle::faded: return 2;
+    case draw::HiddenStyle::on_top: return 3;
+  }
+  return 0;
+}
+
+namespace {
+constexpr double kAaMargin = 1.5;  // pixels beyond the shape, for the coverage ramp
+
+void set4(float* d, double a, double b, double c, double e) {
+  d[0] = float(a);
+  d[1] = float(b);
+  d[2] = float(c);
+  d[3] = float(e);
+}
+void set3(float* d, double a, double b, double c) {
+  d[0] = float(a);
+  d[1] = float(b);
+  d[2] = float(c);
+}
+void set_color(float* d, const draw::Rgba& c) { set4(d, c.r, c.g, c.b, c.a); }
+}  // namespace
+
+bool InkBuilder::project_segment(const Vec3& a, const Vec3& b, Projected& pa, Projected& pb) const {
+  Vec4 ca = view_.world_to_clip * Vec4(a.x(), a.y(), a.z(), 1.0);
+  Vec4 cb = view_.world_to_clip * Vec4(b.x(), b.y(), b.z(), 1.0);
+  // Near plane in clip space: z >= -w. Keep the part in front.
+  const double da = ca.z() + ca.w(), db = cb.z() + cb.w();
+  if (da < 0 && db < 0) return false;
+  if (da < 0) ca = ca + (cb - ca) * (da / (da - db));
+  if (db < 0) cb = cb + (ca - cb) * (db / (db - da));
+  const Vec3 qa = view_.clip_to_pixel(ca), qb = view_.clip_to_pixel(cb);
+  pa = {qa.head<2>(), std::clamp(qa.z(), -1.0, 1.0)};
+  pb = {qb.head<2>(), std::clamp(qb.z(), -1.0, 1.0)};
+  return true;
+}
+
+void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex& proto) {
+  const Vec2 corners[6] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()},
+                           {lo.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
+  for (const Vec2& c : corners) {
+    InkVertex v = proto;
+    set3(v.pixel, c.x(), c.y(), std::clamp(z, -0.999999, 0.999999));
+    vertices_.push_back(v);
+  }
+}
+
+void InkBuilder::segment_quad(const Projected& a, const Projected& b, double hw, double arc0, const float style[4],
+                              const float color[4], const float dash[4]) {
+  InkVertex proto{};
+  set4(proto.geom0, a.xy.x(), a.xy.y(), b.xy.x(), b.xy.y());
+  set4(proto.geom1, arc0, a.z, b.z, 0);
+  std::copy(style, style + 4, proto.style);
+  std::copy(color, color + 4, proto.color);
+  std::copy(dash, dash + 4, proto.dash);
+  // An oriented quad around the segment, extended by the half width and the
+  // anti-aliasing margin on every side (the capsule's round ends fit inside).
+  Vec2 d = b.xy - a.xy;
+  const double len = d.norm();
+  d = len > 1e-9 ? Vec2(d / len) : Vec2(1, 0);
+  const Vec2 n(-d.y(), d.x());
+  const double e = hw + kAaMargin;
+  const Vec2 p0 = a.xy - d * e - n * e, p1 = b.xy + d * e - n * e, p2 = b.xy + d * e + n * e, p3 = a.xy - d * e + n * e;
+  const Vec2 corners[6] = {p0, p1, p2, p0, p2, p3};
+  const double zs[6] = {a.z, b.z, b.z, a.z, b.z, a.z};
+  for (int i = 0; i < 6; ++i) {
+    InkVertex v = proto;
+    set3(v.pixel, corners[i].x(), corners[i].y(), std::clamp(zs[i], -0.999999, 0.999999));
+    vertices_.push_back(v);
+  }
+}
+
+void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
+                             const draw::DashPattern& dash, draw::HiddenStyle hidden) {
+  if (pts.size() < 2) return;
+  float style[4], col[4], dsh[4] = {0, 0, 0, 0};
+  const double hw = 0.5 * width_pt * px_per_pt_;
+  set4(style, double(InkKind::stroke), hw, hidden_code(hidden), order_++);
+  set_color(col, color);
+  for (size_t i = 0; i < std::min<size_t>(4, dash.size()); ++i) dsh[i] = float(dash[i] * px_per_pt_);
+  if (dash.size() == 1) dsh[1] = dsh[0];  // one number: equal on and off
+  double arc = 0;
+  const size_t n = closed ? pts.size() : pts.size() - 1;
+  for (size_t i = 0; i < n; ++i) {
+    Projected a, b;
+    if (!project_segment(pts[i], pts[(i + 1) % pts.size()], a, b)) continue;
+    segment_quad(a, b, hw, arc, style, col, dsh);
+    arc += (b.xy - a.xy).norm();
+  }
+}
+
+void InkBuilder::polyline(const draw::Polyline& l) { stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, l.hidden); }
+
+void InkBuilder::point(const draw::Point& p) {
+  const Vec4 c = view_.world_to_clip * Vec4(p.position.x(), p.position.y(), p.position.z(), 1.0);
+  if (c.z() + c.w() < 0) return;
+  const Vec3 q = view_.clip_to_pixel(c);
+  const double r = p.radius_pt * px_per_pt_;
+  InkVertex v{};
+  set4(v.geom0, q.x(), q.y(), r, p.hollow ? p.ring_pt * px_per_pt_ : 0.0);
+  set4(v.geom1, q.z(), 0, 0, 0);
+  set4(v.style, double(InkKind::point), r, hidden_code(p.hidden), order_++);
+  set_color(v.color, p.color);
+  const double e = r + kAaMargin;
+  quad(q.head<2>() - Vec2(e, e), q.head<2>() + Vec2(e, e), q.z(), v);
+}
+
+void InkBuilder::flat_arrow(const draw::Arrow& a) {
+  Projected from, tip;
+  if (!project_segment(a.from, a.to, from, tip)) return;
+  Vec2 d = tip.xy - from.xy;
+  const double len = d.norm();
+  if (len < 1e-9) return;  // seen end-on: nothing to draw as line art
+  d /= len;
+  const Vec2 n(-d.y(), d.x());
+  // The head is never longer than 60 % of the arrow, so short arrows keep a shaft.
+  const double head_len = std::min(a.head_length_pt * px_per_pt_, 0.6 * len);
+  const double head_half = 0.5 * a.head_width_pt * px_per_pt_ * head_len / (a.head_length_pt * px_per_pt_);
+  const double t_base = 1.0 - head_len / len;
+  const Projected base{from.xy + (tip.xy - from.xy) * t_base, from.z + (tip.z - from.z) * t_base};
+  // Shaft: from `from` to a little past the base, under the head, so no gap shows.
+  const double t_shaft = std::min(1.0, t_base + 0.3 * head_len / len);
+  const Projected shaft_end{from.xy + (tip.xy - from.xy) * t_shaft, from.z + (tip.z - from.z) * t_shaft};
+  float style[4], col[4], dsh[4] = {0, 0, 0, 0};
+  set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_code(a.hidden), order_++);
+  set_color(col, a.color);
+  segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
+  // Head: a triangle, tip exactly at `to`.
+  const Vec2 p0 = tip.xy, p1 = base.xy + n * head_half, p2 = base.xy - n * head_half;
+  InkVertex v{};
+  set4(v.geom0, p0.x(), p0.y(), p1.x(), p1.y());
+  set4(v.geom1, p2.x(), p2.y(), tip.z, 0);
+  set4(v.style, double(InkKind::triangle), 0, hidden_code(a.hidden), order_++);
+  set_color(v.color, a.color);
+  const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);
+  const Vec2 hi = p0.cwiseMax(p1).cwiseMax(p2) + Vec2(kAaMargin, kAaMargin);
+  quad(lo, hi, tip.z, v);
+}
+
+}  // namespace geofig::render

@@ -1,0 +1,84 @@
+#include "render/label_compositor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geofig::render {
+
+using draw::Anchor;
+using draw::Vec2;
+
+Vec2 label_origin(const draw::Label& l, const Vec2& a, double px_per_pt) {
+  const double w = l.bitmap.width, h = l.bitmap.height, off = l.offset_pt * px_per_pt;
+  // Offsets along the diagonals are shortened so all eight sit on one circle.
+  const double d = off * std::sqrt(0.5);
+  switch (l.placement) {
+    case Anchor::center: return {a.x() - w / 2, a.y() - h / 2};
+    case Anchor::above: return {a.x() - w / 2, a.y() - off - h};
+    case Anchor::below: return {a.x() - w / 2, a.y() + off};
+    case Anchor::left: return {a.x() - off - w, a.y() - h / 2};
+    case Anchor::right: return {a.x() + off, a.y() - h / 2};
+    case Anchor::above_left: return {a.x() - d - w, a.y() - d - h};
+    case Anchor::above_right: return {a.x() + d, a.y() - d - h};
+    case Anchor::below_left: return {a.x() - d - w, a.y() + d};
+    case Anchor::below_right: return {a.x() + d, a.y() + d};
+  }
+  return a;
+}
+
+namespace {
+
+// Coverage of the halo: the label's coverage dilated by a disc of radius r.
+std::vector<uint8_t> dilate(const draw::LabelBitmap& b, int r, int W, int H) {
+  std::vector<uint8_t> out(size_t(W) * size_t(H), 0);
+  for (int y = 0; y < b.height; ++y) {
+    for (int x = 0; x < b.width; ++x) {
+      const uint8_t c = b.coverage[size_t(y) * size_t(b.width) + size_t(x)];
+      if (c == 0) continue;
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy > r * r) continue;
+          uint8_t& o = out[size_t(y + r + dy) * size_t(W) + size_t(x + r + dx)];
+          o = std::max(o, c);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+void blend(uint8_t* px, const draw::Rgba& c, double alpha) {
+  const double rgb[3] = {c.r, c.g, c.b};
+  for (int i = 0; i < 3; ++i) px[i] = uint8_t(std::lround(px[i] * (1 - alpha) + 255.0 * rgb[i] * alpha));
+}
+
+}  // namespace
+
+void composite_label(Image& image, const draw::Label& l, const Vec2& anchor_px, double px_per_pt,
+                     const draw::Rgba& paper, std::vector<std::string>& warnings) {
+  const auto& b = l.bitmap;
+  if (b.width <= 0 || b.height <= 0) return;
+  const Vec2 o = label_origin(l, anchor_px, px_per_pt);
+  const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
+  if (x0 < 0 || y0 < 0 || x0 + b.width > image.width || y0 + b.height > image.height) {
+    warnings.push_back("label \"" + l.text + "\" is clipped at the edge of the image");
+  }
+  const int r = std::max(0, int(std::lround(l.halo_pt * px_per_pt)));
+  const int W = b.width + 2 * r, H = b.height + 2 * r;
+  const std::vector<uint8_t> halo = dilate(b, r, W, H);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const int ix = x0 - r + x, iy = y0 - r + y;
+      if (ix < 0 || iy < 0 || ix >= image.width || iy >= image.height) continue;
+      uint8_t* px = image.pixel(ix, iy);
+      const double h = halo[size_t(y) * size_t(W) + size_t(x)] / 255.0;
+      if (h > 0) blend(px, paper, h * 0.85);  // an almost opaque halo; lines fade out under it
+      const int bx = x - r, by = y - r;
+      if (bx < 0 || by < 0 || bx >= b.width || by >= b.height) continue;
+      const double c = b.coverage[size_t(by) * size_t(b.width) + size_t(bx)] / 255.0 * l.color.a;
+      if (c > 0) blend(px, l.color, c);
+    }
+  }
+}
+
+}  // namespace geofig::render

@@ -1,0 +1,22 @@
+// Labels are set on the final image on the CPU, pixel-snapped so their
+// strokes stay as crisp as the typesetter made them, over a white halo that
+// keeps them legible over lines. Always on top: a textbook never hides a label.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "draw/camera.h"
+#include "draw/primitives.h"
+#include "render/image.h"
+
+namespace geofig::render {
+
+// The top-left pixel of the label's bitmap for its anchor at `anchor_px`.
+draw::Vec2 label_origin(const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt);
+
+// Composites one label; appends a warning when it does not fit the image.
+void composite_label(Image& image, const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt,
+                     const draw::Rgba& paper, std::vector<std::string>& warnings);
+
+}  // namespace geofig::render

@@ -1,0 +1,473 @@
+#include "render/renderer.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "draw/tessellate.h"
+#include "render/gl_object.h"
+#include "render/ink_builder.h"
+#include "render/label_compositor.h"
+#include "render/mesh_outline.h"
+#include "render/program.h"
+#include "render/shader_sources.h"
+
+namespace geofig::render {
+
+using draw::Vec3;
+
+std::optional<std::string> check_limits(const draw::DrawList& list, const RenderSettings& s) {
+  if (s.supersample < 1 || s.supersample > 4) {
+    return "supersampling factor " + std::to_string(s.supersample) + " is out of range (1 to 4)";
+  }
+  if (list.width_px <= 0 || list.height_px <= 0) {
+    return "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) + " is empty";
+  }
+  const long long w = 1LL * list.width_px * s.supersample, h = 1LL * list.height_px * s.supersample;
+  if (w > kMaxTargetSize || h > kMaxTargetSize) {
+    return "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) +
+           " with supersampling " + std::to_string(s.supersample) + " needs a " + std::to_string(w) + "x" +
+           std::to_string(h) + " target, over llvmpipe's limit of " + std::to_string(kMaxTargetSize);
+  }
+  if (s.max_layers < 1) return "max_layers must be at least 1";
+  if (!(list.dpi > 0 && list.dpi <= 4800)) return "dpi " + std::to_string(list.dpi) + " is out of range (0 to 4800]";
+  return std::nullopt;
+}
+
+namespace {
+
+struct MeshVertex {
+  float position[3];
+  float normal[3];
+};
+
+// One mesh to draw: a range of the panel's mesh buffers and its style.
+struct MeshDraw {
+  GLsizei index_count;
+  size_t index_offset;  // in indices
+  GLint base_vertex;
+  draw::Rgba color;
+  int shading;  // 0 unlit, 1 flat, 2 lit
+};
+
+// The supersampled target and its companions, kept while the size stays.
+struct Targets {
+  int width = 0, height = 0, factor = 0;
+  GlObject color, opaque_depth, peel_depth[2], final_color;
+  GlObject fbo_opaque, fbo_color, fbo_peel[2], fbo_final;
+};
+
+GlObject texture(const GlApi& gl, GLint internal, int w, int h, GLenum format, GLenum type) {
+  GlObject t = make_texture(gl);
+  gl.BindTexture(GL_TEXTURE_2D, t.id());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+GlObject framebuffer(const GlApi& gl, const GlObject* color, const GlObject* depth, const char* what) {
+  GlObject f = make_framebuffer(gl);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, f.id());
+  if (color) gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color->id(), 0);
+  if (depth) gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth->id(), 0);
+  const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    // llvmpipe reports an over-sized target this way, with no GL error (PLATFORM.md).
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", status);
+    throw RenderError(std::string("the ") + what + " framebuffer is incomplete (status " + code + ")");
+  }
+  return f;
+}
+
+}  // namespace
+
+struct Renderer::Resources {
+  const GlApi& gl;
+  Program mesh, ink, downsample;
+  GlObject mesh_vao, mesh_vbo, mesh_ibo, ink_vao, ink_vbo, empty_vao, query;
+  Targets targets;
+
+  explicit Resources(const GlApi& g)
+      : gl(g),
+        mesh(g, "mesh", shader_sources::mesh_vert, shader_sources::mesh_frag, shader_sources::common_glsl),
+        ink(g, "ink", shader_sources::ink_vert, shader_sources::ink_frag, shader_sources::common_glsl),
+        downsample(g, "downsample", shader_sources::fullscreen_vert, shader_sources::downsample_frag),
+        mesh_vao(make_vertex_array(g)), mesh_vbo(make_buffer(g)), mesh_ibo(make_buffer(g)),
+        ink_vao(make_vertex_array(g)), ink_vbo(make_buffer(g)), empty_vao(make_vertex_array(g)),
+        query(make_query(g)) {
+    gl.BindVertexArray(mesh_vao.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vbo.id());
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo.id());
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(0));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(12));
+    gl.BindVertexArray(ink_vao.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, ink_vbo.id());
+    const int sizes[6] = {3, 4, 4, 4, 4, 4};
+    size_t offset = 0;
+    for (GLuint i = 0; i < 6; ++i) {
+      gl.EnableVertexAttribArray(i);
+      gl.VertexAttribPointer(i, sizes[i], GL_FLOAT, GL_FALSE, sizeof(InkVertex), reinterpret_cast<void*>(offset));
+      offset += size_t(sizes[i]) * sizeof(float);
+    }
+    gl.BindVertexArray(0);
+  }
+
+  void ensure_targets(int w, int h, int factor) {
+    if (targets.width == w && targets.height == h && targets.factor == factor) return;
+    targets = Targets{};
+    Targets t;
+    t.width = w;
+    t.height = h;
+    t.factor = factor;
+    const int W = w * factor, H = h * factor;
+    t.color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
+    t.opaque_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+    for (auto& d : t.peel_depth) d = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+    t.final_color = texture(gl, GL_RGBA8, w, h, GL_RGBA, GL_UNSIGNED_BYTE);
+    t.fbo_opaque = framebuffer(gl, &t.color, &t.opaque_depth, "opaque");
+    t.fbo_color = framebuffer(gl, &t.color, nullptr, "colour");
+    for (int i = 0; i < 2; ++i) t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
+    t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
+    targets = std::move(t);
+  }
+};
+
+Renderer::Renderer(Backend backend, RenderSettings settings, bool allow_gpu)
+    : context_(create_context(backend, allow_gpu)), settings_(settings) {
+  resources_ = std::make_unique<Resources>(context_->gl());
+}
+
+Renderer::~Renderer() { resources_.reset(); }
+
+namespace {
+
+// Everything a panel draws, prepared on the CPU.
+struct PanelWork {
+  std::vector<MeshVertex> mesh_vertices;
+  std::vector<uint32_t> mesh_indices;
+  std::vector<MeshDraw> opaque, translucent;
+  std::vector<InkVertex> ink;
+  double near = 0.1, far = 100;
+};
+
+void add_mesh(PanelWork& w, const draw::Mesh& m) {
+  if (m.indices.empty()) return;
+  MeshDraw d;
+  d.index_count = GLsizei(m.indices.size());
+  d.index_offset = w.mesh_indices.size();
+  d.base_vertex = GLint(w.mesh_vertices.size());
+  d.color = m.color;
+  const bool has_normals = m.normals.size() == m.positions.size();
+  d.shading = m.shading == draw::Shading::unlit ? 0 : (m.shading == draw::Shading::flat || !has_normals ? 1 : 2);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    const Vec3& p = m.positions[i];
+    const Vec3 n = has_normals ? m.normals[i] : Vec3::UnitZ();
+    w.mesh_vertices.push_back({{float(p.x()), float(p.y()), float(p.z())}, {float(n.x()), float(n.y()), float(n.z())}});
+  }
+  w.mesh_indices.insert(w.mesh_indices.end(), m.indices.begin(), m.indices.end());
+  (m.color.a < 1.0f ? w.translucent : w.opaque).push_back(d);
+}
+
+// The depth range that holds the whole panel, so depth precision is spent
+// where the figure is.
+void fit_depth_range(PanelWork& w, const draw::Panel& p) {
+  const draw::Camera& c = p.camera;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  auto see = [&](const Vec3& q) {
+    const double d = draw::view_depth(c, q);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  };
+  for (const auto& m : p.meshes) for (const auto& q : m.positions) see(q);
+  for (const auto& l : p.polylines) for (const auto& q : l.points) see(q);
+  for (const auto& a : p.arrows) { see(a.from); see(a.to); }
+  for (const auto& q : p.points) see(q.position);
+  if (!(hi >= lo)) { lo = 1; hi = 10; }
+  const double span = std::max(hi - lo, 1e-6 * std::max(1.0, std::abs(hi)));
+  if (c.near > 0 && c.far > c.near) {
+    w.near = c.near;
+    w.far = c.far;
+  } else if (c.projection == draw::Projection::perspective) {
+    // Room in front for the ink's depth bias (up to a few percent of its depth).
+    w.far = hi + 0.05 * span + 1e-6;
+    w.near = std::max(std::min(lo - 0.05 * span, 0.9 * lo), w.far * 1e-4);
+  } else {
+    w.near = std::min(lo - 0.05 * span, 0.9 * lo) - 1e-3;
+    w.far = hi + 0.05 * span + 1e-3;
+  }
+}
+
+// A cone arrow: cylinder shaft and cone head, tip exactly at `to`.
+void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransform& vt_1x, const draw::Camera& cam,
+                    double px_per_pt_1x) {
+  const Vec3 d = a.to - a.from;
+  const double len = d.norm();
+  if (len < 1e-12) return;
+  double shaft_r = 0.5 * a.shaft_width_pt, head_len = a.head_length_pt, head_r = 0.5 * a.head_width_pt;
+  if (!a.world_units) {
+    const double to_world = px_per_pt_1x / vt_1x.pixels_per_unit_at(cam, a.to);
+    shaft_r *= to_world;
+    head_len *= to_world;
+    head_r *= to_world;
+  }
+  head_len = std::min(head_len, 0.6 * len);
+  const Vec3 dir = d / len, base = a.to - dir * head_len;
+  const int segs = draw::segments_for_radius(head_r * vt_1x.pixels_per_unit_at(cam, a.to));
+  draw::Mesh m = draw::cylinder(a.from, base + dir * (0.1 * head_len), shaft_r, std::max(12, segs / 2), true);
+  draw::append(m, draw::cone(base, a.to, head_r, segs, true));
+  m.color = a.color;
+  m.shading = draw::Shading::lit;
+  add_mesh(w, m);
+}
+
+Eigen::Matrix4f to_float(const draw::Mat4& m) { return m.cast<float>(); }
+
+}  // namespace
+
+RenderResult Renderer::render(const draw::DrawList& list) {
+  if (auto why = check_limits(list, settings_)) throw RenderError(*why);
+  Resources& r = *resources_;
+  const GlApi& gl = r.gl;
+  const int S = settings_.supersample;
+  r.ensure_targets(list.width_px, list.height_px, S);
+  Targets& t = r.targets;
+  const int W = t.width * S, H = t.height * S;
+  RenderResult result;
+
+  gl.Disable(GL_DITHER);
+  gl.Disable(GL_FRAMEBUFFER_SRGB);
+  gl.Disable(GL_CULL_FACE);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
+  gl.Viewport(0, 0, W, H);
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+
+  const double px_per_pt_1x = draw::points_to_pixels(1.0, list.dpi);
+  for (const draw::Panel& panel : list.panels) {
+    const draw::Viewport vp = panel.viewport;
+    const draw::Viewport vp_hi{vp.x * S, vp.y * S, vp.width * S, vp.height * S};
+    if (vp.width <= 0 || vp.height <= 0) continue;
+    PanelWork work;
+    fit_depth_range(work, panel);
+    const draw::ViewTransform vt_hi = draw::make_view_transform(panel.camera, vp_hi, work.near, work.far);
+    const draw::ViewTransform vt_1x = draw::make_view_transform(panel.camera, vp, work.near, work.far);
+
+    for (const auto& m : panel.meshes) add_mesh(work, m);
+    for (const auto& a : panel.arrows) {
+      if (a.head == draw::ArrowHead::cone) add_cone_arrow(work, a, vt_1x, panel.camera, px_per_pt_1x);
+    }
+    InkBuilder ink(vt_hi, px_per_pt_1x * S);
+    for (const auto& m : panel.meshes) {
+      if (!m.outline) continue;
+      for (auto& pts : mesh_outline(m, panel.camera)) {
+        draw::Polyline l;
+        l.points = std::move(pts);
+        l.width_pt = m.outline_width_pt;
+        l.color = m.outline_color;
+        l.hidden = m.outline_hidden;
+        ink.polyline(l);
+      }
+    }
+    for (const auto& l : panel.polylines) ink.polyline(l);
+    for (const auto& a : panel.arrows) {
+      if (a.head == draw::ArrowHead::flat) ink.flat_arrow(a);
+    }
+    for (const auto& p : panel.points) ink.point(p);
+    work.ink = std::move(ink.vertices());
+
+    // Upload this panel's geometry.
+    gl.BindVertexArray(r.mesh_vao.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, r.mesh_vbo.id());  // not VAO state: bind the buffer meant
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work.mesh_vertices.size() * sizeof(MeshVertex)),
+                  work.mesh_vertices.data(), GL_STREAM_DRAW);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(work.mesh_indices.size() * sizeof(uint32_t)),
+                  work.mesh_indices.data(), GL_STREAM_DRAW);
+    gl.BindVertexArray(r.ink_vao.id());
+    gl.BindBuffer(GL_ARRAY_BUFFER, r.ink_vbo.id());
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work.ink.size() * sizeof(InkVertex)), work.ink.data(), GL_STREAM_DRAW);
+
+    gl.Enable(GL_SCISSOR_TEST);
+    // GL's window origin is bottom-left; the viewport rectangles are top-down.
+    const int gl_y = H - vp_hi.y - vp_hi.height;
+    gl.Scissor(vp_hi.x, gl_y, vp_hi.width, vp_hi.height);
+    gl.Viewport(vp_hi.x, gl_y, vp_hi.width, vp_hi.height);
+
+    const Eigen::Matrix4f clip = to_float(vt_hi.world_to_clip);
+    const draw::Camera& cam = panel.camera;
+    const Vec3 back = (cam.eye - cam.target).normalized();
+    const Vec3 right = cam.up.cross(back).normalized();
+    const Vec3 up = back.cross(right);
+    const Vec3 key = (back + 0.55 * up - 0.35 * right).normalized();
+    const Vec3 fill = (back - 0.25 * up + 0.6 * right).normalized();
+
+    auto setup_mesh_program = [&](int peel, int first_layer, GLuint prev_depth) {
+      r.mesh.use();
+      r.mesh.set_matrix("u_world_to_clip", clip.data());
+      r.mesh.set("u_eye", float(cam.eye.x()), float(cam.eye.y()), float(cam.eye.z()));
+      r.mesh.set("u_key_dir", float(key.x()), float(key.y()), float(key.z()));
+      r.mesh.set("u_fill_dir", float(fill.x()), float(fill.y()), float(fill.z()));
+      r.mesh.set("u_peel", peel);
+      r.mesh.set("u_first_layer", first_layer);
+      r.mesh.set("u_opaque_depth", 0);
+      r.mesh.set("u_prev_depth", 1);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, t.opaque_depth.id());
+      gl.ActiveTexture(GL_TEXTURE1);
+      gl.BindTexture(GL_TEXTURE_2D, prev_depth);
+    };
+    auto draw_meshes = [&](const std::vector<MeshDraw>& draws) {
+      gl.BindVertexArray(r.mesh_vao.id());
+      for (const MeshDraw& d : draws) {
+        r.mesh.set("u_color", d.color.r, d.color.g, d.color.b, d.color.a);
+        r.mesh.set("u_shading", d.shading);
+        gl.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
+                                  reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
+      }
+    };
+    auto setup_ink_program = [&](int pass, int first_layer, GLuint prev_depth) {
+      r.ink.use();
+      r.ink.set("u_viewport", float(vp_hi.x), float(vp_hi.y), float(vp_hi.width), float(vp_hi.height));
+      r.ink.set("u_pass", pass);
+      r.ink.set("u_first_layer", first_layer);
+      r.ink.set("u_near", float(work.near));
+      r.ink.set("u_far", float(work.far));
+      r.ink.set("u_ortho", cam.projection == draw::Projection::orthographic ? 1 : 0);
+      const float dash_on = float(2.4 * px_per_pt_1x * S), dash_off = float(1.8 * px_per_pt_1x * S);
+      r.ink.set("u_hidden_dash", dash_on, dash_off, 0.0f, 0.0f);
+      r.ink.set("u_hidden_fade", 0.3f);
+      r.ink.set("u_paper", list.background.r, list.background.g, list.background.b);
+      r.ink.set("u_opaque_depth", 0);
+      r.ink.set("u_prev_depth", 1);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, t.opaque_depth.id());
+      gl.ActiveTexture(GL_TEXTURE1);
+      gl.BindTexture(GL_TEXTURE_2D, prev_depth);
+      gl.BindVertexArray(r.ink_vao.id());
+    };
+
+    // 1. Opaque surfaces.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
+    gl.ClearDepth(1.0);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+    setup_mesh_program(0, 1, t.peel_depth[1].id());
+    draw_meshes(work.opaque);
+
+    // 2. Ink hidden behind opaque surfaces, in its hidden style.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Enable(GL_BLEND);
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (!work.ink.empty() && !work.opaque.empty()) {
+      setup_ink_program(0, 1, t.peel_depth[1].id());
+      gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
+    }
+
+    // 3. Depth peeling, back to front, of translucent surfaces and visible ink.
+    if (!work.ink.empty() || !work.translucent.empty()) {
+      gl.Enable(GL_DEPTH_TEST);
+      int layer = 0;
+      for (; layer < settings_.max_layers; ++layer) {
+        const int cur = layer % 2;
+        const GLuint prev = t.peel_depth[1 - cur].id();
+        const int first = layer == 0 ? 1 : 0;
+        gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_peel[cur].id());
+        // a. the farthest remaining fragment of each pixel
+        gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        gl.DepthMask(GL_TRUE);
+        gl.ClearDepth(0.0);
+        gl.Clear(GL_DEPTH_BUFFER_BIT);
+        gl.DepthFunc(GL_GREATER);
+        gl.Disable(GL_BLEND);
+        gl.BeginQuery(GL_ANY_SAMPLES_PASSED, r.query.id());
+        setup_mesh_program(1, first, prev);
+        draw_meshes(work.translucent);
+        setup_ink_program(1, first, prev);
+        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
+        gl.EndQuery(GL_ANY_SAMPLES_PASSED);
+        GLuint any = 0;
+        gl.GetQueryObjectuiv(r.query.id(), GL_QUERY_RESULT, &any);
+        if (!any) break;
+        // b. that layer's colour, over what lies behind it
+        gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        gl.DepthMask(GL_FALSE);
+        gl.DepthFunc(GL_EQUAL);
+        gl.Enable(GL_BLEND);
+        gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        setup_mesh_program(1, first, prev);
+        draw_meshes(work.translucent);
+        setup_ink_program(1, first, prev);
+        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
+      }
+      if (layer == settings_.max_layers) {
+        result.warnings.push_back("depth peeling stopped at " + std::to_string(layer) +
+                                  " layers; some overlapping translucent parts are missing");
+      }
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.DepthMask(GL_TRUE);
+    }
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_BLEND);
+  }
+
+  // Downsample in linear light to the final size, and read it back.
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_final.id());
+  gl.Viewport(0, 0, t.width, t.height);
+  r.downsample.use();
+  r.downsample.set("u_source", 0);
+  r.downsample.set("u_factor", S);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_2D, t.color.id());
+  gl.BindVertexArray(r.empty_vao.id());
+  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+
+  Image& img = result.image;
+  img.width = t.width;
+  img.height = t.height;
+  img.rgba.resize(size_t(t.width) * size_t(t.height) * 4);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  if (const GLenum e = gl.GetError(); e != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", e);
+    throw RenderError(std::string("OpenGL error ") + code + " while rendering");
+  }
+  // GL rows are bottom-up; PNG rows top-down.
+  const size_t row = size_t(t.width) * 4;
+  std::vector<uint8_t> tmp(row);
+  for (int y = 0; y < t.height / 2; ++y) {
+    uint8_t* a = &img.rgba[size_t(y) * row];
+    uint8_t* b = &img.rgba[size_t(t.height - 1 - y) * row];
+    std::copy(a, a + row, tmp.data());
+    std::copy(b, b + row, a);
+    std::copy(tmp.data(), tmp.data() + row, b);
+  }
+
+  // Labels, on top, at the final resolution.
+  for (const draw::Panel& panel : list.panels) {
+    PanelWork work;
+    fit_depth_range(work, panel);
+    const draw::ViewTransform vt = draw::make_view_transform(panel.camera, panel.viewport, work.near, work.far);
+    for (const auto& l : panel.labels) {
+      const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
+      composite_label(img, l, a, px_per_pt_1x, list.background, result.warnings);
+    }
+  }
+  return result;
+}
+
+}  // namespace geofig::render

@@ -1,0 +1,65 @@
+// The Renderer: reads a DrawList and nothing else, and returns an image.
+//
+// Passes for each panel, into a target supersampled by `supersample` in each
+// direction:
+//   1. opaque surfaces, with depth;
+//   2. the parts of ink hidden behind them, in each primitive's hidden style;
+//   3. depth peeling, back to front, of translucent surfaces and visible ink
+//      together, each layer composited over what is behind it: translucent
+//      overlaps and intersections are right in any draw order, and ink behind
+//      a translucent surface shows through it, dimmed;
+// then a box downsample in linear light, then labels on the CPU (pixel-exact,
+// with halos). One context, one set of buffers reused while the size stays.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "render/context.h"
+#include "render/image.h"
+
+namespace geofig::render {
+
+struct RenderSettings {
+  int supersample = 2;   // 2x2 = 4 samples per pixel: the fixed setting for tests and goldens
+  int max_layers = 24;   // depth-peeling layers at most (a warning says when it is reached)
+};
+
+// llvmpipe's texture, renderbuffer and viewport limit (PLATFORM.md).
+inline constexpr int kMaxTargetSize = 16384;
+
+// Why a DrawList cannot be rendered with these settings (an absurd size, a
+// supersampling factor out of range), in words that name the limit; nullopt
+// when it can. The scene layer turns this into a file:line:col message.
+std::optional<std::string> check_limits(const draw::DrawList& list, const RenderSettings& settings);
+
+struct RenderResult {
+  Image image;
+  std::vector<std::string> warnings;  // labels clipped at the edge, layers exhausted…
+};
+
+class Renderer {
+ public:
+  explicit Renderer(Backend backend, RenderSettings settings = {}, bool allow_gpu = false);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Throws RenderError on an environment failure, and for a list that
+  // check_limits refuses.
+  RenderResult render(const draw::DrawList& list);
+
+  const ContextInfo& info() const { return context_->info(); }
+  const RenderSettings& settings() const { return settings_; }
+
+ private:
+  struct Resources;
+  std::unique_ptr<GlContext> context_;    // declared first: destroyed last
+  std::unique_ptr<Resources> resources_;  // every GL object, destroyed before the context
+  RenderSettings settings_;
+};
+
+}  // namespace geofig::render
