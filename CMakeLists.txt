@@ -30,6 +30,7 @@ add_subdirectory(src/geometry)
 add_subdirectory(src/draw)
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
+add_subdirectory(bench)
 
 if(GEOFIG_TESTS)
   enable_testing()

@@ -1,19 +1,20 @@
 // Analytic anti-aliasing: coverage from the distance to the stroke's centre
 // segment (a capsule: round caps and joins for free), to a disc, or to a
 // triangle's edges. Dashes by screen arc length. Depth is moved towards the
-// camera by a small relative amount (so ink on a surface is not hidden by it)
-// and by the primitive's order (so coplanar ink stacks in draw order, and a
-// stroke's overlapping joins resolve to the stronger coverage).
+// camera by a small relative amount, so ink on a surface is not hidden by it.
+// Ink does not depth-test against ink: it is composited in painter's order
+// (sorted far to near), each fragment into the interval between the
+// translucent layers it lies between.
 in vec2 v_pixel;
 flat in vec4 v_geom0;
 flat in vec4 v_geom1;
 flat in vec4 v_style;
 flat in vec4 v_color;
 flat in vec4 v_dash;
-uniform int u_pass;            // 0: hidden parts over the opaque pass; 1: peel depth; 2: peel colour
-uniform int u_first_layer;
+uniform int u_pass;            // 0: hidden parts; 1: between two translucent layers; 2: in front of all
 uniform sampler2D u_opaque_depth;
-uniform sampler2D u_prev_depth;
+uniform sampler2D u_prev_depth;   // the layer behind the interval (the opaque depth at first)
+uniform sampler2D u_layer_depth;  // pass 1: the layer in front of the interval
 uniform vec4 u_hidden_dash;    // the dash of hidden strokes, px
 uniform float u_hidden_fade;   // opacity factor of faded hidden parts
 uniform vec3 u_paper;          // the inside of hollow points
@@ -52,7 +53,6 @@ float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (count
 void main() {
   int kind = int(v_style.x + 0.5);
   int hidden = int(v_style.z + 0.5);
-  float order = v_style.w;
   vec2 p = v_pixel;
   float coverage;
   float z_ndc;
@@ -79,24 +79,21 @@ void main() {
   }
   if (coverage <= 0.0) discard;
 
-  // Relative eye-depth bias: 1e-3 for all ink, 2e-6 per order step, 1e-6 x coverage.
-  float window_z = 0.5 * z_ndc + 0.5;
-  float bias = 1e-3 + 2e-6 * order + 1e-6 * coverage;
-  float z = hidden == HIDDEN_ON_TOP ? clamp(1e-4 * (1.0 + 1e-2 * order) - 1e-7 * coverage, 0.0, 1.0)
-                                    : window_depth(eye_depth(window_z) * (1.0 - bias));
-  gl_FragDepth = z;
+  // A relative eye-depth bias of 1e-3 towards the camera.
+  float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3));
 
   ivec2 px = ivec2(gl_FragCoord.xy);
-  float opaque = texelFetch(u_opaque_depth, px, 0).r;
   vec4 color = v_color;
   if (u_pass == 0) {
     // Only the parts behind an opaque surface, in their hidden style.
-    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < opaque) discard;
+    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < texelFetch(u_opaque_depth, px, 0).r) discard;
     if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
     else color.a *= u_hidden_fade;
+  } else if (hidden == HIDDEN_ON_TOP) {
+    if (u_pass == 1) discard;  // drawn once, over everything, in the last pass
   } else {
-    if (hidden != HIDDEN_ON_TOP && z >= opaque) discard;
-    if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
+    if (z >= texelFetch(u_opaque_depth, px, 0).r || z >= texelFetch(u_prev_depth, px, 0).r) discard;
+    if (u_pass == 1 && z <= texelFetch(u_layer_depth, px, 0).r) discard;
   }
   if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);
   vec3 rgb = color.rgb;

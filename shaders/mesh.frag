@@ -12,14 +12,25 @@ uniform int u_peel;           // 0: opaque pass; 1: peel depth pass or colour pa
 uniform sampler2D u_opaque_depth;
 uniform sampler2D u_prev_depth;
 uniform int u_first_layer;
+uniform int u_depth_only;     // a peel depth pass: the colour is masked, skip shading
+uniform int u_face;           // 0: every fragment; 1: only those facing away; 2: only those facing the eye
 out vec4 o_color;
 
 void main() {
+  if (u_face != 0) {
+    // Facing by the outward normal (the tessellators' normals point out of the body).
+    bool toward = u_shading == 1 ? gl_FrontFacing : dot(v_normal, u_eye - v_world) > 0.0;
+    if ((u_face == 2) != toward) discard;
+  }
   if (u_peel == 1) {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float z = gl_FragCoord.z;
     if (z >= texelFetch(u_opaque_depth, px, 0).r) discard;
     if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
+    if (u_depth_only == 1) {
+      o_color = vec4(0.0);
+      return;
+    }
   }
   vec3 rgb = u_color.rgb;
   if (u_shading != 0) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "draw/primitive_sheet.h"
+#include "render/huge_pages.h"
 #include "render/png.h"
 #include "render/renderer.h"
 
@@ -82,6 +83,7 @@ int sheet(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  geofig::render::relaunch_with_huge_pages(argv);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

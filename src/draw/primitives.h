@@ -65,6 +65,10 @@ struct Mesh {
   std::vector<uint32_t> indices;     // triangles
   Rgba color{0.6f, 0.7f, 0.85f, 1.0f};  // a < 1: translucent, correct in any order
   Shading shading = Shading::lit;
+  // Part of the boundary of a convex body (a sphere, a cone, a plane patch):
+  // any line of sight meets it at most once facing the eye and once facing
+  // away, so a translucent one needs no general depth peeling.
+  bool convex = false;
   bool outline = false;              // draw silhouette and boundary edges as strokes
   float outline_width_pt = 0.6f;
   Rgba outline_color = kBlack;

@@ -56,6 +56,7 @@ Mesh sphere(const Vec3& center, double radius, int segments) {
       m.normals.push_back(n);
     }
   }
+  m.convex = true;
   const uint32_t row = uint32_t(segments + 1);
   for (int i = 0; i < rings; ++i) {
     for (int j = 0; j < segments; ++j) {
@@ -84,6 +85,7 @@ Mesh cylinder_band(const Vec3& center, const Vec3& axis_in, double radius, doubl
     const uint32_t a = uint32_t(2 * j);
     m.indices.insert(m.indices.end(), {a, a + 2, a + 1, a + 1, a + 2, a + 3});
   }
+  m.convex = true;  // part of a cylinder's boundary
   return m;
 }
 
@@ -92,6 +94,7 @@ Mesh cylinder(const Vec3& base, const Vec3& top, double radius, int segments, bo
   const double h = d.norm();
   const Vec3 axis = d / h;
   Mesh m = cylinder_band(base, axis, radius, 0.0, h, segments);
+  m.convex = true;
   if (capped) {
     Vec3 e1, e2;
     frame_around(axis, e1, e2);
@@ -125,6 +128,7 @@ Mesh cone(const Vec3& base, const Vec3& tip, double radius, int segments, bool c
     m.indices.insert(m.indices.end(), {a, a + 2, a + 1});
   }
   if (capped) add_cap(m, base, -axis, e1, e2, radius, segments, true);
+  m.convex = true;
   return m;
 }
 
@@ -134,6 +138,7 @@ Mesh disc(const Vec3& center, const Vec3& normal, double radius, int segments) {
   Vec3 e1, e2;
   frame_around(n, e1, e2);
   add_cap(m, center, n, e1, e2, radius, segments, false);
+  m.convex = true;
   return m;
 }
 
@@ -143,6 +148,7 @@ Mesh parallelogram(const Vec3& origin, const Vec3& u, const Vec3& v) {
   m.positions = {origin, origin + u, origin + u + v, origin + v};
   m.normals = {n, n, n, n};
   m.indices = {0, 1, 2, 0, 2, 3};
+  m.convex = true;
   return m;
 }
 
@@ -162,6 +168,7 @@ std::vector<Vec3> arc(const Vec3& center, const Vec3& axis_in, const Vec3& from_
 
 void append(Mesh& a, const Mesh& b) {
   const uint32_t base = index_of(a);
+  a.convex = a.positions.empty() && b.convex;  // a union of convex parts is not convex in general
   a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
   a.normals.insert(a.normals.end(), b.normals.begin(), b.normals.end());
   for (uint32_t i : b.indices) a.indices.push_back(base + i);

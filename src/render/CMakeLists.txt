@@ -21,11 +21,14 @@ add_library(geofig_render STATIC
   label_compositor.cpp
   renderer.cpp
   png.cpp
+  frame_writer.cpp
+  huge_pages.cpp
   ${GEOFIG_SHADER_CPP}
 )
 add_library(geofig::render ALIAS geofig_render)
 target_include_directories(geofig_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-target_link_libraries(geofig_render PUBLIC geofig::draw PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
+find_package(Threads REQUIRED)
+target_link_libraries(geofig_render PUBLIC geofig::draw Threads::Threads PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
 geofig_warnings(geofig_render)

@@ -16,7 +16,6 @@ std::vector<std::string> pin_software_driver(bool allow_gpu) {
                        " is not supported (it crashes or lacks OpenGL 4.5); using llvmpipe");
     setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   }
-  if (!std::getenv("LP_NUM_THREADS")) setenv("LP_NUM_THREADS", "1", 1);
   if (!allow_gpu) setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
   return warnings;
 }

@@ -47,9 +47,9 @@ class GlContext {
 
 // Creates a core-profile OpenGL 4.5 context on Mesa's llvmpipe. Before the
 // driver loads, a GALLIUM_DRIVER other than llvmpipe is replaced (others
-// crash inside context creation or lack GL 4.5) with a warning, and
-// LP_NUM_THREADS defaults to 1 (as fast as 2 here; the second core encodes
-// PNGs). With `allow_gpu`, EGL may pick a hardware driver instead.
+// crash inside context creation or lack GL 4.5) with a warning. llvmpipe's
+// thread count (LP_NUM_THREADS) is left to the user; pixels do not depend on
+// it. With `allow_gpu`, EGL may pick a hardware driver instead.
 // Throws RenderError when no context can be made.
 std::unique_ptr<GlContext> create_context(Backend backend, bool allow_gpu = false);
 

@@ -73,6 +73,12 @@ namespace geofig::render {
   X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                                         \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                                     \
   X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                                                           \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                                                 \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                                           \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                                                 \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)                     \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)                                   \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                                                   \
   X(PFNGLGENQUERIESPROC, GenQueries)                                                             \
   X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                                       \
   X(PFNGLBEGINQUERYPROC, BeginQuery)                                                             \

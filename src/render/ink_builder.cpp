@@ -88,9 +88,10 @@ void InkBuilder::segment_quad(const Projected& a, const Projected& b, double hw,
 void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                              const draw::DashPattern& dash, draw::HiddenStyle hidden) {
   if (pts.size() < 2) return;
+  const size_t start = vertices_.size();
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
   const double hw = 0.5 * width_pt * px_per_pt_;
-  set4(style, double(InkKind::stroke), hw, hidden_code(hidden), order_++);
+  set4(style, double(InkKind::stroke), hw, hidden_code(hidden), 0);
   set_color(col, color);
   for (size_t i = 0; i < std::min<size_t>(4, dash.size()); ++i) dsh[i] = float(dash[i] * px_per_pt_);
   if (dash.size() == 1) dsh[1] = dsh[0];  // one number: equal on and off
@@ -102,6 +103,7 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
     segment_quad(a, b, hw, arc, style, col, dsh);
     arc += (b.xy - a.xy).norm();
   }
+  close_primitive(start);
 }
 
 void InkBuilder::polyline(const draw::Polyline& l) { stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, l.hidden); }
@@ -114,10 +116,12 @@ void InkBuilder::point(const draw::Point& p) {
   InkVertex v{};
   set4(v.geom0, q.x(), q.y(), r, p.hollow ? p.ring_pt * px_per_pt_ : 0.0);
   set4(v.geom1, q.z(), 0, 0, 0);
-  set4(v.style, double(InkKind::point), r, hidden_code(p.hidden), order_++);
+  set4(v.style, double(InkKind::point), r, hidden_code(p.hidden), 0);
   set_color(v.color, p.color);
   const double e = r + kAaMargin;
+  const size_t start = vertices_.size();
   quad(q.head<2>() - Vec2(e, e), q.head<2>() + Vec2(e, e), q.z(), v);
+  close_primitive(start);
 }
 
 void InkBuilder::flat_arrow(const draw::Arrow& a) {
@@ -136,8 +140,9 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   // Shaft: from `from` to a little past the base, under the head, so no gap shows.
   const double t_shaft = std::min(1.0, t_base + 0.3 * head_len / len);
   const Projected shaft_end{from.xy + (tip.xy - from.xy) * t_shaft, from.z + (tip.z - from.z) * t_shaft};
+  const size_t start = vertices_.size();
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
-  set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_code(a.hidden), order_++);
+  set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_code(a.hidden), 0);
   set_color(col, a.color);
   segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
   // Head: a triangle, tip exactly at `to`.
@@ -145,11 +150,27 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   InkVertex v{};
   set4(v.geom0, p0.x(), p0.y(), p1.x(), p1.y());
   set4(v.geom1, p2.x(), p2.y(), tip.z, 0);
-  set4(v.style, double(InkKind::triangle), 0, hidden_code(a.hidden), order_++);
+  set4(v.style, double(InkKind::triangle), 0, hidden_code(a.hidden), 0);
   set_color(v.color, a.color);
   const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);
   const Vec2 hi = p0.cwiseMax(p1).cwiseMax(p2) + Vec2(kAaMargin, kAaMargin);
   quad(lo, hi, tip.z, v);
+  close_primitive(start);
+}
+
+std::vector<InkVertex> InkBuilder::sorted_vertices() const {
+  std::vector<std::pair<double, Range>> keyed;
+  keyed.reserve(ranges_.size());
+  for (const Range& r : ranges_) {
+    double z = 0;
+    for (size_t i = r.begin; i < r.end; ++i) z += vertices_[i].pixel[2];
+    keyed.push_back({z / double(r.end - r.begin), r});
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<InkVertex> out;
+  out.reserve(vertices_.size());
+  for (const auto& [z, r] : keyed) out.insert(out.end(), vertices_.begin() + long(r.begin), vertices_.begin() + long(r.end));
+  return out;
 }
 
 }  // namespace geofig::render

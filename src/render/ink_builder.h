@@ -4,6 +4,7 @@
 // disc, triangle) so the fragment shader can compute coverage analytically.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "draw/camera.h"
@@ -15,7 +16,7 @@ struct InkVertex {
   float pixel[3];  // x, y in target pixels (y down), NDC depth
   float geom0[4];
   float geom1[4];
-  float style[4];  // kind, half width px, hidden style, order
+  float style[4];  // kind, half width px, hidden style, unused
   float color[4];
   float dash[4];
 };
@@ -33,9 +34,11 @@ class InkBuilder {
   // with its tip exactly at `to`.
   void flat_arrow(const draw::Arrow& a);
 
-  const std::vector<InkVertex>& vertices() const { return vertices_; }
-  std::vector<InkVertex>& vertices() { return vertices_; }
-  int primitives() const { return order_; }
+  // The vertices with whole primitives sorted far to near by their mean depth
+  // (stable, so coplanar 2D ink keeps its draw order): ink is composited in
+  // painter's order, and anti-aliased edges blend without halos.
+  std::vector<InkVertex> sorted_vertices() const;
+  size_t primitives() const { return ranges_.size(); }
 
  private:
   struct Projected {
@@ -52,8 +55,16 @@ class InkBuilder {
 
   draw::ViewTransform view_;
   double px_per_pt_;
+  // Marks the vertices added since `start` as one primitive.
+  void close_primitive(size_t start) {
+    if (vertices_.size() > start) ranges_.push_back({start, vertices_.size()});
+  }
+
   std::vector<InkVertex> vertices_;
-  int order_ = 0;
+  struct Range {
+    size_t begin, end;
+  };
+  std::vector<Range> ranges_;
 };
 
 float hidden_code(draw::HiddenStyle h);

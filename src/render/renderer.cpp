@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "draw/tessellate.h"
@@ -18,6 +20,10 @@ namespace geofig::render {
 using draw::Vec3;
 
 std::optional<std::string> check_limits(const draw::DrawList& list, const RenderSettings& s) {
+  if (s.msaa != 1 && s.msaa != 4) {
+    return "multisampling " + std::to_string(s.msaa) +
+           "x is not offered: llvmpipe renders RGBA8 with 4 samples at most (use 1 or 4)";
+  }
   if (s.supersample < 1 || s.supersample > 4) {
     return "supersampling factor " + std::to_string(s.supersample) + " is out of range (1 to 4)";
   }
@@ -49,14 +55,41 @@ struct MeshDraw {
   GLint base_vertex;
   draw::Rgba color;
   int shading;  // 0 unlit, 1 flat, 2 lit
+  bool convex;
+};
+
+// A rectangle of target pixels, top-down, half-open; empty when x1 <= x0.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  void add(const PixelRect& o) {
+    if (o.empty()) return;
+    if (empty()) { *this = o; return; }
+    x0 = std::min(x0, o.x0); y0 = std::min(y0, o.y0); x1 = std::max(x1, o.x1); y1 = std::max(y1, o.y1);
+  }
+  bool overlaps(const PixelRect& o) const {
+    return !empty() && !o.empty() && x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  PixelRect clipped(const draw::Viewport& v) const {
+    PixelRect r{std::max(x0, v.x), std::max(y0, v.y), std::min(x1, v.x + v.width), std::min(y1, v.y + v.height)};
+    return r;
+  }
 };
 
 // The supersampled target and its companions, kept while the size stays.
 struct Targets {
-  int width = 0, height = 0, factor = 0;
+  int width = 0, height = 0, factor = 0, samples = 0;
+  GlObject msaa_color, msaa_depth, fbo_msaa;  // opaque surfaces, multisampled
   GlObject color, opaque_depth, peel_depth[2], final_color;
   GlObject fbo_opaque, fbo_color, fbo_peel[2], fbo_final;
 };
+
+GlObject renderbuffer(const GlApi& gl, int samples, GLenum format, int w, int h) {
+  GlObject rb = make_renderbuffer(gl);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb.id());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  return rb;
+}
 
 GlObject texture(const GlApi& gl, GLint internal, int w, int h, GLenum format, GLenum type) {
   GlObject t = make_texture(gl);
@@ -119,14 +152,34 @@ struct Renderer::Resources {
     gl.BindVertexArray(0);
   }
 
-  void ensure_targets(int w, int h, int factor) {
-    if (targets.width == w && targets.height == h && targets.factor == factor) return;
+  void ensure_targets(int w, int h, int factor, int samples) {
+    if (targets.width == w && targets.height == h && targets.factor == factor && targets.samples == samples) return;
     targets = Targets{};
     Targets t;
     t.width = w;
     t.height = h;
     t.factor = factor;
+    t.samples = samples;
     const int W = w * factor, H = h * factor;
+    if (samples > 1) {
+      GLint max_samples = 0;
+      gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+      if (samples > max_samples) {
+        throw RenderError("multisampling " + std::to_string(samples) + "x is not offered by " +
+                          reinterpret_cast<const char*>(gl.GetString(GL_RENDERER)) + " (at most " +
+                          std::to_string(max_samples) + ")");
+      }
+      t.msaa_color = renderbuffer(gl, samples, GL_RGBA8, W, H);
+      t.msaa_depth = renderbuffer(gl, samples, GL_DEPTH_COMPONENT32F, W, H);
+      t.fbo_msaa = make_framebuffer(gl);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_msaa.id());
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color.id());
+      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaa_depth.id());
+      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw RenderError("the multisampled framebuffer is incomplete (" + std::to_string(W) + "x" +
+                          std::to_string(H) + ", " + std::to_string(samples) + " samples)");
+      }
+    }
     t.color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
     t.opaque_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
     for (auto& d : t.peel_depth) d = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
@@ -153,11 +206,31 @@ struct PanelWork {
   std::vector<MeshVertex> mesh_vertices;
   std::vector<uint32_t> mesh_indices;
   std::vector<MeshDraw> opaque, translucent;
+  std::vector<PixelRect> translucent_rects;  // on screen, one per translucent draw
+  PixelRect opaque_rect;                     // on screen, all opaque draws
   std::vector<InkVertex> ink;
   double near = 0.1, far = 100;
 };
 
-void add_mesh(PanelWork& w, const draw::Mesh& m) {
+// The pixels a mesh can cover: its projected vertices' bounds, grown by two
+// pixels for anti-aliasing; the whole viewport when it reaches behind the eye.
+PixelRect screen_rect(const draw::Mesh& m, const draw::ViewTransform& vt) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Vec3& p : m.positions) {
+    const draw::Vec4 c = vt.world_to_clip * draw::Vec4(p.x(), p.y(), p.z(), 1.0);
+    if (c.w() <= 1e-9) {
+      const auto& v = vt.viewport;
+      return PixelRect{v.x, v.y, v.x + v.width, v.y + v.height};
+    }
+    const Vec3 q = vt.clip_to_pixel(c);
+    x0 = std::min(x0, q.x()); y0 = std::min(y0, q.y()); x1 = std::max(x1, q.x()); y1 = std::max(y1, q.y());
+  }
+  const auto clampi = [](double v) { return int(std::clamp(v, -1e8, 1e8)); };
+  return PixelRect{clampi(std::floor(x0)) - 2, clampi(std::floor(y0)) - 2, clampi(std::ceil(x1)) + 2,
+                   clampi(std::ceil(y1)) + 2}.clipped(vt.viewport);
+}
+
+void add_mesh(PanelWork& w, const draw::Mesh& m, const draw::ViewTransform& vt) {
   if (m.indices.empty()) return;
   MeshDraw d;
   d.index_count = GLsizei(m.indices.size());
@@ -172,7 +245,15 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
     w.mesh_vertices.push_back({{float(p.x()), float(p.y()), float(p.z())}, {float(n.x()), float(n.y()), float(n.z())}});
   }
   w.mesh_indices.insert(w.mesh_indices.end(), m.indices.begin(), m.indices.end());
-  (m.color.a < 1.0f ? w.translucent : w.opaque).push_back(d);
+  d.convex = m.convex;
+  const PixelRect rect = screen_rect(m, vt);
+  if (m.color.a < 1.0f) {
+    w.translucent.push_back(d);
+    w.translucent_rects.push_back(rect);
+  } else {
+    w.opaque.push_back(d);
+    w.opaque_rect.add(rect);
+  }
 }
 
 // The depth range that holds the whole panel, so depth precision is spent
@@ -205,8 +286,8 @@ void fit_depth_range(PanelWork& w, const draw::Panel& p) {
 }
 
 // A cone arrow: cylinder shaft and cone head, tip exactly at `to`.
-void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransform& vt_1x, const draw::Camera& cam,
-                    double px_per_pt_1x) {
+void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransform& vt_1x,
+                    const draw::ViewTransform& vt_hi, const draw::Camera& cam, double px_per_pt_1x) {
   const Vec3 d = a.to - a.from;
   const double len = d.norm();
   if (len < 1e-12) return;
@@ -224,10 +305,30 @@ void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransfor
   draw::append(m, draw::cone(base, a.to, head_r, segs, true));
   m.color = a.color;
   m.shading = draw::Shading::lit;
-  add_mesh(w, m);
+  add_mesh(w, m, vt_hi);
 }
 
 Eigen::Matrix4f to_float(const draw::Mat4& m) { return m.cast<float>(); }
+
+// Phase timings for profiling (GEOFIG_PROFILE=1); a no-op otherwise.
+class PhaseTimer {
+ public:
+  PhaseTimer(const GlApi& gl, std::vector<std::pair<std::string, double>>& out)
+      : gl_(gl), out_(out), on_(std::getenv("GEOFIG_PROFILE") != nullptr), last_(std::chrono::steady_clock::now()) {}
+  void mark(const char* phase) {
+    if (!on_) return;
+    gl_.Finish();
+    const auto now = std::chrono::steady_clock::now();
+    out_.emplace_back(phase, std::chrono::duration<double, std::milli>(now - last_).count());
+    last_ = now;
+  }
+
+ private:
+  const GlApi& gl_;
+  std::vector<std::pair<std::string, double>>& out_;
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 }  // namespace
 
@@ -236,10 +337,11 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   Resources& r = *resources_;
   const GlApi& gl = r.gl;
   const int S = settings_.supersample;
-  r.ensure_targets(list.width_px, list.height_px, S);
+  r.ensure_targets(list.width_px, list.height_px, S, settings_.msaa);
   Targets& t = r.targets;
   const int W = t.width * S, H = t.height * S;
   RenderResult result;
+  PhaseTimer timer(gl, result.timings);
 
   gl.Disable(GL_DITHER);
   gl.Disable(GL_FRAMEBUFFER_SRGB);
@@ -250,6 +352,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
   gl.Clear(GL_COLOR_BUFFER_BIT);
+  timer.mark("clear");
 
   const double px_per_pt_1x = draw::points_to_pixels(1.0, list.dpi);
   for (const draw::Panel& panel : list.panels) {
@@ -261,9 +364,9 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const draw::ViewTransform vt_hi = draw::make_view_transform(panel.camera, vp_hi, work.near, work.far);
     const draw::ViewTransform vt_1x = draw::make_view_transform(panel.camera, vp, work.near, work.far);
 
-    for (const auto& m : panel.meshes) add_mesh(work, m);
+    for (const auto& m : panel.meshes) add_mesh(work, m, vt_hi);
     for (const auto& a : panel.arrows) {
-      if (a.head == draw::ArrowHead::cone) add_cone_arrow(work, a, vt_1x, panel.camera, px_per_pt_1x);
+      if (a.head == draw::ArrowHead::cone) add_cone_arrow(work, a, vt_1x, vt_hi, panel.camera, px_per_pt_1x);
     }
     InkBuilder ink(vt_hi, px_per_pt_1x * S);
     for (const auto& m : panel.meshes) {
@@ -282,7 +385,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       if (a.head == draw::ArrowHead::flat) ink.flat_arrow(a);
     }
     for (const auto& p : panel.points) ink.point(p);
-    work.ink = std::move(ink.vertices());
+    work.ink = ink.sorted_vertices();
 
     // Upload this panel's geometry.
     gl.BindVertexArray(r.mesh_vao.id());
@@ -294,6 +397,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     gl.BindVertexArray(r.ink_vao.id());
     gl.BindBuffer(GL_ARRAY_BUFFER, r.ink_vbo.id());
     gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work.ink.size() * sizeof(InkVertex)), work.ink.data(), GL_STREAM_DRAW);
+    timer.mark("prepare");
 
     gl.Enable(GL_SCISSOR_TEST);
     // GL's window origin is bottom-left; the viewport rectangles are top-down.
@@ -309,7 +413,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const Vec3 key = (back + 0.55 * up - 0.35 * right).normalized();
     const Vec3 fill = (back - 0.25 * up + 0.6 * right).normalized();
 
-    auto setup_mesh_program = [&](int peel, int first_layer, GLuint prev_depth) {
+    auto setup_mesh_program = [&](int peel, int first_layer, GLuint prev_depth, int depth_only = 0, int face = 0) {
       r.mesh.use();
       r.mesh.set_matrix("u_world_to_clip", clip.data());
       r.mesh.set("u_eye", float(cam.eye.x()), float(cam.eye.y()), float(cam.eye.z()));
@@ -317,6 +421,8 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       r.mesh.set("u_fill_dir", float(fill.x()), float(fill.y()), float(fill.z()));
       r.mesh.set("u_peel", peel);
       r.mesh.set("u_first_layer", first_layer);
+      r.mesh.set("u_depth_only", depth_only);
+      r.mesh.set("u_face", face);
       r.mesh.set("u_opaque_depth", 0);
       r.mesh.set("u_prev_depth", 1);
       gl.ActiveTexture(GL_TEXTURE0);
@@ -333,11 +439,11 @@ RenderResult Renderer::render(const draw::DrawList& list) {
                                   reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
       }
     };
-    auto setup_ink_program = [&](int pass, int first_layer, GLuint prev_depth) {
+    auto draw_ink = [&](int pass, GLuint prev_depth, GLuint layer_depth) {
+      if (work.ink.empty()) return;
       r.ink.use();
       r.ink.set("u_viewport", float(vp_hi.x), float(vp_hi.y), float(vp_hi.width), float(vp_hi.height));
       r.ink.set("u_pass", pass);
-      r.ink.set("u_first_layer", first_layer);
       r.ink.set("u_near", float(work.near));
       r.ink.set("u_far", float(work.far));
       r.ink.set("u_ortho", cam.projection == draw::Projection::orthographic ? 1 : 0);
@@ -347,14 +453,21 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       r.ink.set("u_paper", list.background.r, list.background.g, list.background.b);
       r.ink.set("u_opaque_depth", 0);
       r.ink.set("u_prev_depth", 1);
+      r.ink.set("u_layer_depth", 2);
       gl.ActiveTexture(GL_TEXTURE0);
       gl.BindTexture(GL_TEXTURE_2D, t.opaque_depth.id());
       gl.ActiveTexture(GL_TEXTURE1);
       gl.BindTexture(GL_TEXTURE_2D, prev_depth);
+      gl.ActiveTexture(GL_TEXTURE2);
+      gl.BindTexture(GL_TEXTURE_2D, layer_depth);
       gl.BindVertexArray(r.ink_vao.id());
+      gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
     };
 
-    // 1. Opaque surfaces.
+    // 1. Opaque surfaces, multisampled, then resolved into the colour and
+    //    depth the later passes read (depth takes one sample per pixel).
+    // Outside the opaque meshes' screen rectangle the panel is paper at depth 1,
+    // so the costly multisampled target is cleared, drawn and resolved only there.
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
     gl.ClearDepth(1.0);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
@@ -362,8 +475,26 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
+    const PixelRect orect = work.opaque_rect.clipped(vp_hi);
+    const bool msaa = settings_.msaa > 1 && !orect.empty();
+    const int ox0 = orect.x0, ox1 = orect.x1, oy0 = H - orect.y1, oy1 = H - orect.y0;  // GL window coordinates
+    if (msaa) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_msaa.id());
+      gl.Scissor(ox0, oy0, ox1 - ox0, oy1 - oy0);
+      gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
+      gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
     setup_mesh_program(0, 1, t.peel_depth[1].id());
     draw_meshes(work.opaque);
+    if (msaa) {
+      gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo_msaa.id());
+      gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.fbo_opaque.id());
+      gl.BlitFramebuffer(ox0, oy0, ox1, oy1, ox0, oy0, ox1, oy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl.BlitFramebuffer(ox0, oy0, ox1, oy1, ox0, oy0, ox1, oy1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
+      gl.Scissor(vp_hi.x, gl_y, vp_hi.width, vp_hi.height);
+    }
+    timer.mark("opaque");
 
     // 2. Ink hidden behind opaque surfaces, in its hidden style.
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
@@ -371,69 +502,99 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     gl.Enable(GL_BLEND);
     gl.BlendEquation(GL_FUNC_ADD);
     gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    if (!work.ink.empty() && !work.opaque.empty()) {
-      setup_ink_program(0, 1, t.peel_depth[1].id());
-      gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
-    }
+    if (!work.opaque.empty()) draw_ink(0, t.opaque_depth.id(), t.opaque_depth.id());
+    timer.mark("hidden ink");
 
-    // 3. Depth peeling, back to front, of translucent surfaces and visible ink.
-    if (!work.ink.empty() || !work.translucent.empty()) {
+    // 3. Translucent layers peeled back to front; before each layer, the ink
+    //    lying between it and the layer behind, so ink shows through it.
+    GLuint prev = t.opaque_depth.id();
+    // One layer: its depth (the `pick` fragment of each pixel among those the
+    // mesh program lets through), the ink behind it, then its colour over that.
+    auto peel_layer = [&](int cur, double clear, GLenum pick, int first, int face) -> bool {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_peel[cur].id());
       gl.Enable(GL_DEPTH_TEST);
-      int layer = 0;
-      for (; layer < settings_.max_layers; ++layer) {
-        const int cur = layer % 2;
-        const GLuint prev = t.peel_depth[1 - cur].id();
-        const int first = layer == 0 ? 1 : 0;
-        gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_peel[cur].id());
-        // a. the farthest remaining fragment of each pixel
-        gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        gl.DepthMask(GL_TRUE);
-        gl.ClearDepth(0.0);
-        gl.Clear(GL_DEPTH_BUFFER_BIT);
-        gl.DepthFunc(GL_GREATER);
-        gl.Disable(GL_BLEND);
-        gl.BeginQuery(GL_ANY_SAMPLES_PASSED, r.query.id());
-        setup_mesh_program(1, first, prev);
-        draw_meshes(work.translucent);
-        setup_ink_program(1, first, prev);
-        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
-        gl.EndQuery(GL_ANY_SAMPLES_PASSED);
-        GLuint any = 0;
-        gl.GetQueryObjectuiv(r.query.id(), GL_QUERY_RESULT, &any);
-        if (!any) break;
-        // b. that layer's colour, over what lies behind it
-        gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        gl.DepthMask(GL_FALSE);
-        gl.DepthFunc(GL_EQUAL);
-        gl.Enable(GL_BLEND);
-        gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        setup_mesh_program(1, first, prev);
-        draw_meshes(work.translucent);
-        setup_ink_program(1, first, prev);
-        gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(work.ink.size()));
-      }
-      if (layer == settings_.max_layers) {
-        result.warnings.push_back("depth peeling stopped at " + std::to_string(layer) +
-                                  " layers; some overlapping translucent parts are missing");
-      }
-      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       gl.DepthMask(GL_TRUE);
+      gl.ClearDepth(clear);
+      gl.Clear(GL_DEPTH_BUFFER_BIT);
+      gl.DepthFunc(pick);
+      gl.Disable(GL_BLEND);
+      gl.BeginQuery(GL_ANY_SAMPLES_PASSED, r.query.id());
+      setup_mesh_program(1, first, prev, 1, face);
+      draw_meshes(work.translucent);
+      gl.EndQuery(GL_ANY_SAMPLES_PASSED);
+      GLuint any = 0;
+      gl.GetQueryObjectuiv(r.query.id(), GL_QUERY_RESULT, &any);
+      gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      if (!any) return false;
+      gl.Enable(GL_BLEND);
+      gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
+      gl.Disable(GL_DEPTH_TEST);
+      draw_ink(1, prev, t.peel_depth[cur].id());
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_peel[cur].id());
+      gl.Enable(GL_DEPTH_TEST);
+      gl.DepthMask(GL_FALSE);
+      gl.DepthFunc(GL_EQUAL);
+      setup_mesh_program(1, first, prev, 0, face);
+      draw_meshes(work.translucent);
+      prev = t.peel_depth[cur].id();
+      return true;
+    };
+    // When every translucent mesh bounds a convex body and no two overlap on
+    // screen, each pixel sees at most one face turned away and one turned
+    // towards the eye, in that order: two layers, chosen by facing, are exact.
+    bool two_layers = !work.translucent.empty();
+    for (size_t i = 0; i < work.translucent.size() && two_layers; ++i) {
+      two_layers = work.translucent[i].convex;
+      for (size_t j = 0; j < i && two_layers; ++j) {
+        two_layers = !work.translucent_rects[i].overlaps(work.translucent_rects[j]);
+      }
     }
+    int layer = 0;
+    if (two_layers) {
+      // Back faces: cleared to 1 so that where there is none, no ink lies behind one.
+      peel_layer(0, 1.0, GL_LESS, 1, 1);
+      // Front faces: cleared to 0, so that where there is none, the rest of the ink comes here.
+      peel_layer(1, 0.0, GL_GREATER, 1, 2);
+    } else {
+      for (; !work.translucent.empty() && layer < settings_.max_layers; ++layer) {
+        if (!peel_layer(layer % 2, 0.0, GL_GREATER, layer == 0 ? 1 : 0, 0)) break;
+      }
+    }
+    timer.mark("translucent layers");
+    if (layer == settings_.max_layers) {
+      result.warnings.push_back("depth peeling stopped at " + std::to_string(layer) +
+                                " layers; some overlapping translucent parts are missing");
+    }
+    // 4. The ink in front of every translucent layer, and ink drawn on top.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    draw_ink(2, prev, prev);
+    gl.DepthMask(GL_TRUE);
+    timer.mark("front ink");
     gl.Disable(GL_DEPTH_TEST);
     gl.Disable(GL_BLEND);
   }
 
-  // Downsample in linear light to the final size, and read it back.
+  // Downsample in linear light to the final size (when supersampling), and read it back.
   gl.Disable(GL_SCISSOR_TEST);
-  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_final.id());
-  gl.Viewport(0, 0, t.width, t.height);
-  r.downsample.use();
-  r.downsample.set("u_source", 0);
-  r.downsample.set("u_factor", S);
-  gl.ActiveTexture(GL_TEXTURE0);
-  gl.BindTexture(GL_TEXTURE_2D, t.color.id());
-  gl.BindVertexArray(r.empty_vao.id());
-  gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  if (S > 1) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_final.id());
+    gl.Viewport(0, 0, t.width, t.height);
+    r.downsample.use();
+    r.downsample.set("u_source", 0);
+    r.downsample.set("u_factor", S);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, t.color.id());
+    gl.BindVertexArray(r.empty_vao.id());
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    timer.mark("downsample");
+  } else {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
+  }
 
   Image& img = result.image;
   img.width = t.width;
@@ -446,6 +607,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     std::snprintf(code, sizeof code, "0x%04x", e);
     throw RenderError(std::string("OpenGL error ") + code + " while rendering");
   }
+  timer.mark("read back");
   // GL rows are bottom-up; PNG rows top-down.
   const size_t row = size_t(t.width) * 4;
   std::vector<uint8_t> tmp(row);
@@ -467,6 +629,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       composite_label(img, l, a, px_per_pt_1x, list.background, result.warnings);
     }
   }
+  timer.mark("flip and labels");
   return result;
 }
 

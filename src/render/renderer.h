@@ -2,14 +2,14 @@
 //
 // Passes for each panel, into a target supersampled by `supersample` in each
 // direction:
-//   1. opaque surfaces, with depth;
+//   1. opaque surfaces, with depth, multisampled, then resolved;
 //   2. the parts of ink hidden behind them, in each primitive's hidden style;
 //   3. depth peeling, back to front, of translucent surfaces and visible ink
 //      together, each layer composited over what is behind it: translucent
 //      overlaps and intersections are right in any draw order, and ink behind
 //      a translucent surface shows through it, dimmed;
-// then a box downsample in linear light, then labels on the CPU (pixel-exact,
-// with halos). One context, one set of buffers reused while the size stays.
+// then (when supersampling) a box downsample in linear light, then labels on
+// the CPU (pixel-exact, with halos). One context, one set of buffers reused while the size stays.
 #pragma once
 
 #include <memory>
@@ -23,22 +23,30 @@
 
 namespace geofig::render {
 
+// Anti-aliasing: opaque surfaces by multisampling (4x is the most llvmpipe
+// offers for RGBA8; 1 turns it off), ink analytically at any setting, and
+// everything optionally by supersampling (n x n, box-filtered in linear
+// light). The defaults are the fixed setting used for tests and goldens.
 struct RenderSettings {
-  int supersample = 2;   // 2x2 = 4 samples per pixel: the fixed setting for tests and goldens
-  int max_layers = 24;   // depth-peeling layers at most (a warning says when it is reached)
+  int msaa = 4;          // 1 or 4
+  int supersample = 1;   // 1 to 4
+  int max_layers = 16;   // translucent depth-peeling layers at most (a warning says when reached)
 };
 
 // llvmpipe's texture, renderbuffer and viewport limit (PLATFORM.md).
 inline constexpr int kMaxTargetSize = 16384;
 
 // Why a DrawList cannot be rendered with these settings (an absurd size, a
-// supersampling factor out of range), in words that name the limit; nullopt
-// when it can. The scene layer turns this into a file:line:col message.
+// sample count llvmpipe does not offer, a supersampling factor out of range),
+// in words that name the limit; nullopt when it can. The scene layer turns
+// this into a file:line:col message.
 std::optional<std::string> check_limits(const draw::DrawList& list, const RenderSettings& settings);
 
 struct RenderResult {
   Image image;
   std::vector<std::string> warnings;  // labels clipped at the edge, layers exhausted…
+  // With GEOFIG_PROFILE set: milliseconds per phase (each ended by glFinish).
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 class Renderer {
