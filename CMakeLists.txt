@@ -29,6 +29,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_subdirectory(src/geometry)
 add_subdirectory(src/draw)
 add_subdirectory(src/render)
+add_subdirectory(src/golden)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
 

@@ -14,6 +14,7 @@ flat in vec4 v_dash;
 uniform int u_pass;            // 0: hidden parts; 1: between two translucent layers; 2: in front of all
 uniform sampler2D u_opaque_depth;
 uniform sampler2D u_prev_depth;   // the layer behind the interval (the opaque depth at first)
+uniform int u_prev_is_opaque;     // then the occluder test alone decides
 uniform sampler2D u_layer_depth;  // pass 1: the layer in front of the interval
 uniform vec4 u_hidden_dash;    // the dash of hidden strokes, px
 uniform float u_hidden_fade;   // opacity factor of faded hidden parts
@@ -43,6 +44,17 @@ float dash_coverage(float s, vec4 dash) {
   // the wrap-around of the first dash, so a dash is not cut at the period
   float c0 = clamp(min(m - period, dash.x - (m - period)) + 0.5, 0.0, 1.0);
   return max(max(c1, c2), c0);
+}
+
+// The opaque depth that decides whether ink is hidden: the farthest within
+// one pixel, so a silhouette drawn on its own surface, where the depth falls
+// away steeply, is not taken for hidden.
+float occluder_depth(ivec2 px) {
+  float d = 0.0;
+  ivec2 size = textureSize(u_opaque_depth, 0) - 1;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) d = max(d, texelFetch(u_opaque_depth, clamp(px + ivec2(i, j), ivec2(0), size), 0).r);
+  return d;
 }
 
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
@@ -86,13 +98,14 @@ void main() {
   vec4 color = v_color;
   if (u_pass == 0) {
     // Only the parts behind an opaque surface, in their hidden style.
-    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < texelFetch(u_opaque_depth, px, 0).r) discard;
+    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
     if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == 1) discard;  // drawn once, over everything, in the last pass
   } else {
-    if (z >= texelFetch(u_opaque_depth, px, 0).r || z >= texelFetch(u_prev_depth, px, 0).r) discard;
+    if (z >= occluder_depth(px)) discard;
+    if (u_prev_is_opaque == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
     if (u_pass == 1 && z <= texelFetch(u_layer_depth, px, 0).r) discard;
   }
   if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);

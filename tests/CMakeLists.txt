@@ -15,5 +15,20 @@ target_link_libraries(geometry_tests PRIVATE geofig::geometry GTest::gtest_main)
 geofig_warnings(geometry_tests)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS "geometry")
 
+add_executable(draw_tests draw/dump_test.cpp draw/tessellate_test.cpp compare/compare_test.cpp)
+target_link_libraries(draw_tests PRIVATE geofig::draw geofig::golden GTest::gtest_main)
+geofig_warnings(draw_tests)
+gtest_discover_tests(draw_tests PROPERTIES LABELS "draw")
+
+# Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
+# process, so the OSMesa and EGL back ends never share one.
+add_executable(render_tests render/renderer_test.cpp)
+target_link_libraries(render_tests PRIVATE geofig::render geofig::golden GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE
+  GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")
+add_dependencies(render_tests geofig)
+geofig_warnings(render_tests)
+gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
+
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")

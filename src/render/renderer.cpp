@@ -453,6 +453,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       r.ink.set("u_paper", list.background.r, list.background.g, list.background.b);
       r.ink.set("u_opaque_depth", 0);
       r.ink.set("u_prev_depth", 1);
+      r.ink.set("u_prev_is_opaque", prev_depth == t.opaque_depth.id() ? 1 : 0);
       r.ink.set("u_layer_depth", 2);
       gl.ActiveTexture(GL_TEXTURE0);
       gl.BindTexture(GL_TEXTURE_2D, t.opaque_depth.id());

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Whole-process benchmark of the workloads W1-W3 (../shared/WORKLOADS.md):
+# each run is a fresh process (start-up, set-up, rendering, PNG writing);
+# the median of N runs is set beside the fastest peer tools measured on these
+# machines. Usage: bench/run.sh [RUNS] (default 5). Set MESA_SHADER_CACHE_DISABLE=true
+# to time a cold shader cache as well.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${1:-5}
+bash scripts/build.sh >/dev/null
+bin=build/geofig_bench
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {print a / b}'; }
+median() { sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+
+measure() { # workload output -> "median_s max_rss_mib"
+  local w=$1 dst=$2 times=() rss=()
+  for ((i = 0; i < runs; i++)); do
+    rm -rf "$dst"
+    local t
+    t=$( { /usr/bin/time -f "%e %M" "$bin" "$w" "$dst" >/dev/null; } 2>&1 | tail -1)
+    times+=("${t% *}")
+    rss+=("${t#* }")
+  done
+  printf '%s %s\n' "$(printf '%s\n' "${times[@]}" | median)" \
+    "$(printf '%s\n' "${rss[@]}" | sort -n | tail -1 | awk '{printf "%.0f", $1/1024}')"
+}
+
+# Peer figures from WORKLOADS.md (median wall seconds, whole process, these machines).
+declare -A matplotlib=([W1]=0.72 [W2]=5.71 [W3]=0.71)
+declare -A vtk=([W1]=1.56 [W2]=10.49 [W3]=1.87)
+declare -A povray=([W1]=1.41 [W2]=57.5 [W3]=4.94)
+declare -A target=([W1]=0.35 [W2]=3.0 [W3]=0.4)
+
+printf '%-4s %9s %9s %9s %12s %10s %10s\n' work geofig_s target_s peak_MiB vs_matplotlib vs_VTK vs_POVRay
+for w in W1 W3 W2; do
+  dst="$out/$w.png"
+  [ "$w" = W2 ] && dst="$out/w2"
+  read -r s mib < <(measure "$w" "$dst")
+  printf '%-4s %9.2f %9.2f %9s %11.1fx %9.1fx %9.1fx\n' "$w" "$s" "${target[$w]}" "$mib" \
+    "$(ratio "${matplotlib[$w]}" "$s")" "$(ratio "${vtk[$w]}" "$s")" "$(ratio "${povray[$w]}" "$s")"
+done
+echo "(ratios: peer seconds / geofig seconds; W2 is 120 frames at 1280x720 in one process; $runs runs each; $(nproc) cores)"

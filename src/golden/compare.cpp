@@ -1,0 +1,63 @@
+#include "golden/compare.h"
+
+#include <cstdlib>
+
+namespace geofig::golden {
+
+namespace {
+
+bool close(const uint8_t* a, const uint8_t* b, int delta) {
+  for (int c = 0; c < 4; ++c) {
+    if (std::abs(int(a[c]) - int(b[c])) > delta) return false;
+  }
+  return true;
+}
+
+// Whether pixel (x, y) of `a` matches some pixel of `b` within one pixel.
+bool matches_nearby(const Pixels& a, const Pixels& b, int x, int y, int delta) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u < 0 || v < 0 || u >= b.width || v >= b.height) continue;
+      if (close(a.at(x, y), b.at(u, v), delta)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool Comparison::passes(const Thresholds& t, long total_pixels) const {
+  return size_matches && real <= t.max_real_pixels && double(shift) <= t.max_shift_fraction * double(total_pixels);
+}
+
+Comparison compare(const Pixels& actual, const Pixels& expected, const Thresholds& t) {
+  Comparison c;
+  if (actual.width != expected.width || actual.height != expected.height) {
+    c.size_matches = false;
+    return c;
+  }
+  c.classes.assign(size_t(actual.width) * size_t(actual.height), PixelClass::same);
+  for (int y = 0; y < actual.height; ++y) {
+    for (int x = 0; x < actual.width; ++x) {
+      const uint8_t* a = actual.at(x, y);
+      const uint8_t* e = expected.at(x, y);
+      if (a[0] == e[0] && a[1] == e[1] && a[2] == e[2] && a[3] == e[3]) continue;
+      PixelClass& k = c.classes[size_t(y) * size_t(actual.width) + size_t(x)];
+      if (close(a, e, t.noise_delta)) {
+        k = PixelClass::noise;
+        ++c.noise;
+      } else if (matches_nearby(actual, expected, x, y, t.noise_delta) &&
+                 matches_nearby(expected, actual, x, y, t.noise_delta)) {
+        k = PixelClass::shift;
+        ++c.shift;
+      } else {
+        k = PixelClass::real;
+        ++c.real;
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace geofig::golden

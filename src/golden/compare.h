@@ -1,0 +1,35 @@
+// Comparison of an actual image with its golden, in tiers (DESIGN.md,
+// "Golden images"): first an exact digest against the approved set, then,
+// only when none matches, a tolerant comparison that classes every pixel as
+// noise, shift or real.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "golden/image.h"
+
+namespace geofig::golden {
+
+// The thresholds, in one place. A per-golden override must say why.
+struct Thresholds {
+  int noise_delta = 3;            // a channel differing by at most this is noise
+  double max_shift_fraction = 0.005;  // of all pixels, at most this many may be "shift"
+  long max_real_pixels = 0;       // pixels that differ beyond noise and shift
+};
+
+enum class PixelClass : uint8_t { same = 0, noise = 1, shift = 2, real = 3 };
+
+struct Comparison {
+  bool size_matches = true;
+  long noise = 0, shift = 0, real = 0;
+  std::vector<PixelClass> classes;  // per pixel, when the sizes match
+  bool passes(const Thresholds& t, long total_pixels) const;
+};
+
+// Per pixel: equal; within noise_delta in every channel (noise); matching a
+// pixel of the other image within one pixel's shift, within noise_delta, in
+// both directions (shift); otherwise real.
+Comparison compare(const Pixels& actual, const Pixels& expected, const Thresholds& t = {});
+
+}  // namespace geofig::golden

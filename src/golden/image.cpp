@@ -1,0 +1,45 @@
+#include "golden/image.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STB_IMAGE_STATIC
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include <cstdio>
+
+namespace geofig::golden {
+
+std::optional<Pixels> read_png(const std::filesystem::path& path, std::string* error) {
+  int w = 0, h = 0, n = 0;
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, 4);
+  if (!data) {
+    if (error) *error = std::string("cannot read ") + path.string() + ": " + stbi_failure_reason();
+    return std::nullopt;
+  }
+  Pixels p;
+  p.width = w;
+  p.height = h;
+  p.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
+  stbi_image_free(data);
+  return p;
+}
+
+std::string digest(const Pixels& p) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](uint8_t b) { h = (h ^ b) * 1099511628211ull; };
+  for (int v : {p.width, p.height})
+    for (int i = 0; i < 4; ++i) mix(uint8_t(v >> (8 * i)));
+  for (uint8_t b : p.rgba) mix(b);
+  char s[17];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
+  return s;
+}
+
+}  // namespace geofig::golden

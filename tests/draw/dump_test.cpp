@@ -1,0 +1,74 @@
+// DrawList text dumps: what a figure draws, checked without a GPU.
+#include <gtest/gtest.h>
+
+#include "draw/dump.h"
+#include "draw/primitive_sheet.h"
+#include "draw/tessellate.h"
+
+namespace geofig::draw {
+namespace {
+
+TEST(Dump, SmallListIsStable) {
+  DrawList list;
+  list.width_px = 400;
+  list.height_px = 300;
+  list.dpi = 150;
+  Camera cam;
+  cam.projection = Projection::orthographic;
+  cam.eye = Vec3(0, 0, 5);
+  cam.up = Vec3(0, 1, 0);
+  cam.ortho_height = 3;
+  Panel p = full_image_panel(list, cam);
+  Polyline l;
+  l.points = {Vec3(0, 0, 0), Vec3(1, 0.5, 0)};
+  l.dash = {3, 2};
+  l.object_id = 7;
+  p.polylines.push_back(l);
+  Arrow a;
+  a.from = Vec3(0, 0, 0);
+  a.to = Vec3(-1, 0, 0);
+  a.color = *parse_hex_color("#1f5fbf");
+  a.object_id = 8;
+  p.arrows.push_back(a);
+  Point q;
+  q.position = Vec3(0.25, -0.5, 0);
+  q.hollow = true;
+  p.points.push_back(q);
+  list.panels.push_back(p);
+  EXPECT_EQ(dump(list),
+            "figure 400x300 dpi 150 background rgba(1, 1, 1, 1)\n"
+            "panel 0 viewport 0 0 400 300\n"
+            "  camera orthographic eye (0, 0, 5) target (0, 0, 0) up (0, 1, 0) height 3\n"
+            "  polyline #7 width 0.8pt rgba(0, 0, 0, 1) hidden dashed dash 3 2\n"
+            "    (0, 0, 0) (1, 0.5, 0)\n"
+            "  arrow #8 flat (0, 0, 0) -> (-1, 0, 0) shaft 1 head 7x4.5pt rgba(0.121569, 0.372549, 0.74902, 1) "
+            "hidden dashed\n"
+            "  point #0 (0.25, -0.5, 0) r 2pt rgba(0, 0, 0, 1) hollow hidden faded\n");
+}
+
+TEST(Dump, PrimitiveSheetListsEveryKind) {
+  const std::string d = dump(primitive_sheet());
+  for (const char* kind : {"mesh #", "polyline #", "arrow #", "point #", "label #", " cone ", " flat ", "outline",
+                           "hidden dashed", "hidden faded", "orthographic", "perspective", "hollow", " dash "}) {
+    EXPECT_NE(d.find(kind), std::string::npos) << kind;
+  }
+}
+
+TEST(Color, ParsesHex) {
+  EXPECT_EQ(parse_hex_color("#ff0000"), (Rgba{1, 0, 0, 1}));
+  EXPECT_EQ(parse_hex_color("#00000080")->a, 128.0f / 255.0f);
+  EXPECT_FALSE(parse_hex_color("ff0000"));
+  EXPECT_FALSE(parse_hex_color("#ff00"));
+  EXPECT_FALSE(parse_hex_color("#gg0000"));
+}
+
+TEST(SideBySide, CoversTheWidthExactly) {
+  const auto v = side_by_side(1001, 300, 3);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].x, 0);
+  EXPECT_EQ(v[2].x + v[2].width, 1001);
+  EXPECT_EQ(v[1].x, v[0].x + v[0].width);
+}
+
+}  // namespace
+}  // namespace geofig::draw

@@ -1,0 +1,87 @@
+// Tessellators and the camera: geometry checks without a GPU.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "draw/camera.h"
+#include "draw/tessellate.h"
+
+namespace geofig::draw {
+namespace {
+
+TEST(Tessellate, FinenessFollowsScreenSize) {
+  EXPECT_EQ(segments_for_radius(1.0), 12);
+  EXPECT_GT(segments_for_radius(200.0), segments_for_radius(20.0));
+  EXPECT_LE(segments_for_radius(1e9), 512);
+  // chord error at the chosen count stays below a quarter pixel
+  for (double r : {10.0, 50.0, 300.0}) {
+    const int n = segments_for_radius(r);
+    if (n < 512) {
+      EXPECT_LE(r * (1 - std::cos(std::numbers::pi / n)), 0.25 + 1e-12) << r;
+    }
+  }
+}
+
+TEST(Tessellate, SphereLiesOnItsSurface) {
+  const Vec3 c(1, 2, 3);
+  const Mesh m = sphere(c, 0.5, 32);
+  ASSERT_EQ(m.positions.size(), m.normals.size());
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    EXPECT_NEAR((m.positions[i] - c).norm(), 0.5, 1e-12);
+    EXPECT_NEAR(m.normals[i].norm(), 1.0, 1e-12);
+    EXPECT_GT(m.normals[i].dot(m.positions[i] - c), 0.0);  // outward
+  }
+  EXPECT_TRUE(m.convex);
+  EXPECT_EQ(m.indices.size() % 3, 0u);
+}
+
+TEST(Tessellate, ConeTipIsExact) {
+  const Mesh m = cone(Vec3(0, 0, 0), Vec3(0, 0, 2), 0.3, 16);
+  bool tip = false;
+  for (const Vec3& p : m.positions) tip |= (p - Vec3(0, 0, 2)).norm() == 0.0;
+  EXPECT_TRUE(tip);
+}
+
+TEST(Tessellate, ArcTurnsRightHanded) {
+  const auto pts = arc(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 2.0, std::numbers::pi / 2, 64);
+  EXPECT_NEAR((pts.front() - Vec3(2, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((pts.back() - Vec3(0, 2, 0)).norm(), 0, 1e-12);
+  for (const Vec3& p : pts) EXPECT_NEAR(p.norm(), 2.0, 1e-12);
+}
+
+TEST(Tessellate, ParallelogramCorners) {
+  const Mesh m = parallelogram(Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(0, 2, 0));
+  ASSERT_EQ(m.positions.size(), 4u);
+  EXPECT_EQ(m.positions[2], Vec3(2, 2, 0));
+  EXPECT_EQ(m.normals[0], Vec3(0, 0, 1));
+}
+
+TEST(Camera, TargetProjectsToTheViewportCentre) {
+  Camera c;
+  c.eye = Vec3(4, -6, 3);
+  c.target = Vec3(0.5, 0.2, 0.1);
+  const Viewport vp{100, 50, 800, 600};
+  const ViewTransform vt = make_view_transform(c, vp, 0.1, 100);
+  const Vec3 p = vt.world_to_pixel(c.target);
+  EXPECT_NEAR(p.x(), 500, 1e-9);
+  EXPECT_NEAR(p.y(), 350, 1e-9);
+  // Up in the world is up on screen (smaller pixel y).
+  EXPECT_LT(vt.world_to_pixel(c.target + Vec3(0, 0, 0.1)).y(), p.y());
+  // Depth grows away from the eye.
+  EXPECT_LT(vt.world_to_pixel(c.target + 0.1 * (c.eye - c.target)).z(), p.z());
+}
+
+TEST(Camera, PixelsPerUnitMatchesProjection) {
+  Camera c;
+  c.eye = Vec3(0, -5, 0);
+  c.target = Vec3::Zero();
+  c.fov_y_deg = 40;
+  const ViewTransform vt = make_view_transform(c, Viewport{0, 0, 640, 480}, 0.1, 100);
+  const double ppu = vt.pixels_per_unit_at(c, Vec3::Zero());
+  const double measured = (vt.world_to_pixel(Vec3(0, 0, 0.01)) - vt.world_to_pixel(Vec3::Zero())).norm() / 0.01;
+  EXPECT_NEAR(ppu, measured, 1e-6 * ppu);
+}
+
+}  // namespace
+}  // namespace geofig::draw

@@ -1,0 +1,225 @@
+// The renderer on llvmpipe: goldens per back end, limits, PNG output, and
+// properties of the passes checked on pixels.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+
+#include "draw/primitive_sheet.h"
+#include "draw/tessellate.h"
+#include "golden_check.h"
+#include "render/renderer.h"
+
+namespace geofig::render {
+namespace {
+
+using draw::Vec3;
+
+TEST(Renderer, PrimitiveSheetOsmesa) {
+  Renderer r(Backend::osmesa);
+  const auto list = draw::primitive_sheet();
+  test::expect_matches_golden(r.render(list).image, list.dpi, "primitive-sheet");
+}
+
+TEST(Renderer, PrimitiveSheetEgl) {
+  Renderer r(Backend::egl);
+  const auto list = draw::primitive_sheet();
+  test::expect_matches_golden(r.render(list).image, list.dpi, "primitive-sheet");
+}
+
+TEST(Limits, OversizedImageIsAClearError) {
+  draw::DrawList list;
+  list.width_px = 20000;
+  list.height_px = 100;
+  const auto why = check_limits(list, RenderSettings{});
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("16384"), std::string::npos) << *why;
+  Renderer r(Backend::osmesa);
+  try {
+    r.render(list);
+    FAIL() << "rendered an image over the limit";
+  } catch (const RenderError& e) {
+    EXPECT_NE(std::string(e.what()).find("16384"), std::string::npos) << e.what();
+  }
+  RenderSettings ss;
+  ss.supersample = 2;
+  list.width_px = 9000;
+  EXPECT_TRUE(check_limits(list, ss)) << "9000 px supersampled twice is over the limit too";
+}
+
+TEST(Limits, ImpossibleSampleCountIsAClearError) {
+  draw::DrawList list;
+  RenderSettings s;
+  s.msaa = 8;
+  const auto why = check_limits(list, s);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("4 samples at most"), std::string::npos) << *why;
+  s.msaa = 4;
+  s.supersample = 5;
+  EXPECT_TRUE(check_limits(list, s));
+  s.supersample = 1;
+  EXPECT_FALSE(check_limits(list, s));
+  list.dpi = 0;
+  EXPECT_TRUE(check_limits(list, s));
+}
+
+draw::DrawList one_panel(int w, int h) {
+  draw::DrawList list;
+  list.width_px = w;
+  list.height_px = h;
+  list.dpi = 150;
+  draw::Camera cam;
+  cam.eye = Vec3(0, -6, 0);
+  cam.target = Vec3::Zero();
+  cam.fov_y_deg = 30;
+  list.panels.push_back(draw::full_image_panel(list, cam));
+  return list;
+}
+
+
+TEST(Passes, HiddenLineIsDashedBehindAnOpaqueSphere) {
+  auto list = one_panel(300, 300);
+  auto& p = list.panels[0];
+  draw::Mesh ball = draw::sphere(Vec3::Zero(), 0.8, 48);
+  ball.color = draw::Rgba{0.9f, 0.6f, 0.3f, 1};
+  p.meshes.push_back(ball);
+  draw::Polyline l;  // horizontal, behind the sphere's centre, sticking out on both sides
+  l.points = {Vec3(-1.5, 0.5, 0), Vec3(1.5, 0.5, 0)};
+  l.width_pt = 2;
+  l.hidden = draw::HiddenStyle::dashed;
+  p.polylines.push_back(l);
+  Renderer r(Backend::osmesa);
+  const Image img = r.render(list).image;
+  // Outside the sphere the line is solid ink; behind it, dashes: both dark and
+  // sphere-coloured pixels along the row.
+  const int y = img.height / 2;
+  int outside_ink = 0, inside_dark = 0, inside_surface = 0;
+  for (int x = 0; x < img.width; ++x) {
+    const uint8_t* q = img.pixel(x, y);
+    const bool dark = q[0] < 80 && q[1] < 80 && q[2] < 80;
+    const double dx = (x - img.width / 2.0) / (img.width / 2.0);
+    if (std::abs(dx) > 0.75 && std::abs(dx) < 0.85) outside_ink += dark;
+    if (std::abs(dx) < 0.4) (dark ? inside_dark : inside_surface) += 1;
+  }
+  EXPECT_GT(outside_ink, 10);
+  EXPECT_GT(inside_dark, 8) << "the hidden part is drawn";
+  EXPECT_GT(inside_surface, 8) << "the hidden part has gaps";
+}
+
+TEST(Passes, TranslucentOverlapDoesNotDependOnDrawOrder) {
+  auto make = [](bool swap) {
+    auto list = one_panel(200, 160);
+    draw::Mesh a = draw::parallelogram(Vec3(-1, 0.3, -0.8), Vec3(1.6, -0.6, 0), Vec3(0, 0, 1.6));
+    a.color = draw::Rgba{0.2f, 0.4f, 0.9f, 0.5f};
+    a.shading = draw::Shading::unlit;
+    draw::Mesh b = draw::parallelogram(Vec3(-0.6, -0.4, -0.8), Vec3(1.6, 0.9, 0), Vec3(0, 0, 1.6));
+    b.color = draw::Rgba{0.9f, 0.7f, 0.2f, 0.5f};
+    b.shading = draw::Shading::unlit;
+    auto& m = list.panels[0].meshes;
+    if (swap) m = {b, a};
+    else m = {a, b};
+    return list;
+  };
+  Renderer r(Backend::osmesa);
+  const Image one = r.render(make(false)).image;
+  const Image two = r.render(make(true)).image;
+  EXPECT_EQ(one.rgba, two.rgba);
+}
+
+TEST(Passes, InkBehindATranslucentSurfaceIsDimmedNotHidden) {
+  auto list = one_panel(200, 200);
+  auto& p = list.panels[0];
+  draw::Mesh wall = draw::parallelogram(Vec3(-2, -0.5, -2), Vec3(4, 0, 0), Vec3(0, 0, 4));
+  wall.color = draw::Rgba{1, 1, 1, 0.5f};
+  wall.shading = draw::Shading::unlit;
+  p.meshes.push_back(wall);
+  draw::Polyline behind, front;
+  behind.points = {Vec3(-1, 1, 0.3), Vec3(1, 1, 0.3)};
+  front.points = {Vec3(-1, -1, -0.3), Vec3(1, -1, -0.3)};
+  behind.width_pt = front.width_pt = 3;
+  p.polylines = {behind, front};
+  Renderer r(Backend::osmesa);
+  const Image img = r.render(list).image;
+  auto darkest_in_rows = [&](int y0, int y1) {
+    int d = 255;
+    for (int y = y0; y < y1; ++y) d = std::min(d, int(img.pixel(img.width / 2, y)[0]));
+    return d;
+  };
+  const int behind_dark = darkest_in_rows(img.height / 2 - 40, img.height / 2 - 2);
+  const int front_dark = darkest_in_rows(img.height / 2 + 2, img.height / 2 + 40);
+  EXPECT_LT(front_dark, 20) << "the line in front is full ink";
+  EXPECT_GT(behind_dark, 100) << "the line behind shows through, dimmed by the white wall";
+  EXPECT_LT(behind_dark, 160) << "…but it is not hidden";
+}
+
+TEST(Png, SameListSameBytesWithPhys) {
+  Renderer r(Backend::osmesa);
+  const auto list = draw::primitive_sheet();
+  const auto a = encode_png(r.render(list).image, 300);
+  const auto b = encode_png(r.render(list).image, 300);
+  EXPECT_EQ(a, b);
+  const std::string s(a.begin(), a.end());
+  const auto at = s.find("pHYs");
+  ASSERT_NE(at, std::string::npos);
+  const auto u32 = [&](size_t i) {
+    return uint32_t(uint8_t(s[i])) << 24 | uint32_t(uint8_t(s[i + 1])) << 16 | uint32_t(uint8_t(s[i + 2])) << 8 |
+           uint8_t(s[i + 3]);
+  };
+  EXPECT_EQ(u32(at + 4), 11811u);  // 300 dpi in pixels per metre
+  EXPECT_EQ(s[at + 12], 1);
+  EXPECT_EQ(s.find("tIME"), std::string::npos);
+}
+
+TEST(Png, AtomicWriteAndTextChunks) {
+  const auto dir = std::filesystem::path(GEOFIG_BINARY_DIR) / "test-output" / "atomic";
+  std::filesystem::create_directories(dir);
+  Image img{2, 2, std::vector<uint8_t>(16, 200)};
+  write_file_atomically(dir / "a.png", encode_png(img, 72, {{"geofig-scene", "abc"}}));
+  EXPECT_EQ(read_png_text(dir / "a.png").at("geofig-scene"), "abc");
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  EXPECT_THROW(write_file_atomically(dir / "no" / "such" / "dir.png", encode_png(img, 72)), RenderError);
+}
+
+// Runs the geofig executable with an environment prefix; returns its exit status.
+int run_geofig(const std::string& env, const std::string& args, const std::string& stderr_file) {
+  const std::string cmd = env + " " + GEOFIG_EXE + " " + args + " >/dev/null 2>" + stderr_file;
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Process, ThreadCountDoesNotChangePixels) {
+  const auto dir = std::filesystem::path(GEOFIG_BINARY_DIR) / "test-output" / "threads";
+  std::filesystem::create_directories(dir);
+  std::string digests[3];
+  const char* counts[3] = {"1", "2", "0"};
+  for (int i = 0; i < 3; ++i) {
+    const auto png = dir / (std::string("sheet-") + counts[i] + ".png");
+    ASSERT_EQ(run_geofig(std::string("LP_NUM_THREADS=") + counts[i], "sheet -o " + png.string(), "/dev/null"), 0);
+    const auto px = golden::read_png(png);
+    ASSERT_TRUE(px);
+    digests[i] = golden::digest(*px);
+  }
+  EXPECT_EQ(digests[0], digests[1]);
+  EXPECT_EQ(digests[0], digests[2]);
+}
+
+TEST(Process, UnknownGalliumDriverIsReplacedNotCrashing) {
+  const auto dir = std::filesystem::path(GEOFIG_BINARY_DIR) / "test-output";
+  const auto err = dir / "gallium.err";
+  ASSERT_EQ(run_geofig("GALLIUM_DRIVER=no-such-driver", "sheet -o " + (dir / "gallium.png").string(), err.string()), 0);
+  std::ifstream in(err);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("GALLIUM_DRIVER=no-such-driver is not supported"), std::string::npos) << text;
+  ASSERT_EQ(run_geofig("GALLIUM_DRIVER=softpipe", "sheet --backend egl -o " + (dir / "gallium2.png").string(), err.string()), 0);
+}
+
+TEST(Process, UnwritableOutputIsAnEnvironmentError) {
+  EXPECT_EQ(run_geofig("", "sheet -o /proc/no/such.png", "/dev/null"), 2);
+}
+
+}  // namespace
+}  // namespace geofig::render
