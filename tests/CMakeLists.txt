@@ -20,6 +20,11 @@ target_link_libraries(draw_tests PRIVATE geofig::draw geofig::golden GTest::gtes
 geofig_warnings(draw_tests)
 gtest_discover_tests(draw_tests PROPERTIES LABELS "draw")
 
+add_executable(typeset_tests typeset/layout_test.cpp)
+target_link_libraries(typeset_tests PRIVATE geofig::typeset GTest::gtest_main)
+geofig_warnings(typeset_tests)
+gtest_discover_tests(typeset_tests PROPERTIES LABELS "typeset")
+
 # Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
 # process, so the OSMesa and EGL back ends never share one.
 add_executable(render_tests render/renderer_test.cpp)

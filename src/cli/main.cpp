@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "draw/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "render/huge_pages.h"
 #include "render/png.h"
@@ -17,8 +18,9 @@ constexpr const char* kUsage =
     "\n"
     "commands:\n"
     "  render FILE_OR_DIR... [-o DIR]   render scenes into DIR (default figures/)\n"
-    "  sheet [-o FILE] [--backend osmesa|egl]\n"
-    "                                   render the primitive sheet (every primitive and style)\n"
+    "  sheet [-o FILE] [--backend osmesa|egl] [--labels]\n"
+    "                                   render the primitive sheet (every primitive and style),\n"
+    "                                   or with --labels the label sheet (every typeset construct)\n"
     "  --help                           this text\n"
     "  --version                        print the version\n"
     "\n"
@@ -49,8 +51,11 @@ int render(const std::vector<std::string>& args) {
 int sheet(const std::vector<std::string>& args) {
   std::string out = "figures/primitive-sheet.png";
   geofig::render::Backend backend = geofig::render::Backend::osmesa;
+  bool labels = false;
   for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "-o" && i + 1 < args.size()) {
+    if (args[i] == "--labels") {
+      labels = true;
+    } else if (args[i] == "-o" && i + 1 < args.size()) {
       out = args[++i];
     } else if (args[i] == "--backend" && i + 1 < args.size()) {
       const std::string b = args[++i];
@@ -68,12 +73,12 @@ int sheet(const std::vector<std::string>& args) {
   try {
     geofig::render::Renderer renderer(backend);
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
-    const auto list = geofig::draw::primitive_sheet();
+    const auto list = labels ? geofig::draw::label_sheet(geofig::typeset::Typesetter()) : geofig::draw::primitive_sheet();
     auto result = renderer.render(list);
     for (const auto& w : result.warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
     geofig::render::write_file_atomically(out, geofig::render::encode_png(result.image, list.dpi));
     std::printf("wrote %s (%s, %s)\n", out.c_str(), geofig::render::to_string(backend), renderer.info().renderer.c_str());
-  } catch (const geofig::render::RenderError& e) {
+  } catch (const std::exception& e) {  // no context, unwritable output, missing fonts
     std::fprintf(stderr, "geofig: error: %s\n", e.what());
     return 2;
   }

@@ -7,8 +7,10 @@ add_library(geofig_draw STATIC
   dump.cpp
   test_bitmap.cpp
   primitive_sheet.cpp
+  typeset_label.cpp
+  label_sheet.cpp
 )
 add_library(geofig::draw ALIAS geofig_draw)
 target_include_directories(geofig_draw PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen)
+target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::typeset)
 geofig_warnings(geofig_draw)

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <numbers>
 
+#include "draw/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "draw/tessellate.h"
 #include "golden_check.h"
@@ -27,6 +28,12 @@ TEST(Renderer, PrimitiveSheetEgl) {
   Renderer r(Backend::egl);
   const auto list = draw::primitive_sheet();
   test::expect_matches_golden(r.render(list).image, list.dpi, "primitive-sheet");
+}
+
+TEST(Renderer, LabelSheet) {
+  Renderer r(Backend::osmesa);
+  const auto list = draw::label_sheet(typeset::Typesetter());
+  test::expect_matches_golden(r.render(list).image, list.dpi, "label-sheet");
 }
 
 TEST(Limits, OversizedImageIsAClearError) {

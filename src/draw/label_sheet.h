@@ -1,0 +1,19 @@
+// The label sheet: every construct the typesetter supports and every label
+// of the figure catalogue (FIGURES.md), set at 300 dpi, for the labels'
+// golden test and for judging them beside TeX's output.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "typeset/typesetter.h"
+
+namespace geofig::draw {
+
+const std::vector<std::string>& label_sheet_strings();
+
+// Throws std::runtime_error if a sheet label fails to typeset (a bug).
+DrawList label_sheet(const typeset::Typesetter& t);
+
+}  // namespace geofig::draw

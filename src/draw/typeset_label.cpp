@@ -1,0 +1,18 @@
+#include "draw/typeset_label.h"
+
+namespace geofig::draw {
+
+std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
+                                                               double size_pt, double dpi) {
+  auto r = t.typeset(text, size_pt, dpi);
+  if (auto* e = std::get_if<typeset::TypesetError>(&r)) return *e;
+  auto& b = std::get<typeset::Typeset>(r).bitmap;
+  LabelBitmap out;
+  out.width = b.width;
+  out.height = b.height;
+  out.baseline = b.baseline;
+  out.coverage = std::move(b.coverage);
+  return out;
+}
+
+}  // namespace geofig::draw

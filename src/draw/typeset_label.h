@@ -1,0 +1,15 @@
+// Labels set by the built-in typesetter, as DrawList label bitmaps.
+#pragma once
+
+#include <string>
+#include <variant>
+
+#include "draw/primitives.h"
+#include "typeset/typesetter.h"
+
+namespace geofig::draw {
+
+std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
+                                                               double size_pt, double dpi);
+
+}  // namespace geofig::draw

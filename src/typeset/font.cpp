@@ -1,0 +1,99 @@
+#include "typeset/font.h"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+#include FT_TRUETYPE_TABLES_H
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace geofig::typeset {
+
+struct Font::Impl {
+  FT_Library library = nullptr;
+  FT_Face face = nullptr;
+  ~Impl() {
+    if (face) FT_Done_Face(face);
+    if (library) FT_Done_FreeType(library);
+  }
+};
+
+Font::Font(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()), path_(path) {
+  if (FT_Init_FreeType(&impl_->library)) throw std::runtime_error("FreeType failed to start");
+  if (FT_New_Face(impl_->library, path.c_str(), 0, &impl_->face)) {
+    throw std::runtime_error("cannot open font " + path.string());
+  }
+  units_per_em_ = impl_->face->units_per_EM;
+  FT_ULong length = 0;
+  const FT_ULong tag = FT_MAKE_TAG('M', 'A', 'T', 'H');
+  if (FT_Load_Sfnt_Table(impl_->face, tag, 0, nullptr, &length) == 0 && length > 0) {
+    std::vector<uint8_t> bytes(length);
+    if (FT_Load_Sfnt_Table(impl_->face, tag, 0, bytes.data(), &length) == 0) math_ = MathTable::parse(bytes);
+  }
+}
+
+Font::~Font() = default;
+
+std::optional<uint32_t> Font::glyph(char32_t codepoint) const {
+  const FT_UInt g = FT_Get_Char_Index(impl_->face, FT_ULong(codepoint));
+  if (g == 0) return std::nullopt;
+  return uint32_t(g);
+}
+
+const GlyphMetrics& Font::metrics(uint32_t glyph) const {
+  auto it = metrics_.find(glyph);
+  if (it != metrics_.end()) return it->second;
+  GlyphMetrics m;
+  if (FT_Load_Glyph(impl_->face, glyph, FT_LOAD_NO_SCALE) == 0) {
+    const FT_GlyphSlot s = impl_->face->glyph;
+    m.advance = int(s->metrics.horiAdvance);
+    m.x_min = int(s->metrics.horiBearingX);
+    m.x_max = int(s->metrics.horiBearingX + s->metrics.width);
+    m.y_max = int(s->metrics.horiBearingY);
+    m.y_min = int(s->metrics.horiBearingY - s->metrics.height);
+  }
+  return metrics_.emplace(glyph, m).first->second;
+}
+
+GlyphBitmap Font::render(uint32_t glyph, double size_px, double dx, double dy) const {
+  GlyphBitmap out;
+  FT_Face face = impl_->face;
+  if (FT_Set_Char_Size(face, 0, FT_F26Dot6(std::lround(size_px * 64.0)), 72, 72)) return out;
+  if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) return out;
+  FT_Outline_Translate(&face->glyph->outline, FT_Pos(std::lround(dx * 64.0)), FT_Pos(std::lround(dy * 64.0)));
+  if (FT_Render_Glyph(face->glyph, FT_RENDER_MODE_NORMAL)) return out;
+  const FT_Bitmap& b = face->glyph->bitmap;
+  out.left = face->glyph->bitmap_left;
+  out.top = face->glyph->bitmap_top;
+  out.width = int(b.width);
+  out.rows = int(b.rows);
+  out.coverage.resize(size_t(out.width) * size_t(out.rows));
+  for (int y = 0; y < out.rows; ++y) {
+    for (int x = 0; x < out.width; ++x) out.coverage[size_t(y) * size_t(out.width) + size_t(x)] = b.buffer[y * b.pitch + x];
+  }
+  return out;
+}
+
+FontSet load_latin_modern() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* d = std::getenv("GEOFIG_FONT_DIR")) dirs.emplace_back(d);
+  dirs.emplace_back("/usr/share/texmf/fonts/opentype/public/lm-math");
+  dirs.emplace_back("/usr/share/texmf/fonts/opentype/public/lm");
+  dirs.emplace_back("/usr/share/fonts/opentype/lmodern");
+  auto find = [&](const char* name) {
+    for (const auto& d : dirs) {
+      if (std::filesystem::exists(d / name)) return d / name;
+    }
+    throw std::runtime_error(std::string("font ") + name +
+                             " not found (install Debian's fonts-lmodern, or set GEOFIG_FONT_DIR)");
+  };
+  FontSet fs;
+  fs.math = std::make_unique<Font>(find("latinmodern-math.otf"));
+  fs.text = std::make_unique<Font>(find("lmroman10-regular.otf"));
+  if (!fs.math->math()) throw std::runtime_error("latinmodern-math.otf has no MATH table");
+  return fs;
+}
+
+}  // namespace geofig::typeset

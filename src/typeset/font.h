@@ -1,0 +1,66 @@
+// A font face loaded with FreeType, with glyph metrics in font units and
+// rasterisation at any pixel size and sub-pixel offset (no hinting: the
+// outlines are drawn as designed, as TeX's output is).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "typeset/math_table.h"
+
+namespace geofig::typeset {
+
+struct GlyphMetrics {
+  int advance = 0;                 // font units
+  int x_min = 0, x_max = 0;        // ink box, font units, y up
+  int y_min = 0, y_max = 0;
+};
+
+struct GlyphBitmap {
+  int left = 0, top = 0;           // pixel offset of the bitmap from the pen position (top is up)
+  int width = 0, rows = 0;
+  std::vector<uint8_t> coverage;
+};
+
+class Font {
+ public:
+  // Throws std::runtime_error naming the file when FreeType cannot open it.
+  explicit Font(const std::filesystem::path& path);
+  ~Font();
+  Font(const Font&) = delete;
+  Font& operator=(const Font&) = delete;
+
+  int units_per_em() const { return units_per_em_; }
+  // The glyph for a code point; nullopt when the font has none.
+  std::optional<uint32_t> glyph(char32_t codepoint) const;
+  const GlyphMetrics& metrics(uint32_t glyph) const;
+  GlyphBitmap render(uint32_t glyph, double size_px, double dx, double dy) const;
+  const MathTable* math() const { return math_ ? &*math_ : nullptr; }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::filesystem::path path_;
+  int units_per_em_ = 1000;
+  std::optional<MathTable> math_;
+  mutable std::unordered_map<uint32_t, GlyphMetrics> metrics_;
+};
+
+// The two faces labels are set in: Latin Modern Math (everything in math
+// mode; it has the MATH table and Greek) and Latin Modern Roman (text outside
+// $…$). Found in Debian's fonts-lmodern, or under GEOFIG_FONT_DIR.
+struct FontSet {
+  std::unique_ptr<Font> math;
+  std::unique_ptr<Font> text;
+};
+
+// Throws std::runtime_error saying which font is missing and how to get it.
+FontSet load_latin_modern();
+
+}  // namespace geofig::typeset

@@ -1,0 +1,388 @@
+#include "typeset/layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geofig::typeset {
+
+void Box::append(const Box& b, double dx, double dy) {
+  for (PlacedGlyph g : b.glyphs) {
+    g.x += dx;
+    g.y += dy;
+    glyphs.push_back(g);
+  }
+  for (Rule r : b.rules) {
+    r.x += dx;
+    r.y += dy;
+    rules.push_back(r);
+  }
+  height = std::max(height, b.height + dy);
+  depth = std::max(depth, b.depth - dy);
+}
+
+namespace {
+
+// TeX's inter-atom spacing (The TeXbook, ch. 18): 1 thin, 2 medium, 3 thick;
+// negative: only in text style, not in scripts.
+constexpr int kSpacing[8][8] = {
+    //  ord  op  bin  rel open close punct inner
+    {0, 1, -2, -3, 0, 0, 0, -1},     // ord
+    {1, 1, 0, -3, 0, 0, 0, -1},      // op
+    {-2, -2, 0, 0, -2, 0, 0, -2},    // bin
+    {-3, -3, 0, 0, -3, 0, 0, -3},    // rel
+    {0, 0, 0, 0, 0, 0, 0, 0},        // open
+    {0, 1, -2, -3, 0, 0, 0, -1},     // close
+    {-1, -1, 0, -1, -1, -1, -1, -1}, // punct
+    {-1, 1, -2, -3, -1, 0, -1, -1},  // inner
+};
+constexpr double kMu[4] = {0, 3.0 / 18, 4.0 / 18, 5.0 / 18};  // em
+
+Style smaller(Style s) { return s == Style::text ? Style::script : Style::script_script; }
+
+}  // namespace
+
+double Layout::em(Style s) const {
+  const MathConstants& k = fonts_.math->math()->constants();
+  switch (s) {
+    case Style::text: return size_px_;
+    case Style::script: return size_px_ * k.script_percent_scale_down / 100.0;
+    case Style::script_script: return size_px_ * k.script_script_percent_scale_down / 100.0;
+  }
+  return size_px_;
+}
+
+double Layout::font_units(int v, Style s) const { return v * em(s) / fonts_.math->units_per_em(); }
+
+Box Layout::glyph_box(const Font& f, uint32_t g, Style s, bool math_font) const {
+  const GlyphMetrics& m = f.metrics(g);
+  const double k = em(s) / f.units_per_em();
+  Box b;
+  b.width = m.advance * k;
+  b.height = std::max(0.0, m.y_max * k);
+  b.depth = std::max(0.0, -m.y_min * k);
+  if (math_font) {
+    b.italic = f.math()->italic_correction(g) * k;
+    if (auto a = f.math()->top_accent_attachment(g)) b.accent_x = *a * k;
+  }
+  b.glyphs.push_back(PlacedGlyph{&f, g, em(s), 0, 0});
+  return b;
+}
+
+Box Layout::symbol(const Node& n, Style s) const {
+  const Font& f = n.font == FontChoice::text ? *fonts_.text : *fonts_.math;
+  const auto g = f.glyph(n.codepoint);
+  if (!g) return Box{};
+  return glyph_box(f, *g, s, n.font == FontChoice::math);
+}
+
+Box Layout::node(const Node& n, Style s, bool cramped, AtomClass& klass) {
+  klass = AtomClass::ord;
+  switch (n.kind) {
+    case Node::Kind::symbol: {
+      klass = n.klass;
+      Box b = symbol(n, s);
+      b.width += b.italic;  // TeX adds a character's italic correction when no script follows
+      return b;
+    }
+    case Node::Kind::group: {
+      Box b = list(n.kids, s, cramped);
+      if (n.klass == AtomClass::op) klass = AtomClass::op;
+      return b;
+    }
+    case Node::Kind::text: {
+      Box b;
+      for (const Node& c : n.kids) {
+        if (c.codepoint == U' ') {
+          if (auto g = fonts_.text->glyph(U' ')) b.width += fonts_.text->metrics(*g).advance * em(s) / fonts_.text->units_per_em();
+          continue;
+        }
+        Box g = symbol(c, s);
+        b.append(g, b.width, 0);
+        b.width += g.width;
+      }
+      return b;
+    }
+    case Node::Kind::scripts: {
+      AtomClass base_class = AtomClass::ord;
+      if (n.kids[0].kind == Node::Kind::symbol) base_class = n.kids[0].klass;
+      klass = base_class == AtomClass::op ? AtomClass::op : base_class;
+      return scripts(n, s, cramped);
+    }
+    case Node::Kind::accent: return accent(n, s, cramped);
+    case Node::Kind::fraction: klass = AtomClass::inner; return fraction(n, s, cramped);
+    case Node::Kind::radical: return radical(n, s, cramped);
+    case Node::Kind::delimited: klass = AtomClass::inner; return delimited(n, s, cramped);
+    case Node::Kind::space: {
+      Box b;
+      b.width = n.em * em(s);
+      return b;
+    }
+  }
+  return Box{};
+}
+
+Box Layout::list(const std::vector<Node>& kids, Style s, bool cramped, AtomClass* first, AtomClass* last) {
+  struct Item {
+    Box box;
+    AtomClass klass;
+    bool atom;
+  };
+  std::vector<Item> items;
+  for (const Node& k : kids) {
+    AtomClass c = AtomClass::ord;
+    Box b = node(k, s, cramped, c);
+    items.push_back({std::move(b), c, k.kind != Node::Kind::space});
+  }
+  // A binary operator with nothing to operate on becomes ordinary (rules 5, 6).
+  int prev = -1;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (!items[i].atom) continue;
+    AtomClass& c = items[i].klass;
+    const AtomClass p = prev < 0 ? AtomClass::open : items[size_t(prev)].klass;
+    if (c == AtomClass::bin && (prev < 0 || p == AtomClass::bin || p == AtomClass::op || p == AtomClass::rel ||
+                                p == AtomClass::open || p == AtomClass::punct)) {
+      c = AtomClass::ord;
+    }
+    if ((c == AtomClass::rel || c == AtomClass::close || c == AtomClass::punct) && prev >= 0 &&
+        items[size_t(prev)].klass == AtomClass::bin) {
+      items[size_t(prev)].klass = AtomClass::ord;
+    }
+    prev = int(i);
+  }
+  if (prev >= 0 && items[size_t(prev)].klass == AtomClass::bin) items[size_t(prev)].klass = AtomClass::ord;
+
+  Box out;
+  int last_atom = -1;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (items[i].atom && last_atom >= 0) {
+      const int code = kSpacing[int(items[size_t(last_atom)].klass)][int(items[i].klass)];
+      if (code > 0 || (code < 0 && s == Style::text)) out.width += kMu[std::abs(code)] * em(s);
+    }
+    out.append(items[i].box, out.width, 0);
+    out.width += items[i].box.width;
+    if (items[i].atom) {
+      if (last_atom < 0 && first) *first = items[i].klass;
+      last_atom = int(i);
+    }
+  }
+  if (last && last_atom >= 0) *last = items[size_t(last_atom)].klass;
+  // A box of one glyph keeps its italic correction and accent point, so an
+  // accent or a superscript outside the braces still finds them.
+  if (items.size() == 1) {
+    out.italic = items[0].box.italic;
+    out.accent_x = items[0].box.accent_x;
+  }
+  return out;
+}
+
+Box Layout::scripts(const Node& n, Style s, bool cramped) {
+  const MathConstants& k = fonts_.math->math()->constants();
+  const Node& base_node = n.kids[0];
+  const bool char_base = base_node.kind == Node::Kind::symbol;
+  AtomClass ignored;
+  Box base = char_base ? symbol(base_node, s) : node(base_node, s, cramped, ignored);
+  const Style ss = smaller(s);
+  size_t next = 1;
+  Box sub, sup, primes;
+  bool has_sup = false;
+  if (n.has_sub) sub = node(n.kids[next++], ss, true, ignored);
+  if (n.has_sup) {
+    // Leading primes are set at the base's size on its baseline: Latin Modern
+    // Math draws U+2032 already small and raised, as TeX's ^\prime looks.
+    // One, two or three primes are one glyph (′ ″ ‴), kerned by the font.
+    const auto& kids = n.kids[next].kids;
+    size_t count = 0;
+    while (count < kids.size() && kids[count].kind == Node::Kind::symbol && kids[count].codepoint == U'′') ++count;
+    for (size_t done = 0; done < count;) {
+      const size_t k3 = std::min<size_t>(3, count - done);
+      Node p = kids[done];
+      p.codepoint = k3 == 1 ? U'′' : k3 == 2 ? U'″' : U'‴';
+      Box g = symbol(p, s);
+      primes.append(g, primes.width, 0);
+      primes.width += g.width;
+      done += k3;
+    }
+    const std::vector<Node> rest(kids.begin() + long(count), kids.end());
+    has_sup = !rest.empty();
+    if (has_sup) sup = list(rest, ss, cramped);
+  }
+  const auto fu = [&](int v) { return font_units(v, s); };
+  double u = 0, v = 0;
+  if (has_sup) {
+    u = std::max({fu(cramped ? k.superscript_shift_up_cramped : k.superscript_shift_up),
+                  fu(k.superscript_bottom_min) + sup.depth,
+                  char_base ? 0.0 : base.height - fu(k.superscript_baseline_drop_max)});
+  }
+  if (n.has_sub) {
+    v = std::max({fu(k.subscript_shift_down), sub.height - fu(k.subscript_top_max),
+                  char_base ? 0.0 : base.depth + fu(k.subscript_baseline_drop_min)});
+  }
+  if (n.has_sub && has_sup) {
+    const double gap = (u - sup.depth) - (sub.height - v);
+    if (gap < fu(k.sub_superscript_gap_min)) v += fu(k.sub_superscript_gap_min) - gap;
+    const double lift = fu(k.superscript_bottom_max_with_subscript) - (u - sup.depth);
+    if (lift > 0) {
+      u += lift;
+      v -= lift;
+    }
+  }
+  Box out;
+  out.append(base, 0, 0);
+  out.append(primes, base.width + base.italic, 0);
+  const double x_sup = base.width + base.italic + primes.width, x_sub = base.width;
+  double right = base.width + (has_sup || n.has_sub ? 0 : base.italic) + primes.width;
+  if (has_sup) {
+    out.append(sup, x_sup, u);
+    right = std::max(right, x_sup + sup.width);
+  }
+  if (n.has_sub) {
+    out.append(sub, x_sub, -v);
+    right = std::max(right, x_sub + sub.width);
+  }
+  out.width = right + fu(k.space_after_script);
+  return out;
+}
+
+Box Layout::accent(const Node& n, Style s, bool cramped) {
+  const MathConstants& k = fonts_.math->math()->constants();
+  const Node& body_node = n.kids[0];
+  AtomClass ignored;
+  Box body = body_node.kind == Node::Kind::symbol ? symbol(body_node, s) : node(body_node, s, true, ignored);
+  (void)cramped;
+  const auto g = fonts_.math->glyph(n.codepoint);
+  if (!g) return body;
+  Box acc = glyph_box(*fonts_.math, *g, s, true);
+  const GlyphMetrics& am = fonts_.math->metrics(*g);
+  const double scale = em(s) / fonts_.math->units_per_em();
+  // The accent is drawn for a base of x-height; raise it by what the base
+  // stands above that.
+  const double raise = std::max(0.0, body.height - font_units(k.accent_base_height, s));
+  const double base_x = body.accent_x >= 0 ? body.accent_x : 0.5 * body.width;
+  const double accent_x = acc.accent_x >= 0 ? acc.accent_x : 0.5 * (am.x_min + am.x_max) * scale;
+  Box out;
+  out.append(body, 0, 0);
+  out.append(acc, base_x - accent_x, raise);
+  out.width = body.width;
+  out.italic = body.italic;
+  out.accent_x = body.accent_x;
+  out.height = std::max(body.height, raise + acc.height);
+  return out;
+}
+
+Box Layout::fraction(const Node& n, Style s, bool cramped) {
+  const MathConstants& k = fonts_.math->math()->constants();
+  const Style ns = smaller(s);
+  Box num = list({n.kids[0]}, ns, cramped), den = list({n.kids[1]}, ns, true);
+  const auto fu = [&](int v) { return font_units(v, s); };
+  const double axis = fu(k.axis_height), t = fu(k.fraction_rule_thickness);
+  double up = fu(k.fraction_numerator_shift_up), down = fu(k.fraction_denominator_shift_down);
+  if ((up - num.depth) - (axis + t / 2) < fu(k.fraction_numerator_gap_min)) {
+    up = axis + t / 2 + fu(k.fraction_numerator_gap_min) + num.depth;
+  }
+  if ((axis - t / 2) - (den.height - down) < fu(k.fraction_denominator_gap_min)) {
+    down = den.height + fu(k.fraction_denominator_gap_min) - (axis - t / 2);
+  }
+  const double pad = 0.12 * em(s), w = std::max(num.width, den.width);
+  Box out;
+  out.append(num, pad + (w - num.width) / 2, up);
+  out.append(den, pad + (w - den.width) / 2, -down);
+  out.rules.push_back(Rule{pad, axis - t / 2, w, t});
+  out.height = std::max(out.height, axis + t / 2);
+  out.width = w + 2 * pad;
+  return out;
+}
+
+Box Layout::delimiter_glyph(char32_t cp, double target, Style s) const {
+  const Font& f = *fonts_.math;
+  auto g = f.glyph(cp);
+  if (!g) return Box{};
+  uint32_t chosen = *g;
+  if (const auto* variants = f.math()->vertical_variants(*g)) {
+    const double k = em(s) / f.units_per_em();
+    for (const auto& [glyph, advance] : *variants) {
+      chosen = glyph;
+      if (advance * k >= target) break;
+    }
+  }
+  Box b = glyph_box(f, chosen, s, true);
+  // Centre the delimiter on the math axis, as \left and \right do.
+  const MathConstants& k = f.math()->constants();
+  const GlyphMetrics& m = f.metrics(chosen);
+  const double scale = em(s) / f.units_per_em();
+  const double dy = font_units(k.axis_height, s) - 0.5 * (m.y_max + m.y_min) * scale;
+  Box out;
+  out.append(b, 0, dy);
+  out.width = b.width;
+  return out;
+}
+
+Box Layout::radical(const Node& n, Style s, bool cramped) {
+  const MathConstants& k = fonts_.math->math()->constants();
+  (void)cramped;
+  Box body = list({n.kids[0]}, s, true);
+  const auto fu = [&](int v) { return font_units(v, s); };
+  const double gap = fu(k.radical_vertical_gap), t = fu(k.radical_rule_thickness);
+  const double needed = body.height + body.depth + gap + t;
+  const Font& f = *fonts_.math;
+  auto g = f.glyph(U'√');
+  Box out;
+  if (!g) return body;
+  uint32_t chosen = *g;
+  if (const auto* variants = f.math()->vertical_variants(*g)) {
+    const double sc = em(s) / f.units_per_em();
+    for (const auto& [glyph, advance] : *variants) {
+      chosen = glyph;
+      if (advance * sc >= needed) break;
+    }
+  }
+  Box rad = glyph_box(f, chosen, s, true);
+  const GlyphMetrics& m = f.metrics(chosen);
+  const double top = body.height + gap + t;
+  const double dy = top - m.y_max * em(s) / f.units_per_em();
+  out.append(rad, 0, dy);
+  out.append(body, rad.width, 0);
+  out.rules.push_back(Rule{rad.width, top - t, body.width, t});
+  out.height = std::max(out.height, top + fu(k.radical_extra_ascender));
+  out.width = rad.width + body.width;
+  return out;
+}
+
+Box Layout::delimited(const Node& n, Style s, bool cramped) {
+  const MathConstants& k = fonts_.math->math()->constants();
+  Box body = list(n.kids[0].kids, s, cramped);
+  const double axis = font_units(k.axis_height, s);
+  const double size = 2 * std::max(body.height - axis, body.depth + axis);
+  const double target = std::max(size * 0.901, size - 0.5 * em(s) * 5.0 / 18.0);
+  Box out;
+  if (n.codepoint) {
+    Box l = delimiter_glyph(n.codepoint, target, s);
+    out.append(l, 0, 0);
+    out.width = l.width;
+  }
+  out.append(body, out.width, 0);
+  out.width += body.width;
+  if (n.right) {
+    Box r = delimiter_glyph(n.right, target, s);
+    out.append(r, out.width, 0);
+    out.width += r.width;
+  }
+  return out;
+}
+
+Box Layout::lay_out(const Node& root) { return list(root.kids, Style::text, false); }
+
+char32_t Layout::missing_glyph(const Node& n, int* column) const {
+  if (n.kind == Node::Kind::symbol || n.kind == Node::Kind::accent) {
+    const Font& f = n.font == FontChoice::text ? *fonts_.text : *fonts_.math;
+    if (n.codepoint != U' ' && !f.glyph(n.codepoint)) {
+      if (column) *column = n.column;
+      return n.codepoint;
+    }
+  }
+  for (const Node& k : n.kids) {
+    if (char32_t c = missing_glyph(k, column)) return c;
+  }
+  return 0;
+}
+
+}  // namespace geofig::typeset

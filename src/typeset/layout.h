@@ -1,0 +1,64 @@
+// Lays out a parsed label the way TeX lays out inline math: atoms spaced by
+// their classes, sub- and superscripts placed by the font's MATH constants
+// and scaled to its script sizes, accents on their bases' attachment points.
+// Lengths are in pixels at the label's size, y up from the baseline.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "typeset/ast.h"
+#include "typeset/font.h"
+
+namespace geofig::typeset {
+
+struct PlacedGlyph {
+  const Font* font;
+  uint32_t glyph;
+  double size_px;  // the em at which this glyph is set
+  double x, y;     // pen position
+};
+
+struct Rule {
+  double x, y, width, height;  // y is the bottom edge
+};
+
+struct Box {
+  double width = 0, height = 0, depth = 0;
+  double italic = 0;               // italic correction of a single-glyph box
+  double accent_x = -1;            // top-accent attachment of a single-glyph box (<0: none)
+  std::vector<PlacedGlyph> glyphs;
+  std::vector<Rule> rules;
+  void append(const Box& b, double dx, double dy);
+};
+
+enum class Style { text = 0, script = 1, script_script = 2 };
+
+class Layout {
+ public:
+  Layout(const FontSet& fonts, double size_px) : fonts_(fonts), size_px_(size_px) {}
+  // Precondition: the tree came from parse_label (every symbol has a glyph
+  // or was reported missing by missing_glyph()).
+  Box lay_out(const Node& root);
+  // The first code point the fonts cannot set, with its column; 0 when none.
+  char32_t missing_glyph(const Node& root, int* column) const;
+
+ private:
+  double em(Style s) const;
+  double font_units(int v, Style s) const;  // math-font units at a style's size
+  Box symbol(const Node& n, Style s) const;
+  Box list(const std::vector<Node>& kids, Style s, bool cramped, AtomClass* first = nullptr, AtomClass* last = nullptr);
+  Box node(const Node& n, Style s, bool cramped, AtomClass& klass);
+  Box scripts(const Node& n, Style s, bool cramped);
+  Box accent(const Node& n, Style s, bool cramped);
+  Box fraction(const Node& n, Style s, bool cramped);
+  Box radical(const Node& n, Style s, bool cramped);
+  Box delimited(const Node& n, Style s, bool cramped);
+  Box delimiter_glyph(char32_t cp, double target, Style s) const;
+  Box glyph_box(const Font& f, uint32_t g, Style s, bool math_font) const;
+
+  const FontSet& fonts_;
+  double size_px_;
+};
+
+}  // namespace geofig::typeset

@@ -1,0 +1,121 @@
+#include "typeset/math_table.h"
+
+namespace geofig::typeset {
+
+namespace {
+
+// Big-endian reads with bounds checks: a malformed table reads as zeros.
+class Reader {
+ public:
+  explicit Reader(const std::vector<uint8_t>& b) : b_(b) {}
+  uint16_t u16(size_t at) const { return at + 2 <= b_.size() ? uint16_t(b_[at] << 8 | b_[at + 1]) : 0; }
+  int16_t i16(size_t at) const { return int16_t(u16(at)); }
+  bool has(size_t at, size_t n) const { return at + n <= b_.size(); }
+
+  // The glyphs of a Coverage table, in coverage-index order.
+  std::vector<uint32_t> coverage(size_t at) const {
+    std::vector<uint32_t> out;
+    const uint16_t format = u16(at);
+    if (format == 1) {
+      const uint16_t n = u16(at + 2);
+      for (uint16_t i = 0; i < n; ++i) out.push_back(u16(at + 4 + 2 * i));
+    } else if (format == 2) {
+      const uint16_t n = u16(at + 2);
+      for (uint16_t i = 0; i < n; ++i) {
+        const size_t r = at + 4 + 6 * size_t(i);
+        const uint16_t start = u16(r), end = u16(r + 2), first_index = u16(r + 4);
+        if (out.size() < size_t(first_index) + (end - start + 1u)) out.resize(size_t(first_index) + (end - start + 1u));
+        for (uint32_t g = start; g <= end; ++g) out[first_index + (g - start)] = g;
+      }
+    }
+    return out;
+  }
+
+ private:
+  const std::vector<uint8_t>& b_;
+};
+
+// A MathValueRecord list: glyph -> value, read from a coverage offset, a count
+// and records of 4 bytes (value, device offset) that follow.
+void read_glyph_values(const Reader& r, size_t table, std::unordered_map<uint32_t, int>& out) {
+  const size_t coverage = table + r.u16(table);
+  const uint16_t n = r.u16(table + 2);
+  const auto glyphs = r.coverage(coverage);
+  for (uint16_t i = 0; i < n && i < glyphs.size(); ++i) out[glyphs[i]] = r.i16(table + 4 + 4 * size_t(i));
+}
+
+}  // namespace
+
+std::optional<MathTable> MathTable::parse(const std::vector<uint8_t>& bytes) {
+  Reader r(bytes);
+  if (!r.has(0, 10) || r.u16(0) != 1) return std::nullopt;
+  MathTable t;
+  const size_t c = r.u16(4);
+  if (c && r.has(c, 214)) {
+    auto v = [&](int index) { return int(r.i16(c + 8 + 4 * size_t(index))); };  // the index-th MathValueRecord
+    MathConstants& k = t.constants_;
+    k.script_percent_scale_down = r.i16(c);
+    k.script_script_percent_scale_down = r.i16(c + 2);
+    k.axis_height = v(1);
+    k.accent_base_height = v(2);
+    k.subscript_shift_down = v(4);
+    k.subscript_top_max = v(5);
+    k.subscript_baseline_drop_min = v(6);
+    k.superscript_shift_up = v(7);
+    k.superscript_shift_up_cramped = v(8);
+    k.superscript_bottom_min = v(9);
+    k.superscript_baseline_drop_max = v(10);
+    k.sub_superscript_gap_min = v(11);
+    k.superscript_bottom_max_with_subscript = v(12);
+    k.space_after_script = v(13);
+    k.fraction_numerator_shift_up = v(28);
+    k.fraction_denominator_shift_down = v(30);
+    k.fraction_numerator_gap_min = v(32);
+    k.fraction_rule_thickness = v(34);
+    k.fraction_denominator_gap_min = v(35);
+    k.overbar_vertical_gap = v(39);
+    k.overbar_rule_thickness = v(40);
+    k.radical_vertical_gap = v(45);
+    k.radical_rule_thickness = v(47);
+    k.radical_extra_ascender = v(48);
+  }
+  if (const size_t gi = r.u16(6)) {
+    if (const size_t italics = r.u16(gi)) read_glyph_values(r, gi + italics, t.italic_);
+    if (const size_t accents = r.u16(gi + 2)) read_glyph_values(r, gi + accents, t.top_accent_);
+  }
+  if (const size_t mv = r.u16(8)) {
+    const size_t vert_coverage = mv + r.u16(mv + 2);
+    const uint16_t vert_count = r.u16(mv + 6);
+    const uint16_t horiz_count = r.u16(mv + 8);
+    (void)horiz_count;
+    const auto glyphs = r.coverage(vert_coverage);
+    for (uint16_t i = 0; i < vert_count && i < glyphs.size(); ++i) {
+      const size_t construction = mv + r.u16(mv + 10 + 2 * size_t(i));
+      const uint16_t variants = r.u16(construction + 2);
+      auto& list = t.vertical_[glyphs[i]];
+      for (uint16_t j = 0; j < variants; ++j) {
+        const size_t rec = construction + 4 + 4 * size_t(j);
+        list.emplace_back(r.u16(rec), r.u16(rec + 2));
+      }
+    }
+  }
+  return t;
+}
+
+int MathTable::italic_correction(uint32_t glyph) const {
+  auto it = italic_.find(glyph);
+  return it == italic_.end() ? 0 : it->second;
+}
+
+std::optional<int> MathTable::top_accent_attachment(uint32_t glyph) const {
+  auto it = top_accent_.find(glyph);
+  if (it == top_accent_.end()) return std::nullopt;
+  return it->second;
+}
+
+const std::vector<std::pair<uint32_t, int>>* MathTable::vertical_variants(uint32_t glyph) const {
+  auto it = vertical_.find(glyph);
+  return it == vertical_.end() ? nullptr : &it->second;
+}
+
+}  // namespace geofig::typeset

@@ -1,0 +1,407 @@
+#include "typeset/parse.h"
+
+#include <algorithm>
+#include <cctype>
+#include <optional>
+
+#include "typeset/symbols.h"
+
+namespace geofig::typeset {
+
+namespace {
+
+// Decodes UTF-8 into code points, remembering each one's column.
+struct Source {
+  std::vector<char32_t> chars;
+  std::vector<int> columns;
+};
+
+Source decode(const std::string& s) {
+  Source out;
+  int column = 1;
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    char32_t cp = c;
+    size_t n = 1;
+    if (c >= 0xF0) { cp = c & 0x07; n = 4; }
+    else if (c >= 0xE0) { cp = c & 0x0F; n = 3; }
+    else if (c >= 0xC0) { cp = c & 0x1F; n = 2; }
+    for (size_t k = 1; k < n && i + k < s.size(); ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    out.chars.push_back(cp);
+    out.columns.push_back(column++);
+    i += n;
+  }
+  return out;
+}
+
+class Parser {
+ public:
+  explicit Parser(const std::string& s) : src_(decode(s)) {}
+
+  std::variant<Node, ParseError> parse() {
+    Node root;
+    root.kind = Node::Kind::group;
+    root.column = 1;
+    const bool has_dollar = std::find(src_.chars.begin(), src_.chars.end(), U'$') != src_.chars.end();
+    if (!has_dollar) {
+      parse_math_list(root, /*until_brace=*/false, /*until_dollar=*/false);
+    } else {
+      parse_text(root);
+    }
+    if (error_) return *error_;
+    if (pos_ < src_.chars.size()) fail(column(), std::string("unexpected '") + char(src_.chars[pos_]) + "'");
+    if (error_) return *error_;
+    return root;
+  }
+
+ private:
+  bool at_end() const { return pos_ >= src_.chars.size(); }
+  char32_t peek(size_t ahead = 0) const { return pos_ + ahead < src_.chars.size() ? src_.chars[pos_ + ahead] : 0; }
+  int column() const { return pos_ < src_.columns.size() ? src_.columns[pos_] : int(src_.columns.size()) + 1; }
+  void fail(int col, std::string message) {
+    if (!error_) error_ = ParseError{col, std::move(message)};
+  }
+
+  // Text outside $…$: words in Latin Modern Roman, math between dollars.
+  void parse_text(Node& out) {
+    Node run;
+    run.kind = Node::Kind::text;
+    run.column = column();
+    auto flush = [&] {
+      if (!run.kids.empty()) out.kids.push_back(std::move(run));
+      run = Node{};
+      run.kind = Node::Kind::text;
+      run.column = column();
+    };
+    while (!at_end() && !error_) {
+      const char32_t c = peek();
+      if (c == U'$') {
+        flush();
+        const int open = column();
+        ++pos_;
+        Node math;
+        math.kind = Node::Kind::group;
+        math.column = open;
+        parse_math_list(math, false, /*until_dollar=*/true);
+        if (at_end() || peek() != U'$') { fail(open, "unbalanced '$': math is not closed"); return; }
+        ++pos_;
+        out.kids.push_back(std::move(math));
+        run.column = column();
+      } else if (c == U'\\' && (peek(1) == U'$' || peek(1) == U'\\' || peek(1) == U'%' || peek(1) == U'#')) {
+        push_text_char(run, peek(1));
+        pos_ += 2;
+      } else if (c == U'\\') {
+        fail(column(), "commands outside $…$ are not supported; put the math between dollars");
+        return;
+      } else {
+        push_text_char(run, c);
+        ++pos_;
+      }
+    }
+    flush();
+  }
+
+  void push_text_char(Node& run, char32_t c) {
+    Node s;
+    s.kind = Node::Kind::symbol;
+    s.column = column();
+    s.codepoint = c;
+    s.font = FontChoice::text;
+    run.kids.push_back(s);
+  }
+
+  // A math list up to '}' (not consumed), '$' (not consumed) or the end.
+  void parse_math_list(Node& out, bool until_brace, bool until_dollar) {
+    while (!at_end() && !error_) {
+      const char32_t c = peek();
+      if (c == U'}') {
+        if (until_brace) return;
+        fail(column(), "unbalanced '}': no '{' opens it");
+        return;
+      }
+      if (c == U'$') {
+        if (until_dollar) return;
+        fail(column(), "'$' inside math");
+        return;
+      }
+      if (c == U' ' || c == U'\t') { ++pos_; continue; }
+      if (c == U'^' || c == U'_' || c == U'\'') {
+        // A script with no base before it: TeX allows this, with an empty base.
+        Node empty;
+        empty.kind = Node::Kind::group;
+        empty.column = column();
+        out.kids.push_back(parse_scripts(std::move(empty)));
+        continue;
+      }
+      if (c == U'\\' && (match_command("right"))) {
+        if (right_allowed_) return;
+        fail(column(), "\\right without \\left");
+        return;
+      }
+      Node atom = parse_atom();
+      if (error_) return;
+      const char32_t n = peek();
+      if (n == U'^' || n == U'_' || n == U'\'') atom = parse_scripts(std::move(atom));
+      out.kids.push_back(std::move(atom));
+    }
+  }
+
+  bool match_command(const char* name) const {
+    size_t i = 1;
+    for (const char* p = name; *p; ++p, ++i) {
+      if (peek(i) != char32_t(*p)) return false;
+    }
+    return !std::isalpha(int(peek(i) < 128 ? peek(i) : 0));
+  }
+
+  // Primes, ^ and _ after a base.
+  Node parse_scripts(Node base) {
+    Node s;
+    s.kind = Node::Kind::scripts;
+    s.column = base.column;
+    Node sub, sup;
+    sup.kind = Node::Kind::group;
+    sup.column = column();
+    while (!at_end() && !error_) {
+      const char32_t c = peek();
+      if (c == U'\'') {
+        if (s.has_sup && !sup.kids.empty() && sup.kids.back().codepoint != U'′') {
+          fail(column(), "a prime after a superscript; write the primes first, as in P'^2");
+          break;
+        }
+        Node p;
+        p.kind = Node::Kind::symbol;
+        p.column = column();
+        p.codepoint = U'′';
+        sup.kids.push_back(p);
+        s.has_sup = true;
+        ++pos_;
+      } else if (c == U'^') {
+        const int col = column();
+        ++pos_;
+        if (s.has_sup && (sup.kids.empty() || sup.kids.back().codepoint != U'′')) {
+          fail(col, "double superscript");
+          break;
+        }
+        Node arg = parse_argument("^");
+        if (arg.kind == Node::Kind::group) {
+          for (auto& k : arg.kids) sup.kids.push_back(std::move(k));
+        } else {
+          sup.kids.push_back(std::move(arg));
+        }
+        s.has_sup = true;
+      } else if (c == U'_') {
+        const int col = column();
+        ++pos_;
+        if (s.has_sub) {
+          fail(col, "double subscript");
+          break;
+        }
+        sub = parse_argument("_");
+        s.has_sub = true;
+      } else {
+        break;
+      }
+    }
+    s.kids.push_back(std::move(base));
+    if (s.has_sub) s.kids.push_back(std::move(sub));
+    if (s.has_sup) s.kids.push_back(std::move(sup));
+    return s;
+  }
+
+  // The argument of a command or script: a braced group or one atom.
+  Node parse_argument(const char* after) {
+    while (peek() == U' ') ++pos_;
+    if (at_end() || peek() == U'}' || peek() == U'$') {
+      fail(column(), std::string("missing argument after ") + after);
+      return Node{};
+    }
+    return parse_atom();
+  }
+
+  Node parse_group() {
+    const int open = column();
+    ++pos_;  // '{'
+    Node g;
+    g.kind = Node::Kind::group;
+    g.column = open;
+    parse_math_list(g, true, false);
+    if (error_) return g;
+    if (at_end() || peek() != U'}') {
+      fail(open, "unbalanced '{': no '}' closes it");
+      return g;
+    }
+    ++pos_;
+    return g;
+  }
+
+  Node symbol(char32_t cp, AtomClass k, int col) {
+    Node s;
+    s.kind = Node::Kind::symbol;
+    s.column = col;
+    s.codepoint = cp;
+    s.klass = k;
+    return s;
+  }
+
+  Node parse_atom() {
+    const int col = column();
+    const char32_t c = peek();
+    if (c == U'{') return parse_group();
+    if (c == U'\\') return parse_command();
+    ++pos_;
+    if ((c >= U'a' && c <= U'z') || (c >= U'A' && c <= U'Z')) return symbol(styled_letter(c, alphabet_), AtomClass::ord, col);
+    if (c >= U'0' && c <= U'9') {
+      return symbol(alphabet_ == Alphabet::italic ? c : styled_letter(c, alphabet_), AtomClass::ord, col);
+    }
+    if (auto s = math_character(c)) return symbol(s->codepoint, s->klass, col);
+    if (c >= 0x80) return symbol(c, AtomClass::ord, col);  // any other Unicode character, as is
+    fail(col, std::string("unexpected '") + char(c) + "' in math");
+    return Node{};
+  }
+
+  std::string read_command_name() {
+    ++pos_;  // backslash
+    std::string name;
+    if (at_end()) return name;
+    if (!std::isalpha(int(peek() < 128 ? peek() : 0))) {
+      name.push_back(char(peek()));
+      ++pos_;
+      return name;
+    }
+    while (!at_end() && peek() < 128 && std::isalpha(int(peek()))) name.push_back(char(src_.chars[pos_++]));
+    return name;
+  }
+
+  Node styled_argument(Alphabet a, const std::string& name) {
+    const Alphabet saved = alphabet_;
+    alphabet_ = a;
+    Node arg = parse_argument(("\\" + name).c_str());
+    alphabet_ = saved;
+    return arg;
+  }
+
+  std::optional<char32_t> parse_delimiter(const char* after) {
+    while (peek() == U' ') ++pos_;
+    const int col = column();
+    std::string token;
+    if (peek() == U'\\') {
+      token = "\\" + read_command_name();
+    } else if (!at_end()) {
+      token = std::string(1, char(peek()));
+      ++pos_;
+    }
+    auto d = delimiter(token);
+    if (!d) fail(col, std::string("'") + token + "' after " + after + " is not a delimiter");
+    return d;
+  }
+
+  Node parse_command() {
+    const int col = column();
+    const std::string name = read_command_name();
+    if (name.empty()) {
+      fail(col, "a lone backslash");
+      return Node{};
+    }
+    if (auto s = command_symbol(name)) {
+      const bool greek = (s->codepoint >= U'α' && s->codepoint <= U'ω') || s->codepoint == U'ϵ' ||
+                         s->codepoint == U'ϑ' || s->codepoint == U'ϕ' || s->codepoint == U'ϱ' || s->codepoint == U'ϖ';
+      const char32_t cp = greek ? styled_letter(s->codepoint, alphabet_ == Alphabet::italic ? Alphabet::italic
+                                                                                              : alphabet_)
+                                : s->codepoint;
+      return symbol(cp, s->klass, col);
+    }
+    if (auto em = space_em(name)) {
+      Node sp;
+      sp.kind = Node::Kind::space;
+      sp.column = col;
+      sp.em = *em;
+      return sp;
+    }
+    if (auto a = accent_codepoint(name)) {
+      Node acc;
+      acc.kind = Node::Kind::accent;
+      acc.column = col;
+      acc.codepoint = *a;
+      acc.kids.push_back(parse_argument(("\\" + name).c_str()));
+      return acc;
+    }
+    if (name == "mathrm" || name == "mathup" || name == "text" || name == "textrm" || name == "operatorname") {
+      Node g = styled_argument(Alphabet::upright, name);
+      if (name == "operatorname") g.klass = AtomClass::op;
+      return g;
+    }
+    if (name == "mathbf" || name == "boldsymbol") return styled_argument(Alphabet::bold, name);
+    if (name == "mathbb") return styled_argument(Alphabet::blackboard, name);
+    if (name == "mathcal") return styled_argument(Alphabet::calligraphic, name);
+    if (name == "mathit") return styled_argument(Alphabet::italic, name);
+    if (is_operator_name(name)) {
+      Node g;
+      g.kind = Node::Kind::group;
+      g.column = col;
+      g.klass = AtomClass::op;
+      for (char ch : name) g.kids.push_back(symbol(char32_t(ch), AtomClass::ord, col));
+      return g;
+    }
+    if (name == "frac") {
+      Node f;
+      f.kind = Node::Kind::fraction;
+      f.column = col;
+      f.kids.push_back(parse_argument("\\frac"));
+      if (!error_) f.kids.push_back(parse_argument("\\frac{…}"));
+      return f;
+    }
+    if (name == "sqrt") {
+      if (peek() == U'[') {
+        fail(column(), "\\sqrt[n] (a root index) is not supported");
+        return Node{};
+      }
+      Node r;
+      r.kind = Node::Kind::radical;
+      r.column = col;
+      r.kids.push_back(parse_argument("\\sqrt"));
+      return r;
+    }
+    if (name == "left") {
+      Node d;
+      d.kind = Node::Kind::delimited;
+      d.column = col;
+      d.klass = AtomClass::inner;
+      const auto open = parse_delimiter("\\left");
+      if (error_) return d;
+      d.codepoint = *open;
+      Node body;
+      body.kind = Node::Kind::group;
+      body.column = column();
+      const bool saved = right_allowed_;
+      right_allowed_ = true;
+      parse_math_list(body, false, false);
+      right_allowed_ = saved;
+      if (error_) return d;
+      if (at_end() || !match_command("right")) {
+        fail(col, "\\left without \\right");
+        return d;
+      }
+      read_command_name();
+      const auto close = parse_delimiter("\\right");
+      if (error_) return d;
+      d.right = *close;
+      d.kids.push_back(std::move(body));
+      return d;
+    }
+    fail(col, "unknown command \\" + name);
+    return Node{};
+  }
+
+  Source src_;
+  size_t pos_ = 0;
+  Alphabet alphabet_ = Alphabet::italic;
+  bool right_allowed_ = false;
+  std::optional<ParseError> error_;
+};
+
+}  // namespace
+
+std::variant<Node, ParseError> parse_label(const std::string& source) { return Parser(source).parse(); }
+
+}  // namespace geofig::typeset

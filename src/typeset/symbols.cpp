@@ -1,0 +1,189 @@
+#include "typeset/symbols.h"
+
+#include <unordered_map>
+
+namespace geofig::typeset {
+
+namespace {
+
+using C = AtomClass;
+
+const std::unordered_map<std::string_view, Symbol>& table() {
+  static const std::unordered_map<std::string_view, Symbol> t = {
+      // Greek, lower case (made italic by styled_letter) and upper case (upright, as in TeX)
+      {"alpha", {U'α', C::ord}}, {"beta", {U'β', C::ord}}, {"gamma", {U'γ', C::ord}}, {"delta", {U'δ', C::ord}},
+      {"epsilon", {U'ϵ', C::ord}}, {"varepsilon", {U'ε', C::ord}}, {"zeta", {U'ζ', C::ord}},
+      {"eta", {U'η', C::ord}}, {"theta", {U'θ', C::ord}}, {"vartheta", {U'ϑ', C::ord}}, {"iota", {U'ι', C::ord}},
+      {"kappa", {U'κ', C::ord}}, {"lambda", {U'λ', C::ord}}, {"mu", {U'μ', C::ord}}, {"nu", {U'ν', C::ord}},
+      {"xi", {U'ξ', C::ord}}, {"pi", {U'π', C::ord}}, {"varpi", {U'ϖ', C::ord}}, {"rho", {U'ρ', C::ord}},
+      {"varrho", {U'ϱ', C::ord}}, {"sigma", {U'σ', C::ord}}, {"varsigma", {U'ς', C::ord}}, {"tau", {U'τ', C::ord}},
+      {"upsilon", {U'υ', C::ord}}, {"phi", {U'ϕ', C::ord}}, {"varphi", {U'φ', C::ord}}, {"chi", {U'χ', C::ord}},
+      {"psi", {U'ψ', C::ord}}, {"omega", {U'ω', C::ord}},
+      {"Gamma", {U'Γ', C::ord}}, {"Delta", {U'Δ', C::ord}}, {"Theta", {U'Θ', C::ord}}, {"Lambda", {U'Λ', C::ord}},
+      {"Xi", {U'Ξ', C::ord}}, {"Pi", {U'Π', C::ord}}, {"Sigma", {U'Σ', C::ord}}, {"Upsilon", {U'Υ', C::ord}},
+      {"Phi", {U'Φ', C::ord}}, {"Psi", {U'Ψ', C::ord}}, {"Omega", {U'Ω', C::ord}},
+      // binary operators
+      {"times", {U'×', C::bin}}, {"cdot", {U'⋅', C::bin}}, {"oplus", {U'⊕', C::bin}}, {"ominus", {U'⊖', C::bin}},
+      {"boxplus", {U'⊞', C::bin}}, {"boxminus", {U'⊟', C::bin}}, {"odot", {U'⊙', C::bin}},
+      {"otimes", {U'⊗', C::bin}}, {"circ", {U'∘', C::bin}}, {"vee", {U'∨', C::bin}}, {"wedge", {U'∧', C::bin}},
+      {"pm", {U'±', C::bin}}, {"mp", {U'∓', C::bin}}, {"cap", {U'∩', C::bin}}, {"cup", {U'∪', C::bin}},
+      {"setminus", {U'∖', C::bin}}, {"ast", {U'∗', C::bin}}, {"star", {U'⋆', C::bin}},
+      // relations
+      {"perp", {U'⟂', C::rel}}, {"parallel", {U'∥', C::rel}}, {"in", {U'∈', C::rel}}, {"notin", {U'∉', C::rel}},
+      {"ni", {U'∋', C::rel}}, {"subset", {U'⊂', C::rel}}, {"subseteq", {U'⊆', C::rel}},
+      {"mapsto", {U'↦', C::rel}}, {"to", {U'→', C::rel}}, {"rightarrow", {U'→', C::rel}},
+      {"leftarrow", {U'←', C::rel}}, {"Rightarrow", {U'⇒', C::rel}}, {"leftrightarrow", {U'↔', C::rel}},
+      {"leq", {U'≤', C::rel}}, {"le", {U'≤', C::rel}}, {"geq", {U'≥', C::rel}}, {"ge", {U'≥', C::rel}},
+      {"neq", {U'≠', C::rel}}, {"ne", {U'≠', C::rel}}, {"approx", {U'≈', C::rel}}, {"equiv", {U'≡', C::rel}},
+      {"sim", {U'∼', C::rel}}, {"simeq", {U'≃', C::rel}}, {"cong", {U'≅', C::rel}}, {"mid", {U'∣', C::rel}},
+      // ordinary symbols
+      {"#", {U'#', C::ord}}, {"%", {U'%', C::ord}}, {"&", {U'&', C::ord}}, {"_", {U'_', C::ord}},
+      {"infty", {U'∞', C::ord}}, {"partial", {U'∂', C::ord}}, {"nabla", {U'∇', C::ord}},
+      {"emptyset", {U'∅', C::ord}}, {"prime", {U'′', C::ord}}, {"top", {U'⊤', C::ord}}, {"bot", {U'⊥', C::ord}},
+      {"ell", {U'ℓ', C::ord}}, {"forall", {U'∀', C::ord}}, {"exists", {U'∃', C::ord}}, {"neg", {U'¬', C::ord}},
+      {"ldots", {U'…', C::inner}}, {"cdots", {U'⋯', C::inner}}, {"dots", {U'…', C::inner}},
+      // delimiters
+      {"{", {U'{', C::open}}, {"}", {U'}', C::close}}, {"lbrace", {U'{', C::open}}, {"rbrace", {U'}', C::close}},
+      {"|", {U'‖', C::ord}}, {"Vert", {U'‖', C::ord}}, {"vert", {U'|', C::ord}},
+      {"langle", {U'⟨', C::open}}, {"rangle", {U'⟩', C::close}},
+      {"lceil", {U'⌈', C::open}}, {"rceil", {U'⌉', C::close}}, {"lfloor", {U'⌊', C::open}}, {"rfloor", {U'⌋', C::close}},
+      // large operators, at text size
+      {"sum", {U'∑', C::op}}, {"prod", {U'∏', C::op}}, {"int", {U'∫', C::op}},
+  };
+  return t;
+}
+
+}  // namespace
+
+std::optional<Symbol> command_symbol(std::string_view name) {
+  auto it = table().find(name);
+  if (it == table().end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<Symbol> math_character(char32_t c) {
+  if (c >= U'0' && c <= U'9') return Symbol{c, C::ord};
+  switch (c) {
+    case U'+': return Symbol{U'+', C::bin};
+    case U'-': return Symbol{U'−', C::bin};  // a minus sign, not a hyphen
+    case U'*': return Symbol{U'∗', C::bin};
+    case U'/': return Symbol{U'/', C::ord};
+    case U'=': return Symbol{U'=', C::rel};
+    case U'<': return Symbol{U'<', C::rel};
+    case U'>': return Symbol{U'>', C::rel};
+    case U':': return Symbol{U':', C::rel};
+    case U',': return Symbol{U',', C::punct};
+    case U';': return Symbol{U';', C::punct};
+    case U'.': return Symbol{U'.', C::ord};
+    case U'!': return Symbol{U'!', C::close};
+    case U'?': return Symbol{U'?', C::close};
+    case U'(': return Symbol{U'(', C::open};
+    case U'[': return Symbol{U'[', C::open};
+    case U')': return Symbol{U')', C::close};
+    case U']': return Symbol{U']', C::close};
+    case U'|': return Symbol{U'|', C::ord};
+    case U'@': return Symbol{U'@', C::ord};
+    default: return std::nullopt;
+  }
+}
+
+char32_t styled_letter(char32_t c, Alphabet a) {
+  const bool lower = c >= U'a' && c <= U'z', upper = c >= U'A' && c <= U'Z';
+  const bool greek_lower = c >= U'α' && c <= U'ω';
+  const bool digit = c >= U'0' && c <= U'9';
+  switch (a) {
+    case Alphabet::upright: return c;
+    case Alphabet::italic:
+      if (c == U'h') return U'ℎ';
+      if (lower) return U'𝑎' + (c - U'a');
+      if (upper) return U'𝐴' + (c - U'A');
+      if (greek_lower) return U'𝛼' + (c - U'α');
+      switch (c) {  // Greek variants in the math-italic block
+        case U'ϵ': return U'𝜖';
+        case U'ϑ': return U'𝜗';
+        case U'ϕ': return U'𝜙';
+        case U'ϱ': return U'𝜚';
+        case U'ϖ': return U'𝜛';
+        default: return c;
+      }
+    case Alphabet::bold:
+      if (lower) return U'𝐚' + (c - U'a');
+      if (upper) return U'𝐀' + (c - U'A');
+      if (digit) return U'𝟎' + (c - U'0');
+      if (greek_lower) return U'𝛂' + (c - U'α');
+      return c;
+    case Alphabet::blackboard:
+      switch (c) {
+        case U'C': return U'ℂ';
+        case U'H': return U'ℍ';
+        case U'N': return U'ℕ';
+        case U'P': return U'ℙ';
+        case U'Q': return U'ℚ';
+        case U'R': return U'ℝ';
+        case U'Z': return U'ℤ';
+        default: break;
+      }
+      if (upper) return U'𝔸' + (c - U'A');
+      if (lower) return U'𝕒' + (c - U'a');
+      if (digit) return U'𝟘' + (c - U'0');
+      return c;
+    case Alphabet::calligraphic:
+      switch (c) {
+        case U'B': return U'ℬ';
+        case U'E': return U'ℰ';
+        case U'F': return U'ℱ';
+        case U'H': return U'ℋ';
+        case U'I': return U'ℐ';
+        case U'L': return U'ℒ';
+        case U'M': return U'ℳ';
+        case U'R': return U'ℛ';
+        default: break;
+      }
+      if (upper) return U'𝒜' + (c - U'A');
+      return c;
+  }
+  return c;
+}
+
+std::optional<char32_t> accent_codepoint(std::string_view name) {
+  if (name == "vec") return U'\u20D7';  // combining right arrow above, the notes' vector arrow
+  if (name == "hat") return U'\u0302';
+  if (name == "bar") return U'\u0304';
+  if (name == "tilde") return U'\u0303';
+  if (name == "dot") return U'\u0307';
+  if (name == "ddot") return U'\u0308';
+  if (name == "check") return U'\u030C';
+  return std::nullopt;
+}
+
+bool is_operator_name(std::string_view n) {
+  for (std::string_view o : {"sin", "cos", "tan", "exp", "log", "ln", "det", "tr", "trace", "rank", "arccos", "arcsin",
+                             "arctan", "atan2", "sgn", "min", "max", "dim", "ker", "span", "diag", "Adj"}) {
+    if (n == o) return true;
+  }
+  return false;
+}
+
+std::optional<double> space_em(std::string_view n) {
+  if (n == ",") return 3.0 / 18;
+  if (n == ":" || n == ">") return 4.0 / 18;
+  if (n == ";") return 5.0 / 18;
+  if (n == "!") return -3.0 / 18;
+  if (n == " ") return 1.0 / 3;
+  if (n == "quad") return 1.0;
+  if (n == "qquad") return 2.0;
+  return std::nullopt;
+}
+
+std::optional<char32_t> delimiter(std::string_view t) {
+  if (t == "(" || t == ")" || t == "[" || t == "]" || t == "|" || t == "/") return char32_t(t[0]);
+  if (t == ".") return char32_t(0);
+  if (t == "\\{" || t == "\\lbrace") return U'{';
+  if (t == "\\}" || t == "\\rbrace") return U'}';
+  if (t == "\\|" || t == "\\Vert") return U'‖';
+  if (t == "\\langle") return U'⟨';
+  if (t == "\\rangle") return U'⟩';
+  return std::nullopt;
+}
+
+}  // namespace geofig::typeset

@@ -1,0 +1,85 @@
+#include "typeset/typesetter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geofig::typeset {
+
+Typesetter::Typesetter() : fonts_(load_latin_modern()) {}
+
+std::variant<Typeset, TypesetError> Typesetter::typeset(const std::string& label, double size_pt, double dpi) const {
+  auto parsed = parse_label(label);
+  if (auto* e = std::get_if<ParseError>(&parsed)) return TypesetError{e->column, e->message};
+  const Node& root = std::get<Node>(parsed);
+  Layout layout(fonts_, size_pt * dpi / 72.0);
+  int column = 0;
+  if (char32_t missing = layout.missing_glyph(root, &column)) {
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "U+%04X", unsigned(missing));
+    return TypesetError{column, std::string("the fonts have no glyph for ") + hex};
+  }
+  Typeset out;
+  out.box = layout.lay_out(root);
+  out.bitmap = rasterize(out.box);
+  return out;
+}
+
+Bitmap rasterize(const Box& box) {
+  struct Piece {
+    GlyphBitmap bitmap;
+    int x0, y0;  // top-left, in a y-down frame whose origin is the pen start on the baseline
+  };
+  std::vector<Piece> pieces;
+  int min_x = 0, min_y = int(std::floor(-box.height)), max_x = int(std::ceil(box.width)), max_y = int(std::ceil(box.depth));
+  for (const PlacedGlyph& g : box.glyphs) {
+    // Integer pixel plus a sub-pixel shift of the outline, y down.
+    const double px = g.x, py = -g.y;
+    const int ix = int(std::floor(px)), iy = int(std::floor(py));
+    Piece p{g.font->render(g.glyph, g.size_px, px - ix, -(py - iy)), 0, 0};
+    p.x0 = ix + p.bitmap.left;
+    p.y0 = iy - p.bitmap.top;
+    min_x = std::min(min_x, p.x0);
+    min_y = std::min(min_y, p.y0);
+    max_x = std::max(max_x, p.x0 + p.bitmap.width);
+    max_y = std::max(max_y, p.y0 + p.bitmap.rows);
+    pieces.push_back(std::move(p));
+  }
+  for (const Rule& r : box.rules) {
+    min_x = std::min(min_x, int(std::floor(r.x)));
+    max_x = std::max(max_x, int(std::ceil(r.x + r.width)));
+    min_y = std::min(min_y, int(std::floor(-(r.y + r.height))));
+    max_y = std::max(max_y, int(std::ceil(-r.y)));
+  }
+  const int margin = 1;
+  Bitmap b;
+  b.width = max_x - min_x + 2 * margin;
+  b.height = max_y - min_y + 2 * margin;
+  b.origin_x = margin - min_x;
+  b.baseline = margin - min_y;
+  std::vector<float> acc(size_t(b.width) * size_t(b.height), 0.0f);
+  for (const Piece& p : pieces) {
+    for (int y = 0; y < p.bitmap.rows; ++y) {
+      for (int x = 0; x < p.bitmap.width; ++x) {
+        const int bx = p.x0 + x + b.origin_x, by = p.y0 + y + b.baseline;
+        acc[size_t(by) * size_t(b.width) + size_t(bx)] += p.bitmap.coverage[size_t(y) * size_t(p.bitmap.width) + size_t(x)] / 255.0f;
+      }
+    }
+  }
+  // Rules (fraction bars, radical overbars) with exact coverage at their edges.
+  for (const Rule& r : box.rules) {
+    const double x0 = r.x + b.origin_x, x1 = x0 + r.width;
+    const double y0 = b.baseline - (r.y + r.height), y1 = b.baseline - r.y;
+    for (int y = int(std::floor(y0)); y < int(std::ceil(y1)); ++y) {
+      const double cy = std::min(y1, y + 1.0) - std::max(y0, double(y));
+      for (int x = int(std::floor(x0)); x < int(std::ceil(x1)); ++x) {
+        const double cx = std::min(x1, x + 1.0) - std::max(x0, double(x));
+        acc[size_t(y) * size_t(b.width) + size_t(x)] += float(std::max(0.0, cx) * std::max(0.0, cy));
+      }
+    }
+  }
+  b.coverage.resize(acc.size());
+  for (size_t i = 0; i < acc.size(); ++i) b.coverage[i] = uint8_t(std::lround(std::min(1.0f, acc[i]) * 255.0f));
+  return b;
+}
+
+}  // namespace geofig::typeset

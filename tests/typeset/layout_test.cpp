@@ -1,0 +1,174 @@
+// Layout tests of the typesetter, with no GL: positions and sizes of the
+// glyphs of labels against the MATH table's constants and TeX's rules.
+#include <gtest/gtest.h>
+
+#include "typeset/typesetter.h"
+
+namespace geofig::typeset {
+namespace {
+
+const Typesetter& setter() {
+  static const Typesetter t;
+  return t;
+}
+
+constexpr double kPt = 10, kDpi = 72;  // 10 px to the em: font units / 100
+constexpr double kEm = kPt * kDpi / 72;
+
+Box lay(const std::string& s) {
+  auto r = setter().typeset(s, kPt, kDpi);
+  EXPECT_TRUE(std::holds_alternative<Typeset>(r)) << s;
+  return std::get<Typeset>(r).box;
+}
+
+TypesetError refuse(const std::string& s) {
+  auto r = setter().typeset(s, kPt, kDpi);
+  EXPECT_TRUE(std::holds_alternative<TypesetError>(r)) << s << " was accepted";
+  return std::holds_alternative<TypesetError>(r) ? std::get<TypesetError>(r) : TypesetError{};
+}
+
+uint32_t glyph(char32_t c) { return *setter().fonts().math->glyph(c); }
+
+TEST(Layout, MathConstantsAreTheFontsOwn) {
+  const MathConstants& k = setter().fonts().math->math()->constants();
+  EXPECT_EQ(k.script_percent_scale_down, 70);
+  EXPECT_EQ(k.script_script_percent_scale_down, 50);
+  EXPECT_EQ(k.subscript_shift_down, 247);
+  EXPECT_EQ(k.superscript_shift_up, 363);
+  EXPECT_EQ(k.axis_height, 250);
+  EXPECT_EQ(k.accent_base_height, 450);
+  EXPECT_EQ(k.fraction_rule_thickness, 40);
+}
+
+TEST(Layout, SubscriptIsShiftedDownAndScaled) {
+  const Box b = lay("b_1");
+  ASSERT_EQ(b.glyphs.size(), 2u);
+  EXPECT_EQ(b.glyphs[0].glyph, glyph(U'𝑏'));  // italic b
+  EXPECT_DOUBLE_EQ(b.glyphs[0].size_px, kEm);
+  EXPECT_EQ(b.glyphs[1].glyph, glyph(U'1'));  // upright digit
+  EXPECT_DOUBLE_EQ(b.glyphs[1].size_px, 0.7 * kEm);
+  EXPECT_NEAR(b.glyphs[1].y, -0.247 * kEm, 1e-12);  // SubscriptShiftDown
+  // The subscript starts at the base's advance (no italic correction under it).
+  EXPECT_NEAR(b.glyphs[1].x, setter().fonts().math->metrics(glyph(U'𝑏')).advance * kEm / 1000, 1e-12);
+}
+
+TEST(Layout, SuperscriptIsShiftedUpAfterTheItalicCorrection) {
+  const Box b = lay("f^2");
+  ASSERT_EQ(b.glyphs.size(), 2u);
+  EXPECT_NEAR(b.glyphs[1].y, 0.363 * kEm, 1e-12);  // SuperscriptShiftUp
+  const auto f = glyph(U'𝑓');
+  const double expected_x =
+      (setter().fonts().math->metrics(f).advance + setter().fonts().math->math()->italic_correction(f)) * kEm / 1000;
+  EXPECT_GT(setter().fonts().math->math()->italic_correction(f), 0);
+  EXPECT_NEAR(b.glyphs[1].x, expected_x, 1e-12);
+}
+
+TEST(Layout, NestedScriptsShrinkTo50Percent) {
+  const Box b = lay("x^{y^z}");
+  ASSERT_EQ(b.glyphs.size(), 3u);
+  EXPECT_DOUBLE_EQ(b.glyphs[1].size_px, 0.7 * kEm);
+  EXPECT_DOUBLE_EQ(b.glyphs[2].size_px, 0.5 * kEm);
+  EXPECT_GT(b.glyphs[2].y, b.glyphs[1].y);
+}
+
+TEST(Layout, VecArrowSitsOnTheAttachmentPoint) {
+  const Box b = lay("\\vec{x}");
+  ASSERT_EQ(b.glyphs.size(), 2u);
+  const auto* math = setter().fonts().math->math();
+  const double base_attach = *math->top_accent_attachment(glyph(U'𝑥')) * kEm / 1000;
+  const double arrow_attach = *math->top_accent_attachment(glyph(U'\u20D7')) * kEm / 1000;
+  EXPECT_NEAR(b.glyphs[1].x + arrow_attach, base_attach, 1e-12);
+  EXPECT_NEAR(b.glyphs[1].y, 0.0, 1e-12) << "x is no taller than the accent base height";
+  // A tall base lifts the arrow by what it stands above the accent base height.
+  const Box t = lay("\\vec{b}");
+  const double bh = setter().fonts().math->metrics(glyph(U'𝑏')).y_max;
+  EXPECT_NEAR(t.glyphs[1].y, (bh - 450) * kEm / 1000, 1e-12);
+}
+
+TEST(Layout, BinaryAndRelationSpacing) {
+  const Box ab = lay("a+b");
+  const auto* m = setter().fonts().math.get();
+  const double a_end = (m->metrics(glyph(U'𝑎')).advance + m->math()->italic_correction(glyph(U'𝑎'))) * kEm / 1000;
+  EXPECT_NEAR(ab.glyphs[1].x - a_end, 4.0 / 18 * kEm, 1e-12);  // medium space
+  const Box eq = lay("a=b");
+  EXPECT_NEAR(eq.glyphs[1].x - a_end, 5.0 / 18 * kEm, 1e-12);  // thick space
+  const Box neg = lay("-a");
+  EXPECT_NEAR(neg.glyphs[0].x, 0.0, 1e-12);
+  EXPECT_NEAR(neg.glyphs[1].x, m->metrics(glyph(U'−')).advance * kEm / 1000, 1e-12) << "a leading minus is ordinary";
+  const Box script = lay("x_{a+b}");  // no medium space in script style
+  const double a_script_end =
+      script.glyphs[1].x + (m->metrics(glyph(U'𝑎')).advance + m->math()->italic_correction(glyph(U'𝑎'))) * 0.7 * kEm / 1000;
+  EXPECT_NEAR(script.glyphs[2].x, a_script_end, 1e-12);
+}
+
+TEST(Layout, PrimesAreOneGlyphOnTheBaseline) {
+  const Box b = lay("P''");
+  ASSERT_EQ(b.glyphs.size(), 2u);
+  EXPECT_EQ(b.glyphs[1].glyph, glyph(U'″'));
+  EXPECT_DOUBLE_EQ(b.glyphs[1].size_px, kEm);
+  EXPECT_NEAR(b.glyphs[1].y, 0.0, 1e-12);
+  const Box v = lay("\\vec{b}'_1");  // prime and subscript together
+  ASSERT_EQ(v.glyphs.size(), 4u);
+  EXPECT_EQ(v.glyphs[2].glyph, glyph(U'′'));
+  EXPECT_LT(v.glyphs[3].y, 0.0);
+}
+
+TEST(Layout, AlphabetsAndGreek) {
+  EXPECT_EQ(lay("\\alpha").glyphs[0].glyph, glyph(U'𝛼'));  // italic lower-case Greek
+  EXPECT_EQ(lay("\\Gamma").glyphs[0].glyph, glyph(U'Γ'));   // upright capitals
+  EXPECT_EQ(lay("\\mathbb{R}").glyphs[0].glyph, glyph(U'ℝ'));
+  EXPECT_EQ(lay("\\mathbf{R}").glyphs[0].glyph, glyph(U'𝐑'));
+  EXPECT_EQ(lay("\\mathrm{d}").glyphs[0].glyph, glyph(U'd'));
+  EXPECT_EQ(lay("\\mathcal{L}").glyphs[0].glyph, glyph(U'ℒ'));
+  const Box t = lay("point $P$");
+  ASSERT_EQ(t.glyphs.size(), 6u);
+  EXPECT_EQ(t.glyphs[0].font, setter().fonts().text.get());  // text in Latin Modern Roman
+  EXPECT_EQ(t.glyphs[5].font, setter().fonts().math.get());
+}
+
+TEST(Layout, FractionIsCentredOnTheAxis) {
+  const Box f = lay("\\frac{1}{2}");
+  ASSERT_EQ(f.rules.size(), 1u);
+  EXPECT_NEAR(f.rules[0].y + f.rules[0].height / 2, 0.25 * kEm, 1e-12);  // AxisHeight
+  EXPECT_NEAR(f.rules[0].height, 0.04 * kEm, 1e-12);
+  EXPECT_GT(f.glyphs[0].y, 0.0);
+  EXPECT_LT(f.glyphs[1].y, 0.0);
+}
+
+TEST(Refusals, UnknownCommandNamesItsColumn) {
+  const auto e = refuse("\\vec{x} \\foo");
+  EXPECT_EQ(e.column, 9);
+  EXPECT_EQ(e.message, "unknown command \\foo");
+}
+
+TEST(Refusals, UnbalancedInput) {
+  EXPECT_EQ(refuse("\\vec{x").message, "unbalanced '{': no '}' closes it");
+  EXPECT_EQ(refuse("\\vec{x").column, 5);
+  EXPECT_EQ(refuse("x}").message, "unbalanced '}': no '{' opens it");
+  EXPECT_EQ(refuse("point $P").message, "unbalanced '$': math is not closed");
+  EXPECT_EQ(refuse("x^").message, "missing argument after ^");
+  EXPECT_EQ(refuse("x^a^b").message, "double superscript");
+  EXPECT_EQ(refuse("x_a_b").message, "double subscript");
+  EXPECT_EQ(refuse("\\left( x").message, "\\left without \\right");
+  EXPECT_EQ(refuse("x \\right)").message, "\\right without \\left");
+  EXPECT_EQ(refuse("\\left< x \\right>").message, "'<' after \\left is not a delimiter");
+  EXPECT_EQ(refuse("the $\\alpha$ and \\beta").message, "commands outside $…$ are not supported; put the math between dollars");
+}
+
+TEST(Rasterize, BitmapHoldsTheInkWithItsBaseline) {
+  auto r = setter().typeset("\\vec{b}_1", 12, 300);
+  ASSERT_TRUE(std::holds_alternative<Typeset>(r));
+  const Bitmap& b = std::get<Typeset>(r).bitmap;
+  EXPECT_GT(b.width, 20);
+  EXPECT_GT(b.height, 40);
+  EXPECT_GT(b.baseline, 0);
+  EXPECT_LT(b.baseline, b.height);
+  int ink = 0;
+  for (uint8_t c : b.coverage) ink += c > 128;
+  EXPECT_GT(ink, 100);
+  // No ink touches the border: the margin is kept.
+  for (int x = 0; x < b.width; ++x) EXPECT_EQ(b.coverage[size_t(x)], 0);
+}
+
+}  // namespace
+}  // namespace geofig::typeset
