@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "draw/tessellate.h"
-#include "draw/test_bitmap.h"
+#include "draw/typeset_label.h"
 
 namespace geofig::bench {
 
@@ -51,6 +51,7 @@ draw::DrawList w1_dual_basis() {
   const Vec3 dual[3] = {{1, -1, 1}, {0, 1, -1}, {0, 0, 1}};
   const draw::Rgba blue = *draw::parse_hex_color("#1f5fbf"), red = *draw::parse_hex_color("#d6402b");
   const char* names[6] = {"b_1", "b_2", "b_3", "b^*_1", "b^*_2", "b^*_3"};
+  const typeset::Typesetter typesetter;
   for (int i = 0; i < 3; ++i) {
     p.arrows.push_back(world_arrow(Vec3::Zero(), b[i], 0.018, 0.14, 0.045, blue));
     p.arrows.push_back(world_arrow(Vec3::Zero(), dual[i], 0.018, 0.14, 0.045, red));
@@ -70,7 +71,8 @@ draw::DrawList w1_dual_basis() {
     l.anchor = v + 0.12 * v.normalized();
     l.placement = draw::Anchor::center;
     l.offset_pt = 0;
-    l.bitmap = draw::test_label_bitmap(names[i], 56);  // the typesetter replaces this (issue 4)
+    // 14 pt at 300 dpi: a cap height of about 40 px, as W1 asks.
+    l.bitmap = std::get<draw::LabelBitmap>(draw::typeset_label(typesetter, names[i], 14, list.dpi));
     l.color = i < 3 ? blue : red;
     p.labels.push_back(l);
   }

@@ -10,6 +10,7 @@
 #include "draw/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "draw/tessellate.h"
+#include "draw/typeset_label.h"
 #include "golden_check.h"
 #include "render/renderer.h"
 
@@ -159,6 +160,22 @@ TEST(Passes, InkBehindATranslucentSurfaceIsDimmedNotHidden) {
   EXPECT_LT(front_dark, 20) << "the line in front is full ink";
   EXPECT_GT(behind_dark, 100) << "the line behind shows through, dimmed by the white wall";
   EXPECT_LT(behind_dark, 160) << "…but it is not hidden";
+}
+
+TEST(Labels, ClippedAtTheEdgeWarns) {
+  auto list = one_panel(200, 100);
+  draw::Label l;
+  l.text = "x";
+  l.anchor = Vec3(0, 0, 0);
+  l.placement = draw::Anchor::center;
+  l.bitmap = std::get<draw::LabelBitmap>(draw::typeset_label(typeset::Typesetter(), "\\vec{x}", 12, list.dpi));
+  list.panels[0].labels.push_back(l);
+  Renderer r(Backend::osmesa);
+  EXPECT_TRUE(r.render(list).warnings.empty()) << "a label in the middle fits";
+  list.panels[0].labels[0].anchor = Vec3(0, 0, 2.0);  // near the top edge
+  const auto w = r.render(list).warnings;
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("clipped"), std::string::npos) << w[0];
 }
 
 TEST(Png, SameListSameBytesWithPhys) {
