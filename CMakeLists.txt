@@ -28,6 +28,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Modules, one way (DESIGN.md): geometry <- scene <- draw <- render <- cli.
 add_subdirectory(src/geometry)
 add_subdirectory(src/typeset)
+add_subdirectory(src/scene)
 add_subdirectory(src/draw)
 add_subdirectory(src/render)
 add_subdirectory(src/golden)

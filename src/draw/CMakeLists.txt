@@ -9,8 +9,11 @@ add_library(geofig_draw STATIC
   primitive_sheet.cpp
   typeset_label.cpp
   label_sheet.cpp
+  mesh_file.cpp
+  figure_drawlist.cpp
 )
 add_library(geofig::draw ALIAS geofig_draw)
 target_include_directories(geofig_draw PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::typeset)
+find_package(assimp REQUIRED)
+target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::typeset geofig::scene PRIVATE assimp::assimp)
 geofig_warnings(geofig_draw)

@@ -68,6 +68,33 @@ Mesh sphere(const Vec3& center, double radius, int segments) {
   return m;
 }
 
+Mesh hemisphere(const Vec3& center, double radius, const Vec3& side_in, int segments) {
+  Mesh m;
+  const Vec3 side = side_in.normalized();
+  Vec3 e1, e2;
+  frame_around(side, e1, e2);
+  const int rings = std::max(3, segments / 4);
+  for (int i = 0; i <= rings; ++i) {
+    const double phi = 0.5 * kPi * i / rings;  // from the pole to the rim
+    for (int j = 0; j <= segments; ++j) {
+      const double th = 2 * kPi * j / segments;
+      const Vec3 n = std::sin(phi) * (std::cos(th) * e1 + std::sin(th) * e2) + std::cos(phi) * side;
+      m.positions.push_back(center + radius * n);
+      m.normals.push_back(n);
+    }
+  }
+  const uint32_t row = uint32_t(segments + 1);
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < segments; ++j) {
+      const uint32_t a = uint32_t(i) * row + uint32_t(j), b = a + row;
+      if (i != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});
+      m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
+    }
+  }
+  m.convex = true;
+  return m;
+}
+
 Mesh cylinder_band(const Vec3& center, const Vec3& axis_in, double radius, double z0, double z1, int segments) {
   Mesh m;
   const Vec3 axis = axis_in.normalized();

@@ -15,6 +15,8 @@ int segments_for_radius(double radius_px);
 
 // Geometry only; callers set colour and shading on the returned mesh.
 Mesh sphere(const Vec3& center, double radius, int segments);
+// The half of a sphere on the side of `side` (a unit vector), open at its rim.
+Mesh hemisphere(const Vec3& center, double radius, const Vec3& side, int segments);
 Mesh cylinder(const Vec3& base, const Vec3& top, double radius, int segments, bool capped = true);
 Mesh cone(const Vec3& base, const Vec3& tip, double radius, int segments, bool capped = true);
 Mesh disc(const Vec3& center, const Vec3& normal, double radius, int segments);

@@ -1,0 +1,71 @@
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "cli/commands.h"
+#include "scene/loader.h"
+
+namespace geofig::cli {
+
+namespace {
+
+std::string number(double v) {
+  if (std::abs(v) < 1e-15) v = 0;
+  char b[32];
+  std::snprintf(b, sizeof b, "%.12g", v);
+  return b;
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+std::string json(const scene::Value& v) {
+  if (auto* d = std::get_if<double>(&v)) return number(*d);
+  if (auto* x = std::get_if<scene::Vec3>(&v)) return "[" + number(x->x()) + ", " + number(x->y()) + ", " + number(x->z()) + "]";
+  if (auto* m = std::get_if<scene::Mat3>(&v)) {
+    std::string s = "[";
+    for (int i = 0; i < 3; ++i) {
+      s += i ? ", [" : "[";
+      for (int j = 0; j < 3; ++j) s += (j ? ", " : "") + number((*m)(i, j));
+      s += "]";
+    }
+    return s + "]";
+  }
+  return json_string(std::get<std::string>(v));
+}
+
+}  // namespace
+
+int inspect_command(const Args& args) {
+  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h") {
+    std::fputs("usage: geofig inspect FILE\n\nPrints every named object of the scene as JSON: bases, dual bases,\n"
+               "rotations (matrix, axis and angle, Euler vector, quaternion), motions, axes of motion…\n",
+               args.size() == 1 ? stdout : stderr);
+    return args.size() == 1 ? 0 : 1;
+  }
+  try {
+    const scene::Figure f = scene::load_scene(args[0]);
+    std::string out = "{\n  \"file\": " + json_string(args[0]) + ",\n  \"objects\": {";
+    bool first = true;
+    for (const auto& [name, rec] : f.objects) {
+      out += std::string(first ? "" : ",") + "\n    " + json_string(name) + ": {\"kind\": " + json_string(rec.kind);
+      for (const auto& [k, v] : rec.fields) out += ", " + json_string(k) + ": " + json(v);
+      out += "}";
+      first = false;
+    }
+    out += "\n  }\n}\n";
+    std::fputs(out.c_str(), stdout);
+    return 0;
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "%s\n", e.formatted().c_str());
+    return 1;
+  }
+}
+
+}  // namespace geofig::cli

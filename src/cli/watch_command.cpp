@@ -1,0 +1,97 @@
+#include <sys/inotify.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <set>
+
+#include "cli/commands.h"
+#include "cli/scene_render.h"
+
+namespace geofig::cli {
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: geofig watch FILE [-o DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
+    "\n"
+    "Renders the scene, then again whenever it or a file it loads (a mesh, a CSV) is saved, printing\n"
+    "diagnostics without exiting. Stop it with Ctrl-C.\n";
+
+volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: the only way to leave the loop
+
+}  // namespace
+
+int watch_command(const Args& args) {
+  RenderOptions o;
+  std::vector<std::string> inputs;
+  if (!parse_render_options(args, o, inputs, kHelp)) return 1;
+  if (inputs.size() != 1) {
+    std::fputs(kHelp, stderr);
+    return 1;
+  }
+  const std::filesystem::path scene(inputs[0]);
+  if (!std::filesystem::is_regular_file(scene)) {
+    std::fprintf(stderr, "%s: error: no such scene file\n", scene.string().c_str());
+    return 1;
+  }
+  std::signal(SIGINT, [](int) { g_stop = 1; });
+  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  try {
+    std::filesystem::create_directories(o.out_dir);
+    const typeset::Typesetter typesetter;
+    render::Renderer renderer(o.backend);
+    const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+    if (fd < 0) throw std::runtime_error("inotify is not available");
+    for (;;) {
+      std::vector<std::string> loaded;
+      {
+        render::FrameWriter writer;
+        render_scene(scene, o, renderer, typesetter, writer, &loaded);
+        writer.finish();
+      }
+      std::fflush(stdout);
+      // Editors save by writing in place or by renaming a new file over the
+      // old one, so watch the folders and match the names.
+      std::set<std::string> names{std::filesystem::absolute(scene).lexically_normal().string()};
+      for (const auto& f : loaded) names.insert(std::filesystem::absolute(f).lexically_normal().string());
+      std::set<std::string> dirs;
+      for (const auto& n : names) dirs.insert(std::filesystem::path(n).parent_path().string());
+      std::vector<int> watches;
+      std::vector<std::string> watch_dirs;
+      for (const auto& d : dirs) {
+        watches.push_back(inotify_add_watch(fd, d.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE));
+        watch_dirs.push_back(d);
+      }
+      bool changed = false;
+      while (!changed && !g_stop) {
+        alignas(inotify_event) char buf[4096];
+        const ssize_t n = read(fd, buf, sizeof buf);
+        if (n <= 0) {
+          usleep(100'000);
+          continue;
+        }
+        for (ssize_t i = 0; i < n;) {
+          const auto* ev = reinterpret_cast<const inotify_event*>(buf + i);
+          for (size_t w = 0; w < watches.size(); ++w) {
+            if (watches[w] == ev->wd && ev->len &&
+                names.count((std::filesystem::path(watch_dirs[w]) / ev->name).lexically_normal().string())) {
+              changed = true;
+            }
+          }
+          i += ssize_t(sizeof(inotify_event) + ev->len);
+        }
+      }
+      for (int w : watches) inotify_rm_watch(fd, w);
+      if (g_stop) break;
+      usleep(50'000);  // let the editor finish writing
+    }
+    close(fd);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "geofig: error: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace geofig::cli

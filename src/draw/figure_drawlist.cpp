@@ -1,0 +1,210 @@
+#include "draw/figure_drawlist.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "draw/mesh_file.h"
+#include "draw/tessellate.h"
+#include "draw/typeset_label.h"
+
+namespace geofig::draw {
+
+namespace {
+
+Rgba rgba(const scene::Color& c) { return Rgba{c.r, c.g, c.b, c.a}; }
+
+HiddenStyle hidden(scene::Hidden h) {
+  switch (h) {
+    case scene::Hidden::hide: return HiddenStyle::hide;
+    case scene::Hidden::dashed: return HiddenStyle::dashed;
+    case scene::Hidden::faded: return HiddenStyle::faded;
+    case scene::Hidden::on_top: return HiddenStyle::on_top;
+  }
+  return HiddenStyle::dashed;
+}
+
+Anchor anchor(scene::Placement p) {
+  switch (p) {
+    case scene::Placement::automatic: return Anchor::above_right;
+    case scene::Placement::center: return Anchor::center;
+    case scene::Placement::above: return Anchor::above;
+    case scene::Placement::below: return Anchor::below;
+    case scene::Placement::left: return Anchor::left;
+    case scene::Placement::right: return Anchor::right;
+    case scene::Placement::above_left: return Anchor::above_left;
+    case scene::Placement::above_right: return Anchor::above_right;
+    case scene::Placement::below_left: return Anchor::below_left;
+    case scene::Placement::below_right: return Anchor::below_right;
+  }
+  return Anchor::above_right;
+}
+
+class Builder {
+ public:
+  Builder(const scene::Figure& f, const typeset::Typesetter& t) : f_(f), t_(t) {}
+
+  Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
+    auto r = typeset_label(t_, spec.text, f_.style.label_pt, f_.dpi);
+    if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
+      scene::Position p = spec.at;
+      if (p.line > 0) p.column += e->column - 1;
+      throw scene::SceneError(p, "label '" + spec.text + "': " + e->message);
+    }
+    Label l;
+    l.text = spec.text;
+    l.anchor = at;
+    l.placement = anchor(spec.placement);
+    l.offset_pt = spec.placement == scene::Placement::center ? 0.0f : 2.5f;
+    l.bitmap = std::get<LabelBitmap>(std::move(r));
+    l.color = Rgba{color.r, color.g, color.b, 1};
+    l.halo_pt = float(f_.style.halo_pt);
+    l.object_id = ++id_;
+    return l;
+  }
+
+  Panel panel(const scene::PanelSpec& s, const Viewport& vp) const {
+    Panel p;
+    p.viewport = vp;
+    const scene::CameraSpec& c = s.camera;
+    p.camera.projection = c.projection == scene::ProjectionKind::perspective ? Projection::perspective : Projection::orthographic;
+    p.camera.eye = c.eye;
+    p.camera.target = c.target;
+    p.camera.up = c.up;
+    p.camera.fov_y_deg = c.fov_deg;
+    p.camera.ortho_height = c.height;
+    const ViewTransform vt = make_view_transform(p.camera, vp, 0.1, 1000);
+    auto segments = [&](const Vec3& center, double radius) {
+      return segments_for_radius(radius * vt.pixels_per_unit_at(p.camera, center));
+    };
+    for (const auto& m : s.surfaces) {
+      Mesh mesh;
+      switch (m.shape) {
+        case scene::Shape::parallelogram: mesh = parallelogram(m.origin, m.u, m.v); break;
+        case scene::Shape::sphere:
+          mesh = m.axis.norm() > 0.5 ? hemisphere(m.center, m.radius, m.axis, segments(m.center, m.radius))
+                                     : sphere(m.center, m.radius, segments(m.center, m.radius));
+          break;
+        case scene::Shape::disc: mesh = disc(m.center, m.axis, m.radius, segments(m.center, m.radius)); break;
+        case scene::Shape::cylinder_band:
+          mesh = cylinder_band(m.center, m.axis, m.radius, m.z0, m.z1, segments(m.center, m.radius));
+          break;
+        case scene::Shape::cone_surface:
+          // apex at the centre, opening along the axis to `radius` at height z1
+          mesh = cone(m.center + m.z1 * m.axis.normalized(), m.center, m.radius, segments(m.center, m.radius), false);
+          break;
+      }
+      mesh.color = rgba(m.color);
+      mesh.shading = m.lit ? Shading::lit : Shading::unlit;
+      mesh.outline = m.outline;
+      mesh.outline_hidden = hidden(m.outline_hidden);
+      mesh.outline_color = Rgba{0.25f, 0.25f, 0.25f, 1};
+      mesh.outline_width_pt = 0.5f;
+      mesh.object_id = ++id_;
+      p.meshes.push_back(std::move(mesh));
+    }
+    for (const auto& m : s.meshes) {
+      Mesh mesh;
+      try {
+        mesh = load_mesh_file(m.file);
+      } catch (const std::runtime_error& e) {
+        throw scene::SceneError(m.at, e.what());
+      }
+      for (auto& q : mesh.positions) q = m.R * (m.scale * q) + m.t;
+      for (auto& n : mesh.normals) n = m.R * n;
+      mesh.color = rgba(m.color);
+      mesh.outline = m.outline;
+      mesh.outline_width_pt = 0.5f;
+      mesh.object_id = ++id_;
+      p.meshes.push_back(std::move(mesh));
+    }
+    for (const auto& l : s.lines) {
+      Polyline pl;
+      pl.points = l.points;
+      pl.closed = l.closed;
+      pl.width_pt = l.width_pt;
+      pl.color = rgba(l.color);
+      pl.dash = l.dash;
+      pl.hidden = hidden(l.hidden);
+      pl.object_id = ++id_;
+      p.polylines.push_back(pl);
+      if (l.label && !l.points.empty()) {
+        const Vec3 mid = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
+        p.labels.push_back(label(*l.label, mid, l.color));
+      }
+    }
+    // A label at an arrow's tip goes beyond it, on the side the arrow points to on screen.
+    auto beyond = [&](const Vec3& from, const Vec3& to) {
+      const Vec3 a = vt.world_to_pixel(from), b = vt.world_to_pixel(to);
+      const double dx = b.x() - a.x(), dy = b.y() - a.y();
+      if (std::hypot(dx, dy) < 1e-6) return Anchor::above_right;
+      const double angle = std::atan2(-dy, dx);  // screen y is down
+      const int sector = int(std::lround(angle / (3.14159265358979 / 4))) & 7;
+      const Anchor by_sector[8] = {Anchor::right, Anchor::above_right, Anchor::above, Anchor::above_left,
+                                   Anchor::left, Anchor::below_left, Anchor::below, Anchor::below_right};
+      return by_sector[sector];
+    };
+    for (const auto& a : s.arrows) {
+      Arrow ar;
+      ar.from = a.from;
+      ar.to = a.to;
+      ar.head = a.cone ? ArrowHead::cone : ArrowHead::flat;
+      ar.shaft_width_pt = a.cone ? 2.6f * a.width_pt : a.width_pt;
+      ar.head_length_pt = float(f_.style.head_length_pt) * (a.cone ? 1.3f : 1.0f);
+      ar.head_width_pt = float(f_.style.head_width_pt) * (a.cone ? 1.4f : 1.0f);
+      ar.color = rgba(a.color);
+      ar.hidden = hidden(a.hidden);
+      ar.object_id = ++id_;
+      p.arrows.push_back(ar);
+      if (a.label) {
+        Label l = label(*a.label, a.to, a.color);
+        if (a.label->placement == scene::Placement::automatic) {
+          l.placement = beyond(a.from, a.to);
+          l.offset_pt = 3.5f;
+        }
+        p.labels.push_back(std::move(l));
+      }
+    }
+    for (const auto& q : s.points) {
+      Point pt;
+      pt.position = q.at;
+      pt.radius_pt = q.radius_pt;
+      pt.color = rgba(q.color);
+      pt.hollow = q.hollow;
+      pt.hidden = hidden(q.hidden);
+      pt.object_id = ++id_;
+      p.points.push_back(pt);
+      if (q.label) p.labels.push_back(label(*q.label, q.at, q.color));
+    }
+    for (const auto& t : s.texts) p.labels.push_back(label(t.label, t.at, t.color));
+    if (!s.tag.empty()) {
+      scene::LabelSpec tag;
+      tag.text = s.tag;
+      tag.placement = scene::Placement::below_right;
+      Label l = label(tag, Vec3(vp.x + 12, vp.y + 10, 0), scene::Color{0, 0, 0, 1});
+      l.in_pixels = true;
+      l.offset_pt = 0;
+      p.labels.push_back(l);
+    }
+    return p;
+  }
+
+ private:
+  const scene::Figure& f_;
+  const typeset::Typesetter& t_;
+  mutable int id_ = 0;
+};
+
+}  // namespace
+
+DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t) {
+  DrawList list;
+  list.width_px = f.width_px;
+  list.height_px = f.height_px;
+  list.dpi = f.dpi;
+  const auto vps = side_by_side(f.width_px, f.height_px, int(f.panels.size()));
+  Builder b(f, t);
+  for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
+  return list;
+}
+
+}  // namespace geofig::draw

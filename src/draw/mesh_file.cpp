@@ -1,0 +1,47 @@
+#include "draw/mesh_file.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <stdexcept>
+
+namespace geofig::draw {
+
+Mesh load_mesh_file(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) {
+    throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
+  }
+  Mesh out;
+  size_t triangles = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* m = scene->mMeshes[i];
+    if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    triangles += m->mNumFaces;
+    if (triangles > kMaxMeshTriangles) {
+      throw std::runtime_error("mesh " + path + " has more than " + std::to_string(kMaxMeshTriangles) + " triangles");
+    }
+    const uint32_t base = uint32_t(out.positions.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const aiVector3D& p = m->mVertices[v];
+      out.positions.emplace_back(p.x, p.y, p.z);
+      const aiVector3D n = m->mNormals ? m->mNormals[v] : aiVector3D(0, 0, 1);
+      out.normals.emplace_back(n.x, n.y, n.z);
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      if (m->mFaces[f].mNumIndices != 3) continue;
+      for (int k = 0; k < 3; ++k) out.indices.push_back(base + m->mFaces[f].mIndices[k]);
+    }
+  }
+  if (out.indices.empty()) throw std::runtime_error("mesh " + path + " has no triangles");
+  for (const auto& p : out.positions) {
+    if (!p.allFinite()) throw std::runtime_error("mesh " + path + " has a NaN or infinite vertex");
+  }
+  return out;
+}
+
+}  // namespace geofig::draw

@@ -1,0 +1,264 @@
+#include "scene/expression.h"
+
+#include <cctype>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace geofig::scene {
+
+namespace {
+
+class Evaluator {
+ public:
+  Evaluator(const std::string& s, const Environment& env, const Position& at) : s_(s), env_(env), at_(at) {}
+
+  Value run() {
+    Value v = expression();
+    skip();
+    if (i_ < s_.size()) fail("unexpected '" + std::string(1, s_[i_]) + "'");
+    return v;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message, size_t where) const {
+    Position p = at_;
+    if (p.line > 0) p.column += int(where);
+    throw SceneError(p, message + (s_.size() > 1 ? " in '" + s_ + "'" : ""));
+  }
+  [[noreturn]] void fail(const std::string& message) const { fail(message, i_); }
+
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool eat(char c) {
+    skip();
+    if (i_ < s_.size() && s_[i_] == c) {
+      ++i_;
+      return true;
+    }
+    return false;
+  }
+  void expect(char c) {
+    if (!eat(c)) fail(std::string("expected '") + c + "'");
+  }
+
+  double number_of(const Value& v, size_t where) const {
+    if (auto* d = std::get_if<double>(&v)) return *d;
+    fail(std::string("expected a number, found ") + type_name(v), where);
+  }
+
+  Value expression() {
+    Value v = term();
+    for (;;) {
+      const size_t at = (skip(), i_);
+      if (eat('+')) v = add(v, term(), +1, at);
+      else if (eat('-')) v = add(v, term(), -1, at);
+      else return v;
+    }
+  }
+
+  Value add(const Value& a, const Value& b, double sign, size_t at) const {
+    if (a.index() != b.index() || a.index() > 2) {
+      fail(std::string("cannot add ") + type_name(b) + " to " + type_name(a), at);
+    }
+    if (auto* x = std::get_if<double>(&a)) return *x + sign * std::get<double>(b);
+    if (auto* x = std::get_if<Vec3>(&a)) return Vec3(*x + sign * std::get<Vec3>(b));
+    return Mat3(std::get<Mat3>(a) + sign * std::get<Mat3>(b));
+  }
+
+  Value term() {
+    Value v = unary();
+    for (;;) {
+      const size_t at = (skip(), i_);
+      if (eat('*')) v = multiply(v, unary(), at);
+      else if (eat('/')) {
+        const Value d = unary();
+        const double den = number_of(d, at);
+        if (den == 0.0) fail("division by zero", at);
+        if (auto* x = std::get_if<double>(&v)) v = *x / den;
+        else if (auto* u = std::get_if<Vec3>(&v)) v = Vec3(*u / den);
+        else if (auto* m = std::get_if<Mat3>(&v)) v = Mat3(*m / den);
+        else fail("cannot divide a word", at);
+      } else {
+        return v;
+      }
+    }
+  }
+
+  Value multiply(const Value& a, const Value& b, size_t at) const {
+    const double* x = std::get_if<double>(&a);
+    const double* y = std::get_if<double>(&b);
+    if (x && y) return *x * *y;
+    if (x && std::holds_alternative<Vec3>(b)) return Vec3(*x * std::get<Vec3>(b));
+    if (y && std::holds_alternative<Vec3>(a)) return Vec3(*y * std::get<Vec3>(a));
+    if (x && std::holds_alternative<Mat3>(b)) return Mat3(*x * std::get<Mat3>(b));
+    if (y && std::holds_alternative<Mat3>(a)) return Mat3(*y * std::get<Mat3>(a));
+    if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Vec3>(b)) return Vec3(std::get<Mat3>(a) * std::get<Vec3>(b));
+    if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Mat3>(b)) return Mat3(std::get<Mat3>(a) * std::get<Mat3>(b));
+    fail(std::string("cannot multiply ") + type_name(a) + " by " + type_name(b) + " (use dot or cross for vectors)", at);
+  }
+
+  Value unary() {
+    const size_t at = (skip(), i_);
+    if (eat('-')) {
+      const Value v = unary();
+      return multiply(-1.0, v, at);
+    }
+    if (eat('+')) return unary();
+    return power();
+  }
+
+  Value power() {
+    Value base = postfix();
+    const size_t at = (skip(), i_);
+    if (eat('^')) {
+      const Value e = unary();
+      return std::pow(number_of(base, at), number_of(e, at));
+    }
+    return base;
+  }
+
+  std::string identifier() {
+    skip();
+    const size_t start = i_;
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_' || s_[i_] == '\'')) ++i_;
+    return s_.substr(start, i_ - start);
+  }
+
+  Value postfix() {
+    Value v = primary();
+    // a unit: `30 deg`
+    skip();
+    if (s_.compare(i_, 3, "deg") == 0 && (i_ + 3 == s_.size() || !std::isalnum(static_cast<unsigned char>(s_[i_ + 3])))) {
+      const size_t at = i_;
+      i_ += 3;
+      return number_of(v, at) * std::numbers::pi / 180.0;
+    }
+    return v;
+  }
+
+  Value primary() {
+    skip();
+    const size_t at = i_;
+    if (i_ >= s_.size()) fail("expected a value");
+    const char c = s_[i_];
+    if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      char* end = nullptr;
+      const double d = std::strtod(s_.c_str() + i_, &end);
+      if (end == s_.c_str() + i_) fail("not a number");
+      i_ = size_t(end - s_.c_str());
+      if (!std::isfinite(d)) fail("the number is not finite", at);
+      return d;
+    }
+    if (eat('(')) {
+      Value v = expression();
+      expect(')');
+      return v;
+    }
+    if (eat('[')) {
+      std::vector<double> xs;
+      do {
+        const size_t el = (skip(), i_);
+        xs.push_back(number_of(expression(), el));
+      } while (eat(','));
+      expect(']');
+      if (xs.size() == 2) xs.push_back(0.0);  // a 2D figure's vectors lie in z = 0
+      if (xs.size() != 3) fail("a vector has 2 or 3 coordinates, this one has " + std::to_string(xs.size()), at);
+      return Vec3(xs[0], xs[1], xs[2]);
+    }
+    if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+      const std::string name = identifier();
+      if (eat('(')) return call(name, at);
+      return path(name, at);
+    }
+    fail("unexpected '" + std::string(1, c) + "'");
+  }
+
+  Value path(const std::string& name, size_t at) {
+    if (name == "pi") return std::numbers::pi;
+    if (name == "origin") return Vec3(Vec3::Zero());
+    if (name == "ex") return Vec3(Vec3::UnitX());
+    if (name == "ey") return Vec3(Vec3::UnitY());
+    if (name == "ez") return Vec3(Vec3::UnitZ());
+    if (auto p = env_.params.find(name); p != env_.params.end()) return p->second;
+    auto o = env_.objects.find(name);
+    if (o == env_.objects.end()) {
+      std::vector<std::string> known{"pi", "origin", "ex", "ey", "ez"};
+      for (const auto& [k, v] : env_.params) known.push_back(k);
+      for (const auto& [k, v] : env_.objects) known.push_back(k);
+      const std::string guess = closest(name, known);
+      fail("'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
+    }
+    const Record& r = o->second;
+    if (eat('.')) {
+      const size_t fat = i_;
+      const std::string field = identifier();
+      if (const Value* v = r.field(field)) return *v;
+      std::vector<std::string> names;
+      for (const auto& [k, v] : r.fields) names.push_back(k);
+      const std::string guess = closest(field, names);
+      fail(name + " (" + r.kind + ") has no field '" + field + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), fat);
+    }
+    if (r.main.empty()) fail("'" + name + "' is " + r.kind + "; name one of its fields, e.g. " + name + "." + r.fields.front().first, at);
+    return *r.field(r.main);
+  }
+
+  Value call(const std::string& f, size_t at) {
+    std::vector<Value> args;
+    if (!eat(')')) {
+      do args.push_back(expression());
+      while (eat(','));
+      expect(')');
+    }
+    auto num = [&](size_t k) { return number_of(args[k], at); };
+    auto vec = [&](size_t k) -> Vec3 {
+      if (auto* v = std::get_if<Vec3>(&args[k])) return *v;
+      fail(f + " needs a vector, found " + type_name(args[k]), at);
+    };
+    auto arity = [&](size_t n) {
+      if (args.size() != n) fail(f + " takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s"), at);
+    };
+    static const std::map<std::string, double (*)(double)> unary = {
+        {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
+        {"tan", [](double x) { return std::tan(x); }},   {"asin", [](double x) { return std::asin(x); }},
+        {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
+        {"sqrt", [](double x) { return std::sqrt(x); }}, {"abs", [](double x) { return std::abs(x); }},
+        {"exp", [](double x) { return std::exp(x); }},   {"log", [](double x) { return std::log(x); }},
+    };
+    if (auto u = unary.find(f); u != unary.end()) {
+      arity(1);
+      const double r = u->second(num(0));
+      if (!std::isfinite(r)) fail(f + " of " + std::to_string(num(0)) + " is not a finite number", at);
+      return r;
+    }
+    if (f == "atan2") { arity(2); return std::atan2(num(0), num(1)); }
+    if (f == "min") { arity(2); return std::min(num(0), num(1)); }
+    if (f == "max") { arity(2); return std::max(num(0), num(1)); }
+    if (f == "dot") { arity(2); return vec(0).dot(vec(1)); }
+    if (f == "cross") { arity(2); return Vec3(vec(0).cross(vec(1))); }
+    if (f == "norm") { arity(1); return vec(0).norm(); }
+    if (f == "normalize") {
+      arity(1);
+      if (vec(0).norm() < 1e-12) fail("normalize of the zero vector", at);
+      return Vec3(vec(0).normalized());
+    }
+    std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
+                                   "min", "max", "dot", "cross", "norm", "normalize"};
+    const std::string guess = closest(f, known);
+    fail("unknown function '" + f + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
+  }
+
+  const std::string& s_;
+  const Environment& env_;
+  const Position& at_;
+  size_t i_ = 0;
+};
+
+}  // namespace
+
+Value evaluate(const std::string& text, const Environment& env, const Position& at) {
+  return Evaluator(text, env, at).run();
+}
+
+}  // namespace geofig::scene

@@ -1,0 +1,123 @@
+// An evaluated scene: what the figure shows, as marks with every number
+// computed (by the geometry core where the notes define the construction).
+// The draw module turns this into a DrawList; it knows no YAML.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/diagnostic.h"
+#include "scene/value.h"
+
+namespace geofig::scene {
+
+struct Color {
+  float r = 0, g = 0, b = 0, a = 1;
+};
+
+enum class Hidden { hide, dashed, faded, on_top };
+// `automatic`: beyond the end of the arrow (or above-right of a point), chosen on screen.
+enum class Placement { automatic, center, above, below, left, right, above_left, above_right, below_left, below_right };
+
+struct LabelSpec {
+  std::string text;  // TeX, set by the typesetter
+  Placement placement = Placement::automatic;
+  Position at;       // where the label's string stands in the file, for its errors
+};
+
+struct ArrowMark {
+  Vec3 from = Vec3::Zero(), to = Vec3::UnitX();
+  Color color;
+  bool cone = false;          // shaded 3D head instead of flat line art
+  float width_pt = 1.0f;
+  Hidden hidden = Hidden::dashed;
+  std::optional<LabelSpec> label;  // at the tip
+};
+
+struct PointMark {
+  Vec3 at = Vec3::Zero();
+  Color color;
+  float radius_pt = 2.2f;
+  bool hollow = false;
+  Hidden hidden = Hidden::faded;
+  std::optional<LabelSpec> label;
+};
+
+struct LineMark {
+  std::vector<Vec3> points;
+  bool closed = false;
+  Color color;
+  float width_pt = 0.8f;
+  std::vector<float> dash;  // points; empty = solid
+  Hidden hidden = Hidden::dashed;
+  std::optional<LabelSpec> label;  // at the middle point
+};
+
+enum class Shape { parallelogram, sphere, disc, cylinder_band, cone_surface };
+
+struct SurfaceMark {
+  Shape shape = Shape::parallelogram;
+  Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY();  // parallelogram: corner and sides
+  Vec3 center = Vec3::Zero(), axis = Vec3::UnitZ();  // centre; disc normal, band axis, hemisphere side (0: whole)
+  double radius = 1, z0 = 0, z1 = 1;
+  Color color;
+  bool lit = true, outline = false;
+  Hidden outline_hidden = Hidden::hide;
+};
+
+struct MeshMark {
+  std::string file;            // resolved path
+  Position at;
+  Mat3 R = Mat3::Identity();   // world_T_body: x_world = R (scale x) + t
+  Vec3 t = Vec3::Zero();
+  double scale = 1;
+  Color color;
+  bool outline = true;
+};
+
+struct TextMark {
+  Vec3 at = Vec3::Zero();
+  LabelSpec label;
+  Color color;
+};
+
+enum class ProjectionKind { perspective, orthographic };
+
+struct CameraSpec {
+  ProjectionKind projection = ProjectionKind::perspective;
+  Vec3 eye{4.5, -6, 3.2}, target{0, 0, 0}, up{0, 0, 1};
+  double fov_deg = 28;
+  double height = 4;  // orthographic view height
+};
+
+struct PanelSpec {
+  CameraSpec camera;
+  std::string tag;  // "(a)"…; empty: none
+  std::vector<ArrowMark> arrows;
+  std::vector<PointMark> points;
+  std::vector<LineMark> lines;
+  std::vector<SurfaceMark> surfaces;
+  std::vector<MeshMark> meshes;
+  std::vector<TextMark> texts;
+};
+
+struct StyleSpec {
+  double label_pt = 11;      // the em of labels
+  double halo_pt = 1.6;
+  double stroke_pt = 0.8;
+  double arrow_pt = 1.1;     // shaft width of flat arrows
+  double head_length_pt = 7.5, head_width_pt = 4.8;
+};
+
+struct Figure {
+  std::string file;                 // the scene file
+  int width_px = 1600, height_px = 1200;
+  double dpi = 300;
+  StyleSpec style;
+  std::vector<PanelSpec> panels;
+  std::vector<std::pair<std::string, Record>> objects;  // named objects, in definition order (inspect)
+  std::vector<std::string> loaded_files;                // meshes, CSV files: what `watch` watches
+};
+
+}  // namespace geofig::scene

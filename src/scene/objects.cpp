@@ -1,0 +1,268 @@
+#include "scene/objects.h"
+
+#include <cmath>
+
+#include "geometry/affine_space.h"
+#include "geometry/angle_axis.h"
+#include "geometry/axis_of_motion.h"
+#include "geometry/dual_basis.h"
+#include "geometry/euler_vector.h"
+#include "geometry/independence.h"
+#include "geometry/motion.h"
+#include "geometry/quaternion.h"
+#include "geometry/rotation.h"
+
+namespace geofig::scene {
+
+namespace g = geofig::geometry;
+
+const std::vector<std::string>& object_kinds() {
+  static const std::vector<std::string> k = {"number", "point", "vector", "basis", "dual_of", "frame", "rotation",
+                                             "motion", "axis_of_motion", "moved", "coordinates", "rodrigues",
+                                             "solution_space"};
+  return k;
+}
+
+namespace {
+
+// A name that must refer to an object of one kind.
+const Record& object_of(const Reader& r, const YAML::Node& n, const char* kind) {
+  const std::string name = r.word(n);
+  auto it = r.env().objects.find(name);
+  if (it == r.env().objects.end()) {
+    std::vector<std::string> known;
+    for (const auto& [k, v] : r.env().objects) known.push_back(k);
+    const std::string guess = closest(name, known);
+    r.fail(n, "'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+  }
+  if (it->second.kind != kind && !(std::string(kind) == "basis" && it->second.kind == "dual basis")) {
+    r.fail(n, "'" + name + "' is " + it->second.kind + ", not " + kind);
+  }
+  return it->second;
+}
+
+g::BasisMatrix basis_matrix(const Record& b) {
+  const int n = b.field("b3") ? 3 : 2;
+  g::MatX m(3, n);
+  for (int i = 0; i < n; ++i) m.col(i) = std::get<Vec3>(*b.field("b" + std::to_string(i + 1)));
+  return m;
+}
+
+// A basis from its vectors; 2D bases are checked in the plane.
+Record make_basis(const Reader& r, const YAML::Node& n) {
+  if (!n.IsSequence() || (n.size() != 2 && n.size() != 3)) r.fail(n, "a basis is a list of 2 or 3 vectors");
+  Record b;
+  b.kind = "basis";
+  const int dim = int(n.size());
+  g::MatX m(dim, dim);
+  for (int i = 0; i < dim; ++i) {
+    const Vec3 v = r.vector(n[size_t(i)]);
+    if (dim == 2 && v.z() != 0.0) r.fail(n[size_t(i)], "a basis of two vectors lies in the plane z = 0");
+    b.set("b" + std::to_string(i + 1), v);
+    m.col(i) = v.head(dim);
+  }
+  if (auto ok = g::check_basis(m, "the basis"); !ok) r.fail(n, ok.error().message);
+  b.set("dimension", double(dim));
+  b.set("determinant", m.determinant());
+  return b;
+}
+
+Record rotation_record(const Mat3& R) {
+  Record rec;
+  rec.kind = "rotation";
+  rec.main = "matrix";
+  rec.set("matrix", R);
+  const auto pairs = g::angle_axis_from_rotation(R);  // eq. 7.37, 7.38
+  rec.set("angle", pairs.identity ? 0.0 : pairs.pairs[0].angle);
+  rec.set("axis", pairs.identity ? Vec3(Vec3::UnitZ()) : pairs.pairs[0].axis);
+  rec.set("euler_vector", g::log_rotation(R));  // eq. 7.39
+  const g::Quaternion q = g::quaternion_from_rotation(R);  // eq. 7.69
+  rec.set("q_scalar", q(0));
+  rec.set("q_vector", Vec3(q.tail<3>()));
+  return rec;
+}
+
+Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
+  if (n.IsScalar()) return std::get<Mat3>(*object_of(r, n, "rotation").field("matrix"));
+  r.check_keys(n, {"matrix", "axis", "angle", "euler_vector", "quaternion", "tolerance"}, "rotation");
+  const double tol = n["tolerance"] ? r.number(n["tolerance"]) : g::kRotationTolerance;
+  if (n["matrix"]) {
+    const Mat3 R = r.matrix(n["matrix"]);
+    if (auto ok = g::check_rotation(R, tol); !ok) r.fail(n["matrix"], ok.error().message);  // eq. 4.24-4.26
+    return R;
+  }
+  if (n["axis"]) {
+    if (!n["angle"]) r.fail(n, "a rotation by axis needs its angle");
+    auto axis = g::unit_axis(r.vector(n["axis"]));
+    if (!axis) r.fail(n["axis"], axis.error().message);
+    return g::rotation_from_angle_axis({r.number(n["angle"]), *axis});  // eq. 7.17
+  }
+  if (n["euler_vector"]) return g::exp_euler_vector(r.vector(n["euler_vector"]));  // eq. 7.51
+  if (n["quaternion"]) {
+    const YAML::Node q = n["quaternion"];
+    if (!q.IsSequence() || q.size() != 4) r.fail(q, "a quaternion is [q1, q2, q3, q4], q1 the scalar part");
+    const g::Quaternion v(r.number(q[0]), r.number(q[1]), r.number(q[2]), r.number(q[3]));
+    auto unit = g::unit_quaternion(v);
+    if (!unit) r.fail(q, unit.error().message);
+    if (std::abs(v.norm() - 1.0) > tol) {
+      r.fail(q, "the quaternion has norm " + std::to_string(v.norm()) + ", not 1: it is not a rotation (eq. 7.53)");
+    }
+    return g::rotation_from_quaternion(*unit);  // eq. 7.62
+  }
+  r.fail(n, "a rotation needs a matrix, an axis and angle, an euler_vector or a quaternion");
+}
+
+}  // namespace
+
+void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
+  Environment& env = r.env();
+  if (env.objects.count(name) || env.params.count(name)) r.fail(spec, "'" + name + "' is defined twice");
+  if (!spec.IsMap()) {
+    const Value v = r.value(spec);
+    if (auto* d = std::get_if<double>(&v)) {
+      env.params[name] = *d;
+      return;
+    }
+    Record rec;
+    rec.kind = std::holds_alternative<Vec3>(v) ? "vector" : "matrix";
+    rec.main = "value";
+    rec.set("value", v);
+    env.objects[name] = rec;
+    return;
+  }
+  if (spec.size() != 1) r.fail(spec, "an object is one kind with its arguments, e.g. {basis: [...]}");
+  const std::string kind = spec.begin()->first.Scalar();
+  const YAML::Node a = spec.begin()->second;
+  Record rec;
+  if (kind == "number") {
+    env.params[name] = r.number(a);
+    return;
+  } else if (kind == "point" || kind == "vector") {
+    rec.kind = kind;
+    rec.main = "value";
+    rec.set("value", r.vector(a));
+  } else if (kind == "basis") {
+    rec = make_basis(r, a);
+  } else if (kind == "dual_of") {
+    const Record& b = object_of(r, a, "basis");
+    const g::BasisMatrix m = basis_matrix(b);
+    const int dim = int(std::get<double>(*b.field("dimension")));
+    const g::MatX square = m.topRows(dim);
+    auto dual = g::dual_basis(square);  // eq. 2.79
+    if (!dual) r.fail(a, dual.error().message);
+    rec.kind = "dual basis";
+    for (int i = 0; i < dim; ++i) {
+      Vec3 v = Vec3::Zero();
+      v.head(dim) = dual->col(i);
+      rec.set("b" + std::to_string(i + 1), v);
+    }
+    rec.set("dimension", double(dim));
+    rec.set("determinant", dual->determinant());
+  } else if (kind == "frame") {
+    r.check_keys(a, {"origin", "basis"}, "frame");
+    if (!a["origin"] || !a["basis"]) r.fail(a, "a frame needs its origin and its basis");
+    const Record b = a["basis"].IsScalar() ? object_of(r, a["basis"], "basis") : make_basis(r, a["basis"]);
+    rec = b;
+    rec.kind = "frame";
+    rec.main = "origin";
+    rec.fields.insert(rec.fields.begin(), {"origin", r.vector(a["origin"])});
+  } else if (kind == "rotation") {
+    rec = rotation_record(rotation_from_spec(r, a));
+  } else if (kind == "motion") {
+    r.check_keys(a, {"rotation", "translation"}, "motion");
+    if (!a["rotation"]) r.fail(a, "a motion needs its rotation (and a translation o')");
+    const Mat3 R = rotation_from_spec(r, a["rotation"]);
+    const Vec3 o = a["translation"] ? r.vector(a["translation"]) : Vec3(Vec3::Zero());
+    auto m = g::make_motion(R, o);
+    if (!m) r.fail(a, m.error().message);
+    rec.kind = "motion";
+    rec.set("R", R);
+    rec.set("o_prime", o);  // the moved origin O' in (O, beta), eq. 4.4
+    const g::MovedFrame f = g::moved_frame(*m);
+    rec.set("b1_prime", Vec3(f.basis.col(0)));
+    rec.set("b2_prime", Vec3(f.basis.col(1)));
+    rec.set("b3_prime", Vec3(f.basis.col(2)));
+  } else if (kind == "axis_of_motion") {
+    const Record& mr = object_of(r, a, "motion");
+    const g::Motion m{std::get<Mat3>(*mr.field("R")), std::get<Vec3>(*mr.field("o_prime"))};
+    const g::AxisOfMotion ax = g::axis_of_motion(m);  // § 29-31
+    rec.kind = "axis of motion";
+    rec.set("case", std::string(g::to_string(ax.kind)));
+    rec.set("direction", ax.direction);
+    rec.set("P", ax.point);
+    rec.set("P_rotated", ax.P_rotated);
+    rec.set("P_moved", ax.P_moved);
+    rec.set("o_prime", m.o_prime);
+    rec.set("o_prime_r", ax.o_prime_r);
+    rec.set("o_prime_sigma", ax.o_prime_sigma);
+    rec.set("angle", ax.angle);
+    rec.set("translation", ax.translation);
+  } else if (kind == "moved") {
+    r.check_keys(a, {"point", "by", "as"}, "moved");
+    if (!a["point"] || !a["by"]) r.fail(a, "moved needs a point and the motion it is moved by");
+    const Record& mr = object_of(r, a["by"], "motion");
+    const g::Motion m{std::get<Mat3>(*mr.field("R")), std::get<Vec3>(*mr.field("o_prime"))};
+    const std::string how = a["as"] ? r.word(a["as"]) : "alibi";
+    const Vec3 x = r.vector(a["point"]);
+    rec.kind = "point";
+    rec.main = "value";
+    if (how == "alibi") rec.set("value", g::alibi(m, x));                // eq. 4.7
+    else if (how == "alias") rec.set("value", g::alias_to_beta(m, x));   // eq. 4.4
+    else r.fail(a["as"], "as must be alibi or alias");
+  } else if (kind == "coordinates") {
+    r.check_keys(a, {"of", "in"}, "coordinates");
+    if (!a["of"] || !a["in"]) r.fail(a, "coordinates needs a point (of) and a frame (in)");
+    const Record& f = object_of(r, a["in"], "frame");
+    const int dim = int(std::get<double>(*f.field("dimension")));
+    g::MatX B = basis_matrix(f).topRows(dim);
+    const g::AffineFrame frame{std::get<Vec3>(*f.field("origin")).head(dim), B};
+    Vec3 c = Vec3::Zero();
+    c.head(dim) = g::coordinates_in(frame, r.vector(a["of"]).head(dim));  // eq. 3.15
+    rec.kind = "coordinates";
+    rec.main = "value";
+    rec.set("value", c);
+  } else if (kind == "rodrigues") {
+    r.check_keys(a, {"axis", "angle", "vector"}, "rodrigues");
+    if (!a["axis"] || !a["angle"] || !a["vector"]) r.fail(a, "rodrigues needs an axis, an angle and a vector");
+    auto axis = g::unit_axis(r.vector(a["axis"]));
+    if (!axis) r.fail(a["axis"], axis.error().message);
+    const g::AngleAxis aa{r.number(a["angle"]), *axis};
+    const Vec3 x = r.vector(a["vector"]);
+    const auto c = g::rodrigues_construction(aa, x);  // eq. 7.1-7.14
+    rec.kind = "rodrigues construction";
+    rec.set("x", x);
+    rec.set("y", c.y);
+    rec.set("v", *axis);
+    rec.set("angle", aa.angle);
+    rec.set("x_parallel", c.x_parallel);
+    rec.set("x_perp", c.x_perp);
+    rec.set("x_cross", c.x_cross);
+  } else if (kind == "solution_space") {
+    r.check_keys(a, {"matrix", "rhs"}, "solution_space");
+    const YAML::Node M = a["matrix"];
+    if (!M || !M.IsSequence() || M.size() != 2) r.fail(a, "solution_space takes a 2x2 matrix and a right-hand side");
+    g::MatX m(2, 2);
+    for (int i = 0; i < 2; ++i) {
+      if (!M[i].IsSequence() || M[i].size() != 2) r.fail(M[i], "a row of two numbers");
+      for (int j = 0; j < 2; ++j) m(i, j) = r.number(M[i][j]);
+    }
+    const Vec3 b = r.vector(a["rhs"]);
+    auto s = g::solve_linear_system(m, b.head(2));  // § 3.6
+    if (!s) r.fail(a, s.error().message);
+    rec.kind = "solution space";
+    Vec3 p = Vec3::Zero();
+    p.head(2) = s->particular;
+    rec.set("particular", p);
+    if (s->homogeneous.cols() > 0) {
+      Vec3 d = Vec3::Zero();
+      d.head(2) = s->homogeneous.col(0);
+      rec.set("direction", d);
+    }
+  } else {
+    const std::string guess = closest(kind, object_kinds());
+    r.fail(spec.begin()->first, "unknown object '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+  }
+  env.objects[name] = rec;
+}
+
+}  // namespace geofig::scene

@@ -1,0 +1,20 @@
+// The named objects of `let:`, computed by the geometry core: bases and dual
+// bases, points, vectors, affine frames, rotations in every representation,
+// motions, axes of motion, moved points, coordinates, the Rodrigues
+// construction, the solution space of a linear system.
+#pragma once
+
+#include <string>
+
+#include "scene/yaml_access.h"
+
+namespace geofig::scene {
+
+// Evaluates one definition and adds it to the environment (a number becomes
+// a parameter, anything else a record). Throws SceneError.
+void define_object(Reader& r, const std::string& name, const YAML::Node& spec);
+
+// The names of the object kinds, for messages and the language reference.
+const std::vector<std::string>& object_kinds();
+
+}  // namespace geofig::scene

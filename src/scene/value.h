@@ -1,0 +1,32 @@
+// Values of the scene language: numbers, vectors and 3x3 matrices, and the
+// records of named objects, whose fields are referred to by path (beta.b1).
+#pragma once
+
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geometry/types.h"
+
+namespace geofig::scene {
+
+using geometry::Mat3;
+using geometry::Vec3;
+
+using Value = std::variant<double, Vec3, Mat3, std::string>;
+
+const char* type_name(const Value& v);
+
+// A named object computed by the core: its kind ("basis", "rotation"…) and
+// its fields in order. `main` names the field a bare reference stands for
+// (a point's position, a vector's value); empty when there is none.
+struct Record {
+  std::string kind;
+  std::vector<std::pair<std::string, Value>> fields;
+  std::string main;
+  const Value* field(const std::string& name) const;
+  void set(const std::string& name, Value v);
+};
+
+}  // namespace geofig::scene

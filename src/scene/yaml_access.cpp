@@ -1,0 +1,163 @@
+#include "scene/yaml_access.h"
+
+#include "typeset/parse.h"
+
+namespace geofig::scene {
+
+const std::vector<std::pair<std::string, Color>>& palette() {
+  auto hex = [](unsigned rgb) {
+    return Color{float((rgb >> 16) & 255) / 255.0f, float((rgb >> 8) & 255) / 255.0f, float(rgb & 255) / 255.0f, 1.0f};
+  };
+  static const std::vector<std::pair<std::string, Color>> p = {
+      {"black", hex(0x000000)}, {"blue", hex(0x1f5fbf)},   {"red", hex(0xd6402b)},   {"green", hex(0x2a9d3c)},
+      {"orange", hex(0xe08a1e)}, {"purple", hex(0x7b3fa0)}, {"grey", hex(0x888888)},  {"gray", hex(0x888888)},
+      {"lightblue", hex(0x6fa8dc)}, {"sky", hex(0x9ecae1)}, {"sand", hex(0xf2d39b)}, {"white", hex(0xffffff)},
+      {"teal", hex(0x1b8a8a)},  {"brown", hex(0x8c5a2b)},
+  };
+  return p;
+}
+
+Position Reader::at(const YAML::Node& n) const {
+  const YAML::Mark m = n.Mark();
+  return Position{file_, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
+}
+
+void Reader::fail(const YAML::Node& n, const std::string& message) const { throw SceneError(at(n), message); }
+
+Value Reader::value(const YAML::Node& n) const {
+  if (n.IsSequence()) {
+    std::vector<double> xs;
+    for (const auto& e : n) xs.push_back(number(e));
+    if (xs.size() == 2) xs.push_back(0.0);
+    if (xs.size() != 3) fail(n, "a vector has 2 or 3 coordinates, this one has " + std::to_string(xs.size()));
+    return Vec3(xs[0], xs[1], xs[2]);
+  }
+  if (!n.IsScalar()) fail(n, "expected a number, a vector or an expression");
+  Position p = at(n);
+  const std::string text = n.Scalar();
+  if (n.Tag() == "!") p.column += 1;  // a quoted scalar starts after its quote
+  return evaluate(text, env_, p);
+}
+
+double Reader::number(const YAML::Node& n) const {
+  const Value v = value(n);
+  if (auto* d = std::get_if<double>(&v)) return *d;
+  fail(n, std::string("expected a number, found ") + type_name(v));
+}
+
+Vec3 Reader::vector(const YAML::Node& n) const {
+  const Value v = value(n);
+  if (auto* x = std::get_if<Vec3>(&v)) return *x;
+  fail(n, std::string("expected a vector, found ") + type_name(v));
+}
+
+Mat3 Reader::matrix(const YAML::Node& n) const {
+  if (n.IsScalar()) {
+    const Value v = value(n);
+    if (auto* m = std::get_if<Mat3>(&v)) return *m;
+    fail(n, std::string("expected a 3x3 matrix, found ") + type_name(v));
+  }
+  if (!n.IsSequence() || n.size() != 3) fail(n, "a matrix is three rows of three numbers");
+  Mat3 m;
+  for (int i = 0; i < 3; ++i) {
+    if (!n[i].IsSequence() || n[i].size() != 3) fail(n[i], "a matrix row has three numbers");
+    for (int j = 0; j < 3; ++j) m(i, j) = number(n[i][j]);
+  }
+  return m;
+}
+
+std::string Reader::word(const YAML::Node& n) const {
+  if (!n.IsScalar()) fail(n, "expected a word");
+  return n.Scalar();
+}
+
+bool Reader::boolean(const YAML::Node& n) const {
+  const std::string w = word(n);
+  if (w == "true" || w == "yes" || w == "on") return true;
+  if (w == "false" || w == "no" || w == "off") return false;
+  fail(n, "expected true or false, found '" + w + "'");
+}
+
+Color Reader::color(const YAML::Node& n) const {
+  const std::string w = word(n);
+  if (!w.empty() && w[0] == '#' && (w.size() == 7 || w.size() == 9)) {
+    unsigned v = 0;
+    for (size_t i = 1; i < w.size(); ++i) {
+      const char c = char(std::tolower(static_cast<unsigned char>(w[i])));
+      if (!std::isxdigit(static_cast<unsigned char>(c))) fail(n, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
+    }
+    v = unsigned(std::stoul(w.substr(1, 6), nullptr, 16));
+    Color c{float((v >> 16) & 255) / 255.0f, float((v >> 8) & 255) / 255.0f, float(v & 255) / 255.0f, 1.0f};
+    if (w.size() == 9) c.a = float(std::stoul(w.substr(7, 2), nullptr, 16)) / 255.0f;
+    return c;
+  }
+  std::vector<std::string> names;
+  for (const auto& [k, c] : palette()) {
+    if (k == w) return c;
+    names.push_back(k);
+  }
+  const std::string guess = closest(w, names);
+  fail(n, "unknown colour '" + w + "'" + (guess.empty() ? " (a palette name or #rrggbb)" : "; did you mean '" + guess + "'?"));
+}
+
+Placement Reader::placement(const YAML::Node& n) const {
+  static const std::vector<std::pair<std::string, Placement>> names = {
+      {"auto", Placement::automatic}, {"center", Placement::center}, {"above", Placement::above}, {"below", Placement::below},
+      {"left", Placement::left}, {"right", Placement::right}, {"above_left", Placement::above_left},
+      {"above_right", Placement::above_right}, {"below_left", Placement::below_left},
+      {"below_right", Placement::below_right}};
+  const std::string w = word(n);
+  std::vector<std::string> all;
+  for (const auto& [k, p] : names) {
+    if (k == w) return p;
+    all.push_back(k);
+  }
+  const std::string guess = closest(w, all);
+  fail(n, "unknown placement '" + w + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+}
+
+Hidden Reader::hidden(const YAML::Node& n) const {
+  const std::string w = word(n);
+  if (w == "hide") return Hidden::hide;
+  if (w == "dashed") return Hidden::dashed;
+  if (w == "faded") return Hidden::faded;
+  if (w == "on_top") return Hidden::on_top;
+  fail(n, "hidden must be hide, dashed, faded or on_top, not '" + w + "'");
+}
+
+LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
+  LabelSpec l;
+  l.placement = placement;
+  YAML::Node text = n;
+  if (n.IsMap()) {
+    check_keys(n, {"text", "placement"}, "label");
+    text.reset(n["text"]);  // not `=`: yaml-cpp assignment would overwrite the node text aliases
+    if (!text) fail(n, "a label needs its text");
+    if (n["placement"]) l.placement = this->placement(n["placement"]);
+  }
+  l.text = word(text);
+  l.at = at(text);
+  // An unsupported command is bad input, reported now at its column.
+  auto parsed = typeset::parse_label(l.text);
+  if (auto* e = std::get_if<typeset::ParseError>(&parsed)) {
+    Position p = l.at;
+    p.column += e->column - 1 + (text.Tag() == "!" ? 1 : 0);
+    throw SceneError(p, "label '" + l.text + "': " + e->message);
+  }
+  return l;
+}
+
+void Reader::check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const {
+  if (!map.IsMap()) fail(map, std::string(what) + " must be a map of fields");
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    bool ok = false;
+    for (const char* a : allowed) ok |= key == a;
+    if (!ok) {
+      const std::string guess = closest(key, allowed);
+      fail(kv.first, "unknown field '" + key + "' in " + what + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+    }
+  }
+}
+
+}  // namespace geofig::scene

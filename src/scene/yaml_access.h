@@ -1,0 +1,49 @@
+// Reading YAML nodes with positions: every accessor reports bad input at the
+// node's own file:line:col.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "scene/diagnostic.h"
+#include "scene/expression.h"
+#include "scene/figure.h"
+
+namespace geofig::scene {
+
+class Reader {
+ public:
+  Reader(std::string file, Environment& env) : file_(std::move(file)), env_(env) {}
+
+  Position at(const YAML::Node& n) const;
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& message) const;
+
+  Value value(const YAML::Node& n) const;  // an expression, or a sequence of them as a vector
+  double number(const YAML::Node& n) const;
+  Vec3 vector(const YAML::Node& n) const;
+  Mat3 matrix(const YAML::Node& n) const;  // rows
+  std::string word(const YAML::Node& n) const;
+  bool boolean(const YAML::Node& n) const;
+  Color color(const YAML::Node& n) const;  // "#rrggbb[aa]" or a palette name
+  LabelSpec label(const YAML::Node& n, Placement placement) const;  // checks the TeX now
+  Placement placement(const YAML::Node& n) const;
+  Hidden hidden(const YAML::Node& n) const;
+
+  // The keys of a map must be among `allowed`; otherwise "unknown field, did you mean".
+  void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const;
+
+  const std::string& file() const { return file_; }
+  Environment& env() { return env_; }
+  const Environment& env() const { return env_; }
+
+ private:
+  std::string file_;
+  Environment& env_;
+};
+
+// The lecture palette: one set of colours for the whole set of figures.
+const std::vector<std::pair<std::string, Color>>& palette();
+
+}  // namespace geofig::scene
