@@ -35,5 +35,25 @@ add_dependencies(render_tests geofig)
 geofig_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
 
+add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp)
+target_link_libraries(scene_tests PRIVATE geofig::scene geofig::draw GTest::gtest_main)
+target_compile_definitions(scene_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+geofig_warnings(scene_tests)
+gtest_discover_tests(scene_tests PROPERTIES LABELS "scene")
+
+# The notes' figures through the whole pipeline (needs GL).
+add_executable(figure_tests scene/figures_test.cpp)
+target_link_libraries(figure_tests PRIVATE geofig::scene geofig::draw geofig::render geofig::golden GTest::gtest_main)
+target_compile_definitions(figure_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+geofig_warnings(figure_tests)
+gtest_discover_tests(figure_tests PROPERTIES LABELS "gl")
+
+add_executable(cli_tests cli/cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(cli_tests PRIVATE
+  GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")
+add_dependencies(cli_tests geofig)
+gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
+
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")

@@ -152,12 +152,13 @@ class Builder {
       ar.head_length_pt = float(f_.style.head_length_pt) * (a.cone ? 1.3f : 1.0f);
       ar.head_width_pt = float(f_.style.head_width_pt) * (a.cone ? 1.4f : 1.0f);
       ar.color = rgba(a.color);
+      ar.dash = a.dash;
       ar.hidden = hidden(a.hidden);
       ar.object_id = ++id_;
       p.arrows.push_back(ar);
       if (a.label) {
-        Label l = label(*a.label, a.to, a.color);
-        if (a.label->placement == scene::Placement::automatic) {
+        Label l = label(*a.label, a.label_at_middle ? Vec3(0.5 * (a.from + a.to)) : a.to, a.color);
+        if (a.label->placement == scene::Placement::automatic && !a.label_at_middle) {
           l.placement = beyond(a.from, a.to);
           l.offset_pt = 3.5f;
         }

@@ -11,8 +11,8 @@ namespace geofig::draw {
 Mesh load_mesh_file(const std::string& path) {
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                aiProcess_PreTransformVertices | aiProcess_SortByPType);
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) {
     throw std::runtime_error("cannot read mesh " + path + ": " + importer.GetErrorString());
   }
@@ -29,14 +29,16 @@ Mesh load_mesh_file(const std::string& path) {
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
       const aiVector3D& p = m->mVertices[v];
       out.positions.emplace_back(p.x, p.y, p.z);
-      const aiVector3D n = m->mNormals ? m->mNormals[v] : aiVector3D(0, 0, 1);
-      out.normals.emplace_back(n.x, n.y, n.z);
+      // A file's own normals are kept (smooth where its author made them
+      // smooth); without them faces are shaded flat, so edges stay sharp.
+      if (m->mNormals) out.normals.emplace_back(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
     }
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       if (m->mFaces[f].mNumIndices != 3) continue;
       for (int k = 0; k < 3; ++k) out.indices.push_back(base + m->mFaces[f].mIndices[k]);
     }
   }
+  if (out.normals.size() != out.positions.size()) out.normals.clear();
   if (out.indices.empty()) throw std::runtime_error("mesh " + path + " has no triangles");
   for (const auto& p : out.positions) {
     if (!p.allFinite()) throw std::runtime_error("mesh " + path + " has a NaN or infinite vertex");

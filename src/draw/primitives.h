@@ -42,6 +42,7 @@ struct Arrow {
   float head_length_pt = 7.0f;
   float head_width_pt = 4.5f;   // full width of the head at its base
   bool world_units = false;     // cone only: the three sizes above are world lengths
+  DashPattern dash;             // flat only: the shaft's dashes (a construction vector)
   Rgba color = kBlack;
   HiddenStyle hidden = HiddenStyle::dashed;
   int object_id = 0;

@@ -144,6 +144,8 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
   set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_code(a.hidden), 0);
   set_color(col, a.color);
+  for (size_t i = 0; i < std::min<size_t>(4, a.dash.size()); ++i) dsh[i] = float(a.dash[i] * px_per_pt_);
+  if (a.dash.size() == 1) dsh[1] = dsh[0];
   segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
   // Head: a triangle, tip exactly at `to`.
   const Vec2 p0 = tip.xy, p1 = base.xy + n * head_half, p2 = base.xy - n * head_half;

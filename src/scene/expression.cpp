@@ -191,17 +191,38 @@ class Evaluator {
       fail("'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
     }
     const Record& r = o->second;
+    Value v;
+    const size_t dot = (skip(), i_);
+    bool have_field = false;
     if (eat('.')) {
       const size_t fat = i_;
       const std::string field = identifier();
-      if (const Value* v = r.field(field)) return *v;
-      std::vector<std::string> names;
-      for (const auto& [k, v] : r.fields) names.push_back(k);
-      const std::string guess = closest(field, names);
-      fail(name + " (" + r.kind + ") has no field '" + field + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), fat);
+      if (const Value* f = r.field(field)) {
+        v = *f;
+        have_field = true;
+      } else if (r.main.empty() || (field != "x" && field != "y" && field != "z")) {
+        std::vector<std::string> names;
+        for (const auto& [k, x] : r.fields) names.push_back(k);
+        const std::string guess = closest(field, names);
+        fail(name + " (" + r.kind + ") has no field '" + field + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), fat);
+      } else {
+        i_ = dot;  // a component of the main value: read below
+      }
     }
-    if (r.main.empty()) fail("'" + name + "' is " + r.kind + "; name one of its fields, e.g. " + name + "." + r.fields.front().first, at);
-    return *r.field(r.main);
+    if (!have_field) {
+      if (r.main.empty()) fail("'" + name + "' is " + r.kind + "; name one of its fields, e.g. " + name + "." + r.fields.front().first, at);
+      v = *r.field(r.main);
+    }
+    // Components of a vector: x_in_F.x, F.b1.y
+    while (true) {
+      const size_t here = (skip(), i_);
+      if (!eat('.')) break;
+      const std::string c = identifier();
+      const auto* vec = std::get_if<Vec3>(&v);
+      if (!vec || (c != "x" && c != "y" && c != "z")) fail("only a vector has components x, y and z", here);
+      v = (*vec)(c == "x" ? 0 : c == "y" ? 1 : 2);
+    }
+    return v;
   }
 
   Value call(const std::string& f, size_t at) {

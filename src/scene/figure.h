@@ -31,8 +31,10 @@ struct ArrowMark {
   Color color;
   bool cone = false;          // shaded 3D head instead of flat line art
   float width_pt = 1.0f;
+  std::vector<float> dash;    // flat only: a dashed (construction) shaft
   Hidden hidden = Hidden::dashed;
-  std::optional<LabelSpec> label;  // at the tip
+  std::optional<LabelSpec> label;  // at the tip, or at the middle
+  bool label_at_middle = false;
 };
 
 struct PointMark {

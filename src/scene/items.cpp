@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "geometry/angle_axis.h"
+#include "geometry/quaternion.h"
 #include "geometry/rotation_space.h"
 
 namespace geofig::scene {
@@ -39,10 +40,12 @@ struct Common {
   bool outline = true;
   bool hollow = false;
   std::optional<float> radius_pt;
+  bool label_at_middle = false;
 };
 
 const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
-                                                         "dashed", "style", "opacity", "outline", "hollow", "radius"};
+                                                         "dashed", "style", "opacity", "outline", "hollow", "radius",
+                                                         "label_at"};
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -71,6 +74,11 @@ Common read_common(Reader& r, const YAML::Node& item) {
   if (item["outline"]) c.outline = r.boolean(item["outline"]);
   if (item["hollow"]) c.hollow = r.boolean(item["hollow"]);
   if (item["radius"]) c.radius_pt = float(r.number(item["radius"]));
+  if (item["label_at"]) {
+    const std::string w = r.word(item["label_at"]);
+    if (w != "tip" && w != "middle") r.fail(item["label_at"], "label_at is tip or middle");
+    c.label_at_middle = w == "middle";
+  }
   return c;
 }
 
@@ -91,8 +99,10 @@ ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSp
   a.color = c.color;
   a.cone = c.cone;
   a.width_pt = c.width.value_or(float(s.arrow_pt));
+  a.dash = dash_of(c, s);
   a.hidden = c.hidden.value_or(Hidden::dashed);
   a.label = std::move(label);
+  a.label_at_middle = c.label_at_middle;
   return a;
 }
 
@@ -136,22 +146,20 @@ LabelSpec default_label(const std::string& tex, Placement p) {
   return l;
 }
 
-// A colour for a rotation about an axis in the xy plane, the same for every
-// representation of the same rotation: hue from twice the axis direction
-// (so v and -v at pi agree), saturation from the angle (grey at the identity).
+// A colour per rotation, the same for every point that stands for it: the
+// hue follows the direction of the canonical quaternion's vector part and
+// the saturation the angle, so the identity is grey wherever it appears,
+// [theta, v] and [-theta, -v] agree, and rotations by pi about v and -v agree.
 Color rotation_color(double theta, double phi) {
-  if (theta < 0) {  // [theta, v] is [-theta, -v] (eq. 7.38)
-    theta = -theta;
-    phi += kPi;
-  }
-  const double h = std::fmod(2 * phi / (2 * kPi) + 10.0, 1.0) * 6.0;
-  const double s = std::clamp(theta / kPi, 0.0, 1.0), v = 0.88;
-  const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
-  double rgb[3] = {0, 0, 0};
-  const int sector = int(h) % 6;
+  const g::Quaternion q =
+      g::canonical_quaternion(g::quaternion_from_angle_axis({theta, Vec3(std::cos(phi), std::sin(phi), 0.0)}));
+  const double angle = 2 * std::acos(std::clamp(q(0), -1.0, 1.0));
+  const double h = std::fmod(std::atan2(q(2), q(1)) / (2 * kPi) + 1.0, 1.0) * 6.0;
+  const double sat = std::clamp(angle / kPi, 0.0, 1.0), v = 0.85 - 0.25 * sat;
+  const double c = v * sat, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
   const double table[6][3] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
-  for (int i = 0; i < 3; ++i) rgb[i] = table[sector][i] + m;
-  return Color{float(rgb[0]), float(rgb[1]), float(rgb[2]), 1};
+  const int sector = std::clamp(int(h), 0, 5);
+  return Color{float(table[sector][0] + m), float(table[sector][1] + m), float(table[sector][2] + m), 1};
 }
 
 void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const StyleSpec& s, PanelSpec& panel) {
@@ -269,7 +277,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
       panel.lines.push_back(l);
     }
     panel.texts.push_back(TextMark{Vec3(kPi, 0, 0), default_label("\\pi", Placement::below_right), red});
-    panel.texts.push_back(TextMark{Vec3(0, 0, kPi), default_label("[\\theta, \\theta\\vec{v}]", Placement::above), Color{0, 0, 0, 1}});
+    panel.texts.push_back(TextMark{Vec3(0, kPi, kPi), default_label("[\\theta, \\theta\\vec{v}]", Placement::right), Color{0, 0, 0, 1}});
   } else if (d == "sphere") {
     const auto S = g::RotationDiagram::sphere;
     for (double sign : {1.0, -1.0}) {
@@ -310,29 +318,33 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   const Record& a = record_of(r, n, {"axis of motion"});
   auto v = [&](const char* f) { return std::get<Vec3>(*a.field(f)); };
   const Vec3 d = v("direction"), P = v("P"), P1 = v("P_rotated"), P2 = v("P_moved");
-  const double extent = 1.2 + std::max({P.norm(), P2.norm(), 1.0});
+  const double size = std::max({P.norm(), P1.norm(), 0.5});
+  const double up = std::max(P2.dot(d), 0.0) + 0.8 * size, down = 0.6 * size;
   Common axis = c;
   axis.width = 1.0f;
-  LineMark r_line = line({-extent * d, extent * d}, axis, s);
+  LineMark r_line = line({-down * d, up * d}, axis, s);
   r_line.color = Color{0.45f, 0.45f, 0.45f, 1};
   r_line.dash = {5, 2, 1, 2};
-  r_line.label = default_label("r", Placement::right);
+  r_line.label.reset();
   panel.lines.push_back(r_line);
-  LineMark a_line = line({P - extent * d, P + extent * d}, axis, s);
+  panel.texts.push_back(TextMark{up * d, default_label("r", Placement::above), r_line.color});
+  LineMark a_line = line({P - down * d, P + up * d}, axis, s);
   a_line.color = Color{0.84f, 0.25f, 0.17f, 1};
-  a_line.label = default_label("a", Placement::right);
+  a_line.label.reset();
   panel.lines.push_back(a_line);
+  panel.texts.push_back(TextMark{P + up * d, default_label("a", Placement::above), a_line.color});
+  const double extent = 1.5 * size;
   // sigma: the plane through O perpendicular to r
   SurfaceMark sigma;
   sigma.shape = Shape::disc;
   sigma.center = Vec3::Zero();
   sigma.axis = d;
-  sigma.radius = 0.9 * extent;
+  sigma.radius = extent;
   sigma.color = with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.25);
   sigma.lit = false;
   sigma.outline = true;
   panel.surfaces.push_back(sigma);
-  const Vec3 rim = (P.norm() > 1e-9 ? P.normalized() : Vec3(d.unitOrthogonal())) * 0.9 * extent;
+  const Vec3 rim = (P.norm() > 1e-9 ? Vec3(-P.normalized()) : Vec3(d.unitOrthogonal())) * extent;
   panel.texts.push_back(TextMark{rim, default_label("\\sigma", Placement::below_right), Color{0.2f, 0.4f, 0.6f, 1}});
   Common pc = c;
   auto point = [&](const Vec3& p, const char* tex, Placement pl) {
@@ -388,11 +400,16 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     kind_node.reset(kv.first);
     spec.reset(kv.second);
   }
+  if (kind.empty() && item["label"]) {  // a free label: `label` is then the kind, not an option
+    kind = "label";
+    spec.reset(item["label"]);
+  }
   if (kind.empty()) r.fail(item, "the item names no kind (vector, point, basis, …)");
   Common c = read_common(r, item);
   auto keys = [&](std::initializer_list<const char*> extra) {
     std::vector<const char*> all(kCommonKeys);
     all.push_back(kind.c_str());
+    all.push_back("at");
     for (const char* e : extra) all.push_back(e);
     for (const auto& kv : item) {
       const std::string key = kv.first.Scalar();
@@ -515,9 +532,12 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
       pts.push_back(center + g::rotation_from_angle_axis({angle * i / 64, *axis}) * (radius * from.normalized()));
     }
     const bool with_arrow = !item["arrow"] || r.boolean(item["arrow"]);
-    if (with_arrow && pts.size() > 2) {
-      // a short arrowhead along the arc's last stretch
-      ArrowMark a = arrow(pts[pts.size() - 5], pts.back(), c, s, std::nullopt);
+    if (with_arrow) {
+      // an arrowhead at the end, along the arc's tangent (its shaft hides under the arc)
+      const Vec3 end = pts.back();
+      const Vec3 tangent = (angle >= 0 ? 1.0 : -1.0) * axis->cross(end - center).normalized();
+      ArrowMark a = arrow(end - tangent * (0.3 * radius * std::min(std::abs(angle), 1.0)), end, c, s, std::nullopt);
+      a.dash.clear();
       panel.arrows.push_back(a);
     }
     LineMark l = line(pts, c, s);

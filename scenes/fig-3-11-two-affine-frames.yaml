@@ -1,0 +1,52 @@
+# Fig. 3.11 (notes § 3.5): one point x in two affine coordinate systems
+# (o, beta) and (o', beta'). Its position vectors x from o and x' from o',
+# and the vector o' from o to o', satisfy x = o' + x' (eq. 3.17); in
+# coordinates x_beta = A x'_beta' + o'_beta (eq. 3.19), computed here by the
+# core and printed by `geofig inspect`.
+figure: {size: [1600, 1100], dpi: 300}
+camera: {projection: orthographic, target: [1.9, 1.35], height: 3.6}
+let:
+  F: {frame: {origin: [0, 0], basis: [[1, 0], [0.3, 0.9]]}}
+  G: {frame: {origin: [2.6, 0.5], basis: [[0.8, 0.5], [-0.4, 0.8]]}}
+  x: {point: [1.8, 2.4]}
+  x_in_F: {coordinates: {of: x, in: F}}
+  x_in_G: {coordinates: {of: x, in: G}}
+  o_prime_in_F: {coordinates: {of: G.origin, in: F}}
+draw:
+  - frame: F
+    color: blue
+    labels: ['\vec{b}_1', '\vec{b}_2']
+    origin_label: 'o'
+  - frame: G
+    color: red
+    labels: ['\vec{b}''_1', '\vec{b}''_2']
+    origin_label: {text: "o'", placement: below_right}
+  - vector: G.origin
+    color: black
+    label_at: middle
+    label: {text: "\\vec{o}'", placement: below}
+  - arrow: {from: origin, to: x}
+    color: blue
+    label_at: middle
+    label: {text: '\vec{x}', placement: above_left}
+  - arrow: {from: G.origin, to: x}
+    color: red
+    label_at: middle
+    label: {text: "\\vec{x}'", placement: right}
+  - point: x
+    label: {text: 'x', placement: above}
+  - parallelogram: {span: [x_in_F.x * F.b1, x_in_F.y * F.b2]}
+    color: blue
+    width: 0.5
+  - parallelogram: {span: [x_in_G.x * G.b1, x_in_G.y * G.b2]}
+    at: G.origin
+    color: red
+    width: 0.5
+  - label: '\beta'
+    at: [0.55, -0.12]
+    color: blue
+    placement: below
+  - label: "\\beta'"
+    at: G.origin + 0.5 * G.b1
+    color: red
+    placement: below_right

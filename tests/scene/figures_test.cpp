@@ -1,0 +1,94 @@
+// The notes' figures as scene files: their numbers against independent
+// computations, and their images against the goldens.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <filesystem>
+
+#include "../render/golden_check.h"
+#include "draw/figure_drawlist.h"
+#include "render/renderer.h"
+#include "scene/loader.h"
+
+namespace geofig::scene {
+namespace {
+
+std::string scene_path(const std::string& stem) { return std::string(GEOFIG_SOURCE_DIR) + "/scenes/" + stem + ".yaml"; }
+
+const Record& object(const Figure& f, const std::string& name) {
+  for (const auto& [n, r] : f.objects) {
+    if (n == name) return r;
+  }
+  throw std::runtime_error("no object " + name);
+}
+Vec3 vec(const Record& r, const char* field) { return std::get<Vec3>(*r.field(field)); }
+
+TEST(Figures, DualBasisAgreesWithTheInverseTranspose) {
+  const Figure f = load_scene(scene_path("dual-basis"));
+  const Record& b = object(f, "beta");
+  const Record& d = object(f, "beta_star");
+  Eigen::Matrix3d B;
+  B << vec(b, "b1"), vec(b, "b2"), vec(b, "b3");
+  const Eigen::Matrix3d D = B.inverse().transpose();  // independent of the core's dual_basis
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(vec(d, ("b" + std::to_string(i + 1)).c_str()).isApprox(D.col(i), 1e-12));
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(D.col(i).dot(B.col(j)), i == j ? 1.0 : 0.0, 1e-12);
+  }
+}
+
+TEST(Figures, AxisOfMotionAgreesWithAFixedLineOfTheMotion) {
+  const Figure f = load_scene(scene_path("fig-6-2-axis-geometry"));
+  const Record& m = object(f, "m");
+  const Record& a = object(f, "a");
+  const Mat3 R = std::get<Mat3>(*m.field("R"));
+  const Vec3 o = vec(m, "o_prime");
+  const Eigen::AngleAxisd aa(R);  // Eigen's own axis and angle
+  EXPECT_NEAR(std::abs(vec(a, "direction").dot(aa.axis())), 1.0, 1e-12);
+  EXPECT_NEAR(std::get<double>(*a.field("angle")), aa.angle(), 1e-12);
+  // Points of the axis move along the axis by the same amount (z - y = y - x, eq. 6.1).
+  const Vec3 P = vec(a, "P"), d = vec(a, "direction");
+  for (double s : {0.0, 1.0, -2.0}) {
+    const Vec3 x = P + s * d, y = R * x + o, z = R * y + o;
+    EXPECT_TRUE((z - y).isApprox(y - x, 1e-12));
+    EXPECT_NEAR((y - x).cross(d).norm(), 0.0, 1e-12);
+  }
+  EXPECT_EQ(std::get<std::string>(*a.field("case")), "screw");
+}
+
+TEST(Figures, TwoAffineFramesSatisfyEq319) {
+  const Figure f = load_scene(scene_path("fig-3-11-two-affine-frames"));
+  const Record& F = object(f, "F");
+  const Record& G = object(f, "G");
+  const Vec3 xF = vec(object(f, "x_in_F"), "value"), xG = vec(object(f, "x_in_G"), "value");
+  const Vec3 oG = vec(object(f, "o_prime_in_F"), "value");
+  Eigen::Matrix2d BF, BG;
+  BF << vec(F, "b1").head<2>(), vec(F, "b2").head<2>();
+  BG << vec(G, "b1").head<2>(), vec(G, "b2").head<2>();
+  const Eigen::Matrix2d A = BF.inverse() * BG;  // columns: beta' in beta
+  EXPECT_TRUE(xF.head<2>().isApprox(A * xG.head<2>() + oG.head<2>(), 1e-12));  // eq. 3.19
+}
+
+class SceneGolden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SceneGolden, MatchesItsGolden) {
+  const Figure f = load_scene(scene_path(GetParam()));
+  const typeset::Typesetter t;
+  const draw::DrawList list = draw::figure_to_drawlist(f, t);
+  render::Renderer r(render::Backend::osmesa);
+  const auto result = r.render(list);
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+  test::expect_matches_golden(result.image, list.dpi, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden,
+                         ::testing::Values("dual-basis", "fig-3-11-two-affine-frames", "fig-4-1-rigid-motion",
+                                           "fig-6-2-axis-geometry", "fig-7-1-rodrigues", "fig-7-2-rotation-space"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace geofig::scene

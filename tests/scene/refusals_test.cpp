@@ -1,0 +1,103 @@
+// Bad input the scene language refuses: one test per refusal, each checking
+// the message and the file:line:col it names.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "draw/figure_drawlist.h"
+#include "scene/loader.h"
+
+namespace geofig::scene {
+namespace {
+
+// Loads a scene (and builds its DrawList, which typesets labels and loads
+// meshes) and returns the formatted error.
+std::string refusal(const std::string& text) {
+  try {
+    const Figure f = load_scene_text(text, std::string(GEOFIG_BINARY_DIR) + "/test-output/bad.yaml");
+    static const typeset::Typesetter t;
+    draw::figure_to_drawlist(f, t);
+  } catch (const SceneError& e) {
+    return e.formatted();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return "";
+}
+
+const std::string kFile = std::string(GEOFIG_BINARY_DIR) + "/test-output/bad.yaml";
+
+TEST(Refusal, UnknownObjectWithSuggestion) {
+  EXPECT_EQ(refusal("let:\n  b: {basiz: [[1,0,0],[0,1,0],[0,0,1]]}\n"),
+            kFile + ":2:7: error: unknown object 'basiz'; did you mean 'basis'?");
+}
+
+TEST(Refusal, UnknownItemAndField) {
+  EXPECT_EQ(refusal("draw:\n  - vectr: [1, 0, 0]\n"), kFile + ":2:5: error: unknown item 'vectr'; did you mean 'vector'?");
+  EXPECT_EQ(refusal("draw:\n  - vector: [1, 0, 0]\n    colour: red\n"),
+            kFile + ":3:5: error: unknown field 'colour' in vector; did you mean 'color'?");
+  EXPECT_EQ(refusal("figure: {sise: [10, 10]}\n"), kFile + ":1:10: error: unknown field 'sise' in figure; did you mean 'size'?");
+}
+
+TEST(Refusal, UndefinedName) {
+  EXPECT_EQ(refusal("let:\n  beta: {basis: [[1,0,0],[0,1,0],[0,0,1]]}\ndraw:\n  - vector: beta.b1 + gamma.b2\n"),
+            kFile + ":4:23: error: 'gamma' is not defined in 'beta.b1 + gamma.b2'");
+}
+
+TEST(Refusal, DependentBasisHasNoDual) {
+  EXPECT_EQ(refusal("let:\n  b: {basis: [[1, 0, 0], [0, 1, 0], [1, 1, 0]]}\n  d: {dual_of: b}\n"),
+            kFile + ":2:14: error: the vectors of the basis are not independent (rank 2 < 3), so it is not a basis");
+}
+
+TEST(Refusal, ReflectionIsNoRotation) {
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}\n"),
+            kFile + ":2:26: error: not a rotation but a reflection: R^T R = I but det R = -1");
+}
+
+TEST(Refusal, NotOrthonormal) {
+  const std::string e = refusal("let:\n  R: {rotation: {matrix: [[0.7071, -0.7071, 0], [0.7071, 0.7071, 0], [0, 0, 1]]}}\n");
+  EXPECT_EQ(e.rfind(kFile + ":2:26: error: not a rotation: R^T R differs from I by", 0), 0u) << e;
+}
+
+TEST(Refusal, ZeroAxis) {
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {axis: [0, 0, 0], angle: 1}}\n"),
+            kFile + ":2:24: error: the axis is the zero vector and has no direction");
+}
+
+TEST(Refusal, NotANumber) {
+  EXPECT_EQ(refusal("draw:\n  - point: [1, .nan, 0]\n"), kFile + ":2:16: error: not a number in '.nan'");
+  EXPECT_EQ(refusal("draw:\n  - point: [1, 1e999, 0]\n"), kFile + ":2:16: error: the number is not finite in '1e999'");
+}
+
+TEST(Refusal, MissingAndUnreadableMesh) {
+  const std::string missing = refusal("draw:\n  - mesh: {file: no-such.obj}\n");
+  EXPECT_NE(missing.find(":2:18: error: mesh file"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("does not exist"), std::string::npos) << missing;
+  const auto dir = std::filesystem::path(GEOFIG_BINARY_DIR) / "test-output";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "garbage.obj") << "this is not a mesh\n\x01\x02\x03";
+  const std::string unreadable = refusal("draw:\n  - mesh: {file: garbage.obj}\n");
+  EXPECT_NE(unreadable.find(":2:18: error: "), std::string::npos) << unreadable;
+  EXPECT_NE(unreadable.find("garbage.obj"), std::string::npos) << unreadable;
+}
+
+TEST(Refusal, AbsurdImageSize) {
+  EXPECT_EQ(refusal("figure: {size: [100000, 10]}\n"),
+            kFile + ":1:17: error: image size 100000 px is beyond the limit (1 to 16384 px, llvmpipe's largest target)");
+  EXPECT_EQ(refusal("figure: {size: [0, 10]}\n").find(":1:17: error: image size 0 px"), kFile.size());
+}
+
+TEST(Refusal, UnsupportedLabelCommand) {
+  EXPECT_EQ(refusal("draw:\n  - vector: [1, 0, 0]\n    label: '\\vec{x} \\foo'\n"),
+            kFile + ":3:21: error: label '\\vec{x} \\foo': unknown command \\foo");
+  EXPECT_EQ(refusal("draw:\n  - vector: [1, 0, 0]\n    label: '\\vec{x'\n"),
+            kFile + ":3:17: error: label '\\vec{x': unbalanced '{': no '}' closes it");
+}
+
+TEST(Refusal, NotYaml) {
+  const std::string e = refusal("draw: [1, 2\n");
+  EXPECT_NE(e.find("error: not valid YAML"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace geofig::scene
