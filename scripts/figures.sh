@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 mkdir -p figures
 ./build/geofig render scenes/ -o figures/
-# Until the scene language exists, the two sheets are the figures geofig can draw.
+# The two sheets: every primitive and style, every label construct.
 ./build/geofig sheet -o figures/primitive-sheet.png
 ./build/geofig sheet --labels -o figures/label-sheet.png
