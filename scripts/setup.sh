@@ -20,6 +20,8 @@ packages=(
   libfreetype-dev fonts-lmodern
   # scenes and meshes
   libyaml-cpp-dev libassimp-dev
+  # animation: `geofig animate --video` joins frames with ffmpeg (and its test needs it)
+  ffmpeg
 )
 
 missing=()

@@ -12,6 +12,7 @@ using Args = std::vector<std::string>;
 int render_command(const Args& args);
 int inspect_command(const Args& args);
 int watch_command(const Args& args);
+int animate_command(const Args& args);
 int sheet_command(const Args& args);
 
 }  // namespace geofig::cli

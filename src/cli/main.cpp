@@ -16,6 +16,8 @@ constexpr const char* kUsage =
     "                        render scenes into DIR/<stem>.png (default figures/)\n"
     "  inspect FILE          print every named object of a scene as JSON\n"
     "  watch FILE [-o DIR]   re-render whenever the scene or a file it loads is saved\n"
+    "  animate SCENE -o DIR [--frames A:B] [--shard K/N] [--jobs J] [--video FILE.mp4]\n"
+    "                        render the frames of an animated scene\n"
     "  sheet [-o FILE] [--labels] [--backend osmesa|egl]\n"
     "                        the primitive sheet, or the label sheet\n"
     "  --help, --version\n"
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   if (args[0] == "render") return geofig::cli::render_command(rest);
   if (args[0] == "inspect") return geofig::cli::inspect_command(rest);
   if (args[0] == "watch") return geofig::cli::watch_command(rest);
+  if (args[0] == "animate") return geofig::cli::animate_command(rest);
   if (args[0] == "sheet") return geofig::cli::sheet_command(rest);
   std::fprintf(stderr, "geofig: error: unknown command '%s'\n%s", args[0].c_str(), kUsage);
   return 1;

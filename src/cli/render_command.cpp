@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -9,10 +10,12 @@ namespace geofig::cli {
 namespace {
 constexpr const char* kHelp =
     "usage: geofig render FILE_OR_DIR... [-o DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
+    "                     [--param NAME=VALUE]...\n"
     "\n"
     "Renders each scene into DIR/<scene stem>.png (default figures/); a directory renders every\n"
     "*.yaml in it, in one process. A scene with bad input is reported as file:line:col: error: …\n"
-    "and writes nothing; the others are still rendered. Exit 0, 1 (bad input), 2 (environment).\n";
+    "and writes nothing; the others are still rendered. --param fixes a parameter (an animated\n"
+    "one too: the frame with that value). Exit 0, 1 (bad input), 2 (environment).\n";
 }
 
 bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::string>& inputs, const char* help) {
@@ -51,6 +54,17 @@ bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::s
         return false;
       }
       o.dpi = d;
+    } else if (a == "--param") {
+      auto v = value();
+      if (!v) return false;
+      const auto eq = v->find('=');
+      char* end = nullptr;
+      const double d = eq == std::string::npos ? 0 : std::strtod(v->c_str() + eq + 1, &end);
+      if (eq == std::string::npos || eq == 0 || !end || *end || !std::isfinite(d)) {
+        std::fprintf(stderr, "geofig: error: --param %s is not NAME=NUMBER\n", v->c_str());
+        return false;
+      }
+      o.params[v->substr(0, eq)] = d;
     } else if (a == "--backend") {
       auto v = value();
       if (!v) return false;

@@ -35,7 +35,7 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
                      std::vector<std::string>* files) {
   draw::DrawList list;
   try {
-    scene::Figure figure = scene::load_scene(path.string());
+    scene::Figure figure = scene::load_scene(path.string(), o.params);
     if (files) *files = figure.loaded_files;
     if (o.size) {
       figure.width_px = o.size->first;

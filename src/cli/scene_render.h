@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@ struct RenderOptions {
   std::optional<std::pair<int, int>> size;
   std::optional<double> dpi;
   render::Backend backend = render::Backend::osmesa;
+  std::map<std::string, double> params;  // --param NAME=VALUE: fixes a scene parameter
 };
 
 // Parses the options shared by render and watch; prints and returns false on a bad one.

@@ -2,6 +2,7 @@
 find_package(yaml-cpp REQUIRED)
 add_library(geofig_scene STATIC
   diagnostic.cpp
+  animation.cpp
   value.cpp
   expression.cpp
   yaml_access.cpp

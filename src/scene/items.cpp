@@ -19,7 +19,7 @@ const std::vector<std::string>& item_kinds() {
   static const std::vector<std::string> k = {
       "vector", "arrow", "point", "segment", "polyline", "line", "plane", "sphere", "disc", "parallelogram",
       "parallelepiped", "right_angle", "arc", "label", "basis", "frame", "axis_of_motion", "rotation_space",
-      "mesh", "csv_points"};
+      "mesh", "csv_points", "trail"};
   return k;
 }
 
@@ -648,6 +648,37 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     m.outline = c.outline;
     panel.meshes.push_back(m);
     figure.loaded_files.push_back(m.file);
+  } else if (kind == "trail") {
+    // The path of a point through the frames so far, broken where it jumps
+    // (across the identified boundary of a rotation-space diagram, say).
+    keys({"jump"});
+    r.check_keys(spec, {"point"}, "trail");
+    if (!spec["point"]) r.fail(spec, "a trail needs the point it follows");
+    const double jump = item["jump"] ? r.number(item["jump"]) : 1.0;
+    std::vector<Vec3> pts = r.trail ? r.trail(spec["point"]) : std::vector<Vec3>{};
+    if (pts.empty()) pts.push_back(r.vector(spec["point"]));
+    std::vector<Vec3> piece{pts.front()};
+    auto flush = [&] {
+      if (piece.size() >= 2) {
+        LineMark l = line(piece, c, s);
+        l.label.reset();
+        panel.lines.push_back(l);
+      }
+    };
+    for (size_t i = 1; i < pts.size(); ++i) {
+      if ((pts[i] - pts[i - 1]).norm() > jump) {
+        flush();
+        piece.clear();
+      }
+      piece.push_back(pts[i]);
+    }
+    flush();
+    PointMark head;
+    head.at = pts.back();
+    head.color = c.color;
+    head.radius_pt = c.radius_pt.value_or(2.4f);
+    head.label = c.label;
+    panel.points.push_back(head);
   } else if (kind == "csv_points") {
     keys({"antipodes", "line_color"});
     r.check_keys(spec, {"file"}, "csv_points");

@@ -95,14 +95,10 @@ void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelS
   for (const auto& item : list) add_item(r, item, style, panel, f);
 }
 
-Figure load(const YAML::Node& doc, const std::string& path, const std::map<std::string, double>& overrides) {
-  Environment env;
-  Reader r(path, env);
-  Figure f;
-  f.file = path;
-  if (!doc.IsMap()) throw SceneError(Position{path, 1, 1}, "a scene is a map with figure, camera, let and draw");
-  r.check_keys(doc, {"figure", "camera", "params", "let", "draw", "panels", "animate"}, "the scene");
-  if (doc["figure"]) read_figure(r, doc["figure"], f);
+// Parameters and named objects: the part of a scene a frame changes.
+void define_environment(Reader& r, const YAML::Node& doc, const std::map<std::string, double>& overrides,
+                        std::vector<std::pair<std::string, Record>>* objects) {
+  Environment& env = r.env();
   if (const YAML::Node p = doc["params"]) {
     if (!p.IsMap()) r.fail(p, "params is a map of names to numbers");
     for (const auto& kv : p) env.params[kv.first.Scalar()] = r.number(kv.second);
@@ -113,9 +109,40 @@ Figure load(const YAML::Node& doc, const std::string& path, const std::map<std::
     for (const auto& kv : let) {
       const std::string name = kv.first.Scalar();
       define_object(r, name, kv.second);
-      if (auto it = env.objects.find(name); it != env.objects.end()) f.objects.emplace_back(name, it->second);
+      if (auto it = env.objects.find(name); objects && it != env.objects.end()) objects->emplace_back(name, it->second);
     }
   }
+}
+
+Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame) {
+  const YAML::Node& doc = scene.doc;
+  const std::string& path = scene.path;
+  Environment env;
+  Reader r(path, env);
+  Figure f;
+  f.file = path;
+  if (!doc.IsMap()) throw SceneError(Position{path, 1, 1}, "a scene is a map with figure, camera, let and draw");
+  r.check_keys(doc, {"figure", "camera", "params", "let", "draw", "panels", "animate"}, "the scene");
+  if (doc["figure"]) read_figure(r, doc["figure"], f);
+  std::map<std::string, double> params = scene.animation ? scene.animation->params_at(frame) : std::map<std::string, double>{};
+  for (const auto& [k, v] : overrides) params[k] = v;
+  define_environment(r, doc, params, &f.objects);
+  // Trails evaluate a point at every frame so far, each in its own environment.
+  r.trail = [&scene, &overrides, frame](const YAML::Node& point) {
+    std::vector<Vec3> pts;
+    if (!scene.animation) return pts;
+    for (int j = 0; j <= frame; ++j) {
+      Environment ej;
+      Reader rj(scene.path, ej);
+      std::map<std::string, double> pj = scene.animation->params_at(j);
+      for (const auto& [k, v] : overrides) {
+        if (!scene.animation->params_at(0).count(k)) pj[k] = v;  // fixed overrides, not the animated ones
+      }
+      define_environment(rj, scene.doc, pj, nullptr);
+      pts.push_back(rj.vector(point));
+    }
+    return pts;
+  };
   const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"]) : CameraSpec{};
   if (doc["panels"]) {
     if (doc["draw"]) r.fail(doc["draw"], "a scene has either draw (one panel) or panels, not both");
@@ -138,24 +165,100 @@ Figure load(const YAML::Node& doc, const std::string& path, const std::map<std::
   return f;
 }
 
+Animation read_animation(Reader& r, const YAML::Node& n) {
+  r.check_keys(n, {"frames", "fps", "loop", "params", "segments"}, "animate");
+  Animation a;
+  if (n["fps"]) a.fps = r.number(n["fps"]);
+  if (!(a.fps > 0 && a.fps <= 240)) r.fail(n["fps"], "fps is between 0 and 240");
+  if (n["loop"]) a.loop = r.boolean(n["loop"]);
+  auto read_params = [&](const YAML::Node& p, Segment& s) {
+    if (!p.IsMap()) r.fail(p, "params is a map of names to {from, to, easing}");
+    for (const auto& kv : p) {
+      r.check_keys(kv.second, {"from", "to", "easing"}, "an animated parameter");
+      Ramp ramp;
+      ramp.from = kv.second["from"] ? r.number(kv.second["from"]) : 0.0;
+      ramp.to = kv.second["to"] ? r.number(kv.second["to"]) : ramp.from;
+      if (const YAML::Node e = kv.second["easing"]) {
+        const std::string w = r.word(e);
+        if (w == "linear") ramp.easing = Easing::linear;
+        else if (w == "in_out") ramp.easing = Easing::in_out;
+        else if (w == "in") ramp.easing = Easing::in;
+        else if (w == "out") ramp.easing = Easing::out;
+        else r.fail(e, "easing is linear, in, out or in_out");
+      }
+      s.params[kv.first.Scalar()] = ramp;
+    }
+  };
+  auto frames_of = [&](const YAML::Node& f) {
+    const double v = r.number(f);
+    if (!(v >= 1 && v <= 100000) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to 100000");
+    return int(v);
+  };
+  if (n["segments"]) {
+    if (n["params"] || n["frames"]) r.fail(n, "animate has either frames and params, or segments");
+    for (const auto& seg : n["segments"]) {
+      r.check_keys(seg, {"frames", "params", "hold"}, "a segment");
+      if (!seg["frames"]) r.fail(seg, "a segment needs its number of frames");
+      Segment s;
+      s.frames = frames_of(seg["frames"]);
+      if (seg["params"]) read_params(seg["params"], s);
+      a.segments.push_back(s);
+    }
+  } else {
+    if (!n["frames"]) r.fail(n, "animate needs its number of frames");
+    Segment s;
+    s.frames = frames_of(n["frames"]);
+    if (n["params"]) read_params(n["params"], s);
+    a.segments.push_back(s);
+  }
+  return a;
+}
+
+std::string digest_of(const std::string& text) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
 }  // namespace
 
-Figure load_scene_text(const std::string& text, const std::string& path, const std::map<std::string, double>& params) {
-  YAML::Node doc;
+SceneDocument parse_scene_text(const std::string& text, const std::string& path) {
+  SceneDocument s;
+  s.path = path;
+  s.digest = digest_of(text);
   try {
-    doc = YAML::Load(text);
+    s.doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw SceneError(Position{path, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
   }
-  return load(doc, path, params);
+  if (s.doc.IsMap() && s.doc["animate"]) {
+    Environment env;
+    Reader r(path, env);
+    s.animation = read_animation(r, s.doc["animate"]);
+  }
+  return s;
 }
 
-Figure load_scene(const std::string& path, const std::map<std::string, double>& params) {
+SceneDocument parse_scene(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SceneError(Position{path, 0, 0}, "cannot read the scene file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_scene_text(ss.str(), path, params);
+  return parse_scene_text(ss.str(), path);
+}
+
+Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params, int frame) {
+  return load(scene, params, frame);
+}
+
+Figure load_scene_text(const std::string& text, const std::string& path, const std::map<std::string, double>& params) {
+  return evaluate_scene(parse_scene_text(text, path), params);
+}
+
+Figure load_scene(const std::string& path, const std::map<std::string, double>& params) {
+  return evaluate_scene(parse_scene(path), params);
 }
 
 }  // namespace geofig::scene

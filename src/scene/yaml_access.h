@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,10 @@ class Reader {
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const;
 
   const std::string& file() const { return file_; }
+
+  // Evaluates a point expression at every animation frame up to the current
+  // one (set by the loader; empty outside an animation).
+  std::function<std::vector<Vec3>(const YAML::Node& point)> trail;
   Environment& env() { return env_; }
   const Environment& env() const { return env_; }
 

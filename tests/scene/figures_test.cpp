@@ -81,6 +81,22 @@ TEST_P(SceneGolden, MatchesItsGolden) {
   test::expect_matches_golden(result.image, list.dpi, GetParam());
 }
 
+// An animation's first and middle frames (the middle one with its trail
+// broken where the Euler vector jumps across the disc).
+TEST(AnimationGolden, FirstAndMiddleFrames) {
+  const SceneDocument doc = parse_scene(scene_path("anim-euler-disc"));
+  ASSERT_TRUE(doc.animation);
+  ASSERT_EQ(doc.animation->frame_count(), 48);
+  const typeset::Typesetter t;
+  render::Renderer r(render::Backend::osmesa);
+  for (int k : {0, 36}) {
+    const draw::DrawList list = draw::figure_to_drawlist(evaluate_scene(doc, {}, k), t);
+    char name[64];
+    std::snprintf(name, sizeof name, "anim-euler-disc-%04d", k);
+    test::expect_matches_golden(r.render(list).image, list.dpi, name);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden,
                          ::testing::Values("dual-basis", "fig-3-11-two-affine-frames", "fig-4-1-rigid-motion",
                                            "fig-6-2-axis-geometry", "fig-7-1-rodrigues", "fig-7-2-rotation-space"),
