@@ -22,6 +22,8 @@ packages=(
   libyaml-cpp-dev libassimp-dev
   # animation: `geofig animate --video` joins frames with ffmpeg (and its test needs it)
   ffmpeg
+  # the test of `geofig check`'s HTML report opens it in a real headless browser
+  chromium
 )
 
 missing=()

@@ -19,7 +19,13 @@ uniform sampler2D u_layer_depth;  // pass 1: the layer in front of the interval
 uniform vec4 u_hidden_dash;    // the dash of hidden strokes, px
 uniform float u_hidden_fade;   // opacity factor of faded hidden parts
 uniform vec3 u_paper;          // the inside of hollow points
+uniform int u_id_mode;         // 1: write the object id where the ink covers more than half a pixel
 out vec4 o_color;
+
+vec4 id_color(float id) {
+  uint i = uint(id + 0.5);
+  return vec4(float(i & 255u), float((i >> 8) & 255u), float((i >> 16) & 255u), 255.0) / 255.0;
+}
 
 const int KIND_STROKE = 0;
 const int KIND_POINT = 1;
@@ -118,5 +124,10 @@ void main() {
   }
   float alpha = color.a * coverage;
   if (alpha <= 0.0) discard;
+  if (u_id_mode == 1) {
+    if (coverage < 0.5) discard;
+    o_color = id_color(v_style.w);
+    return;
+  }
   o_color = vec4(rgb * alpha, alpha);
 }

@@ -14,6 +14,8 @@ uniform sampler2D u_prev_depth;
 uniform int u_first_layer;
 uniform int u_depth_only;     // a peel depth pass: the colour is masked, skip shading
 uniform int u_face;           // 0: every fragment; 1: only those facing away; 2: only those facing the eye
+uniform int u_id_mode;        // 1: write u_id instead of the colour
+uniform vec4 u_id;
 out vec4 o_color;
 
 void main() {
@@ -31,6 +33,10 @@ void main() {
       o_color = vec4(0.0);
       return;
     }
+  }
+  if (u_id_mode == 1) {
+    o_color = u_id;
+    return;
   }
   vec3 rgb = u_color.rgb;
   if (u_shading != 0) {

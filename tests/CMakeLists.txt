@@ -55,5 +55,9 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests geofig)
 gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 
+# geofig's own figures through its own harness: one `geofig check` per scene.
+include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
+geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden")
+
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")

@@ -13,6 +13,8 @@ int render_command(const Args& args);
 int inspect_command(const Args& args);
 int watch_command(const Args& args);
 int animate_command(const Args& args);
+int check_command(const Args& args);
+int accept_command(const Args& args);
 int sheet_command(const Args& args);
 
 }  // namespace geofig::cli

@@ -18,6 +18,10 @@ constexpr const char* kUsage =
     "  watch FILE [-o DIR]   re-render whenever the scene or a file it loads is saved\n"
     "  animate SCENE -o DIR [--frames A:B] [--shard K/N] [--jobs J] [--video FILE.mp4]\n"
     "                        render the frames of an animated scene\n"
+    "  check SCENE... --golden DIR [--report DIR] [--against SCENE]\n"
+    "                        compare scenes with their golden images; a report when any fails\n"
+    "  accept NAME... --golden DIR --reason WHY [--report DIR]\n"
+    "                        make a checked candidate the golden (the only way a golden changes)\n"
     "  sheet [-o FILE] [--labels] [--backend osmesa|egl]\n"
     "                        the primitive sheet, or the label sheet\n"
     "  --help, --version\n"
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
   if (args[0] == "inspect") return geofig::cli::inspect_command(rest);
   if (args[0] == "watch") return geofig::cli::watch_command(rest);
   if (args[0] == "animate") return geofig::cli::animate_command(rest);
+  if (args[0] == "check") return geofig::cli::check_command(rest);
+  if (args[0] == "accept") return geofig::cli::accept_command(rest);
   if (args[0] == "sheet") return geofig::cli::sheet_command(rest);
   std::fprintf(stderr, "geofig: error: unknown command '%s'\n%s", args[0].c_str(), kUsage);
   return 1;

@@ -2,6 +2,7 @@
 // cameras and panels. The renderer reads this and nothing else.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct DrawList {
   double dpi = 300;
   Rgba background = kWhite;
   std::vector<Panel> panels;
+  // What each object_id stands for, in words a report can show ("vector at
+  // scenes/x.yaml:14:5", "label \\vec{b}_2"); ids not listed have no name.
+  std::map<int, std::string> object_names;
 };
 
 // Points -> pixels at the list's dpi.

@@ -41,7 +41,23 @@ Anchor anchor(scene::Placement p) {
 
 class Builder {
  public:
-  Builder(const scene::Figure& f, const typeset::Typesetter& t) : f_(f), t_(t) {}
+  Builder(const scene::Figure& f, const typeset::Typesetter& t, std::map<int, std::string>& names)
+      : f_(f), t_(t), names_(names) {}
+
+  // A fresh object id, named for reports: a key that survives edits of the
+  // scene elsewhere (the item's kind and its ordinal among items of that
+  // kind, or a label's text), then where the item stands in the file.
+  int id(const std::string& source) const {
+    const std::string kind = source.substr(0, source.find(' '));
+    const std::string key = kind + " #" + std::to_string(++ordinal_[kind]);
+    names_[++id_] = key + " (" + source + ")";
+    return id_;
+  }
+  int label_id(const std::string& text) const {
+    const int n = ++ordinal_["label " + text];
+    names_[++id_] = "label " + text + (n > 1 ? " #" + std::to_string(n) : "");
+    return id_;
+  }
 
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
     auto r = typeset_label(t_, spec.text, f_.style.label_pt, f_.dpi);
@@ -58,7 +74,7 @@ class Builder {
     l.bitmap = std::get<LabelBitmap>(std::move(r));
     l.color = Rgba{color.r, color.g, color.b, 1};
     l.halo_pt = float(f_.style.halo_pt);
-    l.object_id = ++id_;
+    l.object_id = label_id(spec.text);
     return l;
   }
 
@@ -99,7 +115,7 @@ class Builder {
       mesh.outline_hidden = hidden(m.outline_hidden);
       mesh.outline_color = Rgba{0.25f, 0.25f, 0.25f, 1};
       mesh.outline_width_pt = 0.5f;
-      mesh.object_id = ++id_;
+      mesh.object_id = id(m.source);
       p.meshes.push_back(std::move(mesh));
     }
     for (const auto& m : s.meshes) {
@@ -114,7 +130,7 @@ class Builder {
       mesh.color = rgba(m.color);
       mesh.outline = m.outline;
       mesh.outline_width_pt = 0.5f;
-      mesh.object_id = ++id_;
+      mesh.object_id = id(m.source);
       p.meshes.push_back(std::move(mesh));
     }
     for (const auto& l : s.lines) {
@@ -125,7 +141,7 @@ class Builder {
       pl.color = rgba(l.color);
       pl.dash = l.dash;
       pl.hidden = hidden(l.hidden);
-      pl.object_id = ++id_;
+      pl.object_id = id(l.source);
       p.polylines.push_back(pl);
       if (l.label && !l.points.empty()) {
         const Vec3 mid = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
@@ -154,7 +170,7 @@ class Builder {
       ar.color = rgba(a.color);
       ar.dash = a.dash;
       ar.hidden = hidden(a.hidden);
-      ar.object_id = ++id_;
+      ar.object_id = id(a.source);
       p.arrows.push_back(ar);
       if (a.label) {
         Label l = label(*a.label, a.label_at_middle ? Vec3(0.5 * (a.from + a.to)) : a.to, a.color);
@@ -172,7 +188,7 @@ class Builder {
       pt.color = rgba(q.color);
       pt.hollow = q.hollow;
       pt.hidden = hidden(q.hidden);
-      pt.object_id = ++id_;
+      pt.object_id = id(q.source);
       p.points.push_back(pt);
       if (q.label) p.labels.push_back(label(*q.label, q.at, q.color));
     }
@@ -192,6 +208,8 @@ class Builder {
  private:
   const scene::Figure& f_;
   const typeset::Typesetter& t_;
+  std::map<int, std::string>& names_;
+  mutable std::map<std::string, int> ordinal_;
   mutable int id_ = 0;
 };
 
@@ -203,7 +221,7 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   list.height_px = f.height_px;
   list.dpi = f.dpi;
   const auto vps = side_by_side(f.width_px, f.height_px, int(f.panels.size()));
-  Builder b(f, t);
+  Builder b(f, t, list.object_names);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
   return list;
 }

@@ -1,5 +1,5 @@
 # geofig::golden — image comparison for golden tests; needs no GL.
-add_library(geofig_golden STATIC image.cpp compare.cpp manifest.cpp)
+add_library(geofig_golden STATIC image.cpp compare.cpp manifest.cpp objects.cpp report.cpp)
 add_library(geofig::golden ALIAS geofig_golden)
 target_include_directories(geofig_golden PUBLIC ${PROJECT_SOURCE_DIR}/src)
 geofig_warnings(geofig_golden)

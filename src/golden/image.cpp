@@ -10,6 +10,10 @@
 #define STBI_ONLY_PNG
 #define STB_IMAGE_STATIC
 #include <stb/stb_image.h>
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#include <stb/stb_image_write.h>
 #pragma GCC diagnostic pop
 
 #include <cstdio>
@@ -29,6 +33,10 @@ std::optional<Pixels> read_png(const std::filesystem::path& path, std::string* e
   p.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
   stbi_image_free(data);
   return p;
+}
+
+bool write_png(const Pixels& p, const std::filesystem::path& path) {
+  return stbi_write_png(path.c_str(), p.width, p.height, 4, p.rgba.data(), p.width * 4) != 0;
 }
 
 std::string digest(const Pixels& p) {

@@ -19,6 +19,9 @@ struct Pixels {
 // Decodes a PNG file; nullopt (and `error` set) when it cannot.
 std::optional<Pixels> read_png(const std::filesystem::path& path, std::string* error = nullptr);
 
+// Writes a PNG (for reports; goldens come from the renderer's own writer).
+bool write_png(const Pixels& p, const std::filesystem::path& path);
+
 // A digest of the decoded pixels and the size: 64-bit FNV-1a, as 16 hex digits.
 std::string digest(const Pixels& p);
 

@@ -16,7 +16,7 @@ struct InkVertex {
   float pixel[3];  // x, y in target pixels (y down), NDC depth
   float geom0[4];
   float geom1[4];
-  float style[4];  // kind, half width px, hidden style, unused
+  float style[4];  // kind, half width px, hidden style, object id (exact in a float below 2^24)
   float color[4];
   float dash[4];
 };
@@ -29,6 +29,7 @@ class InkBuilder {
   InkBuilder(const draw::ViewTransform& view, double px_per_pt) : view_(view), px_per_pt_(px_per_pt) {}
 
   void polyline(const draw::Polyline& line);
+  void polyline(const draw::Polyline& line, int object_id);
   void point(const draw::Point& p);
   // A flat arrow: stroked shaft up to the head's base, filled triangle head
   // with its tip exactly at `to`.
@@ -50,7 +51,7 @@ class InkBuilder {
   void segment_quad(const Projected& a, const Projected& b, double half_width, double arc0,
                     const float style[4], const float color[4], const float dash[4]);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
-                   const draw::DashPattern& dash, draw::HiddenStyle hidden);
+                   const draw::DashPattern& dash, draw::HiddenStyle hidden, int object_id);
   void quad(const draw::Vec2& lo, const draw::Vec2& hi, double z, const InkVertex& proto);
 
   draw::ViewTransform view_;

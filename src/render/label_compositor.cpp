@@ -55,7 +55,7 @@ void blend(uint8_t* px, const draw::Rgba& c, double alpha) {
 }  // namespace
 
 void composite_label(Image& image, const draw::Label& l, const Vec2& anchor_px, double px_per_pt,
-                     const draw::Rgba& paper, std::vector<std::string>& warnings) {
+                     const draw::Rgba& paper, std::vector<std::string>& warnings, std::vector<uint32_t>* ids) {
   const auto& b = l.bitmap;
   if (b.width <= 0 || b.height <= 0) return;
   const Vec2 o = label_origin(l, anchor_px, px_per_pt);
@@ -77,6 +77,7 @@ void composite_label(Image& image, const draw::Label& l, const Vec2& anchor_px, 
       if (bx < 0 || by < 0 || bx >= b.width || by >= b.height) continue;
       const double c = b.coverage[size_t(by) * size_t(b.width) + size_t(bx)] / 255.0 * l.color.a;
       if (c > 0) blend(px, l.color, c);
+      if (ids && c > 0.5) (*ids)[size_t(iy) * size_t(image.width) + size_t(ix)] = uint32_t(l.object_id);
     }
   }
 }

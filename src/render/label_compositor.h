@@ -16,7 +16,8 @@ namespace geofig::render {
 draw::Vec2 label_origin(const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt);
 
 // Composites one label; appends a warning when it does not fit the image.
+// With `ids` (one per pixel), the label's object_id is written where its glyphs are.
 void composite_label(Image& image, const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt,
-                     const draw::Rgba& paper, std::vector<std::string>& warnings);
+                     const draw::Rgba& paper, std::vector<std::string>& warnings, std::vector<uint32_t>* ids = nullptr);
 
 }  // namespace geofig::render

@@ -56,6 +56,7 @@ struct MeshDraw {
   draw::Rgba color;
   int shading;  // 0 unlit, 1 flat, 2 lit
   bool convex;
+  int object_id;
 };
 
 // A rectangle of target pixels, top-down, half-open; empty when x1 <= x0.
@@ -82,6 +83,8 @@ struct Targets {
   GlObject msaa_color, msaa_depth, fbo_msaa;  // opaque surfaces, multisampled
   GlObject color, opaque_depth, peel_depth[2], final_color;
   GlObject fbo_opaque, fbo_color, fbo_peel[2], fbo_final;
+  bool with_ids = false;
+  GlObject ids_color, ids_depth, fbo_ids;  // the object-id pass
 };
 
 GlObject renderbuffer(const GlApi& gl, int samples, GLenum format, int w, int h) {
@@ -152,8 +155,11 @@ struct Renderer::Resources {
     gl.BindVertexArray(0);
   }
 
-  void ensure_targets(int w, int h, int factor, int samples) {
-    if (targets.width == w && targets.height == h && targets.factor == factor && targets.samples == samples) return;
+  void ensure_targets(int w, int h, int factor, int samples, bool with_ids) {
+    if (targets.width == w && targets.height == h && targets.factor == factor && targets.samples == samples &&
+        targets.with_ids == with_ids) {
+      return;
+    }
     targets = Targets{};
     Targets t;
     t.width = w;
@@ -188,6 +194,12 @@ struct Renderer::Resources {
     t.fbo_color = framebuffer(gl, &t.color, nullptr, "colour");
     for (int i = 0; i < 2; ++i) t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
     t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
+    t.with_ids = with_ids;
+    if (with_ids) {
+      t.ids_color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
+      t.ids_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+      t.fbo_ids = framebuffer(gl, &t.ids_color, &t.ids_depth, "object-id");
+    }
     targets = std::move(t);
   }
 };
@@ -233,6 +245,7 @@ PixelRect screen_rect(const draw::Mesh& m, const draw::ViewTransform& vt) {
 void add_mesh(PanelWork& w, const draw::Mesh& m, const draw::ViewTransform& vt) {
   if (m.indices.empty()) return;
   MeshDraw d;
+  d.object_id = m.object_id;
   d.index_count = GLsizei(m.indices.size());
   d.index_offset = w.mesh_indices.size();
   d.base_vertex = GLint(w.mesh_vertices.size());
@@ -305,6 +318,7 @@ void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransfor
   draw::append(m, draw::cone(base, a.to, head_r, segs, true));
   m.color = a.color;
   m.shading = draw::Shading::lit;
+  m.object_id = a.object_id;
   add_mesh(w, m, vt_hi);
 }
 
@@ -337,7 +351,13 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   Resources& r = *resources_;
   const GlApi& gl = r.gl;
   const int S = settings_.supersample;
-  r.ensure_targets(list.width_px, list.height_px, S, settings_.msaa);
+  r.ensure_targets(list.width_px, list.height_px, S, settings_.msaa, settings_.object_ids);
+  if (settings_.object_ids) {
+    gl.BindFramebuffer(GL_FRAMEBUFFER, r.targets.fbo_ids.id());
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ClearColor(0, 0, 0, 0);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+  }
   Targets& t = r.targets;
   const int W = t.width * S, H = t.height * S;
   RenderResult result;
@@ -377,6 +397,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
         l.width_pt = m.outline_width_pt;
         l.color = m.outline_color;
         l.hidden = m.outline_hidden;
+        l.object_id = m.object_id;
         ink.polyline(l);
       }
     }
@@ -423,6 +444,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       r.mesh.set("u_first_layer", first_layer);
       r.mesh.set("u_depth_only", depth_only);
       r.mesh.set("u_face", face);
+      r.mesh.set("u_id_mode", 0);
       r.mesh.set("u_opaque_depth", 0);
       r.mesh.set("u_prev_depth", 1);
       gl.ActiveTexture(GL_TEXTURE0);
@@ -433,15 +455,19 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     auto draw_meshes = [&](const std::vector<MeshDraw>& draws) {
       gl.BindVertexArray(r.mesh_vao.id());
       for (const MeshDraw& d : draws) {
+        const uint32_t id = uint32_t(d.object_id);
+        r.mesh.set("u_id", float(id & 255u) / 255.0f, float((id >> 8) & 255u) / 255.0f,
+                   float((id >> 16) & 255u) / 255.0f, 1.0f);
         r.mesh.set("u_color", d.color.r, d.color.g, d.color.b, d.color.a);
         r.mesh.set("u_shading", d.shading);
         gl.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                                   reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
       }
     };
-    auto draw_ink = [&](int pass, GLuint prev_depth, GLuint layer_depth) {
+    auto draw_ink = [&](int pass, GLuint prev_depth, GLuint layer_depth, int id_mode = 0) {
       if (work.ink.empty()) return;
       r.ink.use();
+      r.ink.set("u_id_mode", id_mode);
       r.ink.set("u_viewport", float(vp_hi.x), float(vp_hi.y), float(vp_hi.width), float(vp_hi.height));
       r.ink.set("u_pass", pass);
       r.ink.set("u_near", float(work.near));
@@ -576,6 +602,25 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     draw_ink(2, prev, prev);
     gl.DepthMask(GL_TRUE);
     timer.mark("front ink");
+
+    // The object-id pass: which object is in front at each pixel.
+    if (settings_.object_ids) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_ids.id());
+      gl.Disable(GL_BLEND);
+      gl.Enable(GL_DEPTH_TEST);
+      gl.DepthFunc(GL_LESS);
+      gl.DepthMask(GL_TRUE);
+      gl.ClearDepth(1.0);
+      gl.Clear(GL_DEPTH_BUFFER_BIT);
+      setup_mesh_program(0, 1, t.peel_depth[1].id());
+      r.mesh.set("u_id_mode", 1);
+      draw_meshes(work.opaque);
+      draw_meshes(work.translucent);
+      gl.Disable(GL_DEPTH_TEST);
+      if (!work.opaque.empty()) draw_ink(0, t.opaque_depth.id(), t.opaque_depth.id(), 1);
+      draw_ink(2, t.opaque_depth.id(), t.opaque_depth.id(), 1);
+      timer.mark("object ids");
+    }
     gl.Disable(GL_DEPTH_TEST);
     gl.Disable(GL_BLEND);
   }
@@ -620,6 +665,21 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     std::copy(tmp.data(), tmp.data() + row, b);
   }
 
+  if (settings_.object_ids) {
+    // One id per final pixel: the supersample at the centre of its block.
+    std::vector<uint8_t> raw(size_t(W) * size_t(H) * 4);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_ids.id());
+    gl.ReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    result.object_ids.assign(size_t(t.width) * size_t(t.height), 0);
+    for (int y = 0; y < t.height; ++y) {
+      const int sy = H - 1 - (y * S + S / 2);
+      for (int x = 0; x < t.width; ++x) {
+        const uint8_t* p = &raw[(size_t(sy) * size_t(W) + size_t(x * S + S / 2)) * 4];
+        result.object_ids[size_t(y) * size_t(t.width) + size_t(x)] = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16;
+      }
+    }
+  }
+
   // Labels, on top, at the final resolution.
   for (const draw::Panel& panel : list.panels) {
     PanelWork work;
@@ -627,7 +687,8 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const draw::ViewTransform vt = draw::make_view_transform(panel.camera, panel.viewport, work.near, work.far);
     for (const auto& l : panel.labels) {
       const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
-      composite_label(img, l, a, px_per_pt_1x, list.background, result.warnings);
+      composite_label(img, l, a, px_per_pt_1x, list.background, result.warnings,
+                      settings_.object_ids ? &result.object_ids : nullptr);
     }
   }
   timer.mark("flip and labels");

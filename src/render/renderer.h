@@ -31,6 +31,7 @@ struct RenderSettings {
   int msaa = 4;          // 1 or 4
   int supersample = 1;   // 1 to 4
   int max_layers = 16;   // translucent depth-peeling layers at most (a warning says when reached)
+  bool object_ids = false;  // also render which object drew each pixel (for `geofig check`)
 };
 
 // llvmpipe's texture, renderbuffer and viewport limit (PLATFORM.md).
@@ -45,6 +46,10 @@ std::optional<std::string> check_limits(const draw::DrawList& list, const Render
 struct RenderResult {
   Image image;
   std::vector<std::string> warnings;  // labels clipped at the edge, layers exhausted…
+  // With RenderSettings::object_ids: per pixel (rows top down), the object_id
+  // of the primitive drawn there (the front one; 0 for paper). Ink counts
+  // where it covers more than half the pixel, a label where its glyphs do.
+  std::vector<uint32_t> object_ids;
   // With GEOFIG_PROFILE set: milliseconds per phase (each ended by glFinish).
   std::vector<std::pair<std::string, double>> timings;
 };

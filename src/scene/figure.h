@@ -35,6 +35,7 @@ struct ArrowMark {
   Hidden hidden = Hidden::dashed;
   std::optional<LabelSpec> label;  // at the tip, or at the middle
   bool label_at_middle = false;
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 struct PointMark {
@@ -44,6 +45,7 @@ struct PointMark {
   bool hollow = false;
   Hidden hidden = Hidden::faded;
   std::optional<LabelSpec> label;
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 struct LineMark {
@@ -54,6 +56,7 @@ struct LineMark {
   std::vector<float> dash;  // points; empty = solid
   Hidden hidden = Hidden::dashed;
   std::optional<LabelSpec> label;  // at the middle point
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 enum class Shape { parallelogram, sphere, disc, cylinder_band, cone_surface };
@@ -66,6 +69,7 @@ struct SurfaceMark {
   Color color;
   bool lit = true, outline = false;
   Hidden outline_hidden = Hidden::hide;
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 struct MeshMark {
@@ -76,12 +80,14 @@ struct MeshMark {
   double scale = 1;
   Color color;
   bool outline = true;
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 struct TextMark {
   Vec3 at = Vec3::Zero();
   LabelSpec label;
   Color color;
+  std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
 enum class ProjectionKind { perspective, orthographic };

@@ -139,6 +139,14 @@ const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_l
   r.fail(n, "'" + name + "' is " + it->second.kind + ", which this item cannot draw");
 }
 
+TextMark text_mark(const Vec3& at, LabelSpec label, Color color) {
+  TextMark t;
+  t.at = at;
+  t.label = std::move(label);
+  t.color = color;
+  return t;
+}
+
 LabelSpec default_label(const std::string& tex, Placement p) {
   LabelSpec l;
   l.text = tex;
@@ -233,10 +241,10 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     LineMark z = line({Vec3(0, 0, -kPi - 0.4), Vec3(0, 0, kPi + 0.6)}, thin, s);
     z.hidden = Hidden::dashed;
     panel.lines.push_back(z);
-    panel.texts.push_back(TextMark{Vec3(0, 0, kPi + 0.6), default_label("\\theta", Placement::above), Color{0, 0, 0, 1}});
-    panel.texts.push_back(TextMark{Vec3(-1, 0, kPi), default_label("\\pi", Placement::left), Color{0, 0, 0, 1}});
-    panel.texts.push_back(TextMark{Vec3(-1, 0, -kPi), default_label("-\\pi", Placement::left), Color{0, 0, 0, 1}});
-    panel.texts.push_back(TextMark{Vec3(-1, 0, 0), default_label("\\mathrm{identity}", Placement::left), blue});
+    panel.texts.push_back(text_mark(Vec3(0, 0, kPi + 0.6), default_label("\\theta", Placement::above), Color{0, 0, 0, 1}));
+    panel.texts.push_back(text_mark(Vec3(-1, 0, kPi), default_label("\\pi", Placement::left), Color{0, 0, 0, 1}));
+    panel.texts.push_back(text_mark(Vec3(-1, 0, -kPi), default_label("-\\pi", Placement::left), Color{0, 0, 0, 1}));
+    panel.texts.push_back(text_mark(Vec3(-1, 0, 0), default_label("\\mathrm{identity}", Placement::left), blue));
   } else if (d == "disc") {
     const auto K = g::RotationDiagram::cone, D = g::RotationDiagram::disc;
     SurfaceMark disc;
@@ -276,8 +284,8 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
       l.dash = {2.0f, 1.5f};
       panel.lines.push_back(l);
     }
-    panel.texts.push_back(TextMark{Vec3(kPi, 0, 0), default_label("\\pi", Placement::below_right), red});
-    panel.texts.push_back(TextMark{Vec3(0, kPi, kPi), default_label("[\\theta, \\theta\\vec{v}]", Placement::right), Color{0, 0, 0, 1}});
+    panel.texts.push_back(text_mark(Vec3(kPi, 0, 0), default_label("\\pi", Placement::below_right), red));
+    panel.texts.push_back(text_mark(Vec3(0, kPi, kPi), default_label("[\\theta, \\theta\\vec{v}]", Placement::right), Color{0, 0, 0, 1}));
   } else if (d == "sphere") {
     const auto S = g::RotationDiagram::sphere;
     for (double sign : {1.0, -1.0}) {
@@ -307,8 +315,8 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     }
     add_point(Vec3(0, 0, 1), rotation_color(0, 0));
     add_point(Vec3(0, 0, -1), rotation_color(0, 0));
-    panel.texts.push_back(TextMark{Vec3(0, 0, 1), default_label("\\mathrm{identity}", Placement::above), Color{0, 0, 0, 1}});
-    panel.texts.push_back(TextMark{Vec3(0, 0, -1), default_label("-q", Placement::below), green});
+    panel.texts.push_back(text_mark(Vec3(0, 0, 1), default_label("\\mathrm{identity}", Placement::above), Color{0, 0, 0, 1}));
+    panel.texts.push_back(text_mark(Vec3(0, 0, -1), default_label("-q", Placement::below), green));
   } else {
     r.fail(spec["diagram"], "diagram must be cylinder, disc or sphere, not '" + d + "'");
   }
@@ -327,12 +335,12 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   r_line.dash = {5, 2, 1, 2};
   r_line.label.reset();
   panel.lines.push_back(r_line);
-  panel.texts.push_back(TextMark{up * d, default_label("r", Placement::above), r_line.color});
+  panel.texts.push_back(text_mark(up * d, default_label("r", Placement::above), r_line.color));
   LineMark a_line = line({P - down * d, P + up * d}, axis, s);
   a_line.color = Color{0.84f, 0.25f, 0.17f, 1};
   a_line.label.reset();
   panel.lines.push_back(a_line);
-  panel.texts.push_back(TextMark{P + up * d, default_label("a", Placement::above), a_line.color});
+  panel.texts.push_back(text_mark(P + up * d, default_label("a", Placement::above), a_line.color));
   const double extent = 1.5 * size;
   // sigma: the plane through O perpendicular to r
   SurfaceMark sigma;
@@ -345,7 +353,7 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   sigma.outline = true;
   panel.surfaces.push_back(sigma);
   const Vec3 rim = (P.norm() > 1e-9 ? Vec3(-P.normalized()) : Vec3(d.unitOrthogonal())) * extent;
-  panel.texts.push_back(TextMark{rim, default_label("\\sigma", Placement::below_right), Color{0.2f, 0.4f, 0.6f, 1}});
+  panel.texts.push_back(text_mark(rim, default_label("\\sigma", Placement::below_right), Color{0.2f, 0.4f, 0.6f, 1}));
   Common pc = c;
   auto point = [&](const Vec3& p, const char* tex, Placement pl) {
     PointMark m;
@@ -385,7 +393,33 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
 
 }  // namespace
 
+namespace {
+void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure,
+                    std::string& kind_out);
+}  // namespace
+
 void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure) {
+  const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
+               surfaces = panel.surfaces.size(), meshes = panel.meshes.size(), texts = panel.texts.size();
+  std::string kind;
+  add_item_marks(r, item, s, panel, figure, kind);
+  const Position p = r.at(item);
+  const std::string source = kind + " at " + p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
+  auto tag = [&](auto& marks, size_t from) {
+    for (size_t i = from; i < marks.size(); ++i) marks[i].source = source;
+  };
+  tag(panel.arrows, arrows);
+  tag(panel.points, points);
+  tag(panel.lines, lines);
+  tag(panel.surfaces, surfaces);
+  tag(panel.meshes, meshes);
+  tag(panel.texts, texts);
+}
+
+namespace {
+
+void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure,
+                    std::string& kind_out) {
   if (!item.IsMap() || item.size() == 0) r.fail(item, "a draw item is a map such as {vector: [1, 0, 0]}");
   // The kind is the first key that is not a common option.
   std::string kind;
@@ -405,6 +439,7 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     spec.reset(item["label"]);
   }
   if (kind.empty()) r.fail(item, "the item names no kind (vector, point, basis, …)");
+  kind_out = kind;
   Common c = read_common(r, item);
   auto keys = [&](std::initializer_list<const char*> extra) {
     std::vector<const char*> all(kCommonKeys);
@@ -570,7 +605,7 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     panel.surfaces.push_back(m);
   } else if (kind == "label") {
     keys({});
-    panel.texts.push_back(TextMark{at, r.label(spec, c.placement), c.color});
+    panel.texts.push_back(text_mark(at, r.label(spec, c.placement), c.color));
   } else if (kind == "basis") {
     keys({"span"});
     const Record& b = record_of(r, spec, {"basis", "dual basis", "frame"});
@@ -735,5 +770,7 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     r.fail(kind_node, "unknown item '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
   }
 }
+
+}  // namespace
 
 }  // namespace geofig::scene

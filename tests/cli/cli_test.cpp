@@ -2,6 +2,8 @@
 // written or overwritten on bad input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -17,15 +19,19 @@ struct Outcome {
 };
 
 Outcome geofig(const std::string& args) {
-  const fs::path dir = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli";
+  // ctest runs these tests in parallel processes: every call has files of its own.
+  static int calls = 0;
+  const fs::path dir = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / "runs";
   fs::create_directories(dir);
-  const std::string cmd = std::string(GEOFIG_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(++calls);
+  const fs::path out = dir / (tag + ".out"), err = dir / (tag + ".err");
+  const std::string cmd = std::string(GEOFIG_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int s = std::system(cmd.c_str());
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
     return std::string((std::istreambuf_iterator<char>(in)), {});
   };
-  return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, slurp(dir / "out"), slurp(dir / "err")};
+  return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, slurp(out), slurp(err)};
 }
 
 fs::path scratch(const std::string& name) {
@@ -161,6 +167,108 @@ TEST(Animate, RefusesAStillSceneAndBadOptions) {
   EXPECT_EQ(geofig("animate " + std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml -o /tmp").status, 1);
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --shard 3/3").status, 1);
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --frames 5:2").status, 1);
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kCheck = std::string(GEOFIG_SOURCE_DIR) + "/tests/check";
+
+std::string json_of(const fs::path& report, const std::string& name) { return bytes(report / name / "report.json"); }
+
+// A golden for tests/check/base.yaml, made the way a user makes one: check, look, accept.
+fs::path base_golden(const std::string& test) {
+  const fs::path g = scratch(test + "-golden"), r = scratch(test + "-golden-report");
+  EXPECT_EQ(geofig("check " + kCheck + "/base.yaml --golden " + g.string() + " --report " + r.string()).status, 1);
+  const Outcome a = geofig("accept base --golden " + g.string() + " --report " + r.string() + " --reason 'the test base'");
+  EXPECT_EQ(a.status, 0) << a.err;
+  EXPECT_EQ(geofig("check " + kCheck + "/base.yaml --golden " + g.string()).status, 0);
+  return g;
+}
+
+TEST(Check, CatchesAndAttributesAOnePixelMove) {
+  const fs::path g = base_golden("moved"), r = scratch("r-moved");
+  const Outcome o = geofig("check " + kCheck + "/moved/base.yaml --golden " + g.string() + " --report " + r.string());
+  EXPECT_EQ(o.status, 1);
+  const std::string j = json_of(r, "base");
+  EXPECT_NE(j.find("\"name\": \"point #1 (point at"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"verdict\": \"moved\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"real\": 0,"), std::string::npos) << "a one-pixel move is no real difference, yet it fails: " << j;
+}
+
+TEST(Check, CatchesAndAttributesAChangedLabel) {
+  const fs::path g = base_golden("label"), r = scratch("r-label");
+  EXPECT_EQ(geofig("check " + kCheck + "/label/base.yaml --golden " + g.string() + " --report " + r.string()).status, 1);
+  const std::string j = json_of(r, "base");
+  EXPECT_NE(j.find("\"name\": \"label \\\\vec{b}_2\", \"verdict\": \"missing\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"name\": \"label \\\\vec{b}_3\", \"verdict\": \"new\""), std::string::npos) << j;
+}
+
+TEST(Check, CatchesAndAttributesARemovedThinLine) {
+  const fs::path g = base_golden("removed"), r = scratch("r-removed");
+  EXPECT_EQ(geofig("check " + kCheck + "/removed/base.yaml --golden " + g.string() + " --report " + r.string()).status, 1);
+  const std::string j = json_of(r, "base");
+  EXPECT_NE(j.find("\"name\": \"segment #1 (segment at"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"verdict\": \"missing\""), std::string::npos) << j;
+  // The line is a small part of the image; the check fails on the object, not on a global budget.
+  EXPECT_NE(j.find("\"pixels\": 120000"), std::string::npos);
+}
+
+TEST(Check, TwoScenesRenderIdentically) {
+  EXPECT_EQ(geofig("check " + kCheck + "/base.yaml --against " + kCheck + "/base.yaml").status, 0);
+  EXPECT_EQ(geofig("check " + kCheck + "/moved/base.yaml --against " + kCheck + "/base.yaml --report " +
+                   scratch("r-against").string()).status, 1);
+}
+
+TEST(Check, MissingGoldenFailsAndWritesTheCandidate) {
+  const fs::path r = scratch("r-missing");
+  EXPECT_EQ(geofig("check " + kCheck + "/base.yaml --golden " + scratch("none").string() + " --report " + r.string()).status, 1);
+  EXPECT_TRUE(fs::exists(r / "base" / "actual.png"));
+  EXPECT_TRUE(fs::exists(r / "index.html"));
+}
+
+TEST(Check, CiNeverAccepts) {
+  const fs::path r = scratch("r-ci");
+  geofig("check " + kCheck + "/base.yaml --golden " + scratch("ci-golden").string() + " --report " + r.string());
+  const Outcome o = geofig("accept base --golden " + scratch("ci-golden").string() + " --report " + r.string() + " --reason x");
+  // (run by hand outside CI this accepts; with CI set it must refuse)
+  const Outcome ci = [&] {
+    const std::string cmd = "CI=true " + std::string(GEOFIG_EXE) + " accept base --golden /tmp/x --report " + r.string() +
+                            " --reason x >/dev/null 2>&1";
+    const int s = std::system(cmd.c_str());
+    return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, "", ""};
+  }();
+  EXPECT_EQ(ci.status, 1);
+  EXPECT_EQ(geofig("accept base --golden /tmp/x --report " + r.string()).status, 1) << "a reason is required";
+  (void)o;
+}
+
+// The report page in a real headless browser: every failure is on it, and its views work.
+TEST(Check, ReportPageInHeadlessChromium) {
+  if (std::system("command -v chromium >/dev/null 2>&1") != 0) GTEST_SKIP() << "chromium is not installed";
+  const fs::path g = base_golden("browser"), r = scratch("r-browser");
+  geofig("check " + kCheck + "/moved/base.yaml " + kCheck + "/base.yaml --golden " + g.string() + " --report " + r.string());
+  const fs::path profile = scratch("chromium-profile");
+  auto dom = [&](const std::string& hash) {
+    const fs::path out = r / "dom.html";
+    const std::string cmd = "timeout 60 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                            "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
+                            profile.string() + " --virtual-time-budget=2000 --dump-dom 'file://" + (r / "index.html").string() +
+                            hash + "' > " + out.string() + " 2>/dev/null";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return bytes(out);
+  };
+  const std::string page = dom("");
+  EXPECT_NE(page.find("1 of 2 failed"), std::string::npos) << page.substr(0, 400);
+  EXPECT_NE(page.find("<section class=\"failure\" id=\"base\""), std::string::npos);
+  EXPECT_NE(page.find("moved (12 of"), std::string::npos);
+  EXPECT_NE(page.find("geofig accept base --golden"), std::string::npos);
+  EXPECT_NE(page.find("data-view=\"side\""), std::string::npos) << "the side-by-side view opens first";
+  for (const char* view : {"diff", "classes", "flicker"}) {
+    const std::string p = dom(std::string("#base/") + view);
+    EXPECT_NE(p.find(std::string("class=\"view ") + view + " active\""), std::string::npos) << view;
+  }
 }
 
 }  // namespace

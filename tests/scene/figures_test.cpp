@@ -69,18 +69,6 @@ TEST(Figures, TwoAffineFramesSatisfyEq319) {
   EXPECT_TRUE(xF.head<2>().isApprox(A * xG.head<2>() + oG.head<2>(), 1e-12));  // eq. 3.19
 }
 
-class SceneGolden : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(SceneGolden, MatchesItsGolden) {
-  const Figure f = load_scene(scene_path(GetParam()));
-  const typeset::Typesetter t;
-  const draw::DrawList list = draw::figure_to_drawlist(f, t);
-  render::Renderer r(render::Backend::osmesa);
-  const auto result = r.render(list);
-  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
-  test::expect_matches_golden(result.image, list.dpi, GetParam());
-}
-
 // An animation's first and middle frames (the middle one with its trail
 // broken where the Euler vector jumps across the disc).
 TEST(AnimationGolden, FirstAndMiddleFrames) {
@@ -96,15 +84,6 @@ TEST(AnimationGolden, FirstAndMiddleFrames) {
     test::expect_matches_golden(r.render(list).image, list.dpi, name);
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden,
-                         ::testing::Values("dual-basis", "fig-3-11-two-affine-frames", "fig-4-1-rigid-motion",
-                                           "fig-6-2-axis-geometry", "fig-7-1-rodrigues", "fig-7-2-rotation-space"),
-                         [](const auto& param_info) {
-                           std::string n = param_info.param;
-                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                           return n;
-                         });
 
 }  // namespace
 }  // namespace geofig::scene

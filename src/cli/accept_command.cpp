@@ -1,0 +1,82 @@
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "cli/commands.h"
+#include "golden/image.h"
+
+namespace geofig::cli {
+
+namespace {
+constexpr const char* kHelp =
+    "usage: geofig accept NAME... --golden DIR [--report DIR] --reason \"why it is right\"\n"
+    "\n"
+    "The only way a golden changes: takes NAME's candidate from the report of the last check\n"
+    "(default check-report/), writes DIR/NAME.png and DIR/NAME.ids.png, and records its digest,\n"
+    "the environment that rendered it (renderer, Mesa, CPU) and the reason in DIR/NAME.digests.\n"
+    "Look at the candidate first. CI never accepts (it refuses when CI is set).\n";
+}
+
+int accept_command(const Args& args) {
+  std::filesystem::path golden_dir, report_dir = "check-report";
+  std::string reason;
+  std::vector<std::string> names;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool has = i + 1 < args.size();
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (args[i] == "--golden" && has) {
+      golden_dir = args[++i];
+    } else if (args[i] == "--report" && has) {
+      report_dir = args[++i];
+    } else if (args[i] == "--reason" && has) {
+      reason = args[++i];
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      std::fprintf(stderr, "geofig accept: error: unknown option '%s'\n%s", args[i].c_str(), kHelp);
+      return 1;
+    } else {
+      names.push_back(args[i]);
+    }
+  }
+  if (const char* ci = std::getenv("CI"); ci && *ci && std::string(ci) != "false") {
+    std::fprintf(stderr, "geofig accept: error: CI never accepts a golden; accept on a workstation after looking at it\n");
+    return 1;
+  }
+  if (names.empty() || golden_dir.empty() || reason.find_first_not_of(" \t") == std::string::npos) {
+    std::fprintf(stderr, "geofig accept: error: name the goldens, --golden DIR and --reason (why the candidate is right)\n");
+    return 1;
+  }
+  std::string env = "unknown environment";
+  if (std::ifstream e(report_dir / "environment.txt"); e) std::getline(e, env);
+  std::filesystem::create_directories(golden_dir);
+  for (const auto& n : names) {
+    const auto candidate = report_dir / n / "actual.png";
+    std::string error;
+    const auto px = golden::read_png(candidate, &error);
+    if (!px) {
+      std::fprintf(stderr, "geofig accept: error: no candidate for %s (%s); run geofig check first\n", n.c_str(), error.c_str());
+      return 1;
+    }
+    std::error_code ec;
+    std::filesystem::copy_file(candidate, golden_dir / (n + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
+    for (const auto& [from, to] : {std::pair{"ids.png", ".ids.png"}, std::pair{"names.txt", ".names.txt"}}) {
+      if (!ec && std::filesystem::exists(report_dir / n / from)) {
+        std::filesystem::copy_file(report_dir / n / from, golden_dir / (n + to), std::filesystem::copy_options::overwrite_existing, ec);
+      }
+    }
+    if (ec) {
+      std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", golden_dir.string().c_str(), ec.message().c_str());
+      return 2;
+    }
+    const auto manifest = golden_dir / (n + ".digests");
+    const bool fresh = !std::filesystem::exists(manifest);
+    std::ofstream m(manifest, std::ios::app);
+    if (fresh) m << "# Approved digests of " << n << ".png (decoded RGBA pixels and size).\n# digest            platform; why accepted\n";
+    m << golden::digest(*px) << "    " << env << "; " << reason << "\n";
+    std::printf("accepted %s (%s)\n", n.c_str(), golden::digest(*px).c_str());
+  }
+  return 0;
+}
+
+}  // namespace geofig::cli

@@ -1,0 +1,225 @@
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/scene_render.h"
+#include "draw/figure_drawlist.h"
+#include "golden/manifest.h"
+#include "golden/report.h"
+#include "scene/loader.h"
+
+namespace geofig::cli {
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: geofig check SCENE... --golden DIR [--report DIR] [--against SCENE] [--backend osmesa|egl]\n"
+    "\n"
+    "Renders each scene (an animated one at frame 0) and compares it with DIR/<stem>.png on decoded\n"
+    "pixels: an approved digest (DIR/<stem>.digests) passes at once; otherwise a tolerant comparison\n"
+    "classes each pixel as noise, shift or real, and each object of the scene is judged against its\n"
+    "own coverage (DIR/<stem>.ids.png holds the golden's objects). On failure it writes, under the\n"
+    "report directory (default check-report/), the actual and expected images, an amplified\n"
+    "difference, a class map, the findings and report.json per scene, and index.html for the run.\n"
+    "A missing golden fails and writes the candidate. --against compares with another scene's\n"
+    "rendering instead of a golden. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
+
+struct Rendered {
+  golden::Pixels pixels;
+  std::vector<uint32_t> ids;
+  std::map<int, std::string> names;
+};
+
+std::optional<Rendered> render_for_check(const std::filesystem::path& path, render::Renderer& renderer,
+                                         const typeset::Typesetter& t, std::string& error) {
+  try {
+    const scene::SceneDocument doc = scene::parse_scene(path.string());
+    const draw::DrawList list = draw::figure_to_drawlist(scene::evaluate_scene(doc, {}, 0), t);
+    if (auto why = render::check_limits(list, renderer.settings())) {
+      error = path.string() + ": error: " + *why;
+      return std::nullopt;
+    }
+    auto r = renderer.render(list);
+    return Rendered{golden::Pixels{r.image.width, r.image.height, std::move(r.image.rgba)}, std::move(r.object_ids),
+                    list.object_names};
+  } catch (const scene::SceneError& e) {
+    error = e.formatted();
+    return std::nullopt;
+  }
+}
+
+// Threshold overrides in the manifest: `override KEY VALUE reason…`; one without a reason is refused.
+bool read_overrides(const std::filesystem::path& manifest, golden::Thresholds& t, std::string& error) {
+  std::ifstream in(manifest);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    std::istringstream ss(line);
+    std::string word, key, reason;
+    double value = 0;
+    if (!(ss >> word) || word != "override") continue;
+    if (!(ss >> key >> value) || !std::getline(ss, reason) || reason.find_first_not_of(' ') == std::string::npos) {
+      error = manifest.string() + ":" + std::to_string(n) + ": error: an override is `override KEY VALUE why`, and says why";
+      return false;
+    }
+    if (key == "noise_delta") t.noise_delta = int(value);
+    else if (key == "max_shift_fraction") t.max_shift_fraction = value;
+    else if (key == "max_real_pixels") t.max_real_pixels = long(value);
+    else {
+      error = manifest.string() + ":" + std::to_string(n) + ": error: unknown threshold '" + key + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string environment(const render::Renderer& r) {
+  std::string cpu = "unknown CPU";
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      cpu = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return r.info().renderer + ", " + r.info().version + ", " + cpu;
+}
+
+}  // namespace
+
+int check_command(const Args& args) {
+  std::filesystem::path golden_dir, report_dir = "check-report";
+  std::optional<std::filesystem::path> against;
+  Args rest;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const bool has = i + 1 < args.size();
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (args[i] == "--golden" && has) {
+      golden_dir = args[++i];
+    } else if (args[i] == "--report" && has) {
+      report_dir = args[++i];
+    } else if (args[i] == "--against" && has) {
+      against = args[++i];
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  RenderOptions o;
+  std::vector<std::string> inputs;
+  if (!parse_render_options(rest, o, inputs, kHelp)) return 1;
+  if (golden_dir.empty() && !against) {
+    std::fprintf(stderr, "geofig check: error: name the goldens with --golden DIR (or compare --against a scene)\n");
+    return 1;
+  }
+  const auto scenes = collect_scenes(inputs);
+  if (!scenes) return 1;
+  try {
+    const typeset::Typesetter typesetter;
+    render::RenderSettings settings;
+    settings.object_ids = true;
+    render::Renderer renderer(o.backend, settings);
+    const std::string env = environment(renderer);
+    std::vector<golden::SceneResult> results;
+    std::optional<Rendered> reference;
+    if (against) {
+      std::string error;
+      reference = render_for_check(*against, renderer, typesetter, error);
+      if (!reference) {
+        std::fprintf(stderr, "%s\n", error.c_str());
+        return 1;
+      }
+    }
+    for (const auto& path : *scenes) {
+      golden::SceneResult r;
+      r.name = path.stem().string();
+      r.scene = path.string();
+      std::string error;
+      const auto actual = render_for_check(path, renderer, typesetter, error);
+      if (!actual) {
+        r.status = golden::Status::error;
+        r.message = error;
+        std::fprintf(stderr, "%s\n", error.c_str());
+        results.push_back(r);
+        continue;
+      }
+      r.digest = golden::digest(actual->pixels);
+      r.pixels = long(actual->pixels.width) * actual->pixels.height;
+      std::optional<golden::Pixels> expected;
+      std::vector<uint32_t> expected_ids;
+      std::map<int, std::string> expected_names;
+      golden::Thresholds thresholds;
+      if (against) {
+        expected = reference->pixels;
+        expected_ids = reference->ids;
+        expected_names = reference->names;
+      } else {
+        const auto png = golden_dir / (r.name + ".png");
+        const auto manifest = golden_dir / (r.name + ".digests");
+        if (!std::filesystem::exists(png)) {
+          r.status = golden::Status::missing_golden;
+          r.message = "no golden " + png.string() + "; the candidate is in the report";
+        } else {
+          if (golden::read_approved_digests(manifest).count(r.digest)) r.exact = true;
+          if (!read_overrides(manifest, thresholds, error)) {
+            std::fprintf(stderr, "%s\n", error.c_str());
+            return 1;
+          }
+          expected = golden::read_png(png, &error);
+          if (!expected) {
+            r.status = golden::Status::error;
+            r.message = error;
+          }
+          if (auto ids = golden::read_png(golden_dir / (r.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
+          expected_names = golden::read_names(golden_dir / (r.name + ".names.txt"));
+        }
+      }
+      golden::Comparison c;
+      if (expected && !r.exact) {
+        c = golden::compare(actual->pixels, *expected, thresholds);
+        r.noise = c.noise;
+        r.shift = c.shift;
+        r.real = c.real;
+        if (!c.size_matches) {
+          r.status = golden::Status::failed;
+          r.message = "the image is " + std::to_string(actual->pixels.width) + "x" + std::to_string(actual->pixels.height) +
+                      ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
+        } else {
+          r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names);
+          bool object_failed = false;
+          for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
+          if (!c.passes(thresholds, r.pixels) || object_failed) {
+            r.status = golden::Status::failed;
+            r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
+            for (const auto& f : r.objects) {
+              if (f.verdict != golden::Verdict::unchanged) r.message += "; " + f.sentence();
+            }
+          }
+        }
+      }
+      if (r.status == golden::Status::passed) {
+        std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
+      } else {
+        std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
+        golden::write_scene_report(report_dir, r, actual->pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
+                                   expected && !r.exact ? &c : nullptr);
+      }
+      results.push_back(std::move(r));
+    }
+    const bool failed = std::any_of(results.begin(), results.end(),
+                                    [](const golden::SceneResult& x) { return x.status != golden::Status::passed; });
+    if (failed) {
+      golden::write_run_report(report_dir, results, golden_dir, env);
+      std::ofstream(report_dir / "environment.txt") << env << "\n";
+      std::printf("report: %s\n", (report_dir / "index.html").string().c_str());
+    }
+    return failed ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "geofig check: error: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace geofig::cli

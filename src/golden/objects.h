@@ -1,0 +1,52 @@
+// Per-object findings: with an object-id image for the actual render (and,
+// when the golden has one, for the expected), every changed pixel is blamed
+// on the objects drawn there, and each object is judged against its own
+// coverage, so a vanished thin line fails even at 0.05 % of the image.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "golden/compare.h"
+
+namespace geofig::golden {
+
+enum class Verdict { unchanged, moved, changed, missing, added };
+const char* to_string(Verdict v);
+
+struct ObjectFinding {
+  uint32_t id = 0;
+  std::string name;
+  long expected_pixels = 0, actual_pixels = 0;
+  long shifted = 0, real = 0;
+  Verdict verdict = Verdict::unchanged;
+  std::string sentence() const;  // "vector at x.yaml:12:5 moved (38 of 40 pixels shifted)"
+};
+
+// Budgets relative to each object's own coverage, in one place.
+struct ObjectBudget {
+  double max_shift_fraction = 0.25;  // more of its pixels shifted than this: it moved
+  double max_real_fraction = 0.02;   // more changed than this (and at least 3 pixels): it changed
+};
+
+// Objects are matched between the two images by their names' keys (the
+// part before " (at …)": an item's kind and ordinal, or a label's text), so
+// ids renumbered by an edit elsewhere still match. `expected_ids` may be
+// empty (a golden without an id image): then only the actual objects are known.
+std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<uint32_t>& actual_ids,
+                                        const std::map<int, std::string>& actual_names,
+                                        const std::vector<uint32_t>& expected_ids,
+                                        const std::map<int, std::string>& expected_names, const ObjectBudget& budget = {});
+
+// The names of a golden's objects, one "id name" per line.
+std::map<int, std::string> read_names(const std::filesystem::path& path);
+void write_names(const std::filesystem::path& path, const std::map<int, std::string>& names);
+
+// Object ids as an RGB image (id = r + 256 g + 65536 b) and back.
+Pixels ids_to_pixels(const std::vector<uint32_t>& ids, int width, int height);
+std::vector<uint32_t> pixels_to_ids(const Pixels& p);
+
+}  // namespace geofig::golden

@@ -1,0 +1,176 @@
+#include "golden/report.h"
+
+#include <algorithm>
+#include <fstream>
+
+namespace geofig::golden {
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::passed: return "passed";
+    case Status::failed: return "failed";
+    case Status::missing_golden: return "missing golden";
+    case Status::error: return "error";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string escape(const std::string& s, bool json) {
+  std::string o;
+  for (char c : s) {
+    if (json && (c == '"' || c == '\\')) o += '\\';
+    if (!json && c == '<') { o += "&lt;"; continue; }
+    if (!json && c == '>') { o += "&gt;"; continue; }
+    if (!json && c == '&') { o += "&amp;"; continue; }
+    if (!json && c == '"') { o += "&quot;"; continue; }
+    o += c;
+  }
+  return o;
+}
+
+Pixels amplified_difference(const Pixels& a, const Pixels& e) {
+  Pixels d = a;
+  for (size_t i = 0; i + 3 < a.rgba.size(); i += 4) {
+    int m = 0;
+    for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.rgba[i + size_t(c)]) - int(e.rgba[i + size_t(c)])));
+    const uint8_t v = uint8_t(255 - std::min(255, 8 * m));
+    d.rgba[i] = d.rgba[i + 1] = d.rgba[i + 2] = v;
+    d.rgba[i + 3] = 255;
+  }
+  return d;
+}
+
+Pixels class_map(const Comparison& c, int w, int h) {
+  Pixels p;
+  p.width = w;
+  p.height = h;
+  p.rgba.resize(size_t(w) * size_t(h) * 4);
+  for (size_t i = 0; i < c.classes.size(); ++i) {
+    uint8_t rgb[3] = {255, 255, 255};
+    switch (c.classes[i]) {
+      case PixelClass::same: break;
+      case PixelClass::noise: rgb[0] = rgb[1] = rgb[2] = 215; break;
+      case PixelClass::shift: rgb[0] = 255; rgb[1] = 190; rgb[2] = 0; break;
+      case PixelClass::real: rgb[0] = 215; rgb[1] = 30; rgb[2] = 30; break;
+    }
+    for (int k = 0; k < 3; ++k) p.rgba[4 * i + size_t(k)] = rgb[k];
+    p.rgba[4 * i + 3] = 255;
+  }
+  return p;
+}
+
+}  // namespace
+
+void write_scene_report(const std::filesystem::path& report_dir, const SceneResult& r, const Pixels& actual,
+                        const std::vector<uint32_t>& actual_ids, const std::map<int, std::string>& names,
+                        const Pixels* expected, const Comparison* c) {
+  const auto dir = report_dir / r.name;
+  std::filesystem::create_directories(dir);
+  if (!actual.rgba.empty()) write_png(actual, dir / "actual.png");
+  if (!actual_ids.empty()) write_png(ids_to_pixels(actual_ids, actual.width, actual.height), dir / "ids.png");
+  write_names(dir / "names.txt", names);
+  if (expected) write_png(*expected, dir / "expected.png");
+  if (expected && c && c->size_matches) {
+    write_png(amplified_difference(actual, *expected), dir / "diff.png");
+    write_png(class_map(*c, actual.width, actual.height), dir / "classes.png");
+  }
+  std::ofstream j(dir / "report.json");
+  j << "{\n  \"scene\": \"" << escape(r.scene, true) << "\",\n  \"status\": \"" << to_string(r.status)
+    << "\",\n  \"exact\": " << (r.exact ? "true" : "false") << ",\n  \"message\": \"" << escape(r.message, true)
+    << "\",\n  \"digest\": \"" << r.digest << "\",\n  \"pixels\": " << r.pixels << ",\n  \"noise\": " << r.noise
+    << ",\n  \"shift\": " << r.shift << ",\n  \"real\": " << r.real << ",\n  \"objects\": [";
+  for (size_t i = 0; i < r.objects.size(); ++i) {
+    const auto& o = r.objects[i];
+    j << (i ? "," : "") << "\n    {\"id\": " << o.id << ", \"name\": \"" << escape(o.name, true) << "\", \"verdict\": \""
+      << to_string(o.verdict) << "\", \"expected_pixels\": " << o.expected_pixels << ", \"actual_pixels\": "
+      << o.actual_pixels << ", \"shifted\": " << o.shifted << ", \"real\": " << o.real << "}";
+  }
+  j << "\n  ]\n}\n";
+}
+
+void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
+                      const std::filesystem::path& golden_dir, const std::string& environment) {
+  std::filesystem::create_directories(report_dir);
+  std::ofstream h(report_dir / "index.html");
+  const long failures = std::count_if(results.begin(), results.end(), [](const SceneResult& r) { return r.status != Status::passed; });
+  h << R"(<!doctype html>
+<html><head><meta charset="utf-8"><title>geofig check</title>
+<style>
+body { font-family: sans-serif; margin: 2em; color: #222; }
+.passed { color: #2a7d2a; } .failed, .error, .missing { color: #c0392b; }
+.failure { border: 1px solid #ccc; border-radius: 6px; padding: 1em; margin: 1em 0; }
+.views button { margin-right: .4em; } .views button.active { font-weight: bold; background: #dde; }
+.view { display: none; } .view.active { display: block; }
+.view img { max-width: 48%; border: 1px solid #ddd; margin-right: 1%; }
+.view.flicker img, .view.diff img, .view.classes img { max-width: 90%; }
+code { background: #f4f4f4; padding: .2em .4em; }
+td, th { text-align: left; padding: .1em .8em .1em 0; }
+</style></head><body>
+)";
+  h << "<h1>geofig check: <span id=\"summary\" class=\"" << (failures ? "failed" : "passed") << "\">" << failures << " of "
+    << results.size() << " failed</span></h1>\n<p>" << escape(environment, false) << "</p>\n<table id=\"scenes\">\n";
+  for (const auto& r : results) {
+    h << "<tr><td><a href=\"#" << escape(r.name, false) << "\">" << escape(r.name, false) << "</a></td><td class=\""
+      << (r.status == Status::passed ? "passed" : "failed") << "\">" << to_string(r.status) << (r.exact ? " (exact)" : "")
+      << "</td></tr>\n";
+  }
+  h << "</table>\n";
+  for (const auto& r : results) {
+    if (r.status == Status::passed) continue;
+    const std::string n = escape(r.name, false);
+    h << "<section class=\"failure\" id=\"" << n << "\" data-name=\"" << n << "\">\n<h2>" << n << " <small class=\"failed\">"
+      << to_string(r.status) << "</small></h2>\n<p>" << escape(r.scene, false) << ": " << escape(r.message, false) << "</p>\n";
+    if (r.status == Status::error) {
+      h << "</section>\n";
+      continue;
+    }
+    h << "<p>" << r.real << " real, " << r.shift << " shifted, " << r.noise << " noise pixels of " << r.pixels << "</p>\n";
+    h << "<ul class=\"findings\">\n";
+    for (const auto& o : r.objects) {
+      if (o.verdict != Verdict::unchanged) h << "<li class=\"finding\">" << escape(o.sentence(), false) << "</li>\n";
+    }
+    const long unchanged = std::count_if(r.objects.begin(), r.objects.end(), [](const ObjectFinding& o) { return o.verdict == Verdict::unchanged; });
+    h << "<li>" << unchanged << " objects unchanged</li>\n</ul>\n";
+    h << "<div class=\"views\"><button data-view=\"side\">side by side</button><button data-view=\"diff\">difference</button>"
+         "<button data-view=\"classes\">classes</button><button data-view=\"flicker\">flicker</button></div>\n";
+    const bool has_expected = r.status != Status::missing_golden;
+    h << "<div class=\"view side\">" << (has_expected ? "<img alt=\"expected\" src=\"" + n + "/expected.png\">" : std::string("<p>no golden yet</p>"))
+      << "<img alt=\"actual\" src=\"" << n << "/actual.png\"></div>\n";
+    h << "<div class=\"view diff\">" << (has_expected ? "<img alt=\"difference\" src=\"" + n + "/diff.png\">" : std::string()) << "</div>\n";
+    h << "<div class=\"view classes\">" << (has_expected ? "<img alt=\"classes\" src=\"" + n + "/classes.png\">" : std::string())
+      << "<p>white: same; grey: noise; yellow: shifted by a pixel; red: real</p></div>\n";
+    h << "<div class=\"view flicker\"><img class=\"flicker-image\" alt=\"flicker\" src=\"" << n << "/actual.png\" data-a=\"" << n
+      << "/actual.png\" data-b=\"" << n << "/" << (has_expected ? "expected" : "actual") << ".png\"></div>\n";
+    h << "<p>Accept the candidate (only after looking at it):<br><code class=\"accept\">geofig accept " << n << " --golden "
+      << escape(golden_dir.string(), false) << " --report " << escape(report_dir.string(), false)
+      << " --reason \"…why it is right…\"</code></p>\n</section>\n";
+  }
+  h << R"(<script>
+// Views per failure; #NAME/VIEW in the address opens one (so the page can be linked to, and tested).
+function show(section, view) {
+  section.querySelectorAll('.view').forEach(v => v.classList.toggle('active', v.classList.contains(view)));
+  section.querySelectorAll('.views button').forEach(b => b.classList.toggle('active', b.dataset.view === view));
+  section.dataset.view = view;
+}
+document.querySelectorAll('section.failure').forEach(s => {
+  s.querySelectorAll('.views button').forEach(b => b.addEventListener('click', () => show(s, b.dataset.view)));
+  show(s, 'side');
+});
+function fromHash() {
+  const [name, view] = decodeURIComponent(location.hash.slice(1)).split('/');
+  const s = document.getElementById(name);
+  if (s && view) show(s, view);
+}
+window.addEventListener('hashchange', fromHash);
+fromHash();
+setInterval(() => document.querySelectorAll('.view.flicker.active img').forEach(i => {
+  i.src = i.getAttribute('src') === i.dataset.a ? i.dataset.b : i.dataset.a;
+}), 500);
+</script>
+</body></html>
+)";
+}
+
+}  // namespace geofig::golden

@@ -1,0 +1,42 @@
+// The report of a `geofig check` run: per scene, the actual and expected
+// images, an amplified difference, a class map (noise / shift / real), the
+// per-object findings and a JSON report; one HTML page for the whole run
+// with side-by-side, difference and flicker views and, for each failure,
+// the command that accepts the candidate.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "golden/compare.h"
+#include "golden/objects.h"
+
+namespace geofig::golden {
+
+enum class Status { passed, failed, missing_golden, error };
+const char* to_string(Status s);
+
+struct SceneResult {
+  std::string name;        // the scene's stem: its golden is NAME.png
+  std::string scene;       // the scene file
+  Status status = Status::passed;
+  bool exact = false;      // passed by an approved digest
+  std::string message;     // error, or why it failed
+  std::string digest;      // of the actual pixels
+  long noise = 0, shift = 0, real = 0, pixels = 0;
+  std::vector<ObjectFinding> objects;
+};
+
+// Writes report_dir/NAME/{actual,expected,diff,classes,ids}.png and report.json.
+void write_scene_report(const std::filesystem::path& report_dir, const SceneResult& r, const Pixels& actual,
+                        const std::vector<uint32_t>& actual_ids, const std::map<int, std::string>& names,
+                        const Pixels* expected, const Comparison* c);
+
+// Writes report_dir/index.html for the run.
+void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
+                      const std::filesystem::path& golden_dir, const std::string& environment);
+
+}  // namespace geofig::golden
