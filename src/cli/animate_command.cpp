@@ -200,11 +200,7 @@ int animate_command(const Args& args) {
         draw::DrawList list;
         try {
           scene::Figure f = scene::evaluate_scene(doc, o.params, k);
-          if (o.size) {
-            f.width_px = o.size->first;
-            f.height_px = o.size->second;
-          }
-          if (o.dpi) f.dpi = *o.dpi;
+          apply_overrides(f, o);
           list = draw::figure_to_drawlist(f, typesetter);
         } catch (const scene::SceneError& e) {
           std::fprintf(stderr, "%s (frame %d)\n", e.formatted().c_str(), k);

@@ -8,6 +8,14 @@
 
 namespace geofig::cli {
 
+void apply_overrides(scene::Figure& f, const RenderOptions& o) {
+  if (o.size) {
+    f.width_px = o.size->first;
+    f.height_px = o.size->second;
+  }
+  if (o.dpi) f.dpi = *o.dpi;
+}
+
 std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths) {
   std::vector<std::filesystem::path> out;
   for (const auto& a : paths) {
@@ -37,11 +45,7 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   try {
     scene::Figure figure = scene::load_scene(path.string(), o.params);
     if (files) *files = figure.loaded_files;
-    if (o.size) {
-      figure.width_px = o.size->first;
-      figure.height_px = o.size->second;
-    }
-    if (o.dpi) figure.dpi = *o.dpi;
+    apply_overrides(figure, o);
     list = draw::figure_to_drawlist(figure, typesetter);
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());

@@ -9,6 +9,7 @@
 
 #include "render/frame_writer.h"
 #include "render/renderer.h"
+#include "scene/figure.h"
 #include "typeset/typesetter.h"
 
 namespace geofig::cli {
@@ -24,6 +25,9 @@ struct RenderOptions {
 // Parses the options shared by render and watch; prints and returns false on a bad one.
 bool parse_render_options(const std::vector<std::string>& args, RenderOptions& o, std::vector<std::string>& inputs,
                           const char* help);
+
+// Applies --size and --dpi to an evaluated scene.
+void apply_overrides(scene::Figure& f, const RenderOptions& o);
 
 // The scene files named: files as given, directories' *.yaml in name order.
 // Prints an error and returns nullopt for a path that does not exist.

@@ -125,18 +125,11 @@ std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count,
 }
 
 const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds) {
-  const std::string name = r.word(n);
-  auto it = r.env().objects.find(name);
-  if (it == r.env().objects.end()) {
-    std::vector<std::string> known;
-    for (const auto& [k, v] : r.env().objects) known.push_back(k);
-    const std::string guess = closest(name, known);
-    r.fail(n, "'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
-  }
+  const Record& rec = r.object(n);
   for (const char* k : kinds) {
-    if (it->second.kind == k) return it->second;
+    if (rec.kind == k) return rec;
   }
-  r.fail(n, "'" + name + "' is " + it->second.kind + ", which this item cannot draw");
+  r.fail(n, "'" + r.word(n) + "' is " + rec.kind + ", which this item cannot draw");
 }
 
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color) {

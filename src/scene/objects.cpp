@@ -27,18 +27,11 @@ namespace {
 
 // A name that must refer to an object of one kind.
 const Record& object_of(const Reader& r, const YAML::Node& n, const char* kind) {
-  const std::string name = r.word(n);
-  auto it = r.env().objects.find(name);
-  if (it == r.env().objects.end()) {
-    std::vector<std::string> known;
-    for (const auto& [k, v] : r.env().objects) known.push_back(k);
-    const std::string guess = closest(name, known);
-    r.fail(n, "'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+  const Record& rec = r.object(n);
+  if (rec.kind != kind && !(std::string(kind) == "basis" && rec.kind == "dual basis")) {
+    r.fail(n, "'" + r.word(n) + "' is " + rec.kind + ", not " + kind);
   }
-  if (it->second.kind != kind && !(std::string(kind) == "basis" && it->second.kind == "dual basis")) {
-    r.fail(n, "'" + name + "' is " + it->second.kind + ", not " + kind);
-  }
-  return it->second;
+  return rec;
 }
 
 g::BasisMatrix basis_matrix(const Record& b) {

@@ -147,6 +147,18 @@ LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
   return l;
 }
 
+const Record& Reader::object(const YAML::Node& n) const {
+  const std::string name = word(n);
+  auto it = env_.objects.find(name);
+  if (it == env_.objects.end()) {
+    std::vector<std::string> known;
+    for (const auto& [k, v] : env_.objects) known.push_back(k);
+    const std::string guess = closest(name, known);
+    fail(n, "'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+  }
+  return it->second;
+}
+
 void Reader::check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const {
   if (!map.IsMap()) fail(map, std::string(what) + " must be a map of fields");
   for (const auto& kv : map) {

@@ -32,6 +32,9 @@ class Reader {
   Placement placement(const YAML::Node& n) const;
   Hidden hidden(const YAML::Node& n) const;
 
+  // The named object `n` refers to; "not defined, did you mean" when there is none.
+  const Record& object(const YAML::Node& n) const;
+
   // The keys of a map must be among `allowed`; otherwise "unknown field, did you mean".
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const;
 

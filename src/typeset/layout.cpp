@@ -292,18 +292,25 @@ Box Layout::fraction(const Node& n, Style s, bool cramped) {
   return out;
 }
 
+uint32_t Layout::vertical_variant(uint32_t glyph, double target, Style s) const {
+  // The first of the MATH table's size variants that is tall enough, else the largest.
+  const Font& f = *fonts_.math;
+  uint32_t chosen = glyph;
+  if (const auto* variants = f.math()->vertical_variants(glyph)) {
+    const double k = em(s) / f.units_per_em();
+    for (const auto& [g, advance] : *variants) {
+      chosen = g;
+      if (advance * k >= target) break;
+    }
+  }
+  return chosen;
+}
+
 Box Layout::delimiter_glyph(char32_t cp, double target, Style s) const {
   const Font& f = *fonts_.math;
   auto g = f.glyph(cp);
   if (!g) return Box{};
-  uint32_t chosen = *g;
-  if (const auto* variants = f.math()->vertical_variants(*g)) {
-    const double k = em(s) / f.units_per_em();
-    for (const auto& [glyph, advance] : *variants) {
-      chosen = glyph;
-      if (advance * k >= target) break;
-    }
-  }
+  const uint32_t chosen = vertical_variant(*g, target, s);
   Box b = glyph_box(f, chosen, s, true);
   // Centre the delimiter on the math axis, as \left and \right do.
   const MathConstants& k = f.math()->constants();
@@ -327,14 +334,7 @@ Box Layout::radical(const Node& n, Style s, bool cramped) {
   auto g = f.glyph(U'√');
   Box out;
   if (!g) return body;
-  uint32_t chosen = *g;
-  if (const auto* variants = f.math()->vertical_variants(*g)) {
-    const double sc = em(s) / f.units_per_em();
-    for (const auto& [glyph, advance] : *variants) {
-      chosen = glyph;
-      if (advance * sc >= needed) break;
-    }
-  }
+  const uint32_t chosen = vertical_variant(*g, needed, s);
   Box rad = glyph_box(f, chosen, s, true);
   const GlyphMetrics& m = f.metrics(chosen);
   const double top = body.height + gap + t;
