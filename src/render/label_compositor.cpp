@@ -54,14 +54,17 @@ void blend(uint8_t* px, const draw::Rgba& c, double alpha) {
 
 }  // namespace
 
-void composite_label(Image& image, const draw::Label& l, const Vec2& anchor_px, double px_per_pt,
-                     const draw::Rgba& paper, std::vector<std::string>& warnings, std::vector<uint32_t>* ids) {
+void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& l, const Vec2& anchor_px,
+                     double px_per_pt, const draw::Rgba& paper, std::vector<std::string>& warnings,
+                     std::vector<uint32_t>* ids) {
   const auto& b = l.bitmap;
   if (b.width <= 0 || b.height <= 0) return;
   const Vec2 o = label_origin(l, anchor_px, px_per_pt);
   const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
-  if (x0 < 0 || y0 < 0 || x0 + b.width > image.width || y0 + b.height > image.height) {
-    warnings.push_back("label \"" + l.text + "\" is clipped at the edge of the image");
+  const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
+  const int vx1 = std::min(image.width, vp.x + vp.width), vy1 = std::min(image.height, vp.y + vp.height);
+  if (x0 < vx0 || y0 < vy0 || x0 + b.width > vx1 || y0 + b.height > vy1) {
+    warnings.push_back("label \"" + l.text + "\" is clipped at the edge of its panel");
   }
   const int r = std::max(0, int(std::lround(l.halo_pt * px_per_pt)));
   const int W = b.width + 2 * r, H = b.height + 2 * r;
@@ -69,7 +72,7 @@ void composite_label(Image& image, const draw::Label& l, const Vec2& anchor_px, 
   for (int y = 0; y < H; ++y) {
     for (int x = 0; x < W; ++x) {
       const int ix = x0 - r + x, iy = y0 - r + y;
-      if (ix < 0 || iy < 0 || ix >= image.width || iy >= image.height) continue;
+      if (ix < vx0 || iy < vy0 || ix >= vx1 || iy >= vy1) continue;
       uint8_t* px = image.pixel(ix, iy);
       const double h = halo[size_t(y) * size_t(W) + size_t(x)] / 255.0;
       if (h > 0) blend(px, paper, h * 0.85);  // an almost opaque halo; lines fade out under it

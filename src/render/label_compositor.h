@@ -16,8 +16,11 @@ namespace geofig::render {
 draw::Vec2 label_origin(const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt);
 
 // Composites one label; appends a warning when it does not fit the image.
-// With `ids` (one per pixel), the label's object_id is written where its glyphs are.
-void composite_label(Image& image, const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt,
-                     const draw::Rgba& paper, std::vector<std::string>& warnings, std::vector<uint32_t>* ids = nullptr);
+// The label is clipped to its panel's `viewport` (and warned about when it
+// does not fit). With `ids` (one per pixel), the label's object_id is
+// written where its glyphs are.
+void composite_label(Image& image, const draw::Viewport& viewport, const draw::Label& label,
+                     const draw::Vec2& anchor_px, double px_per_pt, const draw::Rgba& paper,
+                     std::vector<std::string>& warnings, std::vector<uint32_t>* ids = nullptr);
 
 }  // namespace geofig::render

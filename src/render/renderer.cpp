@@ -687,7 +687,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const draw::ViewTransform vt = draw::make_view_transform(panel.camera, panel.viewport, work.near, work.far);
     for (const auto& l : panel.labels) {
       const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
-      composite_label(img, l, a, px_per_pt_1x, list.background, result.warnings,
+      composite_label(img, panel.viewport, l, a, px_per_pt_1x, list.background, result.warnings,
                       settings_.object_ids ? &result.object_ids : nullptr);
     }
   }

@@ -1,5 +1,14 @@
 # geofig::scene — the scene language: parse, evaluate, diagnose.
 find_package(yaml-cpp REQUIRED)
+set(GEOFIG_STYLE_CPP ${CMAKE_BINARY_DIR}/generated/scene/lecture_style.cpp)
+add_custom_command(
+  OUTPUT ${GEOFIG_STYLE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/styles/lecture.yaml -DOUT=${GEOFIG_STYLE_CPP}
+          -DNAMESPACE=geofig::scene -DSYMBOL=kLectureStyleYaml -DHEADER=scene/style.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/styles/lecture.yaml ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding styles/lecture.yaml")
+
 add_library(geofig_scene STATIC
   diagnostic.cpp
   animation.cpp
@@ -9,6 +18,8 @@ add_library(geofig_scene STATIC
   objects.cpp
   items.cpp
   loader.cpp
+  style.cpp
+  ${GEOFIG_STYLE_CPP}
 )
 add_library(geofig::scene ALIAS geofig_scene)
 target_include_directories(geofig_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)

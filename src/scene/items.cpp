@@ -19,7 +19,7 @@ const std::vector<std::string>& item_kinds() {
   static const std::vector<std::string> k = {
       "vector", "arrow", "point", "segment", "polyline", "line", "plane", "sphere", "disc", "parallelogram",
       "parallelepiped", "right_angle", "arc", "label", "basis", "frame", "axis_of_motion", "rotation_space",
-      "mesh", "csv_points", "trail"};
+      "mesh", "csv_points", "trail", "free_vector", "ruler"};
   return k;
 }
 
@@ -279,9 +279,37 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     }
     panel.texts.push_back(text_mark(Vec3(kPi, 0, 0), default_label("\\pi", Placement::below_right), red));
     panel.texts.push_back(text_mark(Vec3(0, kPi, kPi), default_label("[\\theta, \\theta\\vec{v}]", Placement::right), Color{0, 0, 0, 1}));
-  } else if (d == "sphere") {
+  } else if (d == "ball") {
+    // Euler vectors theta v of rotations about any axis fill the ball of radius pi;
+    // opposite points of its boundary sphere are one rotation by pi.
+    SurfaceMark ball;
+    ball.shape = Shape::sphere;
+    ball.center = Vec3::Zero();
+    ball.axis = Vec3::Zero();
+    ball.radius = kPi;
+    ball.color = with_alpha(red, c.opacity.value_or(0.12));
+    panel.surfaces.push_back(ball);
+    const int rings = std::max(2, n_axes / 2);
+    for (int i = 1; i < rings; ++i) {
+      const double polar = kPi * i / rings;
+      for (int k = 0; k < n_axes; ++k) {
+        const double az = 2 * kPi * k / n_axes;
+        const Vec3 v(std::sin(polar) * std::cos(az), std::sin(polar) * std::sin(az), std::cos(polar));
+        for (double t : {0.5 * kPi, kPi}) {
+          const g::Quaternion q = g::canonical_quaternion(g::quaternion_from_angle_axis({t, v}));
+          const double hue = std::fmod(std::atan2(q(2), q(1)) / (2 * kPi) + 1.0, 1.0);
+          const Color col = rotation_color(t, 2 * kPi * hue);
+          add_point(t * v, col);
+          if (t == kPi) add_point(-t * v, col);  // the same rotation on the far side
+        }
+      }
+    }
+    add_point(Vec3::Zero(), rotation_color(0, 0));
+    panel.texts.push_back(text_mark(Vec3(0, 0, kPi), default_label("\\pi", Placement::above), red));
+  } else if (d == "sphere" || d == "hemisphere") {
     const auto S = g::RotationDiagram::sphere;
-    for (double sign : {1.0, -1.0}) {
+    const bool whole = d == "sphere";
+    for (double sign : whole ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0}) {
       SurfaceMark h;
       h.shape = Shape::sphere;
       h.center = Vec3::Zero();
@@ -298,6 +326,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
         const Color col = rotation_color(t, phi);
         const Vec3 q = g::diagram_point(S, {t, v});
         add_point(q, col);
+        if (!whole) continue;
         add_point(g::antipode(q), col);  // -q: the same rotation
         if (t == 0.5 * kPi || t == kPi) {
           LineMark l = line({q, g::antipode(q)}, thin, s);
@@ -307,11 +336,13 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
       }
     }
     add_point(Vec3(0, 0, 1), rotation_color(0, 0));
-    add_point(Vec3(0, 0, -1), rotation_color(0, 0));
     panel.texts.push_back(text_mark(Vec3(0, 0, 1), default_label("\\mathrm{identity}", Placement::above), Color{0, 0, 0, 1}));
-    panel.texts.push_back(text_mark(Vec3(0, 0, -1), default_label("-q", Placement::below), green));
+    if (whole) {
+      add_point(Vec3(0, 0, -1), rotation_color(0, 0));
+      panel.texts.push_back(text_mark(Vec3(0, 0, -1), default_label("-q", Placement::below), green));
+    }
   } else {
-    r.fail(spec["diagram"], "diagram must be cylinder, disc or sphere, not '" + d + "'");
+    r.fail(spec["diagram"], "diagram must be cylinder, disc, ball, sphere or hemisphere, not '" + d + "'");
   }
 }
 
@@ -676,6 +707,34 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     m.outline = c.outline;
     panel.meshes.push_back(m);
     figure.loaded_files.push_back(m.file);
+  } else if (kind == "free_vector") {
+    // A free vector (§ 3.3): the class of all its translates, drawn bound at several anchors.
+    keys({"anchors"});
+    const Vec3 v = r.vector(spec);
+    if (!item["anchors"] || !item["anchors"].IsSequence() || item["anchors"].size() == 0) {
+      r.fail(item, "a free vector needs its anchors, the points it is drawn from");
+    }
+    bool first = true;
+    for (const auto& a : item["anchors"]) {
+      const Vec3 p = r.vector(a);
+      panel.arrows.push_back(arrow(p, p + v, c, s, first ? c.label : std::nullopt));
+      first = false;
+    }
+  } else if (kind == "ruler") {
+    // A marked ruler (§ 3.1, Fig. 3.1): a bar from its origin to its mark, the mark an arrow.
+    keys({});
+    r.check_keys(spec, {"from", "to"}, "ruler");
+    if (!spec["from"] || !spec["to"]) r.fail(spec, "a ruler needs from and to (its origin and its mark)");
+    const Vec3 a = r.vector(spec["from"]), b = r.vector(spec["to"]);
+    Common bar = c;
+    bar.color = c.has_color ? with_alpha(c.color, 0.35) : Color{0.55f, 0.45f, 0.3f, 0.35f};
+    bar.width = c.width.value_or(7.0f);
+    LineMark band = line({a, b}, bar, s);
+    band.label.reset();
+    panel.lines.push_back(band);
+    Common mark = c;
+    mark.width = 1.0f;
+    panel.arrows.push_back(arrow(a, b, mark, s, c.label));
   } else if (kind == "trail") {
     // The path of a point through the frames so far, broken where it jumps
     // (across the identified boundary of a rotation-space diagram, say).

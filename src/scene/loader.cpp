@@ -7,6 +7,7 @@
 
 #include "scene/items.h"
 #include "scene/objects.h"
+#include "scene/style.h"
 
 namespace geofig::scene {
 
@@ -121,6 +122,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
   Reader r(path, env);
   Figure f;
   f.file = path;
+  f.style = lecture_style().sizes;  // every figure starts from the lecture style
   if (!doc.IsMap()) throw SceneError(Position{path, 1, 1}, "a scene is a map with figure, camera, let and draw");
   r.check_keys(doc, {"figure", "camera", "params", "let", "draw", "panels", "animate"}, "the scene");
   if (doc["figure"]) read_figure(r, doc["figure"], f);

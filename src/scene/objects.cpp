@@ -19,7 +19,7 @@ namespace g = geofig::geometry;
 const std::vector<std::string>& object_kinds() {
   static const std::vector<std::string> k = {"number", "point", "vector", "basis", "dual_of", "frame", "rotation",
                                              "motion", "axis_of_motion", "moved", "coordinates", "rodrigues",
-                                             "solution_space"};
+                                             "solution_space", "change_of_frame", "along"};
   return k;
 }
 
@@ -230,6 +230,33 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     rec.set("x_parallel", c.x_parallel);
     rec.set("x_perp", c.x_perp);
     rec.set("x_cross", c.x_cross);
+  } else if (kind == "change_of_frame") {
+    // x_beta = A x'_beta' + o'_beta (eq. 3.19), from the frame `from` (o', beta') to `to` (o, beta)
+    r.check_keys(a, {"from", "to"}, "change_of_frame");
+    if (!a["from"] || !a["to"]) r.fail(a, "change_of_frame needs the frame it maps from and the one it maps to");
+    const Record& from = object_of(r, a["from"], "frame");
+    const Record& to = object_of(r, a["to"], "frame");
+    const int dim = int(std::get<double>(*to.field("dimension")));
+    if (int(std::get<double>(*from.field("dimension"))) != dim) r.fail(a, "the two frames have different dimensions");
+    const g::AffineFrame f{std::get<Vec3>(*from.field("origin")).head(dim), basis_matrix(from).topRows(dim)};
+    const g::AffineFrame t{std::get<Vec3>(*to.field("origin")).head(dim), basis_matrix(to).topRows(dim)};
+    const g::AffineChange c = g::affine_change(f, t);
+    Mat3 A = Mat3::Identity();
+    A.topLeftCorner(dim, dim) = c.A;
+    Vec3 o = Vec3::Zero();
+    o.head(dim) = c.o_prime_in_beta;
+    rec.kind = "change of frame";
+    rec.set("A", A);
+    rec.set("o_prime", o);
+  } else if (kind == "along") {
+    // The point a ruler's mark gives (§ 3.1): from u towards v at a distance (Fig. 3.1(b)).
+    r.check_keys(a, {"from", "toward", "distance"}, "along");
+    if (!a["from"] || !a["toward"] || !a["distance"]) r.fail(a, "along needs from, toward and distance");
+    const Vec3 u = r.vector(a["from"]), v = r.vector(a["toward"]);
+    if ((v - u).norm() < 1e-12) r.fail(a["toward"], "from and toward are the same point: no line to align with");
+    rec.kind = "point";
+    rec.main = "value";
+    rec.set("value", Vec3(u + r.number(a["distance"]) * (v - u).normalized()));
   } else if (kind == "solution_space") {
     r.check_keys(a, {"matrix", "rhs"}, "solution_space");
     const YAML::Node M = a["matrix"];

@@ -1,21 +1,11 @@
 #include "scene/yaml_access.h"
 
+#include "scene/style.h"
 #include "typeset/parse.h"
 
 namespace geofig::scene {
 
-const std::vector<std::pair<std::string, Color>>& palette() {
-  auto hex = [](unsigned rgb) {
-    return Color{float((rgb >> 16) & 255) / 255.0f, float((rgb >> 8) & 255) / 255.0f, float(rgb & 255) / 255.0f, 1.0f};
-  };
-  static const std::vector<std::pair<std::string, Color>> p = {
-      {"black", hex(0x000000)}, {"blue", hex(0x1f5fbf)},   {"red", hex(0xd6402b)},   {"green", hex(0x2a9d3c)},
-      {"orange", hex(0xe08a1e)}, {"purple", hex(0x7b3fa0)}, {"grey", hex(0x888888)},  {"gray", hex(0x888888)},
-      {"lightblue", hex(0x6fa8dc)}, {"sky", hex(0x9ecae1)}, {"sand", hex(0xf2d39b)}, {"white", hex(0xffffff)},
-      {"teal", hex(0x1b8a8a)},  {"brown", hex(0x8c5a2b)},
-  };
-  return p;
-}
+const std::vector<std::pair<std::string, Color>>& palette() { return lecture_style().palette; }
 
 Position Reader::at(const YAML::Node& n) const {
   const YAML::Mark m = n.Mark();
