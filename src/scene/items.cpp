@@ -197,17 +197,23 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     l.hidden = Hidden::dashed;
     panel.lines.push_back(l);
   };
+  // Every surface of these diagrams is centred on the identity, the origin of the parameter space.
+  auto centered_surface = [](Shape shape, Vec3 axis, double radius, Color col) {
+    SurfaceMark m;
+    m.shape = shape;
+    m.center = Vec3::Zero();
+    m.axis = axis;
+    m.radius = radius;
+    m.color = col;
+    return m;
+  };
   const Color blue{0.12f, 0.37f, 0.75f, 1}, red{0.84f, 0.25f, 0.17f, 1}, green{0.16f, 0.6f, 0.24f, 1};
   if (d == "cylinder") {
     const auto D = g::RotationDiagram::cylinder;
-    SurfaceMark band;
-    band.shape = Shape::cylinder_band;
-    band.center = Vec3::Zero();
-    band.axis = Vec3::UnitZ();
-    band.radius = 1;
+    SurfaceMark band = centered_surface(Shape::cylinder_band, Vec3::UnitZ(), 1,
+                                        with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(0.22)));
     band.z0 = -kPi;
     band.z1 = kPi;
-    band.color = with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(0.22));
     band.lit = true;
     band.outline = true;
     band.outline_hidden = Hidden::dashed;
@@ -240,24 +246,15 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     panel.texts.push_back(text_mark(Vec3(-1, 0, 0), default_label("\\mathrm{identity}", Placement::left), blue));
   } else if (d == "disc") {
     const auto K = g::RotationDiagram::cone, D = g::RotationDiagram::disc;
-    SurfaceMark disc;
-    disc.shape = Shape::disc;
-    disc.center = Vec3::Zero();
-    disc.axis = Vec3::UnitZ();
-    disc.radius = kPi;
-    disc.color = with_alpha(red, c.opacity.value_or(0.18));
+    SurfaceMark disc = centered_surface(Shape::disc, Vec3::UnitZ(), kPi, with_alpha(red, c.opacity.value_or(0.18)));
     disc.lit = false;
     panel.surfaces.push_back(disc);
     circle(kPi, 0, red, 1.4f, {});
     for (double sign : {1.0, -1.0}) {  // the two halves of the cone [theta, theta v]
-      SurfaceMark cone;
-      cone.shape = Shape::cone_surface;
-      cone.center = Vec3::Zero();
-      cone.axis = Vec3(0, 0, sign);
-      cone.radius = kPi;
+      SurfaceMark cone = centered_surface(Shape::cone_surface, Vec3(0, 0, sign), kPi,
+                                          with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.16));
       cone.z0 = 0;
       cone.z1 = kPi;
-      cone.color = with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.16);
       cone.outline = true;
       cone.outline_hidden = Hidden::dashed;
       panel.surfaces.push_back(cone);
@@ -282,12 +279,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
   } else if (d == "ball") {
     // Euler vectors theta v of rotations about any axis fill the ball of radius pi;
     // opposite points of its boundary sphere are one rotation by pi.
-    SurfaceMark ball;
-    ball.shape = Shape::sphere;
-    ball.center = Vec3::Zero();
-    ball.axis = Vec3::Zero();
-    ball.radius = kPi;
-    ball.color = with_alpha(red, c.opacity.value_or(0.12));
+    SurfaceMark ball = centered_surface(Shape::sphere, Vec3::Zero(), kPi, with_alpha(red, c.opacity.value_or(0.12)));
     panel.surfaces.push_back(ball);
     const int rings = std::max(2, n_axes / 2);
     for (int i = 1; i < rings; ++i) {
@@ -310,12 +302,9 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     const auto S = g::RotationDiagram::sphere;
     const bool whole = d == "sphere";
     for (double sign : whole ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0}) {
-      SurfaceMark h;
-      h.shape = Shape::sphere;
-      h.center = Vec3::Zero();
-      h.axis = Vec3(0, 0, sign);  // a hemisphere on this side
-      h.radius = 1;
-      h.color = with_alpha(sign > 0 ? blue : green, c.opacity.value_or(0.2));
+      // a hemisphere on this side
+      SurfaceMark h = centered_surface(Shape::sphere, Vec3(0, 0, sign), 1,
+                                       with_alpha(sign > 0 ? blue : green, c.opacity.value_or(0.2)));
       h.outline = false;
       panel.surfaces.push_back(h);
     }
