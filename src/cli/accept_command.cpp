@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "cli/commands.h"
+#include "cli/golden_locations.h"
 #include "golden/image.h"
 
 namespace geofig::cli {
@@ -18,7 +19,7 @@ constexpr const char* kHelp =
 }
 
 int accept_command(const Args& args) {
-  std::filesystem::path golden_dir, report_dir = "check-report";
+  GoldenLocations at;
   std::string reason;
   std::vector<std::string> names;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -26,10 +27,7 @@ int accept_command(const Args& args) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
-    } else if (args[i] == "--golden" && has) {
-      golden_dir = args[++i];
-    } else if (args[i] == "--report" && has) {
-      report_dir = args[++i];
+    } else if (at.take_option(args, i)) {  // --golden DIR, --report DIR
     } else if (args[i] == "--reason" && has) {
       reason = args[++i];
     } else if (!args[i].empty() && args[i][0] == '-') {
@@ -43,15 +41,15 @@ int accept_command(const Args& args) {
     std::fprintf(stderr, "geofig accept: error: CI never accepts a golden; accept on a workstation after looking at it\n");
     return 1;
   }
-  if (names.empty() || golden_dir.empty() || reason.find_first_not_of(" \t") == std::string::npos) {
+  if (names.empty() || at.golden_dir.empty() || reason.find_first_not_of(" \t") == std::string::npos) {
     std::fprintf(stderr, "geofig accept: error: name the goldens, --golden DIR and --reason (why the candidate is right)\n");
     return 1;
   }
   std::string env = "unknown environment";
-  if (std::ifstream e(report_dir / "environment.txt"); e) std::getline(e, env);
-  std::filesystem::create_directories(golden_dir);
+  if (std::ifstream e(at.environment_file()); e) std::getline(e, env);
+  std::filesystem::create_directories(at.golden_dir);
   for (const auto& n : names) {
-    const auto candidate = report_dir / n / "actual.png";
+    const auto candidate = at.report_dir / n / "actual.png";
     std::string error;
     const auto px = golden::read_png(candidate, &error);
     if (!px) {
@@ -59,17 +57,17 @@ int accept_command(const Args& args) {
       return 1;
     }
     std::error_code ec;
-    std::filesystem::copy_file(candidate, golden_dir / (n + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
+    std::filesystem::copy_file(candidate, at.golden_dir / (n + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
     for (const auto& [from, to] : {std::pair{"ids.png", ".ids.png"}, std::pair{"names.txt", ".names.txt"}}) {
-      if (!ec && std::filesystem::exists(report_dir / n / from)) {
-        std::filesystem::copy_file(report_dir / n / from, golden_dir / (n + to), std::filesystem::copy_options::overwrite_existing, ec);
+      if (!ec && std::filesystem::exists(at.report_dir / n / from)) {
+        std::filesystem::copy_file(at.report_dir / n / from, at.golden_dir / (n + to), std::filesystem::copy_options::overwrite_existing, ec);
       }
     }
     if (ec) {
-      std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", golden_dir.string().c_str(), ec.message().c_str());
+      std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", at.golden_dir.string().c_str(), ec.message().c_str());
       return 2;
     }
-    const auto manifest = golden_dir / (n + ".digests");
+    const auto manifest = at.golden_dir / (n + ".digests");
     const bool fresh = !std::filesystem::exists(manifest);
     std::ofstream m(manifest, std::ios::app);
     if (fresh) m << "# Approved digests of " << n << ".png (decoded RGBA pixels and size).\n# digest            platform; why accepted\n";

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "cli/golden_locations.h"
 #include "cli/scene_render.h"
 #include "draw/figure_drawlist.h"
 #include "golden/manifest.h"
@@ -89,7 +90,7 @@ std::string environment(const render::Renderer& r) {
 }  // namespace
 
 int check_command(const Args& args) {
-  std::filesystem::path golden_dir, report_dir = "check-report";
+  GoldenLocations at;
   std::optional<std::filesystem::path> against;
   Args rest;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -97,10 +98,7 @@ int check_command(const Args& args) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
-    } else if (args[i] == "--golden" && has) {
-      golden_dir = args[++i];
-    } else if (args[i] == "--report" && has) {
-      report_dir = args[++i];
+    } else if (at.take_option(args, i)) {  // --golden DIR, --report DIR
     } else if (args[i] == "--against" && has) {
       against = args[++i];
     } else {
@@ -110,7 +108,7 @@ int check_command(const Args& args) {
   RenderOptions o;
   std::vector<std::string> inputs;
   if (!parse_render_options(rest, o, inputs, kHelp)) return 1;
-  if (golden_dir.empty() && !against) {
+  if (at.golden_dir.empty() && !against) {
     std::fprintf(stderr, "geofig check: error: name the goldens with --golden DIR (or compare --against a scene)\n");
     return 1;
   }
@@ -156,8 +154,8 @@ int check_command(const Args& args) {
         expected_ids = reference->ids;
         expected_names = reference->names;
       } else {
-        const auto png = golden_dir / (r.name + ".png");
-        const auto manifest = golden_dir / (r.name + ".digests");
+        const auto png = at.golden_dir / (r.name + ".png");
+        const auto manifest = at.golden_dir / (r.name + ".digests");
         if (!std::filesystem::exists(png)) {
           r.status = golden::Status::missing_golden;
           r.message = "no golden " + png.string() + "; the candidate is in the report";
@@ -172,8 +170,8 @@ int check_command(const Args& args) {
             r.status = golden::Status::error;
             r.message = error;
           }
-          if (auto ids = golden::read_png(golden_dir / (r.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
-          expected_names = golden::read_names(golden_dir / (r.name + ".names.txt"));
+          if (auto ids = golden::read_png(at.golden_dir / (r.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
+          expected_names = golden::read_names(at.golden_dir / (r.name + ".names.txt"));
         }
       }
       golden::Comparison c;
@@ -203,7 +201,7 @@ int check_command(const Args& args) {
         std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
       } else {
         std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
-        golden::write_scene_report(report_dir, r, actual->pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
+        golden::write_scene_report(at.report_dir, r, actual->pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
                                    expected && !r.exact ? &c : nullptr);
       }
       results.push_back(std::move(r));
@@ -211,9 +209,9 @@ int check_command(const Args& args) {
     const bool failed = std::any_of(results.begin(), results.end(),
                                     [](const golden::SceneResult& x) { return x.status != golden::Status::passed; });
     if (failed) {
-      golden::write_run_report(report_dir, results, golden_dir, env);
-      std::ofstream(report_dir / "environment.txt") << env << "\n";
-      std::printf("report: %s\n", (report_dir / "index.html").string().c_str());
+      golden::write_run_report(at.report_dir, results, at.golden_dir, env);
+      std::ofstream(at.environment_file()) << env << "\n";
+      std::printf("report: %s\n", (at.report_dir / "index.html").string().c_str());
     }
     return failed ? 1 : 0;
   } catch (const std::exception& e) {
