@@ -16,7 +16,10 @@ add_library(geofig_scene STATIC
   expression.cpp
   yaml_access.cpp
   objects.cpp
+  item_marks.cpp
   items.cpp
+  rotation_space_item.cpp
+  axis_of_motion_item.cpp
   loader.cpp
   style.cpp
   ${GEOFIG_STYLE_CPP}

@@ -1,0 +1,62 @@
+#include "scene/item_marks.h"
+
+namespace geofig::scene::item_marks {
+
+Color with_alpha(Color c, double a) {
+  c.a = float(a);
+  return c;
+}
+
+std::vector<float> dash_of(const Common& c) {
+  return c.dashed ? std::vector<float>{3.0f, 2.0f} : std::vector<float>{};
+}
+
+ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSpec& s, std::optional<LabelSpec> label) {
+  ArrowMark a;
+  a.from = from;
+  a.to = to;
+  a.color = c.color;
+  a.cone = c.cone;
+  a.width_pt = c.width.value_or(float(s.arrow_pt));
+  a.dash = dash_of(c);
+  a.hidden = c.hidden.value_or(Hidden::dashed);
+  a.label = std::move(label);
+  a.label_at_middle = c.label_at_middle;
+  return a;
+}
+
+LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s) {
+  LineMark l;
+  l.points = std::move(pts);
+  l.color = c.color;
+  l.width_pt = c.width.value_or(float(s.stroke_pt));
+  l.dash = dash_of(c);
+  l.hidden = c.hidden.value_or(Hidden::dashed);
+  l.label = c.label;
+  return l;
+}
+
+TextMark text_mark(const Vec3& at, LabelSpec label, Color color) {
+  TextMark t;
+  t.at = at;
+  t.label = std::move(label);
+  t.color = color;
+  return t;
+}
+
+LabelSpec default_label(const std::string& tex, Placement p) {
+  LabelSpec l;
+  l.text = tex;
+  l.placement = p;
+  return l;
+}
+
+const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds) {
+  const Record& rec = r.object(n);
+  for (const char* k : kinds) {
+    if (rec.kind == k) return rec;
+  }
+  r.fail(n, "'" + r.word(n) + "' is " + rec.kind + ", which this item cannot draw");
+}
+
+}  // namespace geofig::scene::item_marks

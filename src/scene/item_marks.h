@@ -1,0 +1,50 @@
+// What the item readers share: the options every item may carry and the helpers
+// that turn them into marks. Internal to geofig::scene (items.cpp and the files
+// of the families drawn as a whole).
+#pragma once
+
+#include <initializer_list>
+#include <numbers>
+#include <optional>
+#include <vector>
+
+#include "scene/figure.h"
+#include "scene/yaml_access.h"
+
+namespace geofig::scene::item_marks {
+
+inline constexpr double kPi = std::numbers::pi;
+
+// The options every item may carry, besides its kind.
+struct Common {
+  Color color{0, 0, 0, 1};
+  bool has_color = false;
+  std::optional<LabelSpec> label;
+  std::vector<LabelSpec> labels;
+  Placement placement = Placement::automatic;
+  std::optional<Hidden> hidden;
+  std::optional<float> width;
+  bool dashed = false;
+  bool cone = false;
+  std::optional<double> opacity;
+  bool outline = true;
+  bool hollow = false;
+  std::optional<float> radius_pt;
+  bool label_at_middle = false;
+};
+
+Color with_alpha(Color c, double a);
+// The dash pattern of a `dashed: true` item (empty: solid).
+std::vector<float> dash_of(const Common& c);
+ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSpec& s, std::optional<LabelSpec> label);
+LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
+TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
+LabelSpec default_label(const std::string& tex, Placement p);
+// The object a reference names, refused unless it is of one of these kinds.
+const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds);
+
+// The families drawn as a whole, each in its own file.
+void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const StyleSpec& s, PanelSpec& panel);
+void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const StyleSpec& s, PanelSpec& panel);
+
+}  // namespace geofig::scene::item_marks
