@@ -18,14 +18,18 @@ struct Outcome {
   std::string out, err;
 };
 
-Outcome geofig(const std::string& args) {
+// Runs geofig as a maintainer at a workstation does. The tests' own environment
+// may be a CI runner (CI=true), where `geofig accept` rightly refuses; the child
+// must not inherit that, or a test that makes its golden the user's way cannot.
+// A test that wants CI's behaviour passes it in `env`.
+Outcome geofig(const std::string& args, const std::string& env = "env -u CI") {
   // ctest runs these tests in parallel processes: every call has files of its own.
   static int calls = 0;
   const fs::path dir = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / "runs";
   fs::create_directories(dir);
   const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(++calls);
   const fs::path out = dir / (tag + ".out"), err = dir / (tag + ".err");
-  const std::string cmd = std::string(GEOFIG_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd = env + " " + std::string(GEOFIG_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int s = std::system(cmd.c_str());
   auto slurp = [](const fs::path& p) {
     std::ifstream in(p);
@@ -229,19 +233,20 @@ TEST(Check, MissingGoldenFailsAndWritesTheCandidate) {
 }
 
 TEST(Check, CiNeverAccepts) {
-  const fs::path r = scratch("r-ci");
-  geofig("check " + kCheck + "/base.yaml --golden " + scratch("ci-golden").string() + " --report " + r.string());
-  const Outcome o = geofig("accept base --golden " + scratch("ci-golden").string() + " --report " + r.string() + " --reason x");
-  // (run by hand outside CI this accepts; with CI set it must refuse)
-  const Outcome ci = [&] {
-    const std::string cmd = "CI=true " + std::string(GEOFIG_EXE) + " accept base --golden /tmp/x --report " + r.string() +
-                            " --reason x >/dev/null 2>&1";
-    const int s = std::system(cmd.c_str());
-    return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, "", ""};
-  }();
-  EXPECT_EQ(ci.status, 1);
-  EXPECT_EQ(geofig("accept base --golden /tmp/x --report " + r.string()).status, 1) << "a reason is required";
-  (void)o;
+  const fs::path r = scratch("r-ci"), g = scratch("ci-golden");
+  geofig("check " + kCheck + "/base.yaml --golden " + g.string() + " --report " + r.string());
+  const std::string accept = "accept base --golden " + g.string() + " --report " + r.string() + " --reason x";
+  for (const char* ci : {"CI=true", "CI=1"}) {
+    const Outcome o = geofig(accept, std::string("env ") + ci);
+    EXPECT_EQ(o.status, 1) << ci;
+    EXPECT_NE(o.err.find("CI never accepts a golden"), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(g / "base.png")) << "a refused accept wrote the golden";
+  }
+  EXPECT_EQ(geofig("accept base --golden " + g.string() + " --report " + r.string()).status, 1) << "a reason is required";
+  EXPECT_FALSE(fs::exists(g / "base.png"));
+  // The same accept at a workstation (CI unset, or CI=false) does write it.
+  EXPECT_EQ(geofig(accept, "env CI=false").status, 0);
+  EXPECT_TRUE(fs::exists(g / "base.png"));
 }
 
 // The report page in a real headless browser: every failure is on it, and its views work.
