@@ -155,6 +155,12 @@ struct Renderer::Resources {
     gl.BindVertexArray(0);
   }
 
+  // The targets every figure draws into, at this size. Those that only some
+  // figures need (multisampling for opaque surfaces, the peel depths for
+  // translucent ones, the final colour for supersampling) are made on first
+  // use: llvmpipe clears every new buffer, and the first touch of fresh memory
+  // is the largest cost of a one-figure process (PLATFORM.md, "Costs"); W3,
+  // with no opaque surface, is spared 60 MB of multisampled buffers.
   void ensure_targets(int w, int h, int factor, int samples, bool with_ids) {
     if (targets.width == w && targets.height == h && targets.factor == factor && targets.samples == samples &&
         targets.with_ids == with_ids) {
@@ -167,33 +173,10 @@ struct Renderer::Resources {
     t.factor = factor;
     t.samples = samples;
     const int W = w * factor, H = h * factor;
-    if (samples > 1) {
-      GLint max_samples = 0;
-      gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
-      if (samples > max_samples) {
-        throw RenderError("multisampling " + std::to_string(samples) + "x is not offered by " +
-                          reinterpret_cast<const char*>(gl.GetString(GL_RENDERER)) + " (at most " +
-                          std::to_string(max_samples) + ")");
-      }
-      t.msaa_color = renderbuffer(gl, samples, GL_RGBA8, W, H);
-      t.msaa_depth = renderbuffer(gl, samples, GL_DEPTH_COMPONENT32F, W, H);
-      t.fbo_msaa = make_framebuffer(gl);
-      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_msaa.id());
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color.id());
-      gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaa_depth.id());
-      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        throw RenderError("the multisampled framebuffer is incomplete (" + std::to_string(W) + "x" +
-                          std::to_string(H) + ", " + std::to_string(samples) + " samples)");
-      }
-    }
     t.color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
     t.opaque_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
-    for (auto& d : t.peel_depth) d = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
-    t.final_color = texture(gl, GL_RGBA8, w, h, GL_RGBA, GL_UNSIGNED_BYTE);
     t.fbo_opaque = framebuffer(gl, &t.color, &t.opaque_depth, "opaque");
     t.fbo_color = framebuffer(gl, &t.color, nullptr, "colour");
-    for (int i = 0; i < 2; ++i) t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
-    t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
     t.with_ids = with_ids;
     if (with_ids) {
       t.ids_color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
@@ -201,6 +184,47 @@ struct Renderer::Resources {
       t.fbo_ids = framebuffer(gl, &t.ids_color, &t.ids_depth, "object-id");
     }
     targets = std::move(t);
+  }
+
+  void ensure_multisampled() {
+    Targets& t = targets;
+    if (t.fbo_msaa) return;
+    GLint max_samples = 0;
+    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (t.samples > max_samples) {
+      throw RenderError("multisampling " + std::to_string(t.samples) + "x is not offered by " +
+                        reinterpret_cast<const char*>(gl.GetString(GL_RENDERER)) + " (at most " +
+                        std::to_string(max_samples) + ")");
+    }
+    const int W = t.width * t.factor, H = t.height * t.factor;
+    t.msaa_color = renderbuffer(gl, t.samples, GL_RGBA8, W, H);
+    t.msaa_depth = renderbuffer(gl, t.samples, GL_DEPTH_COMPONENT32F, W, H);
+    GlObject fbo = make_framebuffer(gl);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color.id());
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaa_depth.id());
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("the multisampled framebuffer is incomplete (" + std::to_string(W) + "x" +
+                        std::to_string(H) + ", " + std::to_string(t.samples) + " samples)");
+    }
+    t.fbo_msaa = std::move(fbo);
+  }
+
+  void ensure_peeling() {
+    Targets& t = targets;
+    if (t.fbo_peel[1]) return;
+    const int W = t.width * t.factor, H = t.height * t.factor;
+    for (int i = 0; i < 2; ++i) {
+      t.peel_depth[i] = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+      t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
+    }
+  }
+
+  void ensure_downsampled() {
+    Targets& t = targets;
+    if (t.fbo_final) return;
+    t.final_color = texture(gl, GL_RGBA8, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE);
+    t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
   }
 };
 
@@ -506,12 +530,13 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const bool msaa = settings_.msaa > 1 && !orect.empty();
     const int ox0 = orect.x0, ox1 = orect.x1, oy0 = H - orect.y1, oy1 = H - orect.y0;  // GL window coordinates
     if (msaa) {
+      r.ensure_multisampled();
       gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_msaa.id());
       gl.Scissor(ox0, oy0, ox1 - ox0, oy1 - oy0);
       gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
-    setup_mesh_program(0, 1, t.peel_depth[1].id());
+    setup_mesh_program(0, 1, 0);  // u_prev_depth is not read in these passes
     draw_meshes(work.opaque);
     if (msaa) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo_msaa.id());
@@ -535,6 +560,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     // 3. Translucent layers peeled back to front; before each layer, the ink
     //    lying between it and the layer behind, so ink shows through it.
     GLuint prev = t.opaque_depth.id();
+    if (!work.translucent.empty()) r.ensure_peeling();
     // One layer: its depth (the `pick` fragment of each pixel among those the
     // mesh program lets through), the ink behind it, then its colour over that.
     auto peel_layer = [&](int cur, double clear, GLenum pick, int first, int face) -> bool {
@@ -612,7 +638,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
       gl.DepthMask(GL_TRUE);
       gl.ClearDepth(1.0);
       gl.Clear(GL_DEPTH_BUFFER_BIT);
-      setup_mesh_program(0, 1, t.peel_depth[1].id());
+      setup_mesh_program(0, 1, 0);  // u_prev_depth is not read in these passes
       r.mesh.set("u_id_mode", 1);
       draw_meshes(work.opaque);
       draw_meshes(work.translucent);
@@ -628,6 +654,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   // Downsample in linear light to the final size (when supersampling), and read it back.
   gl.Disable(GL_SCISSOR_TEST);
   if (S > 1) {
+    r.ensure_downsampled();
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_final.id());
     gl.Viewport(0, 0, t.width, t.height);
     r.downsample.use();
