@@ -1,7 +1,9 @@
 #include "cli/scene_render.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 #include "draw/figure_drawlist.h"
 #include "scene/loader.h"
@@ -38,15 +40,35 @@ std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vect
   return out;
 }
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// GEOFIG_PROFILE=1: where one scene's time went, on stderr, so that a slow
+// figure can be understood without a profiler.
+void print_profile(const std::filesystem::path& path, double load_ms, double drawlist_ms,
+                   const std::vector<std::pair<std::string, double>>& phases) {
+  if (!std::getenv("GEOFIG_PROFILE")) return;
+  std::fprintf(stderr, "%s: profile: load %.1f ms, drawlist %.1f ms", path.string().c_str(), load_ms, drawlist_ms);
+  for (const auto& [phase, ms] : phases) std::fprintf(stderr, ", %s %.1f ms", phase.c_str(), ms);
+  std::fputc('\n', stderr);
+}
+}  // namespace
+
 Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, render::Renderer& renderer,
                      const typeset::Typesetter& typesetter, render::FrameWriter& writer,
                      std::vector<std::string>* files) {
   draw::DrawList list;
+  double load_ms = 0, drawlist_ms = 0;
   try {
+    const auto t0 = Clock::now();
     scene::Figure figure = scene::load_scene(path.string(), o.params);
+    load_ms = ms_since(t0);
     if (files) *files = figure.loaded_files;
     apply_overrides(figure, o);
+    const auto t1 = Clock::now();
     list = draw::figure_to_drawlist(figure, typesetter);
+    drawlist_ms = ms_since(t1);
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());
     return Outcome::bad_input;
@@ -57,6 +79,7 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   }
   try {
     auto result = renderer.render(list);
+    print_profile(path, load_ms, drawlist_ms, result.timings);
     for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", path.string().c_str(), w.c_str());
     const auto out = o.out_dir / (path.stem().string() + ".png");
     writer.submit(out, std::move(result.image), list.dpi);
