@@ -81,6 +81,7 @@ struct PixelRect {
 struct Targets {
   int width = 0, height = 0, factor = 0, samples = 0;
   GlObject msaa_color, msaa_depth, fbo_msaa;  // opaque surfaces, multisampled
+  int msaa_width = 0, msaa_height = 0;        // as large as the largest opaque rectangle so far
   GlObject color, opaque_depth, peel_depth[2], final_color;
   GlObject fbo_opaque, fbo_color, fbo_peel[2], fbo_final;
   bool with_ids = false;
@@ -186,9 +187,13 @@ struct Renderer::Resources {
     targets = std::move(t);
   }
 
-  void ensure_multisampled() {
+  // Multisampled colour and depth for a rectangle of w x h pixels: only the
+  // opaque surfaces' screen rectangle is drawn multisampled, so a figure
+  // whose surfaces fill a third of it clears a third of the memory. Grown,
+  // never shrunk, so the frames of an animation reuse one.
+  void ensure_multisampled(int w, int h) {
     Targets& t = targets;
-    if (t.fbo_msaa) return;
+    if (t.fbo_msaa && t.msaa_width >= w && t.msaa_height >= h) return;
     GLint max_samples = 0;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     if (t.samples > max_samples) {
@@ -196,7 +201,8 @@ struct Renderer::Resources {
                         reinterpret_cast<const char*>(gl.GetString(GL_RENDERER)) + " (at most " +
                         std::to_string(max_samples) + ")");
     }
-    const int W = t.width * t.factor, H = t.height * t.factor;
+    const int W = std::max(w, t.msaa_width), H = std::max(h, t.msaa_height);
+    t.fbo_msaa = GlObject{};
     t.msaa_color = renderbuffer(gl, t.samples, GL_RGBA8, W, H);
     t.msaa_depth = renderbuffer(gl, t.samples, GL_DEPTH_COMPONENT32F, W, H);
     GlObject fbo = make_framebuffer(gl);
@@ -208,6 +214,8 @@ struct Renderer::Resources {
                         std::to_string(H) + ", " + std::to_string(t.samples) + " samples)");
     }
     t.fbo_msaa = std::move(fbo);
+    t.msaa_width = W;
+    t.msaa_height = H;
   }
 
   void ensure_peeling() {
@@ -529,10 +537,14 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     const PixelRect orect = work.opaque_rect.clipped(vp_hi);
     const bool msaa = settings_.msaa > 1 && !orect.empty();
     const int ox0 = orect.x0, ox1 = orect.x1, oy0 = H - orect.y1, oy1 = H - orect.y0;  // GL window coordinates
+    const int ow = ox1 - ox0, oh = oy1 - oy0;
     if (msaa) {
-      r.ensure_multisampled();
+      // The multisampled target holds the rectangle alone, at its own origin:
+      // the viewport moves by the rectangle's corner, a whole number of pixels.
+      r.ensure_multisampled(ow, oh);
       gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_msaa.id());
-      gl.Scissor(ox0, oy0, ox1 - ox0, oy1 - oy0);
+      gl.Viewport(vp_hi.x - ox0, gl_y - oy0, vp_hi.width, vp_hi.height);
+      gl.Scissor(0, 0, ow, oh);
       gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
       gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
@@ -541,9 +553,11 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     if (msaa) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo_msaa.id());
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t.fbo_opaque.id());
-      gl.BlitFramebuffer(ox0, oy0, ox1, oy1, ox0, oy0, ox1, oy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      gl.BlitFramebuffer(ox0, oy0, ox1, oy1, ox0, oy0, ox1, oy1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      gl.Scissor(ox0, oy0, ow, oh);  // the scissor clips a blit's destination too
+      gl.BlitFramebuffer(0, 0, ow, oh, ox0, oy0, ox1, oy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      gl.BlitFramebuffer(0, 0, ow, oh, ox0, oy0, ox1, oy1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
       gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
+      gl.Viewport(vp_hi.x, gl_y, vp_hi.width, vp_hi.height);
       gl.Scissor(vp_hi.x, gl_y, vp_hi.width, vp_hi.height);
     }
     timer.mark("opaque");
