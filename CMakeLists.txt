@@ -33,7 +33,6 @@ add_subdirectory(src/draw)
 add_subdirectory(src/render)
 add_subdirectory(src/golden)
 add_subdirectory(src/cli)
-add_subdirectory(bench)
 
 if(GEOFIG_TESTS)
   enable_testing()

@@ -1,26 +1,35 @@
 #!/usr/bin/env bash
-# Whole-process benchmark of the workloads W1-W3 (../shared/WORKLOADS.md):
-# each run is a fresh process (start-up, set-up, rendering, PNG writing);
-# the median of N runs is set beside the fastest peer tools measured on these
-# machines. Usage: bench/run.sh [RUNS] (default 5). Set MESA_SHADER_CACHE_DISABLE=true
-# to time a cold shader cache as well.
+# Whole-process benchmark of the workloads W1-W3 (../shared/WORKLOADS.md), run
+# the way a user runs them: `geofig render` of bench/w1-dual-basis.yaml and
+# bench/w3-quaternion-sphere.yaml, `geofig animate` of bench/w2-rotation.yaml
+# (120 frames in one process). Each run is a fresh process (start-up, scene,
+# rendering, PNG writing); the median of N runs is set beside the peer tools
+# measured on these machines. Usage: bench/run.sh [RUNS] (default 5). Set
+# MESA_SHADER_CACHE_DISABLE=true to time a cold shader cache as well.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-5}
 bash scripts/build.sh >/dev/null
-bin=build/geofig_bench
+geofig=build/geofig
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {print a / b}'; }
 median() { sort -n | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
-measure() { # workload output -> "median_s max_rss_mib"
-  local w=$1 dst=$2 times=() rss=()
+declare -A command=(
+  [W1]="render bench/w1-dual-basis.yaml -o $out/w1"
+  [W3]="render bench/w3-quaternion-sphere.yaml -o $out/w3"
+  [W2]="animate bench/w2-rotation.yaml -o $out/w2"
+)
+
+measure() { # workload -> "median_s max_rss_mib"
+  local w=$1 times=() rss=()
   for ((i = 0; i < runs; i++)); do
-    rm -rf "$dst"
+    rm -rf "$out/${w,,}"
     local t
-    t=$( { /usr/bin/time -f "%e %M" "$bin" "$w" "$dst" >/dev/null; } 2>&1 | tail -1)
+    # shellcheck disable=SC2086  # the command is a word list
+    t=$( { /usr/bin/time -f "%e %M" "$geofig" ${command[$w]} >/dev/null; } 2>&1 | tail -1)
     times+=("${t% *}")
     rss+=("${t#* }")
   done
@@ -36,9 +45,7 @@ declare -A target=([W1]=0.35 [W2]=3.0 [W3]=0.4)
 
 printf '%-4s %9s %9s %9s %12s %10s %10s\n' work geofig_s target_s peak_MiB vs_matplotlib vs_VTK vs_POVRay
 for w in W1 W3 W2; do
-  dst="$out/$w.png"
-  [ "$w" = W2 ] && dst="$out/w2"
-  read -r s mib < <(measure "$w" "$dst")
+  read -r s mib < <(measure "$w")
   printf '%-4s %9.2f %9.2f %9s %11.1fx %9.1fx %9.1fx\n' "$w" "$s" "${target[$w]}" "$mib" \
     "$(ratio "${matplotlib[$w]}" "$s")" "$(ratio "${vtk[$w]}" "$s")" "$(ratio "${povray[$w]}" "$s")"
 done
