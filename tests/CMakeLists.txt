@@ -4,6 +4,7 @@ add_executable(geometry_tests
   geometry/linear_algebra_test.cpp
   geometry/matrix_equations_test.cpp
   geometry/affine_space_test.cpp
+  geometry/line_intersection_test.cpp
   geometry/rotation_test.cpp
   geometry/representation_battery_test.cpp
   geometry/axis_of_motion_test.cpp

@@ -6,6 +6,7 @@ add_library(geofig_geometry STATIC
   dual_basis.cpp
   matrix_equations.cpp
   affine_space.cpp
+  line_intersection.cpp
   motion.cpp
   rotation.cpp
   axis_of_motion.cpp

@@ -8,6 +8,7 @@
 #include "geometry/dual_basis.h"
 #include "geometry/euler_vector.h"
 #include "geometry/independence.h"
+#include "geometry/line_intersection.h"
 #include "geometry/motion.h"
 #include "geometry/quaternion.h"
 #include "geometry/rotation.h"
@@ -19,7 +20,7 @@ namespace g = geofig::geometry;
 const std::vector<std::string>& object_kinds() {
   static const std::vector<std::string> k = {"number", "point", "vector", "basis", "dual_of", "frame", "rotation",
                                              "motion", "axis_of_motion", "moved", "coordinates", "rodrigues",
-                                             "solution_space", "change_of_frame", "along"};
+                                             "solution_space", "change_of_frame", "along", "intersection"};
   return k;
 }
 
@@ -257,6 +258,25 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     rec.kind = "point";
     rec.main = "value";
     rec.set("value", Vec3(u + r.number(a["distance"]) * (v - u).normalized()));
+  } else if (kind == "intersection") {
+    // Where two lines meet: how the ruler constructions of § 3.1 find a point
+    // (the product ab of Fig. 3.2(b), by similar triangles).
+    if (!a.IsSequence() || a.size() != 2) r.fail(a, "intersection takes two lines, [{through, direction}, {through, direction}]");
+    g::Line lines[2];
+    for (size_t i = 0; i < 2; ++i) {
+      const YAML::Node l = a[i];
+      if (!l.IsMap()) r.fail(l, "a line is {through: point, direction: vector}");
+      r.check_keys(l, {"through", "direction"}, "line");
+      if (!l["through"] || !l["direction"]) r.fail(l, "a line needs a point it goes through and a direction");
+      lines[i] = g::Line{r.vector(l["through"]), r.vector(l["direction"])};
+    }
+    const auto m = g::intersect(lines[0], lines[1]);
+    if (!m) r.fail(a, m.error().message);
+    rec.kind = "point";
+    rec.main = "value";
+    rec.set("value", m->point);
+    rec.set("s", m->s);
+    rec.set("t", m->t);
   } else if (kind == "solution_space") {
     r.check_keys(a, {"matrix", "rhs"}, "solution_space");
     const YAML::Node M = a["matrix"];

@@ -49,6 +49,13 @@ TEST(Refusal, DependentBasisHasNoDual) {
             kFile + ":2:14: error: the vectors of the basis are not independent (rank 2 < 3), so it is not a basis");
 }
 
+TEST(Refusal, ParallelLinesHaveNoIntersection) {
+  EXPECT_EQ(refusal("let:\n  p: {intersection: [{through: [0, 0], direction: [1, 1]}, {through: [0, 1], direction: [-2, -2]}]}\n"),
+            kFile + ":2:21: error: the two lines are parallel: they do not meet in one point");
+  EXPECT_EQ(refusal("let:\n  p: {intersection: [{through: [0, 0], direction: [1, 0]}]}\n"),
+            kFile + ":2:21: error: intersection takes two lines, [{through, direction}, {through, direction}]");
+}
+
 TEST(Refusal, ReflectionIsNoRotation) {
   EXPECT_EQ(refusal("let:\n  R: {rotation: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}\n"),
             kFile + ":2:26: error: not a rotation but a reflection: R^T R = I but det R = -1");
