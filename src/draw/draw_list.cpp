@@ -1,5 +1,7 @@
 #include "draw/draw_list.h"
 
+#include <algorithm>
+
 namespace geofig::draw {
 
 Panel full_image_panel(const DrawList& list, const Camera& camera) {
@@ -9,11 +11,18 @@ Panel full_image_panel(const DrawList& list, const Camera& camera) {
   return p;
 }
 
-std::vector<Viewport> side_by_side(int width_px, int height_px, int n) {
+std::vector<Viewport> side_by_side(int width_px, int height_px, int n) { return panel_grid(width_px, height_px, n, n); }
+
+std::vector<Viewport> panel_grid(int width_px, int height_px, int n, int columns) {
   std::vector<Viewport> v;
+  if (n <= 0) return v;
+  columns = std::clamp(columns, 1, n);
+  const int rows = (n + columns - 1) / columns;
   for (int i = 0; i < n; ++i) {
-    const int x0 = width_px * i / n, x1 = width_px * (i + 1) / n;
-    v.push_back(Viewport{x0, 0, x1 - x0, height_px});
+    const int c = i % columns, r = i / columns;
+    const int x0 = width_px * c / columns, x1 = width_px * (c + 1) / columns;
+    const int y0 = height_px * r / rows, y1 = height_px * (r + 1) / rows;
+    v.push_back(Viewport{x0, y0, x1 - x0, y1 - y0});
   }
   return v;
 }

@@ -40,4 +40,8 @@ Panel full_image_panel(const DrawList& list, const Camera& camera);
 // n panels side by side, left to right, equal widths.
 std::vector<Viewport> side_by_side(int width_px, int height_px, int n);
 
+// n panels in rows of `columns` (the last row may be shorter), left to right
+// and top to bottom, in cells of equal size; columns >= n is side_by_side.
+std::vector<Viewport> panel_grid(int width_px, int height_px, int n, int columns);
+
 }  // namespace geofig::draw

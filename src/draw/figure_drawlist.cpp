@@ -220,7 +220,8 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   list.width_px = f.width_px;
   list.height_px = f.height_px;
   list.dpi = f.dpi;
-  const auto vps = side_by_side(f.width_px, f.height_px, int(f.panels.size()));
+  const int n = int(f.panels.size());
+  const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
   Builder b(f, t, list.object_names);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
   return list;

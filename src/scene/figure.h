@@ -122,6 +122,7 @@ struct Figure {
   std::string file;                 // the scene file
   int width_px = 1600, height_px = 1200;
   double dpi = 300;
+  int columns = 0;                  // panels per row; 0: all in one row
   StyleSpec style;
   std::vector<PanelSpec> panels;
   std::vector<std::pair<std::string, Record>> objects;  // named objects, in definition order (inspect)

@@ -14,7 +14,12 @@ namespace geofig::scene {
 namespace {
 
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"size", "dpi", "style"}, "figure");
+  r.check_keys(n, {"size", "dpi", "style", "columns"}, "figure");
+  if (n["columns"]) {
+    const double c = r.number(n["columns"]);
+    if (!(c >= 1 && c <= 64) || c != std::floor(c)) r.fail(n["columns"], "columns is a whole number of panels per row, 1 to 64");
+    f.columns = int(c);
+  }
   if (n["dpi"]) {
     f.dpi = r.number(n["dpi"]);
     if (!(f.dpi >= 10 && f.dpi <= 4800)) r.fail(n["dpi"], "dpi must be between 10 and 4800");

@@ -70,5 +70,17 @@ TEST(SideBySide, CoversTheWidthExactly) {
   EXPECT_EQ(v[1].x, v[0].x + v[0].width);
 }
 
+TEST(PanelGrid, RowsOfColumnsTileTheImage) {
+  const auto v = panel_grid(1000, 601, 7, 4);  // 4 + 3 panels
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[3].x + v[3].width, 1000);
+  EXPECT_EQ(v[4].x, 0);
+  EXPECT_EQ(v[4].y, v[0].height);
+  EXPECT_EQ(v[6].y + v[6].height, 601);
+  EXPECT_EQ(v[6].x, v[2].x) << "the last row starts at the left, in the same cells";
+  EXPECT_EQ(panel_grid(900, 300, 3, 3)[1].x, side_by_side(900, 300, 3)[1].x);
+  EXPECT_EQ(panel_grid(900, 300, 3, 9).size(), 3u) << "more columns than panels is one row";
+}
+
 }  // namespace
 }  // namespace geofig::draw

@@ -56,6 +56,10 @@ TEST(Refusal, ParallelLinesHaveNoIntersection) {
             kFile + ":2:21: error: intersection takes two lines, [{through, direction}, {through, direction}]");
 }
 
+TEST(Refusal, ColumnsAreAWholeNumber) {
+  EXPECT_EQ(refusal("figure: {columns: 2.5}\n"), kFile + ":1:19: error: columns is a whole number of panels per row, 1 to 64");
+}
+
 TEST(Refusal, ReflectionIsNoRotation) {
   EXPECT_EQ(refusal("let:\n  R: {rotation: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}}\n"),
             kFile + ":2:26: error: not a rotation but a reflection: R^T R = I but det R = -1");
