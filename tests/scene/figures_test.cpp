@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "../render/golden_check.h"
 #include "draw/figure_drawlist.h"
@@ -67,6 +69,64 @@ TEST(Figures, TwoAffineFramesSatisfyEq319) {
   BG << vec(G, "b1").head<2>(), vec(G, "b2").head<2>();
   const Eigen::Matrix2d A = BF.inverse() * BG;  // columns: beta' in beta
   EXPECT_TRUE(xF.head<2>().isApprox(A * xG.head<2>() + oG.head<2>(), 1e-12));  // eq. 3.19
+}
+
+Vec3 point(const Figure& f, const std::string& name) { return vec(object(f, name), "value"); }
+
+TEST(Figures, ProductOfScalarsBySimilarTriangles) {
+  // Fig. 3.2(b): the intersection the core finds is at distance a b from 0.
+  const Figure f = load_scene(scene_path("fig-3-2-scalars"));
+  const Vec3 a = point(f, "a"), b = point(f, "b"), ab = point(f, "ab");
+  EXPECT_NEAR(ab.norm(), a.norm() * b.norm(), 1e-12);
+  EXPECT_NEAR(ab.normalized().dot(a.normalized()), 1.0, 1e-12);
+}
+
+TEST(Figures, CoordinatesRebuildTheVector) {
+  const Figure f = load_scene(scene_path("fig-3-5-coordinates"));
+  const Record& F = object(f, "F");
+  const Vec3 c = point(f, "c");
+  EXPECT_TRUE((c.x() * vec(F, "b1") + c.y() * vec(F, "b2")).isApprox(point(f, "x"), 1e-12));  // eq. 3.11
+}
+
+TEST(Figures, TranslatedBasisGivesEqualCoordinates) {
+  const Figure f = load_scene(scene_path("fig-3-6-two-origins"));
+  EXPECT_TRUE(point(f, "x_in_F").isApprox(point(f, "x_in_G"), 1e-12));
+}
+
+TEST(Figures, BoundVectorAdditionCommutes) {
+  const Figure f = load_scene(scene_path("fig-3-3-bound-vectors"));
+  const Vec3 z = point(f, "z");
+  EXPECT_TRUE(z.isApprox(point(f, "z_yx"), 1e-12));
+  EXPECT_TRUE(z.isApprox(point(f, "x") + point(f, "y"), 1e-12));  // the parallelogram rule
+}
+
+TEST(Figures, SolutionLineSolvesTheSystem) {
+  const Figure f = load_scene(scene_path("fig-3-12-solution-line"));
+  Eigen::Matrix2d M;
+  M << 1, 1, -1, -1;
+  const Eigen::Vector2d rhs(2, -2);
+  for (const char* p : {"o", "x"}) EXPECT_TRUE((M * point(f, p).head<2>()).isApprox(rhs, 1e-12)) << p;  // eq. 3.20
+  EXPECT_NEAR((M * vec(object(f, "u"), "value").head<2>()).norm(), 0.0, 1e-12);                          // eq. 3.22
+}
+
+TEST(Figures, RotatedBasisMeasuresTheColumnsOfR) {
+  const Figure f = load_scene(scene_path("fig-4-2-rotation-2d"));
+  const double t = 35.0 * std::numbers::pi / 180;
+  EXPECT_TRUE(point(f, "a1").head<2>().isApprox(Eigen::Vector2d(std::cos(t), std::sin(t)), 1e-12));   // eq. 4.10
+  EXPECT_TRUE(point(f, "a2").head<2>().isApprox(Eigen::Vector2d(-std::sin(t), std::cos(t)), 1e-12));
+}
+
+TEST(Figures, ScrewStepsAlongTheAxis) {
+  const Figure f = load_scene(scene_path("fig-6-1-axis-of-motion"));
+  const Vec3 x = point(f, "x"), y = point(f, "y"), z = point(f, "z");
+  EXPECT_TRUE((z - y).isApprox(y - x, 1e-12));  // eq. 6.1
+  const Vec3 d = vec(object(f, "a"), "direction");
+  EXPECT_NEAR((y - x).cross(d).norm(), 0.0, 1e-12);
+  // the body: rotated about a, then moved along a by the same step
+  for (const char* k : {"1", "2", "3"}) {
+    const Vec3 step = point(f, std::string("m") + k) - point(f, std::string("r") + k);
+    EXPECT_TRUE(step.isApprox(y - x, 1e-12)) << k;
+  }
 }
 
 // An animation's first and middle frames (the middle one with its trail
