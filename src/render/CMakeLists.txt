@@ -19,6 +19,10 @@ add_library(geofig_render STATIC
   ink_builder.cpp
   mesh_outline.cpp
   label_compositor.cpp
+  render_targets.cpp
+  gpu_resources.cpp
+  panel_work.cpp
+  panel_passes.cpp
   renderer.cpp
   png.cpp
   frame_writer.cpp

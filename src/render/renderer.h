@@ -23,6 +23,8 @@
 
 namespace geofig::render {
 
+struct GpuResources;
+
 // Anti-aliasing: opaque surfaces by multisampling (4x is the most llvmpipe
 // offers for RGBA8; 1 turns it off), ink analytically at any setting, and
 // everything optionally by supersampling (n x n, box-filtered in linear
@@ -69,9 +71,8 @@ class Renderer {
   const RenderSettings& settings() const { return settings_; }
 
  private:
-  struct Resources;
-  std::unique_ptr<GlContext> context_;    // declared first: destroyed last
-  std::unique_ptr<Resources> resources_;  // every GL object, destroyed before the context
+  std::unique_ptr<GlContext> context_;       // declared first: destroyed last
+  std::unique_ptr<GpuResources> resources_;  // every GL object, destroyed before the context
   RenderSettings settings_;
 };
 

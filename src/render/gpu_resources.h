@@ -1,0 +1,21 @@
+// Every GL object a Renderer keeps: the three programs, the vertex arrays and
+// buffers the panels are uploaded into, the occlusion query of depth peeling,
+// and the targets. Made once per context, destroyed before it.
+#pragma once
+
+#include "render/gl_object.h"
+#include "render/program.h"
+#include "render/render_targets.h"
+
+namespace geofig::render {
+
+struct GpuResources {
+  const GlApi& gl;
+  Program mesh, ink, downsample;
+  GlObject mesh_vao, mesh_vbo, mesh_ibo, ink_vao, ink_vbo, empty_vao, query;
+  RenderTargets targets;
+
+  explicit GpuResources(const GlApi& g);
+};
+
+}  // namespace geofig::render

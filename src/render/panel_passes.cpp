@@ -1,0 +1,239 @@
+#include "render/panel_passes.h"
+
+#include <Eigen/Core>
+
+namespace geofig::render {
+
+using draw::Vec3;
+
+PanelPasses::PanelPasses(GpuResources& r, const PanelWork& work, const draw::Panel& panel, int target_height,
+                         int factor, double px_per_pt, const draw::Rgba& paper)
+    : r_(r), gl_(r.gl), t_(r.targets), work_(work), cam_(panel.camera),
+      vp_{panel.viewport.x * factor, panel.viewport.y * factor, panel.viewport.width * factor,
+          panel.viewport.height * factor},
+      gl_y_(target_height - vp_.y - vp_.height), target_height_(target_height), factor_(factor),
+      px_per_pt_(px_per_pt), paper_(paper), prev_depth_(r.targets.opaque_depth.id()) {
+  const Vec3 back = (cam_.eye - cam_.target).normalized();
+  const Vec3 right = cam_.up.cross(back).normalized();
+  const Vec3 up = back.cross(right);
+  key_ = (back + 0.55 * up - 0.35 * right).normalized();
+  fill_ = (back - 0.25 * up + 0.6 * right).normalized();
+}
+
+void PanelPasses::upload() {
+  gl_.BindVertexArray(r_.mesh_vao.id());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, r_.mesh_vbo.id());  // not VAO state: bind the buffer meant
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work_.mesh_vertices.size() * sizeof(MeshVertex)),
+                 work_.mesh_vertices.data(), GL_STREAM_DRAW);
+  gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(work_.mesh_indices.size() * sizeof(uint32_t)),
+                 work_.mesh_indices.data(), GL_STREAM_DRAW);
+  gl_.BindVertexArray(r_.ink_vao.id());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, r_.ink_vbo.id());
+  gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work_.ink.size() * sizeof(InkVertex)), work_.ink.data(), GL_STREAM_DRAW);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
+  gl_.Viewport(vp_.x, gl_y_, vp_.width, vp_.height);
+}
+
+void PanelPasses::use_mesh_program(int peel, int first_layer, GLuint prev_depth, int depth_only, int face) {
+  const Eigen::Matrix4f clip = work_.view.world_to_clip.cast<float>();
+  Program& p = r_.mesh;
+  p.use();
+  p.set_matrix("u_world_to_clip", clip.data());
+  p.set("u_eye", float(cam_.eye.x()), float(cam_.eye.y()), float(cam_.eye.z()));
+  p.set("u_key_dir", float(key_.x()), float(key_.y()), float(key_.z()));
+  p.set("u_fill_dir", float(fill_.x()), float(fill_.y()), float(fill_.z()));
+  p.set("u_peel", peel);
+  p.set("u_first_layer", first_layer);
+  p.set("u_depth_only", depth_only);
+  p.set("u_face", face);
+  p.set("u_id_mode", 0);
+  p.set("u_opaque_depth", 0);
+  p.set("u_prev_depth", 1);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D, prev_depth);
+}
+
+void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
+  gl_.BindVertexArray(r_.mesh_vao.id());
+  for (const MeshDraw& d : draws) {
+    const uint32_t id = uint32_t(d.object_id);
+    r_.mesh.set("u_id", float(id & 255u) / 255.0f, float((id >> 8) & 255u) / 255.0f, float((id >> 16) & 255u) / 255.0f,
+                1.0f);
+    r_.mesh.set("u_color", d.color.r, d.color.g, d.color.b, d.color.a);
+    r_.mesh.set("u_shading", d.shading);
+    gl_.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
+                               reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
+  }
+}
+
+void PanelPasses::draw_ink(int pass, GLuint prev_depth, GLuint layer_depth, int id_mode) {
+  if (work_.ink.empty()) return;
+  Program& p = r_.ink;
+  p.use();
+  p.set("u_id_mode", id_mode);
+  p.set("u_viewport", float(vp_.x), float(vp_.y), float(vp_.width), float(vp_.height));
+  p.set("u_pass", pass);
+  p.set("u_near", float(work_.near));
+  p.set("u_far", float(work_.far));
+  p.set("u_ortho", cam_.projection == draw::Projection::orthographic ? 1 : 0);
+  const float dash_on = float(2.4 * px_per_pt_ * factor_), dash_off = float(1.8 * px_per_pt_ * factor_);
+  p.set("u_hidden_dash", dash_on, dash_off, 0.0f, 0.0f);
+  p.set("u_hidden_fade", 0.3f);
+  p.set("u_paper", paper_.r, paper_.g, paper_.b);
+  p.set("u_opaque_depth", 0);
+  p.set("u_prev_depth", 1);
+  p.set("u_prev_is_opaque", prev_depth == t_.opaque_depth.id() ? 1 : 0);
+  p.set("u_layer_depth", 2);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
+  gl_.ActiveTexture(GL_TEXTURE1);
+  gl_.BindTexture(GL_TEXTURE_2D, prev_depth);
+  gl_.ActiveTexture(GL_TEXTURE2);
+  gl_.BindTexture(GL_TEXTURE_2D, layer_depth);
+  gl_.BindVertexArray(r_.ink_vao.id());
+  gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(work_.ink.size()));
+}
+
+void PanelPasses::opaque(int msaa_samples) {
+  // Outside the opaque meshes' screen rectangle the panel is paper at depth 1,
+  // so the costly multisampled target is cleared, drawn and resolved only there.
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.DepthMask(GL_TRUE);
+  gl_.Disable(GL_BLEND);
+  const PixelRect orect = work_.opaque_rect.clipped(vp_);
+  const bool msaa = msaa_samples > 1 && !orect.empty();
+  const int H = target_height_;
+  const int ox0 = orect.x0, ox1 = orect.x1, oy0 = H - orect.y1, oy1 = H - orect.y0;  // GL window coordinates
+  const int ow = ox1 - ox0, oh = oy1 - oy0;
+  if (msaa) {
+    // The multisampled target holds the rectangle alone, at its own origin:
+    // the viewport moves by the rectangle's corner, a whole number of pixels.
+    ensure_multisampled(gl_, t_, ow, oh);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_msaa.id());
+    gl_.Viewport(vp_.x - ox0, gl_y_ - oy0, vp_.width, vp_.height);
+    gl_.Scissor(0, 0, ow, oh);
+    gl_.ClearColor(paper_.r, paper_.g, paper_.b, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  use_mesh_program(0, 1, 0);  // u_prev_depth is not read in this pass
+  draw_meshes(work_.opaque);
+  if (msaa) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t_.fbo_msaa.id());
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, t_.fbo_opaque.id());
+    gl_.Scissor(ox0, oy0, ow, oh);  // the scissor clips a blit's destination too
+    gl_.BlitFramebuffer(0, 0, ow, oh, ox0, oy0, ox1, oy1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BlitFramebuffer(0, 0, ow, oh, ox0, oy0, ox1, oy1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
+    gl_.Viewport(vp_.x, gl_y_, vp_.width, vp_.height);
+    gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
+  }
+}
+
+void PanelPasses::hidden_ink() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_color.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendEquation(GL_FUNC_ADD);
+  gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  if (!work_.opaque.empty()) draw_ink(0, t_.opaque_depth.id(), t_.opaque_depth.id());
+}
+
+// One layer: its depth (the `pick` fragment of each pixel among those the
+// mesh program lets through), the ink behind it, then its colour over that.
+bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, int first, int face) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_peel[cur].id());
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(clear);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.DepthFunc(pick);
+  gl_.Disable(GL_BLEND);
+  gl_.BeginQuery(GL_ANY_SAMPLES_PASSED, r_.query.id());
+  use_mesh_program(1, first, prev_depth_, 1, face);
+  draw_meshes(work_.translucent);
+  gl_.EndQuery(GL_ANY_SAMPLES_PASSED);
+  GLuint any = 0;
+  gl_.GetQueryObjectuiv(r_.query.id(), GL_QUERY_RESULT, &any);
+  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (!any) return false;
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_color.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  draw_ink(1, prev_depth_, t_.peel_depth[cur].id());
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_peel[cur].id());
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_FALSE);
+  gl_.DepthFunc(GL_EQUAL);
+  use_mesh_program(1, first, prev_depth_, 0, face);
+  draw_meshes(work_.translucent);
+  prev_depth_ = t_.peel_depth[cur].id();
+  return true;
+}
+
+// When every translucent mesh bounds a convex body and no two overlap on
+// screen, each pixel sees at most one face turned away and one turned
+// towards the eye, in that order: two layers, chosen by facing, are exact.
+bool PanelPasses::convex_and_apart() const {
+  const auto& tr = work_.translucent;
+  for (size_t i = 0; i < tr.size(); ++i) {
+    if (!tr[i].convex) return false;
+    for (size_t j = 0; j < i; ++j) {
+      if (work_.translucent_rects[i].overlaps(work_.translucent_rects[j])) return false;
+    }
+  }
+  return true;
+}
+
+int PanelPasses::translucent(int max_layers) {
+  if (work_.translucent.empty()) return 0;
+  ensure_peeling(gl_, t_);
+  if (convex_and_apart()) {
+    // Back faces: cleared to 1 so that where there is none, no ink lies behind one.
+    peel_layer(0, 1.0, GL_LESS, 1, 1);
+    // Front faces: cleared to 0, so that where there is none, the rest of the ink comes here.
+    peel_layer(1, 0.0, GL_GREATER, 1, 2);
+    return 0;
+  }
+  int layer = 0;
+  for (; layer < max_layers; ++layer) {
+    if (!peel_layer(layer % 2, 0.0, GL_GREATER, layer == 0 ? 1 : 0, 0)) break;
+  }
+  return layer;
+}
+
+void PanelPasses::front_ink() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_color.id());
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Enable(GL_BLEND);
+  gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  draw_ink(2, prev_depth_, prev_depth_);
+  gl_.DepthMask(GL_TRUE);
+}
+
+void PanelPasses::object_ids() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_ids.id());
+  gl_.Disable(GL_BLEND);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  use_mesh_program(0, 1, 0);  // u_prev_depth is not read in this pass
+  r_.mesh.set("u_id_mode", 1);
+  draw_meshes(work_.opaque);
+  draw_meshes(work_.translucent);
+  gl_.Disable(GL_DEPTH_TEST);
+  if (!work_.opaque.empty()) draw_ink(0, t_.opaque_depth.id(), t_.opaque_depth.id(), 1);
+  draw_ink(2, t_.opaque_depth.id(), t_.opaque_depth.id(), 1);
+}
+
+}  // namespace geofig::render

@@ -1,0 +1,58 @@
+// The GPU passes of one panel (see renderer.h), in the order the Renderer
+// runs them:
+//   1. opaque: opaque surfaces, multisampled inside their screen rectangle,
+//      resolved into the colour and depth the later passes read;
+//   2. hidden_ink: ink behind opaque surfaces, in each primitive's hidden style;
+//   3. translucent: translucent surfaces peeled back to front, the ink lying
+//      between two layers composited before the nearer one, so ink shows
+//      through translucent surfaces, dimmed;
+//   4. front_ink: the ink in front of every layer;
+//   5. object_ids: which object is in front at each pixel (for `geofig check`).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "render/gpu_resources.h"
+#include "render/panel_work.h"
+
+namespace geofig::render {
+
+class PanelPasses {
+ public:
+  // target_height: the supersampled target's height (GL counts rows bottom-up);
+  // px_per_pt: at 1x; factor: the supersampling.
+  PanelPasses(GpuResources& r, const PanelWork& work, const draw::Panel& panel, int target_height, int factor,
+              double px_per_pt, const draw::Rgba& paper);
+
+  void upload();  // the panel's meshes and ink into the GL buffers; sets its viewport and scissor
+  void opaque(int msaa_samples);
+  void hidden_ink();
+  // Returns the number of layers peeled (max_layers when stopped there).
+  int translucent(int max_layers);
+  void front_ink();
+  void object_ids();
+
+ private:
+  void use_mesh_program(int peel, int first_layer, GLuint prev_depth, int depth_only = 0, int face = 0);
+  void draw_meshes(const std::vector<MeshDraw>& draws);
+  void draw_ink(int pass, GLuint prev_depth, GLuint layer_depth, int id_mode = 0);
+  bool peel_layer(int cur, double clear, GLenum pick, int first, int face);
+  bool convex_and_apart() const;
+
+  GpuResources& r_;
+  const GlApi& gl_;
+  RenderTargets& t_;
+  const PanelWork& work_;
+  const draw::Camera& cam_;
+  draw::Viewport vp_;  // in the supersampled target, top-down
+  int gl_y_;           // the viewport's bottom row in GL's bottom-up window coordinates
+  int target_height_, factor_;
+  double px_per_pt_;
+  draw::Rgba paper_;
+  draw::Vec3 key_, fill_;  // towards the two soft lights near the camera
+  GLuint prev_depth_ = 0;  // the layer behind the next one (opaque depth at first)
+};
+
+}  // namespace geofig::render

@@ -1,0 +1,64 @@
+// What one panel of a DrawList draws, prepared on the CPU for the GPU passes:
+// its meshes (cone arrows tessellated into them) in one vertex and index
+// buffer, split into opaque and translucent draws with their screen
+// rectangles, and its ink (strokes, flat arrows, points, mesh outlines) as
+// anti-aliased quads sorted far to near.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "draw/camera.h"
+#include "render/gl_api.h"
+#include "render/ink_builder.h"
+
+namespace geofig::render {
+
+struct MeshVertex {
+  float position[3];
+  float normal[3];
+};
+
+// One mesh to draw: a range of the panel's mesh buffers and its style.
+struct MeshDraw {
+  GLsizei index_count;
+  size_t index_offset;  // in indices
+  GLint base_vertex;
+  draw::Rgba color;
+  int shading;  // 0 unlit, 1 flat, 2 lit
+  bool convex;
+  int object_id;
+};
+
+// A rectangle of target pixels, top-down, half-open; empty when x1 <= x0.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  void add(const PixelRect& o);
+  bool overlaps(const PixelRect& o) const {
+    return !empty() && !o.empty() && x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  PixelRect clipped(const draw::Viewport& v) const;
+};
+
+struct PanelWork {
+  std::vector<MeshVertex> mesh_vertices;
+  std::vector<uint32_t> mesh_indices;
+  std::vector<MeshDraw> opaque, translucent;
+  std::vector<PixelRect> translucent_rects;  // on screen, one per translucent draw
+  PixelRect opaque_rect;                     // on screen, all opaque draws
+  std::vector<InkVertex> ink;
+  double near = 0.1, far = 100;
+  draw::ViewTransform view;  // into the supersampled target
+};
+
+// The depth range that holds the whole panel, so depth precision is spent
+// where the figure is.
+void fit_depth_range(PanelWork& w, const draw::Panel& p);
+
+// The panel, prepared for a target supersampled by `factor` (its viewport
+// there is the panel's scaled by factor); px_per_pt is at 1x.
+PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt);
+
+}  // namespace geofig::render

@@ -1,0 +1,114 @@
+#include "render/render_targets.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "render/context.h"
+
+namespace geofig::render {
+
+namespace {
+
+GlObject renderbuffer(const GlApi& gl, int samples, GLenum format, int w, int h) {
+  GlObject rb = make_renderbuffer(gl);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, rb.id());
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+  return rb;
+}
+
+GlObject texture(const GlApi& gl, GLint internal, int w, int h, GLenum format, GLenum type) {
+  GlObject t = make_texture(gl);
+  gl.BindTexture(GL_TEXTURE_2D, t.id());
+  gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+GlObject framebuffer(const GlApi& gl, const GlObject* color, const GlObject* depth, const char* what) {
+  GlObject f = make_framebuffer(gl);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, f.id());
+  if (color) gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color->id(), 0);
+  if (depth) gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth->id(), 0);
+  const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    // llvmpipe reports an over-sized target this way, with no GL error (PLATFORM.md).
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", status);
+    throw RenderError(std::string("the ") + what + " framebuffer is incomplete (status " + code + ")");
+  }
+  return f;
+}
+
+}  // namespace
+
+void ensure_targets(const GlApi& gl, RenderTargets& targets, int w, int h, int factor, int samples, bool with_ids) {
+  if (targets.width == w && targets.height == h && targets.factor == factor && targets.samples == samples &&
+      targets.with_ids == with_ids) {
+    return;
+  }
+  targets = RenderTargets{};
+  RenderTargets t;
+  t.width = w;
+  t.height = h;
+  t.factor = factor;
+  t.samples = samples;
+  const int W = w * factor, H = h * factor;
+  t.color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
+  t.opaque_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+  t.fbo_opaque = framebuffer(gl, &t.color, &t.opaque_depth, "opaque");
+  t.fbo_color = framebuffer(gl, &t.color, nullptr, "colour");
+  t.with_ids = with_ids;
+  if (with_ids) {
+    t.ids_color = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
+    t.ids_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+    t.fbo_ids = framebuffer(gl, &t.ids_color, &t.ids_depth, "object-id");
+  }
+  targets = std::move(t);
+}
+
+void ensure_multisampled(const GlApi& gl, RenderTargets& t, int w, int h) {
+  if (t.fbo_msaa && t.msaa_width >= w && t.msaa_height >= h) return;
+  GLint max_samples = 0;
+  gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  if (t.samples > max_samples) {
+    throw RenderError("multisampling " + std::to_string(t.samples) + "x is not offered by " +
+                      reinterpret_cast<const char*>(gl.GetString(GL_RENDERER)) + " (at most " +
+                      std::to_string(max_samples) + ")");
+  }
+  const int W = std::max(w, t.msaa_width), H = std::max(h, t.msaa_height);
+  t.fbo_msaa = GlObject{};
+  t.msaa_color = renderbuffer(gl, t.samples, GL_RGBA8, W, H);
+  t.msaa_depth = renderbuffer(gl, t.samples, GL_DEPTH_COMPONENT32F, W, H);
+  GlObject fbo = make_framebuffer(gl);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msaa_color.id());
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msaa_depth.id());
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw RenderError("the multisampled framebuffer is incomplete (" + std::to_string(W) + "x" + std::to_string(H) +
+                      ", " + std::to_string(t.samples) + " samples)");
+  }
+  t.fbo_msaa = std::move(fbo);
+  t.msaa_width = W;
+  t.msaa_height = H;
+}
+
+void ensure_peeling(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_peel[1]) return;
+  const int W = t.width * t.factor, H = t.height * t.factor;
+  for (int i = 0; i < 2; ++i) {
+    t.peel_depth[i] = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+    t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
+  }
+}
+
+void ensure_downsampled(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_final) return;
+  t.final_color = texture(gl, GL_RGBA8, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE);
+  t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
+}
+
+}  // namespace geofig::render
