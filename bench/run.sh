@@ -21,6 +21,7 @@ declare -A command=(
   [W1]="render bench/w1-dual-basis.yaml -o $out/w1"
   [W3]="render bench/w3-quaternion-sphere.yaml -o $out/w3"
   [W2]="animate bench/w2-rotation.yaml -o $out/w2"
+  [W2j]="animate bench/w2-rotation.yaml -o $out/w2j --jobs 2"
 )
 
 measure() { # workload -> "median_s max_rss_mib"
@@ -29,7 +30,8 @@ measure() { # workload -> "median_s max_rss_mib"
     rm -rf "$out/${w,,}"
     local t
     # shellcheck disable=SC2086  # the command is a word list
-    t=$( { /usr/bin/time -f "%e %M" "$geofig" ${command[$w]} >/dev/null; } 2>&1 | tail -1)
+    /usr/bin/time -f "%e %M" -o "$out/time" "$geofig" ${command[$w]} >/dev/null 2>&1
+    t=$(tail -1 "$out/time")
     times+=("${t% *}")
     rss+=("${t#* }")
   done
@@ -50,3 +52,19 @@ for w in W1 W3 W2; do
     "$(ratio "${matplotlib[$w]}" "$s")" "$(ratio "${vtk[$w]}" "$s")" "$(ratio "${povray[$w]}" "$s")"
 done
 echo "(ratios: peer seconds / geofig seconds; W2 is 120 frames at 1280x720 in one process; $runs runs each; $(nproc) cores)"
+
+# W2 split on this machine: --jobs 2 (two shard processes), and two `--shard K/2` processes
+# started side by side as two machines would run them; neither should be slower than one process.
+shards() {
+  rm -rf "$out/w2s"
+  local t0 t1
+  t0=$(date +%s.%N)
+  "$geofig" animate bench/w2-rotation.yaml -o "$out/w2s" --shard 0/2 >/dev/null 2>&1 &
+  "$geofig" animate bench/w2-rotation.yaml -o "$out/w2s" --shard 1/2 >/dev/null 2>&1
+  wait
+  t1=$(date +%s.%N)
+  awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f\n", b - a}'
+}
+read -r jobs _ < <(measure W2j)
+split=$(for ((i = 0; i < runs; i++)); do shards; done | median)
+printf 'W2 split: --jobs 2 %.2f s, two --shard K/2 processes side by side %.2f s (one process: see W2)\n' "$jobs" "$split"
