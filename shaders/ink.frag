@@ -13,6 +13,7 @@ flat in vec4 v_color;
 flat in vec4 v_dash;
 uniform int u_pass;            // 0: hidden parts; 1: between two translucent layers; 2: in front of all
 uniform sampler2D u_opaque_depth;
+uniform int u_has_opaque;         // 0: no opaque surface in the panel, nothing can hide ink (saves 9 fetches)
 uniform sampler2D u_prev_depth;   // the layer behind the interval (the opaque depth at first)
 uniform int u_prev_is_opaque;     // then the occluder test alone decides
 uniform sampler2D u_layer_depth;  // pass 1: the layer in front of the interval
@@ -110,7 +111,7 @@ void main() {
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == 1) discard;  // drawn once, over everything, in the last pass
   } else {
-    if (z >= occluder_depth(px)) discard;
+    if (u_has_opaque == 1 && z >= occluder_depth(px)) discard;
     if (u_prev_is_opaque == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
     if (u_pass == 1 && z <= texelFetch(u_layer_depth, px, 0).r) discard;
   }

@@ -10,6 +10,7 @@ uniform vec3 u_key_dir;       // towards the key light, world
 uniform vec3 u_fill_dir;      // towards the fill light, world
 uniform int u_peel;           // 0: opaque pass; 1: peel depth pass or colour pass
 uniform sampler2D u_opaque_depth;
+uniform int u_has_opaque;     // 0: the panel has no opaque surface, its depth is the far plane everywhere
 uniform sampler2D u_prev_depth;
 uniform int u_first_layer;
 uniform int u_depth_only;     // a peel depth pass: the colour is masked, skip shading
@@ -27,7 +28,7 @@ void main() {
   if (u_peel == 1) {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float z = gl_FragCoord.z;
-    if (z >= texelFetch(u_opaque_depth, px, 0).r) discard;
+    if (u_has_opaque == 1 && z >= texelFetch(u_opaque_depth, px, 0).r) discard;
     if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
     if (u_depth_only == 1) {
       o_color = vec4(0.0);

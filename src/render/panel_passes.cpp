@@ -49,6 +49,7 @@ void PanelPasses::use_mesh_program(int peel, int first_layer, GLuint prev_depth,
   p.set("u_face", face);
   p.set("u_id_mode", 0);
   p.set("u_opaque_depth", 0);
+  p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);
   p.set("u_prev_depth", 1);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
@@ -84,6 +85,7 @@ void PanelPasses::draw_ink(int pass, GLuint prev_depth, GLuint layer_depth, int 
   p.set("u_hidden_fade", 0.3f);
   p.set("u_paper", paper_.r, paper_.g, paper_.b);
   p.set("u_opaque_depth", 0);
+  p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);
   p.set("u_prev_depth", 1);
   p.set("u_prev_is_opaque", prev_depth == t_.opaque_depth.id() ? 1 : 0);
   p.set("u_layer_depth", 2);
