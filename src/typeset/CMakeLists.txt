@@ -2,6 +2,7 @@
 find_package(Freetype REQUIRED)
 add_library(geofig_typeset STATIC
   math_table.cpp
+  script_variants.cpp
   font.cpp
   symbols.cpp
   parse.cpp

@@ -11,6 +11,19 @@
 
 namespace geofig::typeset {
 
+namespace {
+
+// The bytes of one table of the font file; nullopt when it has none.
+std::optional<std::vector<uint8_t>> sfnt_table(FT_Face face, FT_ULong tag) {
+  FT_ULong length = 0;
+  if (FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) != 0 || length == 0) return std::nullopt;
+  std::vector<uint8_t> bytes(length);
+  if (FT_Load_Sfnt_Table(face, tag, 0, bytes.data(), &length) != 0) return std::nullopt;
+  return bytes;
+}
+
+}  // namespace
+
 struct Font::Impl {
   FT_Library library = nullptr;
   FT_Face face = nullptr;
@@ -26,11 +39,9 @@ Font::Font(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()),
     throw std::runtime_error("cannot open font " + path.string());
   }
   units_per_em_ = impl_->face->units_per_EM;
-  FT_ULong length = 0;
-  const FT_ULong tag = FT_MAKE_TAG('M', 'A', 'T', 'H');
-  if (FT_Load_Sfnt_Table(impl_->face, tag, 0, nullptr, &length) == 0 && length > 0) {
-    std::vector<uint8_t> bytes(length);
-    if (FT_Load_Sfnt_Table(impl_->face, tag, 0, bytes.data(), &length) == 0) math_ = MathTable::parse(bytes);
+  if (const auto bytes = sfnt_table(impl_->face, FT_MAKE_TAG('M', 'A', 'T', 'H'))) math_ = MathTable::parse(*bytes);
+  if (math_) {
+    if (const auto bytes = sfnt_table(impl_->face, FT_MAKE_TAG('G', 'S', 'U', 'B'))) script_variants_ = ScriptVariants::parse(*bytes);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "typeset/math_table.h"
+#include "typeset/script_variants.h"
 
 namespace geofig::typeset {
 
@@ -41,6 +42,11 @@ class Font {
   const GlyphMetrics& metrics(uint32_t glyph) const;
   GlyphBitmap render(uint32_t glyph, double size_px, double dx, double dy) const;
   const MathTable* math() const { return math_ ? &*math_ : nullptr; }
+  // The glyph's script-size variant at script level 1 or 2 ('ssty'); the glyph itself at level 0
+  // or when the font has none.
+  uint32_t script_variant(uint32_t glyph, int level) const {
+    return script_variants_ ? script_variants_->at_level(glyph, level) : glyph;
+  }
   const std::filesystem::path& path() const { return path_; }
 
  private:
@@ -49,6 +55,7 @@ class Font {
   std::filesystem::path path_;
   int units_per_em_ = 1000;
   std::optional<MathTable> math_;
+  std::optional<ScriptVariants> script_variants_;
   mutable std::unordered_map<uint32_t, GlyphMetrics> metrics_;
 };
 

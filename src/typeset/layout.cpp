@@ -72,7 +72,11 @@ Box Layout::symbol(const Node& n, Style s) const {
   const Font& f = n.font == FontChoice::text ? *fonts_.text : *fonts_.math;
   const auto g = f.glyph(n.codepoint);
   if (!g) return Box{};
-  return glyph_box(f, *g, s, n.font == FontChoice::math);
+  if (n.font == FontChoice::text) return glyph_box(f, *g, s, false);
+  // In scripts, the math font's script-size variants ('ssty'), as LuaTeX and
+  // XeTeX use them: drawn for 70 % and 50 %, not the text glyph scaled down.
+  const int level = s == Style::text ? 0 : (s == Style::script ? 1 : 2);
+  return glyph_box(f, f.script_variant(*g, level), s, true);
 }
 
 Box Layout::node(const Node& n, Style s, bool cramped, AtomClass& klass) {

@@ -1,43 +1,14 @@
 #include "typeset/math_table.h"
 
+#include "typeset/otf_reader.h"
+
 namespace geofig::typeset {
 
 namespace {
 
-// Big-endian reads with bounds checks: a malformed table reads as zeros.
-class Reader {
- public:
-  explicit Reader(const std::vector<uint8_t>& b) : b_(b) {}
-  uint16_t u16(size_t at) const { return at + 2 <= b_.size() ? uint16_t(b_[at] << 8 | b_[at + 1]) : 0; }
-  int16_t i16(size_t at) const { return int16_t(u16(at)); }
-  bool has(size_t at, size_t n) const { return at + n <= b_.size(); }
-
-  // The glyphs of a Coverage table, in coverage-index order.
-  std::vector<uint32_t> coverage(size_t at) const {
-    std::vector<uint32_t> out;
-    const uint16_t format = u16(at);
-    if (format == 1) {
-      const uint16_t n = u16(at + 2);
-      for (uint16_t i = 0; i < n; ++i) out.push_back(u16(at + 4 + 2 * i));
-    } else if (format == 2) {
-      const uint16_t n = u16(at + 2);
-      for (uint16_t i = 0; i < n; ++i) {
-        const size_t r = at + 4 + 6 * size_t(i);
-        const uint16_t start = u16(r), end = u16(r + 2), first_index = u16(r + 4);
-        if (out.size() < size_t(first_index) + (end - start + 1u)) out.resize(size_t(first_index) + (end - start + 1u));
-        for (uint32_t g = start; g <= end; ++g) out[first_index + (g - start)] = g;
-      }
-    }
-    return out;
-  }
-
- private:
-  const std::vector<uint8_t>& b_;
-};
-
 // A MathValueRecord list: glyph -> value, read from a coverage offset, a count
 // and records of 4 bytes (value, device offset) that follow.
-void read_glyph_values(const Reader& r, size_t table, std::unordered_map<uint32_t, int>& out) {
+void read_glyph_values(const OtfReader& r, size_t table, std::unordered_map<uint32_t, int>& out) {
   const size_t coverage = table + r.u16(table);
   const uint16_t n = r.u16(table + 2);
   const auto glyphs = r.coverage(coverage);
@@ -47,7 +18,7 @@ void read_glyph_values(const Reader& r, size_t table, std::unordered_map<uint32_
 }  // namespace
 
 std::optional<MathTable> MathTable::parse(const std::vector<uint8_t>& bytes) {
-  Reader r(bytes);
+  OtfReader r(bytes);
   if (!r.has(0, 10) || r.u16(0) != 1) return std::nullopt;
   MathTable t;
   const size_t c = r.u16(4);

@@ -28,6 +28,8 @@ TypesetError refuse(const std::string& s) {
 }
 
 uint32_t glyph(char32_t c) { return *setter().fonts().math->glyph(c); }
+// The script-size variant of a character's glyph at script level 1 or 2 ('ssty').
+uint32_t variant(char32_t c, int level) { return setter().fonts().math->script_variant(glyph(c), level); }
 
 TEST(Layout, MathConstantsAreTheFontsOwn) {
   const MathConstants& k = setter().fonts().math->math()->constants();
@@ -45,7 +47,7 @@ TEST(Layout, SubscriptIsShiftedDownAndScaled) {
   ASSERT_EQ(b.glyphs.size(), 2u);
   EXPECT_EQ(b.glyphs[0].glyph, glyph(U'𝑏'));  // italic b
   EXPECT_DOUBLE_EQ(b.glyphs[0].size_px, kEm);
-  EXPECT_EQ(b.glyphs[1].glyph, glyph(U'1'));  // upright digit
+  EXPECT_EQ(b.glyphs[1].glyph, variant(U'1', 1));  // upright digit, in its script-size design
   EXPECT_DOUBLE_EQ(b.glyphs[1].size_px, 0.7 * kEm);
   EXPECT_NEAR(b.glyphs[1].y, -0.247 * kEm, 1e-12);  // SubscriptShiftDown
   // The subscript starts at the base's advance (no italic correction under it).
@@ -61,6 +63,24 @@ TEST(Layout, SuperscriptIsShiftedUpAfterTheItalicCorrection) {
       (setter().fonts().math->metrics(f).advance + setter().fonts().math->math()->italic_correction(f)) * kEm / 1000;
   EXPECT_GT(setter().fonts().math->math()->italic_correction(f), 0);
   EXPECT_NEAR(b.glyphs[1].x, expected_x, 1e-12);
+}
+
+TEST(Layout, ScriptsUseTheFontsScriptSizeVariants) {
+  // Latin Modern Math's 'ssty' alternates: one for script, one for script-script style.
+  for (char32_t c : {U'1', U'𝑥', U'𝛽'}) {  // (the operators have none)
+    EXPECT_NE(variant(c, 1), glyph(c));
+    EXPECT_NE(variant(c, 2), variant(c, 1));
+  }
+  EXPECT_EQ(variant(U'1', 0), glyph(U'1'));
+  const Box b = lay("x^{y^z}");
+  ASSERT_EQ(b.glyphs.size(), 3u);
+  EXPECT_EQ(b.glyphs[0].glyph, glyph(U'𝑥'));
+  EXPECT_EQ(b.glyphs[1].glyph, variant(U'𝑦', 1));
+  EXPECT_EQ(b.glyphs[2].glyph, variant(U'𝑧', 2));
+  // A variant is drawn wider than the base glyph scaled down (its advance, per em).
+  const auto* m = setter().fonts().math.get();
+  EXPECT_GT(m->metrics(variant(U'𝑥', 2)).advance, m->metrics(variant(U'𝑥', 1)).advance);
+  EXPECT_GT(m->metrics(variant(U'𝑥', 1)).advance, m->metrics(glyph(U'𝑥')).advance);
 }
 
 TEST(Layout, NestedScriptsShrinkTo50Percent) {
@@ -97,7 +117,7 @@ TEST(Layout, BinaryAndRelationSpacing) {
   EXPECT_NEAR(neg.glyphs[1].x, m->metrics(glyph(U'−')).advance * kEm / 1000, 1e-12) << "a leading minus is ordinary";
   const Box script = lay("x_{a+b}");  // no medium space in script style
   const double a_script_end =
-      script.glyphs[1].x + (m->metrics(glyph(U'𝑎')).advance + m->math()->italic_correction(glyph(U'𝑎'))) * 0.7 * kEm / 1000;
+      script.glyphs[1].x + (m->metrics(variant(U'𝑎', 1)).advance + m->math()->italic_correction(variant(U'𝑎', 1))) * 0.7 * kEm / 1000;
   EXPECT_NEAR(script.glyphs[2].x, a_script_end, 1e-12);
 }
 
