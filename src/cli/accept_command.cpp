@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
 #include "golden/image.h"
+#include "golden/manifest.h"
 
 namespace geofig::cli {
 
@@ -14,7 +15,8 @@ constexpr const char* kHelp =
     "\n"
     "The only way a golden changes: takes NAME's candidate from the report of the last check\n"
     "(default check-report/), writes DIR/NAME.png and DIR/NAME.ids.png, and records its digest,\n"
-    "the environment that rendered it (renderer, Mesa, CPU) and the reason in DIR/NAME.digests.\n"
+    "the environment that rendered it (renderer, Mesa, CPU) and the reason in DIR/NAME.digests;\n"
+    "digests accepted before in the same environment stay there as comments, no longer approved.\n"
     "Look at the candidate first. CI never accepts (it refuses when CI is set).\n";
 }
 
@@ -67,11 +69,10 @@ int accept_command(const Args& args) {
       std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", at.golden_dir.string().c_str(), ec.message().c_str());
       return 2;
     }
-    const auto manifest = at.golden_dir / (n + ".digests");
-    const bool fresh = !std::filesystem::exists(manifest);
-    std::ofstream m(manifest, std::ios::app);
-    if (fresh) m << "# Approved digests of " << n << ".png (decoded RGBA pixels and size).\n# digest            platform; why accepted\n";
-    m << golden::digest(*px) << "    " << env << "; " << reason << "\n";
+    if (!golden::record_approval(at.golden_dir / (n + ".digests"), n, golden::digest(*px), env, reason)) {
+      std::fprintf(stderr, "geofig accept: error: cannot write %s.digests in %s\n", n.c_str(), at.golden_dir.string().c_str());
+      return 2;
+    }
     std::printf("accepted %s (%s)\n", n.c_str(), golden::digest(*px).c_str());
   }
   return 0;
