@@ -19,7 +19,7 @@ draw:
     origin_label: 'o'
   - frame: G
     color: red
-    labels: ['\vec{b}''_1', '\vec{b}''_2']
+    labels: ['\vec{b}''_1', {text: '\vec{b}''_2', placement: left}]
     origin_label: {text: "o'", placement: below_right}
   - vector: G.origin
     color: black
