@@ -10,8 +10,7 @@ let:
   x: {point: [1.05, 0.5]}
   b_len: norm(x - o)
   y: {along: {from: o, toward: x, distance: a_len * b_len}}
-  d: {vector: x - o}
-  side: {vector: '0.13 * normalize([-d.y, d.x])'}
+  side: {vector: '0.13 * normalize([-(x - o).y, (x - o).x])'}
   a_home: {point: [-0.15, 1.05]}
 draw:
   - line: {through: o, direction: x - o, extent: [-0.12, 1.85]}

@@ -127,7 +127,7 @@ class Evaluator {
   }
 
   Value postfix() {
-    Value v = primary();
+    Value v = components(primary());
     // a unit: `30 deg`
     skip();
     if (s_.compare(i_, 3, "deg") == 0 && (i_ + 3 == s_.size() || !std::isalnum(static_cast<unsigned char>(s_[i_ + 3])))) {
@@ -213,7 +213,12 @@ class Evaluator {
       if (r.main.empty()) fail("'" + name + "' is " + r.kind + "; name one of its fields, e.g. " + name + "." + r.fields.front().first, at);
       v = *r.field(r.main);
     }
-    // Components of a vector: x_in_F.x, F.b1.y
+    return v;
+  }
+
+  // Components of a vector, after a name or any other value: x_in_F.x, F.b1.y, (x - o).y,
+  // cross(u, v).z.
+  Value components(Value v) {
     while (true) {
       const size_t here = (skip(), i_);
       if (!eat('.')) break;

@@ -56,6 +56,12 @@ TEST(Expression, VectorsAndPaths) {
   EXPECT_EQ(vec("cross(ex, ey)"), Vec3(0, 0, 1));
   EXPECT_DOUBLE_EQ(num("dot(beta.b2, beta.b2)"), 2);
   EXPECT_DOUBLE_EQ(num("norm([3, 4, 0])"), 5);
+  // components of any vector value, not only of names
+  EXPECT_DOUBLE_EQ(num("(x - beta.b2).y"), 1);
+  EXPECT_DOUBLE_EQ(num("cross(ex, ey).z"), 1);
+  EXPECT_DOUBLE_EQ(num("[4, 5, 6].z + 1"), 7);
+  EXPECT_EQ(vec("[-(x - beta.b1).y, (x - beta.b1).x]"), Vec3(-2, 0, 0));
+  EXPECT_DOUBLE_EQ(num("(2 * x).z^2"), 36);
 }
 
 TEST(Expression, ErrorsNameTheColumnAndSuggest) {
@@ -72,6 +78,8 @@ TEST(Expression, ErrorsNameTheColumnAndSuggest) {
   EXPECT_NE(error("beta.b1 * beta.b2").message().find("use dot or cross"), std::string::npos);
   EXPECT_NE(error("[1, 2, 3, 4]").message().find("2 or 3 coordinates"), std::string::npos);
   EXPECT_EQ(error("beta").message().rfind("'beta' is basis; name one of its fields", 0), 0u);
+  EXPECT_NE(error("(1 + 2).x").message().find("only a vector has components x, y and z"), std::string::npos);
+  EXPECT_NE(error("(x).w").message().find("only a vector has components x, y and z"), std::string::npos);
 }
 
 }  // namespace
