@@ -2,7 +2,7 @@
 # The orthogonal basis [x_perp, v x x, x_par] of the construction, and the arc
 # of theta in the plane perpendicular to v through the tip of x_par.
 figure: {size: [1600, 1300], dpi: 300}
-camera: {target: [0.3, 0.35, 0.85], elevation: 18, azimuth: -62, distance: 6.3, fov: 25}
+camera: {target: [0.3, 0.35, 0.85], elevation: 30, azimuth: -62, distance: 6.3, fov: 25}
 let:
   theta: 70 deg
   rod: {rodrigues: {axis: [0, 0, 1], angle: theta, vector: [1.3, 0.2, 1.6]}}
@@ -10,10 +10,6 @@ draw:
   - line: {through: origin, direction: rod.v, extent: [-0.25, 1.75]}
     color: grey
     width: 0.6
-  - vector: rod.v
-    color: black
-    width: 1.4
-    label: {text: '\vec{v}', placement: right}
   - vector: rod.x
     color: blue
     label: '\vec{x}'
@@ -23,6 +19,11 @@ draw:
   - vector: rod.x_parallel
     color: green
     label: {text: '\vec{x}_\parallel', placement: left}
+  # v over x_par: the unit vector along the axis, drawn on top of the longer x_par
+  - vector: rod.v
+    color: black
+    width: 1.4
+    label: {text: '\vec{v}', placement: right}
   - vector: rod.x_perp
     at: rod.x_parallel
     color: blue
@@ -40,7 +41,7 @@ draw:
     color: red
     dashed: true
   - arc: {center: rod.x_parallel, axis: rod.v, from: rod.x_perp, angle: theta, radius: 0.45 * norm(rod.x_perp)}
-    label: {text: '\theta', placement: above}
+    label: {text: '\theta', placement: right}
   - right_angle: {between: [rod.x_perp, rod.x_cross], size: 0.15}
     at: rod.x_parallel
   - right_angle: {between: [-rod.x_parallel, rod.x_perp], size: 0.15}
