@@ -8,9 +8,7 @@ using draw::Vec3;
 
 PanelPasses::PanelPasses(GpuResources& r, const PanelWork& work, const draw::Panel& panel, int target_height,
                          int factor, double px_per_pt, const draw::Rgba& paper)
-    : r_(r), gl_(r.gl), t_(r.targets), work_(work), cam_(panel.camera),
-      vp_{panel.viewport.x * factor, panel.viewport.y * factor, panel.viewport.width * factor,
-          panel.viewport.height * factor},
+    : r_(r), gl_(r.gl), t_(r.targets), work_(work), cam_(panel.camera), vp_(work.view.viewport),
       gl_y_(target_height - vp_.y - vp_.height), target_height_(target_height), factor_(factor),
       px_per_pt_(px_per_pt), paper_(paper), prev_depth_(r.targets.opaque_depth.id()) {
   const Vec3 back = (cam_.eye - cam_.target).normalized();

@@ -46,7 +46,7 @@ class PanelPasses {
   RenderTargets& t_;
   const PanelWork& work_;
   const draw::Camera& cam_;
-  draw::Viewport vp_;  // in the supersampled target, top-down
+  draw::Viewport vp_;  // in the supersampled target, top-down (the work's view)
   int gl_y_;           // the viewport's bottom row in GL's bottom-up window coordinates
   int target_height_, factor_;
   double px_per_pt_;

@@ -98,7 +98,7 @@ void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransfor
 
 }  // namespace
 
-void fit_depth_range(PanelWork& w, const draw::Panel& p) {
+DepthRange fit_depth_range(const draw::Panel& p) {
   const draw::Camera& c = p.camera;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   auto see = [&](const Vec3& q) {
@@ -112,24 +112,22 @@ void fit_depth_range(PanelWork& w, const draw::Panel& p) {
   for (const auto& q : p.points) see(q.position);
   if (!(hi >= lo)) { lo = 1; hi = 10; }
   const double span = std::max(hi - lo, 1e-6 * std::max(1.0, std::abs(hi)));
-  if (c.near > 0 && c.far > c.near) {
-    w.near = c.near;
-    w.far = c.far;
-  } else if (c.projection == draw::Projection::perspective) {
+  if (c.near > 0 && c.far > c.near) return DepthRange{c.near, c.far};
+  if (c.projection == draw::Projection::perspective) {
     // Room in front for the ink's depth bias (up to a few percent of its depth).
-    w.far = hi + 0.05 * span + 1e-6;
-    w.near = std::max(std::min(lo - 0.05 * span, 0.9 * lo), w.far * 1e-4);
-  } else {
-    w.near = std::min(lo - 0.05 * span, 0.9 * lo) - 1e-3;
-    w.far = hi + 0.05 * span + 1e-3;
+    const double far = hi + 0.05 * span + 1e-6;
+    return DepthRange{std::max(std::min(lo - 0.05 * span, 0.9 * lo), far * 1e-4), far};
   }
+  return DepthRange{std::min(lo - 0.05 * span, 0.9 * lo) - 1e-3, hi + 0.05 * span + 1e-3};
 }
 
 PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
-  fit_depth_range(work, panel);
+  const DepthRange depth = fit_depth_range(panel);
+  work.near = depth.near;
+  work.far = depth.far;
   work.view = draw::make_view_transform(panel.camera, vp_hi, work.near, work.far);
   const draw::ViewTransform vt_1x = draw::make_view_transform(panel.camera, vp, work.near, work.far);
 

@@ -53,9 +53,13 @@ struct PanelWork {
   draw::ViewTransform view;  // into the supersampled target
 };
 
+struct DepthRange {
+  double near, far;
+};
+
 // The depth range that holds the whole panel, so depth precision is spent
 // where the figure is.
-void fit_depth_range(PanelWork& w, const draw::Panel& p);
+DepthRange fit_depth_range(const draw::Panel& p);
 
 // The panel, prepared for a target supersampled by `factor` (its viewport
 // there is the panel's scaled by factor); px_per_pt is at 1x.

@@ -171,8 +171,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
 
   // Labels, on top, at the final resolution.
   for (const draw::Panel& panel : list.panels) {
-    PanelWork depth;
-    fit_depth_range(depth, panel);
+    const DepthRange depth = fit_depth_range(panel);
     const draw::ViewTransform vt = draw::make_view_transform(panel.camera, panel.viewport, depth.near, depth.far);
     for (const auto& l : panel.labels) {
       const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
