@@ -6,6 +6,7 @@
 #include "draw/mesh_file.h"
 #include "draw/tessellate.h"
 #include "draw/typeset_label.h"
+#include "limits/limits.h"
 
 namespace geofig::draw {
 
@@ -64,7 +65,7 @@ class Builder {
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       scene::Position p = spec.at;
       if (p.line > 0) p.column += e->column - 1;
-      throw scene::SceneError(p, "label '" + spec.text + "': " + e->message);
+      throw scene::SceneError(p, "label " + limits::quoted(spec.text) + ": " + e->message);
     }
     Label l;
     l.text = spec.text;

@@ -4,11 +4,22 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <filesystem>
 #include <stdexcept>
+
+#include "limits/limits.h"
 
 namespace geofig::draw {
 
 Mesh load_mesh_file(const std::string& path) {
+  // Before assimp reads it: assimp holds the whole file, and its parse, in memory.
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw std::runtime_error("cannot read mesh " + path + ": " + ec.message());
+  if (bytes > limits::kMaxMeshFileBytes) {
+    throw std::runtime_error("mesh " + path + " is larger than the limit of " +
+                             std::to_string(limits::kMaxMeshFileBytes >> 20) + " MiB");
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
@@ -22,8 +33,9 @@ Mesh load_mesh_file(const std::string& path) {
     const aiMesh* m = scene->mMeshes[i];
     if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     triangles += m->mNumFaces;
-    if (triangles > kMaxMeshTriangles) {
-      throw std::runtime_error("mesh " + path + " has more than " + std::to_string(kMaxMeshTriangles) + " triangles");
+    if (triangles > limits::kMaxMeshTriangles) {
+      throw std::runtime_error("mesh " + path + " has more than the limit of " +
+                               std::to_string(limits::kMaxMeshTriangles) + " triangles");
     }
     const uint32_t base = uint32_t(out.positions.size());
     for (unsigned v = 0; v < m->mNumVertices; ++v) {

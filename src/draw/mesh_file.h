@@ -7,12 +7,10 @@
 
 namespace geofig::draw {
 
-// Limits on what a figure loads, so a wrong file cannot exhaust memory.
-inline constexpr size_t kMaxMeshTriangles = 2'000'000;
-
 // Loads every mesh of the file, merged, with the file's normals (flat shading
 // when it has none). Throws
-// std::runtime_error saying why (missing, unreadable, empty, too large).
+// std::runtime_error saying why (missing, unreadable, empty, over the limits of
+// limits/limits.h: its file size before reading, its triangles after).
 Mesh load_mesh_file(const std::string& path);
 
 }  // namespace geofig::draw

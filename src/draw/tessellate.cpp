@@ -40,8 +40,9 @@ int segments_for_radius(double radius_px) {
   if (!(radius_px > 0)) return 12;
   // chord error r (1 - cos(pi / n)) <= 0.25 px
   const double c = 1.0 - 0.25 / radius_px;
-  const int n = c <= 0 ? 12 : int(std::ceil(kPi / std::acos(std::clamp(c, -1.0, 1.0))));
-  return std::clamp(n, 12, 512);
+  // Clamped as a double: for a huge radius acos(c) is 0 and the quotient infinite.
+  const double n = c <= 0 ? 12 : std::ceil(kPi / std::acos(std::clamp(c, -1.0, 1.0)));
+  return int(std::clamp(n, 12.0, 512.0));
 }
 
 Mesh sphere(const Vec3& center, double radius, int segments) {

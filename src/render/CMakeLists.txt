@@ -25,6 +25,7 @@ add_library(geofig_render STATIC
   panel_passes.cpp
   renderer.cpp
   png.cpp
+  atomic_file.cpp
   frame_writer.cpp
   huge_pages.cpp
   ${GEOFIG_SHADER_CPP}
@@ -34,5 +35,5 @@ target_include_directories(geofig_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)
-target_link_libraries(geofig_render PUBLIC geofig::draw Threads::Threads PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
+target_link_libraries(geofig_render PUBLIC geofig::draw geofig::limits Threads::Threads PRIVATE PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})
 geofig_warnings(geofig_render)

@@ -23,13 +23,19 @@ std::optional<std::string> check_limits(const draw::DrawList& list, const Render
     return "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) + " is empty";
   }
   const long long w = 1LL * list.width_px * s.supersample, h = 1LL * list.height_px * s.supersample;
-  if (w > kMaxTargetSize || h > kMaxTargetSize) {
-    return "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) +
-           " with supersampling " + std::to_string(s.supersample) + " needs a " + std::to_string(w) + "x" +
-           std::to_string(h) + " target, over llvmpipe's limit of " + std::to_string(kMaxTargetSize);
+  const std::string needs = "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) +
+                            " with supersampling " + std::to_string(s.supersample) + " needs a " + std::to_string(w) +
+                            "x" + std::to_string(h) + " target, ";
+  if (w > limits::kMaxImageSide || h > limits::kMaxImageSide) {
+    return needs + "over llvmpipe's limit of " + std::to_string(limits::kMaxImageSide) + " px a side";
+  }
+  if (w * h > limits::kMaxImagePixels) {
+    return needs + "over the limit of " + std::to_string(limits::kMaxImagePixels) + " pixels (8192x8192)";
   }
   if (s.max_layers < 1) return "max_layers must be at least 1";
-  if (!(list.dpi > 0 && list.dpi <= 4800)) return "dpi " + std::to_string(list.dpi) + " is out of range (0 to 4800]";
+  if (!(list.dpi >= limits::kMinDpi && list.dpi <= limits::kMaxDpi)) {
+    return "dpi " + std::to_string(list.dpi) + " is out of range (10 to 4800)";
+  }
   return std::nullopt;
 }
 

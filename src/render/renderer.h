@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "draw/draw_list.h"
+#include "limits/limits.h"
 #include "render/context.h"
 #include "render/image.h"
 
@@ -35,9 +36,6 @@ struct RenderSettings {
   int max_layers = 16;   // translucent depth-peeling layers at most (a warning says when reached)
   bool object_ids = false;  // also render which object drew each pixel (for `geofig check`)
 };
-
-// llvmpipe's texture, renderbuffer and viewport limit (PLATFORM.md).
-inline constexpr int kMaxTargetSize = 16384;
 
 // Why a DrawList cannot be rendered with these settings (an absurd size, a
 // sample count llvmpipe does not offer, a supersampling factor out of range),

@@ -5,15 +5,21 @@
 #include <numbers>
 #include <vector>
 
+#include "limits/limits.h"
+
 namespace geofig::scene {
 
 namespace {
+
 
 class Evaluator {
  public:
   Evaluator(const std::string& s, const Environment& env, const Position& at) : s_(s), env_(env), at_(at) {}
 
   Value run() {
+    if (s_.size() > limits::kMaxExpressionLength) {
+      fail("expression is longer than " + std::to_string(limits::kMaxExpressionLength) + " characters", 0);
+    }
     Value v = expression();
     skip();
     if (i_ < s_.size()) fail("unexpected '" + std::string(1, s_[i_]) + "'");
@@ -24,7 +30,7 @@ class Evaluator {
   [[noreturn]] void fail(const std::string& message, size_t where) const {
     Position p = at_;
     if (p.line > 0) p.column += int(where);
-    throw SceneError(p, message + (s_.size() > 1 ? " in '" + s_ + "'" : ""));
+    throw SceneError(p, message + (s_.size() > 1 ? " in " + limits::quoted(s_) : ""));
   }
   [[noreturn]] void fail(const std::string& message) const { fail(message, i_); }
 
@@ -99,7 +105,22 @@ class Evaluator {
     fail(std::string("cannot multiply ") + type_name(a) + " by " + type_name(b) + " (use dot or cross for vectors)", at);
   }
 
+  // Every level of nesting — a parenthesis, a bracket, a call, a sign, an
+  // exponent — passes through unary(), so counting here bounds the recursion.
+  struct Nesting {
+    explicit Nesting(Evaluator& e) : e_(e) {
+      if (++e_.depth_ > limits::kMaxExpressionDepth) {
+        e_.fail("expression nested deeper than " + std::to_string(limits::kMaxExpressionDepth));
+      }
+    }
+    ~Nesting() { --e_.depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    Evaluator& e_;
+  };
+
   Value unary() {
+    const Nesting nesting(*this);
     const size_t at = (skip(), i_);
     if (eat('-')) {
       const Value v = unary();
@@ -279,6 +300,7 @@ class Evaluator {
   const Environment& env_;
   const Position& at_;
   size_t i_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "geometry/angle_axis.h"
+#include "limits/limits.h"
 #include "scene/item_marks.h"
 
 namespace geofig::scene {
@@ -424,6 +425,11 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     keys({"antipodes", "line_color"});
     r.check_keys(spec, {"file"}, "csv_points");
     const std::filesystem::path file = std::filesystem::path(r.file()).parent_path() / r.word(spec["file"]);
+    std::error_code size_error;
+    if (std::filesystem::file_size(file, size_error) > limits::kMaxCsvBytes && !size_error) {
+      r.fail(spec["file"], file.string() + " is larger than the limit of " + std::to_string(limits::kMaxCsvBytes >> 20) +
+                               " MiB for a CSV file");
+    }
     std::ifstream in(file);
     if (!in) r.fail(spec["file"], "cannot read " + file.string());
     figure.loaded_files.push_back(file.string());
@@ -444,10 +450,13 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     const int px = index("px"), py = index("py"), pz = index("pz");
     int cr = -1, cg = -1, cb = -1;
     if (std::find(cols.begin(), cols.end(), "r") != cols.end()) { cr = index("r"); cg = index("g"); cb = index("b"); }
-    const int antipodes = item["antipodes"] ? int(r.number(item["antipodes"])) : 0;
+    const int antipodes = item["antipodes"] ? r.whole(item["antipodes"], 0, int(limits::kMaxCsvRows), "antipodes") : 0;
     const Color line_color = item["line_color"] ? r.color(item["line_color"]) : Color{0.33f, 0.33f, 0.33f, 1};
     std::string row;
     for (int k = 0; std::getline(in, row); ++k) {
+      if (size_t(k) >= limits::kMaxCsvRows) {
+        r.fail(spec["file"], file.string() + " has more than the limit of " + std::to_string(limits::kMaxCsvRows) + " rows");
+      }
       std::vector<double> v;
       std::stringstream rs(row);
       std::string cell;

@@ -1,9 +1,13 @@
 #include "scene/loader.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "scene/items.h"
 #include "scene/objects.h"
@@ -16,13 +20,11 @@ namespace {
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   r.check_keys(n, {"size", "dpi", "style", "columns"}, "figure");
   if (n["columns"]) {
-    const double c = r.number(n["columns"]);
-    if (!(c >= 1 && c <= 64) || c != std::floor(c)) r.fail(n["columns"], "columns is a whole number of panels per row, 1 to 64");
-    f.columns = int(c);
+    f.columns = r.whole(n["columns"], 1, limits::kMaxPanels, "columns (panels per row)");
   }
   if (n["dpi"]) {
     f.dpi = r.number(n["dpi"]);
-    if (!(f.dpi >= 10 && f.dpi <= 4800)) r.fail(n["dpi"], "dpi must be between 10 and 4800");
+    if (!(f.dpi >= limits::kMinDpi && f.dpi <= limits::kMaxDpi)) r.fail(n["dpi"], "dpi must be between 10 and 4800");
   }
   if (const YAML::Node size = n["size"]) {
     if (!size.IsSequence() || size.size() != 2) r.fail(size, "size is [width, height] in pixels, or [\"12 cm\", \"9 cm\"]");
@@ -40,11 +42,18 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
       } else {
         v = r.number(e);
       }
-      if (!(v >= 1) || v > kMaxImageSide) {
-        r.fail(e, "image size " + std::to_string(long(v)) + " px is beyond the limit (1 to " +
-                      std::to_string(kMaxImageSide) + " px, llvmpipe's largest target)");
+      // Compared as a double before any conversion: 1.44e19 px is refused, not cast.
+      if (!(v >= 1 && v <= limits::kMaxImageSide)) {
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "%.6g", v);
+        r.fail(e, std::string("image size ") + shown + " px is beyond the limit (1 to " +
+                      std::to_string(limits::kMaxImageSide) + " px, llvmpipe's largest target)");
       }
       px[i] = int(std::lround(v));
+    }
+    if (int64_t(px[0]) * px[1] > limits::kMaxImagePixels) {
+      r.fail(size, "image of " + std::to_string(px[0]) + "x" + std::to_string(px[1]) + " px is beyond the limit of " +
+                       std::to_string(limits::kMaxImagePixels) + " pixels (8192x8192)");
     }
     f.width_px = px[0];
     f.height_px = px[1];
@@ -96,9 +105,21 @@ CameraSpec read_camera(Reader& r, const YAML::Node& n) {
   return c;
 }
 
+size_t marks_of(const PanelSpec& p) {
+  return p.arrows.size() + p.points.size() + p.lines.size() + p.surfaces.size() + p.meshes.size() + p.texts.size();
+}
+
 void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelSpec& panel, Figure& f) {
   if (!list.IsSequence()) r.fail(list, "draw is a list of items");
-  for (const auto& item : list) add_item(r, item, style, panel, f);
+  size_t earlier = 0;  // the marks of the panels before this one
+  for (const auto& p : f.panels) earlier += marks_of(p);
+  for (const auto& item : list) {
+    add_item(r, item, style, panel, f);
+    if (earlier + marks_of(panel) > limits::kMaxMarks) {
+      r.fail(item, "the figure has more than the limit of " + std::to_string(limits::kMaxMarks) +
+                       " marks (points, lines, arrows, surfaces, meshes, texts)");
+    }
+  }
 }
 
 // Parameters and named objects: the part of a scene a frame changes.
@@ -134,27 +155,35 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
   std::map<std::string, double> params = scene.animation ? scene.animation->params_at(frame) : std::map<std::string, double>{};
   for (const auto& [k, v] : overrides) params[k] = v;
   define_environment(r, doc, params, &f.objects);
-  // Trails evaluate a point at every frame so far, each in its own environment.
+  // Trails evaluate a point at every frame so far, each in its own
+  // environment; the frames evaluated before are remembered (TrailCache), so
+  // an animation costs each frame's evaluation once.
   r.trail = [&scene, &overrides, frame](const YAML::Node& point) {
-    std::vector<Vec3> pts;
-    if (!scene.animation) return pts;
-    for (int j = 0; j <= frame; ++j) {
+    if (!scene.animation) return std::vector<Vec3>{};
+    TrailCache& cache = *scene.trails;
+    if (cache.overrides != overrides) cache = TrailCache{overrides, {}};
+    std::vector<Vec3>& pts = cache.points[point.Mark().pos];
+    const std::map<std::string, double> animated = scene.animation->params_at(0);
+    for (int j = int(pts.size()); j <= frame; ++j) {
       Environment ej;
       Reader rj(scene.path, ej);
       std::map<std::string, double> pj = scene.animation->params_at(j);
       for (const auto& [k, v] : overrides) {
-        if (!scene.animation->params_at(0).count(k)) pj[k] = v;  // fixed overrides, not the animated ones
+        if (!animated.count(k)) pj[k] = v;  // fixed overrides, not the animated ones
       }
       define_environment(rj, scene.doc, pj, nullptr);
       pts.push_back(rj.vector(point));
     }
-    return pts;
+    return std::vector<Vec3>(pts.begin(), pts.begin() + frame + 1);
   };
   const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"]) : CameraSpec{};
   if (doc["panels"]) {
     if (doc["draw"]) r.fail(doc["draw"], "a scene has either draw (one panel) or panels, not both");
     const YAML::Node panels = doc["panels"];
     if (!panels.IsSequence() || panels.size() == 0) r.fail(panels, "panels is a list of {camera, draw}");
+    if (panels.size() > size_t(limits::kMaxPanels)) {
+      r.fail(panels, "a figure has at most " + std::to_string(limits::kMaxPanels) + " panels");
+    }
     for (const auto& p : panels) {
       r.check_keys(p, {"camera", "draw", "tag"}, "a panel");
       PanelSpec spec;
@@ -196,13 +225,23 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
       s.params[kv.first.Scalar()] = ramp;
     }
   };
+  // Frames are counted as doubles until the total is known to be within the
+  // limit, so no sum of segments overflows an int.
+  double total = 0;
+  const std::string most = std::to_string(limits::kMaxFrames);
   auto frames_of = [&](const YAML::Node& f) {
     const double v = r.number(f);
-    if (!(v >= 1 && v <= 100000) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to 100000");
+    if (!(v >= 1 && v <= double(limits::kMaxFrames)) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to " + most);
+    total += v;
+    if (total > double(limits::kMaxFrames)) r.fail(f, "an animation has at most " + most + " frames in all its segments");
     return int(v);
   };
   if (n["segments"]) {
     if (n["params"] || n["frames"]) r.fail(n, "animate has either frames and params, or segments");
+    if (!n["segments"].IsSequence() || n["segments"].size() == 0) r.fail(n["segments"], "segments is a list of {frames, params}");
+    if (n["segments"].size() > limits::kMaxSegments) {
+      r.fail(n["segments"], "an animation has at most " + std::to_string(limits::kMaxSegments) + " segments");
+    }
     for (const auto& seg : n["segments"]) {
       r.check_keys(seg, {"frames", "params", "hold"}, "a segment");
       if (!seg["frames"]) r.fail(seg, "a segment needs its number of frames");
@@ -221,7 +260,10 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
   return a;
 }
 
-std::string digest_of(const std::string& text) {
+
+}  // namespace
+
+std::string digest_of(std::string_view text) {
   uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   char b[17];
@@ -229,14 +271,19 @@ std::string digest_of(const std::string& text) {
   return b;
 }
 
-}  // namespace
-
 SceneDocument parse_scene_text(const std::string& text, const std::string& path) {
+  if (text.size() > limits::kMaxSceneBytes) {
+    throw SceneError(Position{path, 0, 0}, "the scene is larger than the limit of " +
+                                               std::to_string(limits::kMaxSceneBytes >> 20) + " MiB");
+  }
   SceneDocument s;
   s.path = path;
   s.digest = digest_of(text);
   try {
     s.doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; its message says only "bad file"
+    throw SceneError(Position{path, e.mark.line + 1, e.mark.column + 1},
+                     "not valid YAML: nested deeper than yaml-cpp's limit of " + std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
     throw SceneError(Position{path, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
   }
@@ -249,6 +296,12 @@ SceneDocument parse_scene_text(const std::string& text, const std::string& path)
 }
 
 SceneDocument parse_scene(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits::kMaxSceneBytes) {
+    throw SceneError(Position{path, 0, 0}, "the scene file is larger than the limit of " +
+                                               std::to_string(limits::kMaxSceneBytes >> 20) + " MiB");
+  }
   std::ifstream in(path);
   if (!in) throw SceneError(Position{path, 0, 0}, "cannot read the scene file");
   std::stringstream ss;

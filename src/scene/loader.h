@@ -4,16 +4,27 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
+#include <memory>
 #include <optional>
+#include <vector>
 #include <string>
+#include <string_view>
 
+#include "limits/limits.h"
 #include "scene/animation.h"
 #include "scene/figure.h"
 
 namespace geofig::scene {
 
-// The largest image side llvmpipe renders (PLATFORM.md).
-inline constexpr int kMaxImageSide = 16384;
+// The points of the trails computed so far, by frame: frame k of an animation
+// draws each trail through frames 0..k, and evaluating every earlier frame
+// again at every frame would cost frames squared. Kept for one set of
+// parameter overrides (a different set starts it afresh).
+struct TrailCache {
+  std::map<std::string, double> overrides;
+  std::map<size_t, std::vector<Vec3>> points;  // by the byte offset of the trail's point node
+};
 
 // A parsed scene file: its YAML, its animation if it has one, and a digest
 // of its text (PNG frames record it, so an interrupted batch can resume).
@@ -22,9 +33,14 @@ struct SceneDocument {
   YAML::Node doc;
   std::optional<Animation> animation;
   std::string digest;
+  std::shared_ptr<TrailCache> trails = std::make_shared<TrailCache>();  // filled as frames are evaluated
 };
 
 SceneDocument parse_scene(const std::string& path);
+
+// FNV-1a of some bytes, as 16 hex digits: the digest a frame records of its
+// scene text (and of the files the scene loads).
+std::string digest_of(std::string_view bytes);
 SceneDocument parse_scene_text(const std::string& text, const std::string& path);
 
 // Evaluates a parsed scene: `params` override its own parameters; `frame` is

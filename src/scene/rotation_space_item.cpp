@@ -37,8 +37,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
   r.check_keys(spec, {"diagram", "samples", "angles"}, "rotation_space");
   if (!spec["diagram"]) r.fail(spec, "rotation_space needs its diagram: cylinder, disc or sphere");
   const std::string d = r.word(spec["diagram"]);
-  const int n_axes = spec["samples"] ? int(r.number(spec["samples"])) : 8;
-  if (n_axes < 2 || n_axes > 64) r.fail(spec["samples"], "samples is between 2 and 64");
+  const int n_axes = spec["samples"] ? r.whole(spec["samples"], 2, 64, "samples") : 8;
   const std::vector<double> angles = {-0.75 * kPi, -0.5 * kPi, -0.25 * kPi, 0.25 * kPi, 0.5 * kPi, 0.75 * kPi, kPi};
   auto axis_at = [&](int k) {
     const double phi = 2 * kPi * k / n_axes;

@@ -1,5 +1,8 @@
 #include "scene/yaml_access.h"
 
+#include <cmath>
+
+#include "limits/limits.h"
 #include "scene/style.h"
 #include "typeset/parse.h"
 
@@ -33,6 +36,15 @@ double Reader::number(const YAML::Node& n) const {
   const Value v = value(n);
   if (auto* d = std::get_if<double>(&v)) return *d;
   fail(n, std::string("expected a number, found ") + type_name(v));
+}
+
+int Reader::whole(const YAML::Node& n, int lo, int hi, const std::string& what) const {
+  const double v = number(n);
+  // Compared as a double first: converting 1e19 or NaN to int is undefined.
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    fail(n, what + " is a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return int(v);
 }
 
 Vec3 Reader::vector(const YAML::Node& n) const {
@@ -132,7 +144,7 @@ LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
   if (auto* e = std::get_if<typeset::ParseError>(&parsed)) {
     Position p = l.at;
     p.column += e->column - 1 + (text.Tag() == "!" ? 1 : 0);
-    throw SceneError(p, "label '" + l.text + "': " + e->message);
+    throw SceneError(p, "label " + limits::quoted(l.text) + ": " + e->message);
   }
   return l;
 }

@@ -23,6 +23,8 @@ class Reader {
 
   Value value(const YAML::Node& n) const;  // an expression, or a sequence of them as a vector
   double number(const YAML::Node& n) const;
+  // A whole number in [lo, hi]; "WHAT is a whole number from LO to HI" otherwise.
+  int whole(const YAML::Node& n, int lo, int hi, const std::string& what) const;
   Vec3 vector(const YAML::Node& n) const;
   Mat3 matrix(const YAML::Node& n) const;  // rows
   std::string word(const YAML::Node& n) const;

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <optional>
 
+#include "limits/limits.h"
 #include "typeset/symbols.h"
 
 namespace geofig::typeset {
@@ -39,6 +40,10 @@ class Parser {
   explicit Parser(const std::string& s) : src_(decode(s)) {}
 
   std::variant<Node, ParseError> parse() {
+    if (src_.chars.size() > limits::kMaxLabelLength) {
+      return ParseError{int(limits::kMaxLabelLength) + 1,
+                        "label is longer than " + std::to_string(limits::kMaxLabelLength) + " characters"};
+    }
     Node root;
     root.kind = Node::Kind::group;
     root.column = 1;
@@ -244,8 +249,22 @@ class Parser {
     return s;
   }
 
+  // Every level of nesting — a group, a command's argument, a script, a
+  // fraction, \left…\right — is an atom, so counting here bounds the parser's
+  // recursion, and with it the layout's (which walks the same tree).
   Node parse_atom() {
     const int col = column();
+    if (depth_ >= limits::kMaxLabelNesting) {
+      fail(col, "label nested deeper than " + std::to_string(limits::kMaxLabelNesting));
+      return Node{};
+    }
+    ++depth_;
+    Node atom = parse_unnested_atom(col);
+    --depth_;
+    return atom;
+  }
+
+  Node parse_unnested_atom(int col) {
     const char32_t c = peek();
     if (c == U'{') return parse_group();
     if (c == U'\\') return parse_command();
@@ -397,6 +416,7 @@ class Parser {
   size_t pos_ = 0;
   Alphabet alphabet_ = Alphabet::italic;
   bool right_allowed_ = false;
+  int depth_ = 0;
   std::optional<ParseError> error_;
 };
 

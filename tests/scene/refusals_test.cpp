@@ -57,7 +57,7 @@ TEST(Refusal, ParallelLinesHaveNoIntersection) {
 }
 
 TEST(Refusal, ColumnsAreAWholeNumber) {
-  EXPECT_EQ(refusal("figure: {columns: 2.5}\n"), kFile + ":1:19: error: columns is a whole number of panels per row, 1 to 64");
+  EXPECT_EQ(refusal("figure: {columns: 2.5}\n"), kFile + ":1:19: error: columns (panels per row) is a whole number from 1 to 64");
 }
 
 TEST(Refusal, ReflectionIsNoRotation) {
