@@ -27,6 +27,13 @@ target_link_libraries(typeset_tests PRIVATE geofig::typeset GTest::gtest_main)
 geofig_warnings(typeset_tests)
 gtest_discover_tests(typeset_tests PROPERTIES LABELS "typeset")
 
+# PNG files and atomic writes (the render module's file half): no GL.
+add_executable(png_file_tests render/png_file_test.cpp)
+target_link_libraries(png_file_tests PRIVATE geofig::render GTest::gtest_main)
+target_compile_definitions(png_file_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+geofig_warnings(png_file_tests)
+gtest_discover_tests(png_file_tests PROPERTIES LABELS "files")
+
 # Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
 # process, so the OSMesa and EGL back ends never share one.
 add_executable(render_tests render/renderer_test.cpp)
@@ -37,7 +44,7 @@ add_dependencies(render_tests geofig)
 geofig_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
 
-add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp)
+add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/hostile_input_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::draw GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(scene_tests)
@@ -50,7 +57,7 @@ target_compile_definitions(figure_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOU
 geofig_warnings(figure_tests)
 gtest_discover_tests(figure_tests PROPERTIES LABELS "gl")
 
-add_executable(cli_tests cli/cli_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/reliability_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")

@@ -1,14 +1,22 @@
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <mutex>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/scene_render.h"
+#include "cli/subprocess.h"
+#include "cli/whole_numbers.h"
 #include "draw/figure_drawlist.h"
+#include "limits/limits.h"
 #include "render/png.h"
 #include "scene/loader.h"
 
@@ -27,8 +35,11 @@ constexpr const char* kHelp =
     "                 with no coordination (a Slurm array task, a Kubernetes indexed Job...)\n"
     "  --jobs J       J processes on this machine, each a shard\n"
     "  --video FILE   then joins all the frames into a video with ffmpeg (when it is installed)\n"
-    "Frames already written whole for the same scene and settings are skipped, so a batch that\n"
-    "was interrupted resumes where it stopped.\n";
+    "A frame already in DIR is kept only if it is a whole PNG (every CRC, IEND) made from the same\n"
+    "scene text and loaded files, --param values, size, dpi, back end, geofig version and GL\n"
+    "renderer; so a batch that was interrupted, even by kill -9, resumes where it stopped, and a\n"
+    "changed setting renders again. Temporary files of killed runs are removed.\n"
+    "SIGINT or SIGTERM stops every job; exit 0, 1 (bad input), 2 (environment), 128+signal.\n";
 
 struct AnimateOptions {
   int first = 0, last = -1;  // -1: the last frame
@@ -36,8 +47,21 @@ struct AnimateOptions {
   std::string video;
 };
 
+// Frame numbers are below limits::kMaxFrames, so they fit an int once checked.
 bool parse_range(const std::string& s, int& a, int& b) {
-  return std::sscanf(s.c_str(), "%d:%d", &a, &b) == 2 && a >= 0 && b >= a;
+  const auto r = parse_whole_pair(s, ':');
+  if (!r || r->first > r->second || r->second >= limits::kMaxFrames) return false;
+  a = int(r->first);
+  b = int(r->second);
+  return true;
+}
+
+bool parse_shard(const std::string& s, int& k, int& n) {
+  const auto r = parse_whole_pair(s, '/');
+  if (!r || r->second < 1 || r->first >= r->second || r->second > limits::kMaxFrames) return false;
+  k = int(r->first);
+  n = int(r->second);
+  return true;
 }
 
 std::string frame_name(const std::string& stem, int k) {
@@ -46,62 +70,185 @@ std::string frame_name(const std::string& stem, int k) {
   return stem + b;
 }
 
+// Progress on stderr: a bar on a terminal, a line per tenth otherwise. Frames
+// are counted from the writer's thread (once each file is in place) and
+// skipped ones from the main thread, so it locks.
 class Progress {
  public:
-  Progress(int total) : total_(total), tty_(isatty(fileno(stderr))), start_(std::chrono::steady_clock::now()) {}
-  void frame_done() {
-    ++done_;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double fps = done_ / std::max(s, 1e-9);
-    const double left = (total_ - done_) / std::max(fps, 1e-9);
-    if (tty_) {
-      const int width = 30, filled = total_ ? width * done_ / total_ : width;
-      std::fprintf(stderr, "\r[%s%s] %d/%d frames, %.1f frames/s, %.1f s left ", std::string(size_t(filled), '#').c_str(),
-                   std::string(size_t(width - filled), ' ').c_str(), done_, total_, fps, left);
-      if (done_ == total_) std::fputc('\n', stderr);
-    } else if (done_ == total_ || done_ % std::max(1, total_ / 10) == 0) {
-      std::fprintf(stderr, "%d/%d frames, %.1f frames/s, %.1f s left\n", done_, total_, fps, left);
-    }
-  }
+  explicit Progress(long total) : total_(total), tty_(isatty(fileno(stderr))), start_(std::chrono::steady_clock::now()) {}
+  void frame_done() { count(true); }
+  void frame_skipped() { count(false); }
 
  private:
-  int total_, done_ = 0;
+  void count(bool rendered) {
+    std::lock_guard lock(mutex_);
+    ++done_;
+    rendered_ += rendered ? 1 : 0;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fps = double(rendered_) / std::max(s, 1e-9);
+    const double left = double(total_ - done_) / std::max(fps, 1e-9);
+    if (tty_) {
+      const long width = 30, filled = total_ ? width * done_ / total_ : width;
+      std::fprintf(stderr, "\r[%s%s] %ld/%ld frames, %.1f frames/s, %.1f s left ", std::string(size_t(filled), '#').c_str(),
+                   std::string(size_t(width - filled), ' ').c_str(), done_, total_, fps, left);
+      if (done_ == total_) std::fputc('\n', stderr);
+    } else if (done_ == total_ || done_ % std::max(1L, total_ / 10) == 0) {
+      std::fprintf(stderr, "%ld/%ld frames, %.1f frames/s, %.1f s left\n", done_, total_, fps, left);
+    }
+  }
+  std::mutex mutex_;
+  long total_, done_ = 0, rendered_ = 0;
   bool tty_;
   std::chrono::steady_clock::time_point start_;
 };
 
+// The first frame of [first, ...] in shard `index` of `count` (k mod count == index).
+int first_of_shard(int first, int index, int count) { return first + ((index - first % count) % count + count) % count; }
+
+// What a frame's PNG records, so that a rerun keeps a frame only when it
+// would render the same pixels: the scene's text and the files it loads, the
+// frame, the --param overrides, the size, dpi and back end asked for, the
+// geofig version and the GL renderer that drew it.
+std::string resume_key(const scene::SceneDocument& doc, const std::vector<std::string>& loaded, const RenderOptions& o,
+                       const render::ContextInfo& gl) {
+  std::string key = "scene=" + doc.digest;
+  for (const auto& f : loaded) {
+    std::ifstream in(f, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    key += " file=" + scene::digest_of(bytes);
+  }
+  key += " params=";
+  for (const auto& [name, value] : o.params) {
+    char v[40];
+    std::snprintf(v, sizeof v, "%.17g", value);
+    key += name + "=" + v + ",";
+  }
+  char settings[96];
+  std::snprintf(settings, sizeof settings, " size=%dx%d dpi=%.17g backend=", o.size ? o.size->first : 0,
+                o.size ? o.size->second : 0, o.dpi.value_or(0));
+  key += settings;
+  key += render::to_string(o.backend);
+  key += " version=" GEOFIG_VERSION " renderer=" + gl.renderer + "; " + gl.version;
+  return key;
+}
+
 int run_jobs(const Args& args, const AnimateOptions& a) {
-  // Each job is this command again, restricted to one shard of this shard.
-  std::vector<pid_t> children;
+  // Each job is this command again, restricted to one shard of this shard,
+  // started with an argument vector (no shell) and killed if this process dies.
+  ChildProcesses children;
   for (int j = 0; j < a.jobs; ++j) {
-    Args child{"animate"};
+    std::vector<std::string> argv{"geofig", "animate"};
     for (size_t i = 0; i < args.size(); ++i) {
       if (args[i] == "--jobs" || args[i] == "--shard" || args[i] == "--video") { ++i; continue; }
-      child.push_back(args[i]);
+      argv.push_back(args[i]);
     }
-    child.push_back("--shard");
-    child.push_back(std::to_string(a.shard + j * a.shards) + "/" + std::to_string(a.shards * a.jobs));
-    const pid_t pid = fork();
-    if (pid == 0) {
-      std::vector<char*> argv{const_cast<char*>("geofig")};
-      for (auto& s : child) argv.push_back(s.data());
-      argv.push_back(nullptr);
-      execv("/proc/self/exe", argv.data());
-      _exit(2);
-    }
-    if (pid < 0) {
-      std::fprintf(stderr, "geofig animate: error: cannot start job %d\n", j);
+    argv.push_back("--shard");
+    argv.push_back(std::to_string(a.shard + j * a.shards) + "/" + std::to_string(a.shards * a.jobs));
+    if (!children.start("/proc/self/exe", argv)) {
+      std::fprintf(stderr, "geofig animate: error: cannot start job %d: %s\n", j, std::strerror(errno));
       return 2;
     }
-    children.push_back(pid);
   }
-  int status = 0;
-  for (pid_t p : children) {
-    int s = 0;
-    waitpid(p, &s, 0);
-    status = std::max(status, WIFEXITED(s) ? WEXITSTATUS(s) : 2);
+  const ChildOutcome o = children.wait_all();
+  if (const int sig = ChildProcesses::interrupted()) {
+    std::fprintf(stderr, "geofig animate: error: interrupted by signal %d; the jobs were stopped\n", sig);
+    return 128 + sig;
   }
-  return status;
+  if (!o.ok) {
+    std::fprintf(stderr, "geofig animate: error: a job %s\n", o.how.c_str());
+    return 2;
+  }
+  return 0;
+}
+
+// ffmpeg reads a name that starts with '-' as an option and one with a
+// scheme as a URL: the frames are given as an absolute path, the video with
+// ffmpeg's file: prefix, so every name is a file name.
+std::string frame_pattern(const std::filesystem::path& dir, const std::string& stem) {
+  return std::filesystem::absolute(dir / (stem + "-%04d.png")).string();
+}
+
+// Joins the frames first..last into a video with ffmpeg, after checking that
+// every one of them is a whole PNG.
+int write_video(const AnimateOptions& a, const RenderOptions& o, const std::string& stem, double fps, int last) {
+  for (int k = a.first; k <= last; ++k) {
+    const auto f = o.out_dir / frame_name(stem, k);
+    if (!render::check_png_file(f).whole) {
+      std::fprintf(stderr, "geofig animate: error: --video needs every frame; %s is %s\n", f.string().c_str(),
+                   std::filesystem::exists(f) ? "not a whole PNG" : "missing");
+      return 1;
+    }
+  }
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.17g", fps);
+  const ChildOutcome r = run_program({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-start_number",
+                                      std::to_string(a.first), "-i", frame_pattern(o.out_dir, stem), "-frames:v",
+                                      std::to_string(last - a.first + 1), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v",
+                                      "libx264", "-pix_fmt", "yuv420p", "file:" + a.video});
+  if (!r.ok) {
+    std::fprintf(stderr, "geofig animate: error: ffmpeg %s; %s was not written\n", r.how.c_str(), a.video.c_str());
+    return 2;
+  }
+  std::printf("wrote %s\n", a.video.c_str());
+  return 0;
+}
+
+// The frames of one shard, in order, each rendered unless a whole PNG with
+// the same resume key is already there. Frames are visited one at a time: a
+// batch of a million frames holds no list of them.
+int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, const RenderOptions& o,
+                  const std::filesystem::path& path, int last) {
+  const std::string stem = path.stem().string();
+  const int start = first_of_shard(a.first, a.shard, a.shards);
+  const long total = start > last ? 0 : (last - start) / a.shards + 1;
+  render::remove_stale_temporary_files(o.out_dir);
+  auto evaluate = [&](int k) {
+    scene::Figure f = scene::evaluate_scene(doc, o.params, k);
+    apply_overrides(f, o);
+    return f;
+  };
+  try {
+    const typeset::Typesetter typesetter;
+    render::Renderer renderer(o.backend);
+    std::string key;
+    render::FrameWriter writer;
+    Progress progress(total);
+    for (int k = start; k <= last; k += a.shards) {
+      draw::DrawList list;
+      try {
+        // The key needs the files the scene loads: known once one frame is evaluated.
+        std::optional<scene::Figure> f;
+        if (key.empty()) {
+          f = evaluate(k);
+          key = resume_key(doc, f->loaded_files, o, renderer.info());
+        }
+        const auto done = render::check_png_file(o.out_dir / frame_name(stem, k));
+        const auto it = done.text.find("geofig-frame");
+        if (done.whole && it != done.text.end() && it->second == key + " frame=" + std::to_string(k)) {
+          progress.frame_skipped();
+          continue;
+        }
+        if (!f) f = evaluate(k);
+        list = draw::figure_to_drawlist(*f, typesetter);
+      } catch (const scene::SceneError& e) {
+        std::fprintf(stderr, "%s (frame %d)\n", e.formatted().c_str(), k);
+        writer.finish();
+        return 1;
+      }
+      if (auto why = render::check_limits(list, renderer.settings())) {
+        std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), why->c_str());
+        writer.finish();
+        return 1;
+      }
+      writer.submit(o.out_dir / frame_name(stem, k), renderer.render(list).image, list.dpi,
+                    {{"geofig-frame", key + " frame=" + std::to_string(k)}}, [&progress] { progress.frame_done(); });
+    }
+    writer.finish();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "geofig animate: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -117,21 +264,23 @@ int animate_command(const Args& args) {
       return 0;
     } else if (s == "--frames" && has) {
       if (!parse_range(args[++i], a.first, a.last)) {
-        std::fprintf(stderr, "geofig animate: error: --frames %s is not A:B with 0 <= A <= B\n", args[i].c_str());
+        std::fprintf(stderr, "geofig animate: error: --frames %s is not A:B with 0 <= A <= B < %lld\n", args[i].c_str(),
+                     static_cast<long long>(limits::kMaxFrames));
         return 1;
       }
     } else if (s == "--shard" && has) {
-      if (std::sscanf(args[++i].c_str(), "%d/%d", &a.shard, &a.shards) != 2 || a.shards < 1 || a.shard < 0 ||
-          a.shard >= a.shards) {
-        std::fprintf(stderr, "geofig animate: error: --shard %s is not K/N with 0 <= K < N\n", args[i].c_str());
+      if (!parse_shard(args[++i], a.shard, a.shards)) {
+        std::fprintf(stderr, "geofig animate: error: --shard %s is not K/N with 0 <= K < N <= %lld\n", args[i].c_str(),
+                     static_cast<long long>(limits::kMaxFrames));
         return 1;
       }
     } else if (s == "--jobs" && has) {
-      a.jobs = std::atoi(args[++i].c_str());
-      if (a.jobs < 1 || a.jobs > 64) {
-        std::fprintf(stderr, "geofig animate: error: --jobs is between 1 and 64\n");
+      const auto jobs = parse_whole(args[++i]);
+      if (!jobs || *jobs < 1 || *jobs > limits::kMaxJobs) {
+        std::fprintf(stderr, "geofig animate: error: --jobs is a whole number from 1 to %d\n", limits::kMaxJobs);
         return 1;
       }
+      a.jobs = int(*jobs);
     } else if (s == "--video" && has) {
       a.video = args[++i];
     } else {
@@ -157,13 +306,14 @@ int animate_command(const Args& args) {
     std::fprintf(stderr, "%s: error: the scene has no animate block (render it with geofig render)\n", path.string().c_str());
     return 1;
   }
-  const int count = doc.animation->frame_count();
-  const int last = a.last < 0 ? count - 1 : std::min(a.last, count - 1);
-  if (a.first > last) {
-    std::fprintf(stderr, "geofig animate: error: the scene has frames 0 to %d\n", count - 1);
+  const int count = doc.animation->frame_count();  // at most limits::kMaxFrames
+  const int last = a.last < 0 ? count - 1 : a.last;
+  if (last >= count) {
+    std::fprintf(stderr, "geofig animate: error: --frames %d:%d goes past the scene's frames 0 to %d\n", a.first, a.last,
+                 count - 1);
     return 1;
   }
-  if (!a.video.empty() && std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+  if (!a.video.empty() && !on_path("ffmpeg")) {
     std::fprintf(stderr, "geofig animate: error: --video needs ffmpeg, which is not installed (apt-get install ffmpeg)\n");
     return 2;
   }
@@ -173,72 +323,9 @@ int animate_command(const Args& args) {
     std::fprintf(stderr, "%s: error: cannot create the output directory: %s\n", o.out_dir.string().c_str(), ec.message().c_str());
     return 2;
   }
-  int status = 0;
-  if (a.jobs > 1) {
-    status = run_jobs(args, a);
-  } else {
-    // What a frame's PNG records, so a rerun knows which frames are done.
-    char settings[128];
-    std::snprintf(settings, sizeof settings, "%dx%d@%g:%s", o.size ? o.size->first : 0, o.size ? o.size->second : 0,
-                  o.dpi.value_or(0), render::to_string(o.backend));
-    const std::string key = doc.digest + ":" + settings;
-    const std::string stem = path.stem().string();
-    std::vector<int> todo;
-    for (int k : scene::shard_frames(a.first, last, a.shard, a.shards)) {
-      const auto out = o.out_dir / frame_name(stem, k);
-      const auto text = render::read_png_text(out);
-      auto it = text.find("geofig-frame");
-      if (it != text.end() && it->second == key + ":" + std::to_string(k)) continue;  // written whole before
-      todo.push_back(k);
-    }
-    try {
-      const typeset::Typesetter typesetter;
-      render::Renderer renderer(o.backend);
-      render::FrameWriter writer;
-      Progress progress(int(todo.size()));
-      for (int k : todo) {
-        draw::DrawList list;
-        try {
-          scene::Figure f = scene::evaluate_scene(doc, o.params, k);
-          apply_overrides(f, o);
-          list = draw::figure_to_drawlist(f, typesetter);
-        } catch (const scene::SceneError& e) {
-          std::fprintf(stderr, "%s (frame %d)\n", e.formatted().c_str(), k);
-          writer.finish();
-          return 1;
-        }
-        if (auto why = render::check_limits(list, renderer.settings())) {
-          std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), why->c_str());
-          return 1;
-        }
-        writer.submit(o.out_dir / frame_name(stem, k), renderer.render(list).image, list.dpi,
-                      {{"geofig-frame", key + ":" + std::to_string(k)}});
-        progress.frame_done();
-      }
-      writer.finish();
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "geofig animate: error: %s\n", e.what());
-      return 2;
-    }
-  }
-  if (status == 0 && !a.video.empty()) {
-    const std::string stem = path.stem().string();
-    for (int k = a.first; k <= last; ++k) {
-      if (!std::filesystem::exists(o.out_dir / frame_name(stem, k))) {
-        std::fprintf(stderr, "geofig animate: error: --video needs every frame; %s is missing\n", frame_name(stem, k).c_str());
-        return 1;
-      }
-    }
-    const std::string cmd = "ffmpeg -y -loglevel error -framerate " + std::to_string(doc.animation->fps) + " -start_number " +
-                            std::to_string(a.first) + " -i '" + (o.out_dir / (stem + "-%04d.png")).string() +
-                            "' -frames:v " + std::to_string(last - a.first + 1) +
-                            " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p '" + a.video + "'";
-    if (std::system(cmd.c_str()) != 0) {
-      std::fprintf(stderr, "geofig animate: error: ffmpeg failed to write %s\n", a.video.c_str());
-      return 2;
-    }
-    std::printf("wrote %s\n", a.video.c_str());
-  }
+  const std::string stem = path.stem().string();
+  const int status = a.jobs > 1 ? run_jobs(args, a) : render_frames(doc, a, o, path, last);
+  if (status == 0 && !a.video.empty()) return write_video(a, o, stem, doc.animation->fps, last);
   return status;
 }
 

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 1 : 0;
   }
   if (args[0] == "--version") {
-    std::puts("geofig 0.1.0");
+    std::puts("geofig " GEOFIG_VERSION);
     return 0;
   }
   const geofig::cli::Args rest(args.begin() + 1, args.end());

@@ -4,6 +4,8 @@
 
 #include "cli/commands.h"
 #include "cli/scene_render.h"
+#include "cli/whole_numbers.h"
+#include "limits/limits.h"
 
 namespace geofig::cli {
 
@@ -38,18 +40,25 @@ bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::s
     } else if (a == "--size") {
       auto v = value();
       if (!v) return false;
-      int w = 0, h = 0;
-      if (std::sscanf(v->c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384) {
-        std::fprintf(stderr, "geofig: error: --size %s is not WxH with both sides 1 to 16384\n", v->c_str());
+      const auto wh = parse_whole_pair(*v, 'x');
+      const int64_t side = limits::kMaxImageSide;
+      if (!wh || wh->first < 1 || wh->second < 1 || wh->first > side || wh->second > side) {
+        std::fprintf(stderr, "geofig: error: --size %s is not WxH with both sides 1 to %lld\n", v->c_str(),
+                     static_cast<long long>(side));
         return false;
       }
-      o.size = std::pair{w, h};
+      if (wh->first * wh->second > limits::kMaxImagePixels) {
+        std::fprintf(stderr, "geofig: error: --size %s is over the limit of %lld pixels (8192x8192)\n", v->c_str(),
+                     static_cast<long long>(limits::kMaxImagePixels));
+        return false;
+      }
+      o.size = std::pair{int(wh->first), int(wh->second)};
     } else if (a == "--dpi") {
       auto v = value();
       if (!v) return false;
       char* end = nullptr;
       const double d = std::strtod(v->c_str(), &end);
-      if (*end || !(d >= 10 && d <= 4800)) {
+      if (*end || !(d >= limits::kMinDpi && d <= limits::kMaxDpi)) {
         std::fprintf(stderr, "geofig: error: --dpi %s is not a number from 10 to 4800\n", v->c_str());
         return false;
       }

@@ -82,8 +82,10 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
     print_profile(path, load_ms, drawlist_ms, result.timings);
     for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", path.string().c_str(), w.c_str());
     const auto out = o.out_dir / (path.stem().string() + ".png");
-    writer.submit(out, std::move(result.image), list.dpi);
-    std::printf("%s -> %s\n", path.string().c_str(), out.string().c_str());
+    // Announced once the file is in place: a write that fails (a full disk)
+    // reports its error instead, never a success line.
+    writer.submit(out, std::move(result.image), list.dpi, {},
+                  [line = path.string() + " -> " + out.string()] { std::printf("%s\n", line.c_str()); });
   } catch (const render::RenderError& e) {
     std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), e.what());
     return Outcome::environment;

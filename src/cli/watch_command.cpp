@@ -16,7 +16,8 @@ constexpr const char* kHelp =
     "usage: geofig watch FILE [-o DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
     "\n"
     "Renders the scene, then again whenever it or a file it loads (a mesh, a CSV) is saved, printing\n"
-    "diagnostics without exiting. Stop it with Ctrl-C.\n";
+    "diagnostics without exiting; a change of permissions (chmod) counts as a save. Every file a\n"
+    "render loaded stays watched after a failed one. Stop it with Ctrl-C.\n";
 
 volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: the only way to leave the loop
 
@@ -43,24 +44,30 @@ int watch_command(const Args& args) {
     render::Renderer renderer(o.backend);
     const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
     if (fd < 0) throw std::runtime_error("inotify is not available");
+    // Every file any render loaded stays watched: a render that fails before
+    // it reaches a mesh (the mesh missing, unreadable, broken) must still wake
+    // up when that mesh is mended.
+    std::set<std::string> names{std::filesystem::absolute(scene).lexically_normal().string()};
     for (;;) {
       std::vector<std::string> loaded;
-      {
+      try {
         render::FrameWriter writer;
         render_scene(scene, o, renderer, typesetter, writer, &loaded);
         writer.finish();
+      } catch (const render::RenderError& e) {  // an unwritable output: say so, and keep watching
+        std::fprintf(stderr, "geofig watch: error: %s\n", e.what());
       }
       std::fflush(stdout);
+      std::fflush(stderr);
       // Editors save by writing in place or by renaming a new file over the
       // old one, so watch the folders and match the names.
-      std::set<std::string> names{std::filesystem::absolute(scene).lexically_normal().string()};
       for (const auto& f : loaded) names.insert(std::filesystem::absolute(f).lexically_normal().string());
       std::set<std::string> dirs;
       for (const auto& n : names) dirs.insert(std::filesystem::path(n).parent_path().string());
       std::vector<int> watches;
       std::vector<std::string> watch_dirs;
       for (const auto& d : dirs) {
-        watches.push_back(inotify_add_watch(fd, d.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE));
+        watches.push_back(inotify_add_watch(fd, d.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_ATTRIB));
         watch_dirs.push_back(d);
       }
       bool changed = false;

@@ -1,8 +1,25 @@
 #include "render/frame_writer.h"
 
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+
 namespace geofig::render {
 
-FrameWriter::FrameWriter(size_t max_queued) : max_queued_(max_queued), worker_([this] { run(); }) {}
+namespace {
+// GEOFIG_FAULT=<key>K: K, or -1 when the variable names another fault or none.
+long fault_after(const char* key) {
+  const char* f = std::getenv("GEOFIG_FAULT");
+  if (!f || std::strncmp(f, key, std::strlen(key)) != 0) return -1;
+  return std::strtol(f + std::strlen(key), nullptr, 10);
+}
+}  // namespace
+
+FrameWriter::FrameWriter(size_t max_queued)
+    : max_queued_(max_queued),
+      kill_after_(fault_after("kill-after-files:")),
+      stop_after_(fault_after("stop-after-files:")),
+      worker_([this] { run(); }) {}
 
 FrameWriter::~FrameWriter() {
   {
@@ -13,11 +30,12 @@ FrameWriter::~FrameWriter() {
   if (worker_.joinable()) worker_.join();
 }
 
-void FrameWriter::submit(std::filesystem::path path, Image image, double dpi, PngText text) {
+void FrameWriter::submit(std::filesystem::path path, Image image, double dpi, PngText text,
+                         std::function<void()> written) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < max_queued_ || error_; });
   if (error_) std::rethrow_exception(error_);
-  queue_.push_back(Job{std::move(path), std::move(image), dpi, std::move(text)});
+  queue_.push_back(Job{std::move(path), std::move(image), dpi, std::move(text), std::move(written)});
   changed_.notify_all();
 }
 
@@ -44,9 +62,16 @@ void FrameWriter::run() {
       busy_ = true;
     }
     try {
-      write_file_atomically(job.path, encode_png(job.image, job.dpi, job.text));
-      std::lock_guard lock(mutex_);
-      ++written_;
+      auto fault = [this] {
+        if (kill_after_ >= 0 && long(written()) >= kill_after_) std::raise(SIGKILL);
+      };
+      write_file_atomically(job.path, encode_png(job.image, job.dpi, job.text), fault);
+      {
+        std::lock_guard lock(mutex_);
+        ++written_;
+      }
+      if (job.written) job.written();
+      if (stop_after_ >= 0 && long(written()) == stop_after_) std::raise(SIGSTOP);
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!error_) error_ = std::current_exception();

@@ -3,6 +3,7 @@
 #include <libdeflate.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -96,45 +97,49 @@ std::vector<uint8_t> encode_png(const Image& image, double dpi, const PngText& t
   return bytes;
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
-  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw RenderError("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-    const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) {
-      std::remove(tmp.c_str());
-      throw RenderError("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    }
-  }
+PngFileCheck check_png_file(const std::filesystem::path& path) {
+  PngFileCheck out;
+  std::ifstream in(path, std::ios::binary);
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw RenderError("cannot write " + path.string() + ": " + ec.message());
+  const uintmax_t size = std::filesystem::file_size(path, ec);
+  static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  uint8_t head[8];
+  if (!in || ec || !in.read(reinterpret_cast<char*>(head), 8) || std::memcmp(head, kSignature, 8) != 0) return out;
+  uintmax_t offset = 8;
+  constexpr uint32_t kMaxChunk = 0x7FFFFFFFu;  // the PNG specification's largest chunk length
+  constexpr uint32_t kMaxText = 64u << 10;
+  std::vector<char> block(64u << 10);
+  for (bool first = true;; first = false) {
+    uint8_t hdr[8];
+    if (size - offset < 12 || !in.read(reinterpret_cast<char*>(hdr), 8)) return out;
+    const uint32_t n = get_u32(hdr);
+    const std::string type(reinterpret_cast<char*>(hdr + 4), 4);
+    // The length is checked against what the file has left before any of it is read.
+    if (n > kMaxChunk || n > size - offset - 12) return out;
+    if (first != (type == "IHDR")) return out;
+    uint32_t crc = libdeflate_crc32(0, hdr + 4, 4);
+    std::string text;
+    for (uint32_t left = n; left > 0;) {
+      const uint32_t k = std::min<uint32_t>(left, uint32_t(block.size()));
+      if (!in.read(block.data(), k)) return out;
+      crc = libdeflate_crc32(crc, block.data(), k);
+      if (type == "tEXt" && n <= kMaxText) text.append(block.data(), k);
+      left -= k;
+    }
+    uint8_t stored[4];
+    if (!in.read(reinterpret_cast<char*>(stored), 4) || get_u32(stored) != crc) return out;
+    offset += 12 + uintmax_t(n);
+    if (type == "tEXt" && n <= kMaxText) {
+      const auto z = text.find('\0');
+      if (z != std::string::npos) out.text[text.substr(0, z)] = text.substr(z + 1);
+    }
+    if (type == "IEND") {
+      out.whole = n == 0 && offset == size;
+      return out;
+    }
   }
 }
 
-PngText read_png_text(const std::filesystem::path& path) {
-  PngText out;
-  std::ifstream in(path, std::ios::binary);
-  std::vector<uint8_t> head(8);
-  if (!in.read(reinterpret_cast<char*>(head.data()), 8) || head[1] != 'P' || head[2] != 'N' || head[3] != 'G') return out;
-  uint8_t hdr[8];
-  while (in.read(reinterpret_cast<char*>(hdr), 8)) {
-    const uint32_t n = get_u32(hdr);
-    const std::string type(reinterpret_cast<char*>(hdr + 4), 4);
-    if (type == "IDAT" || type == "IEND") break;
-    std::vector<char> data(n + 4);
-    if (!in.read(data.data(), std::streamsize(n + 4))) break;
-    if (type == "tEXt") {
-      const std::string s(data.data(), n);
-      const auto z = s.find('\0');
-      if (z != std::string::npos) out[s.substr(0, z)] = s.substr(z + 1);
-    }
-  }
-  return out;
-}
+PngText read_png_text(const std::filesystem::path& path) { return check_png_file(path).text; }
 
 }  // namespace geofig::render

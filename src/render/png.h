@@ -1,7 +1,8 @@
 // PNG out: stb_image_write with libdeflate as its deflate, the dpi in a pHYs
 // chunk (so LaTeX's \includegraphics sizes the figure right) and no time
 // stamps, so the same image gives the same bytes. Files are written
-// atomically: a temporary file in the same folder, then a rename.
+// atomically (atomic_file.h). Reading trusts nothing in the file: a chunk
+// length is checked against the file's size before anything is read.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "render/atomic_file.h"
 #include "render/image.h"
 
 namespace geofig::render {
@@ -19,10 +21,17 @@ using PngText = std::map<std::string, std::string>;
 
 std::vector<uint8_t> encode_png(const Image& image, double dpi, const PngText& text = {});
 
-// Writes bytes to path atomically; throws RenderError when it cannot.
-void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes);
+// A PNG file read chunk by chunk without trusting it. `whole`: the signature,
+// IHDR first, every chunk's CRC right, and IEND last with nothing after it —
+// a truncated or damaged file is not whole. `text`: the tEXt chunks met
+// (those up to 64 KiB; longer ones are skipped, not held in memory).
+struct PngFileCheck {
+  bool whole = false;
+  PngText text;
+};
+PngFileCheck check_png_file(const std::filesystem::path& path);
 
-// Reads the tEXt chunks of a PNG file (empty when it is not one).
+// The tEXt chunks of a PNG file (empty when it is not one).
 PngText read_png_text(const std::filesystem::path& path);
 
 }  // namespace geofig::render

@@ -2,48 +2,11 @@
 // written or overwritten on bad input.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
+#include "run_geofig.h"
 
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Outcome {
-  int status;
-  std::string out, err;
-};
-
-// Runs geofig as a maintainer at a workstation does. The tests' own environment
-// may be a CI runner (CI=true), where `geofig accept` rightly refuses; the child
-// must not inherit that, or a test that makes its golden the user's way cannot.
-// A test that wants CI's behaviour passes it in `env`.
-Outcome geofig(const std::string& args, const std::string& env = "env -u CI") {
-  // ctest runs these tests in parallel processes: every call has files of its own.
-  static int calls = 0;
-  const fs::path dir = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / "runs";
-  fs::create_directories(dir);
-  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(++calls);
-  const fs::path out = dir / (tag + ".out"), err = dir / (tag + ".err");
-  const std::string cmd = env + " " + std::string(GEOFIG_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int s = std::system(cmd.c_str());
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
-  return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, slurp(out), slurp(err)};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using namespace geofig_cli_test;
 
 TEST(Cli, RendersAScene) {
   const fs::path out = scratch("render");
@@ -92,19 +55,7 @@ TEST(Cli, UnwritableOutputIsAnEnvironmentFailure) {
 
 namespace {
 
-std::vector<std::string> pngs(const fs::path& dir) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".png") out.push_back(e.path().filename().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+using namespace geofig_cli_test;
 
 const std::string kAnim = std::string(GEOFIG_SOURCE_DIR) + "/scenes/anim-euler-disc.yaml";
 
@@ -123,23 +74,6 @@ TEST(Animate, ShardsCoverEveryFrameOnce) {
   EXPECT_TRUE(std::adjacent_find(all.begin(), all.end()) == all.end());
   EXPECT_EQ(all.front(), "anim-euler-disc-0000.png");
   EXPECT_EQ(all.back(), "anim-euler-disc-0011.png");
-}
-
-TEST(Animate, InterruptedRunResumesToTheSameFiles) {
-  const fs::path whole = scratch("whole"), resumed = scratch("resumed");
-  ASSERT_EQ(geofig("animate " + kAnim + " -o " + whole.string() + " --frames 0:23").status, 0);
-  // Start a run and kill it part-way; then run again.
-  const std::string cmd = "timeout -s KILL 0.8 " + std::string(GEOFIG_EXE) + " animate " + kAnim + " -o " +
-                          resumed.string() + " --frames 0:23 >/dev/null 2>&1";
-  (void)std::system(cmd.c_str());
-  const size_t before = pngs(resumed).size();
-  const Outcome again = geofig("animate " + kAnim + " -o " + resumed.string() + " --frames 0:23");
-  ASSERT_EQ(again.status, 0) << again.err;
-  const auto a = pngs(whole), b = pngs(resumed);
-  ASSERT_EQ(a, b);
-  for (const auto& f : a) EXPECT_EQ(bytes(whole / f), bytes(resumed / f)) << f;
-  for (const auto& e : fs::directory_iterator(resumed)) EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos);
-  EXPECT_LT(before, a.size()) << "the run was not interrupted; the test proves nothing";
 }
 
 TEST(Animate, AFrameEqualsTheSceneRenderedWithItsParameter) {
@@ -176,6 +110,8 @@ TEST(Animate, RefusesAStillSceneAndBadOptions) {
 }  // namespace
 
 namespace {
+
+using namespace geofig_cli_test;
 
 const std::string kCheck = std::string(GEOFIG_SOURCE_DIR) + "/tests/check";
 

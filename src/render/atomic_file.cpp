@@ -1,0 +1,78 @@
+#include "render/atomic_file.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "render/context.h"
+
+namespace geofig::render {
+
+namespace {
+
+const std::string& host_name() {
+  static const std::string name = [] {
+    char b[256] = {};
+    if (gethostname(b, sizeof b - 1) != 0 || !b[0]) return std::string("localhost");
+    std::string s(b);
+    for (char& c : s) {
+      if (c == '/' || c == '\\') c = '_';
+    }
+    return s;
+  }();
+  return name;
+}
+
+const std::string kMarker = ".tmp-";
+
+}  // namespace
+
+std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+  return path.string() + kMarker + host_name() + "-" + std::to_string(::getpid());
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
+                           const std::function<void()>& before_rename) {
+  const std::filesystem::path tmp = temporary_path_for(path);
+  auto fail = [&](const std::string& what, int err) {
+    std::remove(tmp.c_str());
+    throw RenderError("cannot write " + what + ": " + std::strerror(err));
+  };
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw RenderError("cannot write " + path.string() + ": " + std::strerror(errno));
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const int write_error = errno;
+  // fclose flushes the last buffer: on a full disk it is often here that the write fails.
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed) fail(path.string(), written ? errno : write_error);
+  if (before_rename) before_rename();
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(path.string(), errno);
+}
+
+int remove_stale_temporary_files(const std::filesystem::path& dir) {
+  const std::string mine = kMarker + host_name() + "-";
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.rfind(mine);
+    if (at == std::string::npos) continue;
+    const char* digits = name.c_str() + at + mine.size();
+    const char* end = name.c_str() + name.size();
+    long pid = 0;
+    const auto [stop, err] = std::from_chars(digits, end, pid);
+    if (err != std::errc() || stop != end || pid <= 0) continue;
+    // kill(pid, 0) fails with ESRCH only when no such process exists.
+    if (pid == ::getpid() || kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code rm;
+    if (std::filesystem::remove(e.path(), rm)) ++removed;
+  }
+  return removed;
+}
+
+}  // namespace geofig::render

@@ -1,0 +1,71 @@
+// Running the geofig executable from a test as a user runs it: exit status,
+// standard output and error, each call with files of its own.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace geofig_cli_test {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;  // the exit status; -1 when killed by a signal
+  std::string out, err;
+};
+
+inline std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Runs geofig as a maintainer at a workstation does. The tests' own environment
+// may be a CI runner (CI=true), where `geofig accept` rightly refuses; the child
+// must not inherit that, or a test that makes its golden the user's way cannot.
+// A test that wants CI's behaviour passes it in `env`.
+inline Outcome geofig(const std::string& args, const std::string& env = "env -u CI") {
+  // ctest runs these tests in parallel processes: every call has files of its own.
+  static int calls = 0;
+  const fs::path dir = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / "runs";
+  fs::create_directories(dir);
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(++calls);
+  const fs::path out = dir / (tag + ".out"), err = dir / (tag + ".err");
+  const std::string cmd = env + " " + std::string(GEOFIG_EXE) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int s = std::system(cmd.c_str());
+  return Outcome{WIFEXITED(s) ? WEXITSTATUS(s) : -1, bytes(out), bytes(err)};
+}
+
+inline fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(GEOFIG_BINARY_DIR) / "test-output" / "cli" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The PNG files of a folder, by name.
+inline std::vector<std::string> pngs(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".png") out.push_back(e.path().filename().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Files of a folder whose name holds ".tmp-": temporary files left behind.
+inline std::vector<std::string> temporary_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().filename().string());
+  }
+  return out;
+}
+
+}  // namespace geofig_cli_test
