@@ -13,11 +13,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(GEOFIG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GEOFIG_TESTS "Build the test suite" ON)
+option(GEOFIG_FUZZ "Build the libFuzzer targets of tests/fuzz only (clang; scripts/fuzz.sh)" OFF)
 
 include(cmake/warnings.cmake)
+# GCC's `undefined` leaves out float-cast-overflow (a double too large for
+# the integer it is converted to: issue #10's 1.44e19 px), so it is named.
+set(GEOFIG_SANITIZERS address,undefined,float-cast-overflow)
 if(GEOFIG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=${GEOFIG_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GEOFIG_SANITIZERS})
+endif()
+if(GEOFIG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GEOFIG_FUZZ needs clang (libFuzzer): CXX=clang++ cmake -DGEOFIG_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,${GEOFIG_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GEOFIG_SANITIZERS})
+  set(GEOFIG_TESTS OFF)
 endif()
 # Pixels must not depend on whether the compiler fuses multiply-adds (PLATFORM.md),
 # and the build must not tune itself to the machine it was built on.
@@ -33,7 +45,11 @@ add_subdirectory(src/scene)
 add_subdirectory(src/draw)
 add_subdirectory(src/render)
 add_subdirectory(src/golden)
-add_subdirectory(src/cli)
+if(GEOFIG_FUZZ)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(src/cli)
+endif()
 
 if(GEOFIG_TESTS)
   enable_testing()

@@ -12,6 +12,8 @@ packages=(
   libeigen3-dev
   # tests
   libgtest-dev
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and its sanitizer runtimes
+  clang libclang-rt-14-dev
   # rendering: OSMesa and EGL (surfaceless) on Mesa's llvmpipe
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   # PNG out: stb_image_write with libdeflate as its deflate

@@ -68,5 +68,8 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden")
 
+# The fuzz targets replayed over their corpora and regressions (tests/fuzz).
+add_subdirectory(fuzz)
+
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")

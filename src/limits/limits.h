@@ -39,6 +39,10 @@ inline constexpr double kMinDpi = 10, kMaxDpi = 4800;
 // whole file and its parsed form in memory), the triangles after.
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 128u << 20;  // 128 MiB
 inline constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+// assimp reads in a child process (it aborts on some malformed files), with
+// these limits on that process's address space and time.
+inline constexpr unsigned long kMaxMeshReaderBytes = 4ul << 30;  // 4 GiB
+inline constexpr unsigned kMaxMeshReaderSeconds = 30;
 
 // Data and marks: CSV rows read, and the marks of one figure (points, lines,
 // arrows, arcs… of all its panels together).

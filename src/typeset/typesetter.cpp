@@ -30,7 +30,11 @@ Bitmap rasterize(const Box& box) {
     int x0, y0;  // top-left, in a y-down frame whose origin is the pen start on the baseline
   };
   std::vector<Piece> pieces;
-  int min_x = 0, min_y = int(std::floor(-box.height)), max_x = int(std::ceil(box.width)), max_y = int(std::ceil(box.depth));
+  // The box may have negative width (\!, a negative space) or height: the
+  // bitmap covers the pen start and the box's extent either way.
+  int min_x = std::min(0, int(std::floor(box.width))), max_x = std::max(0, int(std::ceil(box.width)));
+  int min_y = std::min(int(std::floor(-box.height)), int(std::ceil(box.depth)));
+  int max_y = std::max(int(std::floor(-box.height)), int(std::ceil(box.depth)));
   for (const PlacedGlyph& g : box.glyphs) {
     // Integer pixel plus a sub-pixel shift of the outline, y down.
     const double px = g.x, py = -g.y;

@@ -190,3 +190,19 @@ TEST(Hostile, TrailsAreComputedIncrementally) {
 
 }  // namespace
 }  // namespace geofig::scene
+
+namespace geofig::scene {
+namespace {
+
+// assimp aborts (its own ai_assert) on this OFF file, found by fuzz_mesh: it
+// reads in a child process, so geofig reports it instead of crashing.
+TEST(Hostile, AMeshThatCrashesAssimpIsAnError) {
+  fs::create_directories(kDir);
+  std::ofstream(kDir / "broken.off") << "OFF\n3 1 0\n3 0 1 2\n";
+  const std::string r = refusal("draw:\n  - mesh: {file: broken.off}\n");
+  EXPECT_EQ(r, kFile + ":2:18: error: cannot read mesh " + (kDir / "broken.off").string() +
+                   ": the mesh reader (assimp) failed on it (signal 6)");
+}
+
+}  // namespace
+}  // namespace geofig::scene
