@@ -12,6 +12,7 @@ void read_glyph_values(const OtfReader& r, size_t table, std::unordered_map<uint
   const size_t coverage = table + r.u16(table);
   const uint16_t n = r.u16(table + 2);
   const auto glyphs = r.coverage(coverage);
+  if (!r.spend(n)) return;
   for (uint16_t i = 0; i < n && i < glyphs.size(); ++i) out[glyphs[i]] = r.i16(table + 4 + 4 * size_t(i));
 }
 
@@ -63,6 +64,7 @@ std::optional<MathTable> MathTable::parse(const std::vector<uint8_t>& bytes) {
     for (uint16_t i = 0; i < vert_count && i < glyphs.size(); ++i) {
       const size_t construction = mv + r.u16(mv + 10 + 2 * size_t(i));
       const uint16_t variants = r.u16(construction + 2);
+      if (!r.has(construction + 4, 4 * size_t(variants)) || !r.spend(1u + variants)) break;
       auto& list = t.vertical_[glyphs[i]];
       for (uint16_t j = 0; j < variants; ++j) {
         const size_t rec = construction + 4 + 4 * size_t(j);
@@ -70,6 +72,7 @@ std::optional<MathTable> MathTable::parse(const std::vector<uint8_t>& bytes) {
       }
     }
   }
+  if (r.exhausted()) return std::nullopt;
   return t;
 }
 

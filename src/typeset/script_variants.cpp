@@ -25,6 +25,7 @@ void read_subtable(const OtfReader& r, size_t at, uint16_t type, std::unordered_
     for (size_t i = 0; i < covered.size() && i < n; ++i) {
       const size_t set = at + r.u16(at + 6 + 2 * i);
       const uint16_t count = r.u16(set);
+      if (!r.spend(1u + count)) return;
       std::vector<uint32_t> alts;
       for (uint16_t k = 0; k < count && r.has(set + 2 + 2 * k, 2); ++k) alts.push_back(r.u16(set + 2 + 2 * k));
       if (!alts.empty()) out.emplace(covered[i], std::move(alts));
@@ -40,16 +41,16 @@ std::optional<ScriptVariants> ScriptVariants::parse(const std::vector<uint8_t>& 
   const size_t features = r.u16(6), lookups = r.u16(8);
   ScriptVariants v;
   const uint16_t feature_count = r.u16(features);
-  for (uint16_t f = 0; f < feature_count; ++f) {
+  for (uint16_t f = 0; f < feature_count && !r.exhausted(); ++f) {
     const size_t record = features + 2 + 6 * size_t(f);
-    if (!r.has(record, 6)) break;
+    if (!r.has(record, 6) || !r.spend(1)) break;
     if (!(gsub[record] == 's' && gsub[record + 1] == 's' && gsub[record + 2] == 't' && gsub[record + 3] == 'y')) continue;
     const size_t feature = features + r.u16(record + 4);
     const uint16_t lookup_count = r.u16(feature + 2);
-    for (uint16_t l = 0; l < lookup_count; ++l) {
+    for (uint16_t l = 0; l < lookup_count && r.spend(1); ++l) {
       const size_t lookup = lookups + r.u16(lookups + 2 + 2 * size_t(r.u16(feature + 4 + 2 * l)));
       const uint16_t type = r.u16(lookup), subtables = r.u16(lookup + 4);
-      for (uint16_t s = 0; s < subtables; ++s) {
+      for (uint16_t s = 0; s < subtables && r.spend(1); ++s) {
         size_t sub = lookup + r.u16(lookup + 6 + 2 * s);
         uint16_t real = type;
         if (type == kExtension) {  // format 1: the real type and a 32-bit offset from the extension
@@ -60,7 +61,7 @@ std::optional<ScriptVariants> ScriptVariants::parse(const std::vector<uint8_t>& 
       }
     }
   }
-  if (v.alternates_.empty()) return std::nullopt;
+  if (v.alternates_.empty() || r.exhausted()) return std::nullopt;
   return v;
 }
 
