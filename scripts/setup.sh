@@ -26,6 +26,9 @@ packages=(
   ffmpeg
   # the test of `geofig check`'s HTML report opens it in a real headless browser
   chromium
+  # the README's distributed lines, run for real by tests/distributed: a
+  # single-node Slurm (with munge) and GNU parallel
+  slurm-wlm munge parallel
 )
 
 missing=()

@@ -71,5 +71,17 @@ geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE
 # The fuzz targets replayed over their corpora and regressions (tests/fuzz).
 add_subdirectory(fuzz)
 
+# A batch split by real distributed engines (tests/distributed/split_batch.sh):
+# a single-node Slurm started by the test (root), and GNU parallel. Skipped,
+# with the reason, where the engine cannot run.
+foreach(engine slurm parallel)
+  add_test(NAME distributed.${engine}
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/distributed/split_batch.sh ${engine} $<TARGET_FILE:geofig>
+                   ${PROJECT_SOURCE_DIR}/scenes/anim-euler-disc.yaml ${PROJECT_BINARY_DIR}/test-output/distributed-${engine})
+  set_tests_properties(distributed.${engine} PROPERTIES LABELS "gl;distributed" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
+
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")
+add_test(NAME limits_doc COMMAND bash ${PROJECT_SOURCE_DIR}/tests/limits_doc.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(limits_doc PROPERTIES LABELS "lint")

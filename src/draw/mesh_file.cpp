@@ -17,6 +17,15 @@
 
 #include "limits/limits.h"
 
+// AddressSanitizer reserves terabytes of address space: no RLIMIT_AS under it.
+#if defined(__SANITIZE_ADDRESS__)
+#define GEOFIG_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GEOFIG_ADDRESS_SANITIZER 1
+#endif
+#endif
+
 namespace geofig::draw {
 
 namespace {
@@ -110,9 +119,9 @@ bool read_array(int fd, std::vector<T>& v, uint64_t most) {
 
 [[noreturn]] void answer_in_child(int fd, const std::string& path) {
   // The child's own limits: assimp may not take more than these, whatever the file.
-#if !defined(__SANITIZE_ADDRESS__) && !(defined(__has_feature) && __has_feature(address_sanitizer))
+#ifndef GEOFIG_ADDRESS_SANITIZER
   const rlimit memory{limits::kMaxMeshReaderBytes, limits::kMaxMeshReaderBytes};
-  setrlimit(RLIMIT_AS, &memory);  // (AddressSanitizer reserves terabytes of address space: not there)
+  setrlimit(RLIMIT_AS, &memory);
 #endif
   alarm(limits::kMaxMeshReaderSeconds);
   // assimp's own assertion messages would read as geofig's; the parent says what failed.
