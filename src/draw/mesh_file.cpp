@@ -16,15 +16,7 @@
 #include <stdexcept>
 
 #include "limits/limits.h"
-
-// AddressSanitizer reserves terabytes of address space: no RLIMIT_AS under it.
-#if defined(__SANITIZE_ADDRESS__)
-#define GEOFIG_ADDRESS_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define GEOFIG_ADDRESS_SANITIZER 1
-#endif
-#endif
+#include "limits/sanitizers.h"
 
 namespace geofig::draw {
 
@@ -119,10 +111,10 @@ bool read_array(int fd, std::vector<T>& v, uint64_t most) {
 
 [[noreturn]] void answer_in_child(int fd, const std::string& path) {
   // The child's own limits: assimp may not take more than these, whatever the file.
-#ifndef GEOFIG_ADDRESS_SANITIZER
-  const rlimit memory{limits::kMaxMeshReaderBytes, limits::kMaxMeshReaderBytes};
-  setrlimit(RLIMIT_AS, &memory);
-#endif
+  if (!limits::kAddressSanitizer) {
+    const rlimit memory{limits::kMaxMeshReaderBytes, limits::kMaxMeshReaderBytes};
+    setrlimit(RLIMIT_AS, &memory);
+  }
   alarm(limits::kMaxMeshReaderSeconds);
   // assimp's own assertion messages would read as geofig's; the parent says what failed.
   const int null = open("/dev/null", O_WRONLY);

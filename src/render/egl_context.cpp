@@ -4,7 +4,12 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "render/context.h"
 #include "render/dynamic_library.h"
@@ -12,6 +17,24 @@
 namespace geofig::render {
 
 namespace {
+
+// libEGL loads Mesa's DRI driver (dri/swrast_dri.so) itself and unloads it at
+// eglTerminate. Mesa's drivers do not support being unloaded and reloaded in
+// one process reliably, and an unloaded driver's frames have no name for the
+// tools that read stacks (LeakSanitizer's suppressions of Mesa's allocations,
+// tests/sanitizers/lsan.supp, match by library name): keep every loaded DRI
+// driver mapped until exit, as DynamicLibrary keeps the libraries it opens.
+void keep_drivers_loaded() {
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        const std::string name = info->dlpi_name ? info->dlpi_name : "";
+        if (name.find("/dri/") != std::string::npos) static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+      },
+      &drivers);
+  for (const auto& d : drivers) dlopen(d.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
 
 using GetProcAddressFn = __eglMustCastToProperFunctionPointerType (*)(const char*);
 using GetPlatformDisplay = EGLDisplay (*)(EGLenum, void*, const EGLAttrib*);
@@ -43,6 +66,7 @@ class EglContext final : public GlContext {
     if (display_ == EGL_NO_DISPLAY) fail("eglGetPlatformDisplay(surfaceless)");
     EGLint major = 0, minor = 0;
     if (!initialize(display_, &major, &minor)) fail("eglInitialize");
+    keep_drivers_loaded();
     if (!bind_api(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
     const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;

@@ -98,13 +98,18 @@ std::vector<uint8_t> encode_png(const Image& image, double dpi, const PngText& t
 }
 
 PngFileCheck check_png_file(const std::filesystem::path& path) {
-  PngFileCheck out;
   std::ifstream in(path, std::ios::binary);
   std::error_code ec;
   const uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!in || ec) return {};
+  return check_png_stream(in, size);
+}
+
+PngFileCheck check_png_stream(std::istream& in, uintmax_t size) {
+  PngFileCheck out;
   static constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   uint8_t head[8];
-  if (!in || ec || !in.read(reinterpret_cast<char*>(head), 8) || std::memcmp(head, kSignature, 8) != 0) return out;
+  if (size < 8 || !in.read(reinterpret_cast<char*>(head), 8) || std::memcmp(head, kSignature, 8) != 0) return out;
   uintmax_t offset = 8;
   constexpr uint32_t kMaxChunk = 0x7FFFFFFFu;  // the PNG specification's largest chunk length
   constexpr uint32_t kMaxText = 64u << 10;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,6 +31,8 @@ struct PngFileCheck {
   PngText text;
 };
 PngFileCheck check_png_file(const std::filesystem::path& path);
+// The same, of `size` bytes read from a stream.
+PngFileCheck check_png_stream(std::istream& in, uintmax_t size);
 
 // The tEXt chunks of a PNG file (empty when it is not one).
 PngText read_png_text(const std::filesystem::path& path);
