@@ -38,7 +38,7 @@ add_compile_options(-ffp-contract=off)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # Modules, one way (DESIGN.md): geometry <- scene <- draw <- render <- cli.
-add_subdirectory(src/limits)
+add_subdirectory(src/base)
 add_subdirectory(src/geometry)
 add_subdirectory(src/typeset)
 add_subdirectory(src/scene)

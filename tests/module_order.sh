@@ -12,7 +12,7 @@ forbid() { # module, pattern of modules it must not include
     echo "module order: $1 must not include $2:"; echo "$hits"; status=1
   fi
 }
-forbid limits 'geometry|scene|draw|render|golden|cli|typeset'
+forbid base 'geometry|scene|draw|render|golden|cli|typeset|figure'
 forbid geometry 'scene|draw|render|golden|cli|typeset'
 forbid scene 'draw|render|golden|cli'
 forbid typeset 'scene|draw|render|golden|cli'

@@ -16,7 +16,7 @@
 #include "cli/subprocess.h"
 #include "cli/whole_numbers.h"
 #include "draw/figure_drawlist.h"
-#include "limits/limits.h"
+#include "base/limits.h"
 #include "render/png.h"
 #include "scene/loader.h"
 
@@ -47,10 +47,10 @@ struct AnimateOptions {
   std::string video;
 };
 
-// Frame numbers are below limits::kMaxFrames, so they fit an int once checked.
+// Frame numbers are below base::kMaxFrames, so they fit an int once checked.
 bool parse_range(const std::string& s, int& a, int& b) {
   const auto r = parse_whole_pair(s, ':');
-  if (!r || r->first > r->second || r->second >= limits::kMaxFrames) return false;
+  if (!r || r->first > r->second || r->second >= base::kMaxFrames) return false;
   a = int(r->first);
   b = int(r->second);
   return true;
@@ -58,7 +58,7 @@ bool parse_range(const std::string& s, int& a, int& b) {
 
 bool parse_shard(const std::string& s, int& k, int& n) {
   const auto r = parse_whole_pair(s, '/');
-  if (!r || r->second < 1 || r->first >= r->second || r->second > limits::kMaxFrames) return false;
+  if (!r || r->second < 1 || r->first >= r->second || r->second > base::kMaxFrames) return false;
   k = int(r->first);
   n = int(r->second);
   return true;
@@ -115,7 +115,7 @@ std::string resume_key(const scene::SceneDocument& doc, const std::vector<std::s
   for (const auto& f : loaded) {
     std::ifstream in(f, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    key += " file=" + scene::digest_of(bytes);
+    key += " file=" + base::digest_of(bytes);
   }
   key += " params=";
   for (const auto& [name, value] : o.params) {
@@ -265,19 +265,19 @@ int animate_command(const Args& args) {
     } else if (s == "--frames" && has) {
       if (!parse_range(args[++i], a.first, a.last)) {
         std::fprintf(stderr, "geofig animate: error: --frames %s is not A:B with 0 <= A <= B < %lld\n", args[i].c_str(),
-                     static_cast<long long>(limits::kMaxFrames));
+                     static_cast<long long>(base::kMaxFrames));
         return 1;
       }
     } else if (s == "--shard" && has) {
       if (!parse_shard(args[++i], a.shard, a.shards)) {
         std::fprintf(stderr, "geofig animate: error: --shard %s is not K/N with 0 <= K < N <= %lld\n", args[i].c_str(),
-                     static_cast<long long>(limits::kMaxFrames));
+                     static_cast<long long>(base::kMaxFrames));
         return 1;
       }
     } else if (s == "--jobs" && has) {
       const auto jobs = parse_whole(args[++i]);
-      if (!jobs || *jobs < 1 || *jobs > limits::kMaxJobs) {
-        std::fprintf(stderr, "geofig animate: error: --jobs is a whole number from 1 to %d\n", limits::kMaxJobs);
+      if (!jobs || *jobs < 1 || *jobs > base::kMaxJobs) {
+        std::fprintf(stderr, "geofig animate: error: --jobs is a whole number from 1 to %d\n", base::kMaxJobs);
         return 1;
       }
       a.jobs = int(*jobs);
@@ -306,7 +306,7 @@ int animate_command(const Args& args) {
     std::fprintf(stderr, "%s: error: the scene has no animate block (render it with geofig render)\n", path.string().c_str());
     return 1;
   }
-  const int count = doc.animation->frame_count();  // at most limits::kMaxFrames
+  const int count = doc.animation->frame_count();  // at most base::kMaxFrames
   const int last = a.last < 0 ? count - 1 : a.last;
   if (last >= count) {
     std::fprintf(stderr, "geofig animate: error: --frames %d:%d goes past the scene's frames 0 to %d\n", a.first, a.last,

@@ -5,7 +5,7 @@
 #include "cli/commands.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
-#include "limits/limits.h"
+#include "base/limits.h"
 
 namespace geofig::cli {
 
@@ -41,15 +41,15 @@ bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::s
       auto v = value();
       if (!v) return false;
       const auto wh = parse_whole_pair(*v, 'x');
-      const int64_t side = limits::kMaxImageSide;
+      const int64_t side = base::kMaxImageSide;
       if (!wh || wh->first < 1 || wh->second < 1 || wh->first > side || wh->second > side) {
         std::fprintf(stderr, "geofig: error: --size %s is not WxH with both sides 1 to %lld\n", v->c_str(),
                      static_cast<long long>(side));
         return false;
       }
-      if (wh->first * wh->second > limits::kMaxImagePixels) {
+      if (wh->first * wh->second > base::kMaxImagePixels) {
         std::fprintf(stderr, "geofig: error: --size %s is over the limit of %lld pixels (8192x8192)\n", v->c_str(),
-                     static_cast<long long>(limits::kMaxImagePixels));
+                     static_cast<long long>(base::kMaxImagePixels));
         return false;
       }
       o.size = std::pair{int(wh->first), int(wh->second)};
@@ -58,7 +58,7 @@ bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::s
       if (!v) return false;
       char* end = nullptr;
       const double d = std::strtod(v->c_str(), &end);
-      if (*end || !(d >= limits::kMinDpi && d <= limits::kMaxDpi)) {
+      if (*end || !(d >= base::kMinDpi && d <= base::kMaxDpi)) {
         std::fprintf(stderr, "geofig: error: --dpi %s is not a number from 10 to 4800\n", v->c_str());
         return false;
       }

@@ -15,5 +15,5 @@ add_library(geofig_draw STATIC
 add_library(geofig::draw ALIAS geofig_draw)
 target_include_directories(geofig_draw PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(assimp REQUIRED)
-target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::limits geofig::typeset geofig::scene PRIVATE assimp::assimp)
+target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::base geofig::typeset geofig::scene PRIVATE assimp::assimp)
 geofig_warnings(geofig_draw)

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <string>
 
+#include "base/digest.h"
+
 namespace geofig::draw {
 
 namespace {
@@ -42,12 +44,6 @@ const char* name(Shading s) {
     case Shading::lit: return "lit";
   }
   return "?";
-}
-
-uint32_t fnv1a(const std::vector<uint8_t>& bytes) {
-  uint32_t h = 2166136261u;
-  for (uint8_t b : bytes) h = (h ^ b) * 16777619u;
-  return h;
 }
 
 }  // namespace
@@ -93,8 +89,7 @@ std::string dump(const DrawList& list) {
           .color(q.color).raw(q.hollow ? " hollow" : "").raw(" hidden ").raw(name(q.hidden)).raw("\n");
     }
     for (const Label& l : p.labels) {
-      char hash[16];
-      std::snprintf(hash, sizeof hash, "%08x", fnv1a(l.bitmap.coverage));
+      const std::string hash = base::Digest().add(l.bitmap.coverage.data(), l.bitmap.coverage.size()).hex();
       w.raw("  label #").num(l.object_id).raw(" \"").raw(l.text).raw("\" at ").vec(l.anchor)
           .raw(l.in_pixels ? " px" : "").raw(" offset ").num(l.offset_pt).raw("pt bitmap ").num(l.bitmap.width)
           .raw("x").num(l.bitmap.height).raw(" baseline ").num(l.bitmap.baseline).raw(" hash ").raw(hash).raw("\n");

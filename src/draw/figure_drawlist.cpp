@@ -1,12 +1,13 @@
 #include "draw/figure_drawlist.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
+#include "base/limits.h"
 #include "draw/mesh_file.h"
 #include "draw/tessellate.h"
 #include "draw/typeset_label.h"
-#include "limits/limits.h"
 
 namespace geofig::draw {
 
@@ -65,7 +66,7 @@ class Builder {
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       scene::Position p = spec.at;
       if (p.line > 0) p.column += e->column - 1;
-      throw scene::SceneError(p, "label " + limits::quoted(spec.text) + ": " + e->message);
+      throw scene::SceneError(p, "label " + base::quoted(spec.text) + ": " + e->message);
     }
     Label l;
     l.text = spec.text;
@@ -155,7 +156,7 @@ class Builder {
       const double dx = b.x() - a.x(), dy = b.y() - a.y();
       if (std::hypot(dx, dy) < 1e-6) return Anchor::above_right;
       const double angle = std::atan2(-dy, dx);  // screen y is down
-      const int sector = int(std::lround(angle / (3.14159265358979 / 4))) & 7;
+      const int sector = int(std::lround(angle / (std::numbers::pi / 4))) & 7;
       const Anchor by_sector[8] = {Anchor::right, Anchor::above_right, Anchor::above, Anchor::above_left,
                                    Anchor::left, Anchor::below_left, Anchor::below, Anchor::below_right};
       return by_sector[sector];

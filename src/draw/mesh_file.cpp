@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "limits/limits.h"
-#include "limits/sanitizers.h"
+#include "base/limits.h"
+#include "base/sanitizers.h"
 
 namespace geofig::draw {
 
@@ -37,9 +37,9 @@ Mesh read_with_assimp(const std::string& path) {
     const aiMesh* m = scene->mMeshes[i];
     if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     triangles += m->mNumFaces;
-    if (triangles > limits::kMaxMeshTriangles) {
+    if (triangles > base::kMaxMeshTriangles) {
       throw std::runtime_error("mesh " + path + " has more than the limit of " +
-                               std::to_string(limits::kMaxMeshTriangles) + " triangles");
+                               std::to_string(base::kMaxMeshTriangles) + " triangles");
     }
     const uint32_t base = uint32_t(out.positions.size());
     for (unsigned v = 0; v < m->mNumVertices; ++v) {
@@ -111,11 +111,11 @@ bool read_array(int fd, std::vector<T>& v, uint64_t most) {
 
 [[noreturn]] void answer_in_child(int fd, const std::string& path) {
   // The child's own limits: assimp may not take more than these, whatever the file.
-  if (!limits::kAddressSanitizer) {
-    const rlimit memory{limits::kMaxMeshReaderBytes, limits::kMaxMeshReaderBytes};
+  if (!base::kAddressSanitizer) {
+    const rlimit memory{base::kMaxMeshReaderBytes, base::kMaxMeshReaderBytes};
     setrlimit(RLIMIT_AS, &memory);
   }
-  alarm(limits::kMaxMeshReaderSeconds);
+  alarm(base::kMaxMeshReaderSeconds);
   // assimp's own assertion messages would read as geofig's; the parent says what failed.
   const int null = open("/dev/null", O_WRONLY);
   if (null >= 0) dup2(null, STDERR_FILENO);
@@ -128,7 +128,7 @@ bool read_array(int fd, std::vector<T>& v, uint64_t most) {
   } catch (const std::bad_alloc&) {
     const uint8_t no = 0;
     const std::string why = "cannot read mesh " + path + ": reading it needs more than " +
-                            std::to_string(limits::kMaxMeshReaderBytes >> 30) + " GiB";
+                            std::to_string(base::kMaxMeshReaderBytes >> 30) + " GiB";
     write_all(fd, &no, 1) && write_array(fd, std::vector<char>(why.begin(), why.end()));
     _exit(0);
   } catch (const std::exception& e) {
@@ -146,9 +146,9 @@ Mesh load_mesh_file(const std::string& path) {
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) throw std::runtime_error("cannot read mesh " + path + ": " + ec.message());
-  if (bytes > limits::kMaxMeshFileBytes) {
+  if (bytes > base::kMaxMeshFileBytes) {
     throw std::runtime_error("mesh " + path + " is larger than the limit of " +
-                             std::to_string(limits::kMaxMeshFileBytes >> 20) + " MiB");
+                             std::to_string(base::kMaxMeshFileBytes >> 20) + " MiB");
   }
   // assimp asserts (aborts) on some malformed files and has no bound on its
   // memory or time, so it reads in a child process with limits of its own: a
@@ -172,7 +172,7 @@ Mesh load_mesh_file(const std::string& path) {
   uint8_t ok = 0;
   Mesh out;
   std::vector<char> message;
-  const uint64_t most_vertices = 3 * uint64_t(limits::kMaxMeshTriangles);
+  const uint64_t most_vertices = 3 * uint64_t(base::kMaxMeshTriangles);
   const bool got = read_all(fds[0], &ok, 1) &&
                    (ok ? read_array(fds[0], out.positions, most_vertices) && read_array(fds[0], out.normals, most_vertices) &&
                              read_array(fds[0], out.indices, most_vertices)
@@ -190,7 +190,7 @@ Mesh load_mesh_file(const std::string& path) {
   }
   if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM) {
     throw std::runtime_error("cannot read mesh " + path + ": reading it took longer than the limit of " +
-                             std::to_string(limits::kMaxMeshReaderSeconds) + " s");
+                             std::to_string(base::kMaxMeshReaderSeconds) + " s");
   }
   throw std::runtime_error("cannot read mesh " + path + ": the mesh reader (assimp) failed on it (" +
                            (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))

@@ -11,7 +11,7 @@ namespace geofig::draw {
 // when it has none). assimp reads it in a child process with a memory and a
 // time limit, so a file that crashes or exhausts assimp is an error. Throws
 // std::runtime_error saying why (missing, unreadable, empty, over the limits of
-// limits/limits.h: its file size before reading, its triangles after).
+// base/limits.h: its file size before reading, its triangles after).
 Mesh load_mesh_file(const std::string& path);
 
 }  // namespace geofig::draw

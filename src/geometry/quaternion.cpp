@@ -2,12 +2,14 @@
 
 #include <cmath>
 
+#include "geometry/tolerance.h"
+
 namespace geofig::geometry {
 
 Result<Quaternion> unit_quaternion(const Quaternion& q) {
   if (!q.allFinite()) return make_error(ErrorKind::not_unit, "the quaternion has a NaN or infinite component");
   const double n = q.norm();
-  if (n < 1e-12) return make_error(ErrorKind::zero_vector, "the zero quaternion is no rotation");
+  if (n < kZeroLength) return make_error(ErrorKind::zero_vector, "the zero quaternion is no rotation");
   return Quaternion(q / n);
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "geometry/tolerance.h"
+
 namespace geofig::geometry {
 
 Mat2 rotation_2d(double theta) {
@@ -54,7 +56,7 @@ double rotation_angle(const Mat3& R) {
 Result<Vec3> rotation_axis(const Mat3& R) {
   const Vec3 w = antisymmetric_part_vector(R);
   const double theta = rotation_angle(R);
-  if (theta < 1e-12) return make_error(ErrorKind::zero_vector, "the identity has no unique rotation axis");
+  if (theta < kZeroLength) return make_error(ErrorKind::zero_vector, "the identity has no unique rotation axis");
   // For theta <= pi/2 the vector of eq. 5.55 is accurate. Beyond, it vanishes
   // like sin(theta) towards pi, while the symmetric part
   // R + R^T - 2 cos(theta) I = 2 (1 - cos theta) v v^T does not (eq. 7.21 and

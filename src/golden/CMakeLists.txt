@@ -2,5 +2,5 @@
 add_library(geofig_golden STATIC image.cpp compare.cpp manifest.cpp objects.cpp report.cpp)
 add_library(geofig::golden ALIAS geofig_golden)
 target_include_directories(geofig_golden PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geofig_golden PUBLIC geofig::limits)
+target_link_libraries(geofig_golden PUBLIC geofig::base)
 geofig_warnings(geofig_golden)

@@ -18,6 +18,8 @@
 
 #include <cstdio>
 
+#include "base/digest.h"
+
 namespace geofig::golden {
 
 std::optional<Pixels> read_png(const std::filesystem::path& path, std::string* error) {
@@ -40,14 +42,7 @@ bool write_png(const Pixels& p, const std::filesystem::path& path) {
 }
 
 std::string digest(const Pixels& p) {
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&](uint8_t b) { h = (h ^ b) * 1099511628211ull; };
-  for (int v : {p.width, p.height})
-    for (int i = 0; i < 4; ++i) mix(uint8_t(v >> (8 * i)));
-  for (uint8_t b : p.rgba) mix(b);
-  char s[17];
-  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(h));
-  return s;
+  return base::Digest().add_le32(uint32_t(p.width)).add_le32(uint32_t(p.height)).add(p.rgba.data(), p.rgba.size()).hex();
 }
 
 }  // namespace geofig::golden

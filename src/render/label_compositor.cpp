@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "limits/limits.h"
+#include "base/limits.h"
 
 namespace geofig::render {
 
@@ -66,7 +66,7 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
   const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
   const int vx1 = std::min(image.width, vp.x + vp.width), vy1 = std::min(image.height, vp.y + vp.height);
   if (x0 < vx0 || y0 < vy0 || x0 + b.width > vx1 || y0 + b.height > vy1) {
-    warnings.push_back("label " + limits::quoted(l.text) + " is clipped at the edge of its panel");
+    warnings.push_back("label " + base::quoted(l.text) + " is clipped at the edge of its panel");
   }
   const int r = std::max(0, int(std::lround(l.halo_pt * px_per_pt)));
   const int W = b.width + 2 * r, H = b.height + 2 * r;

@@ -26,14 +26,14 @@ std::optional<std::string> check_limits(const draw::DrawList& list, const Render
   const std::string needs = "image size " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) +
                             " with supersampling " + std::to_string(s.supersample) + " needs a " + std::to_string(w) +
                             "x" + std::to_string(h) + " target, ";
-  if (w > limits::kMaxImageSide || h > limits::kMaxImageSide) {
-    return needs + "over llvmpipe's limit of " + std::to_string(limits::kMaxImageSide) + " px a side";
+  if (w > base::kMaxImageSide || h > base::kMaxImageSide) {
+    return needs + "over llvmpipe's limit of " + std::to_string(base::kMaxImageSide) + " px a side";
   }
-  if (w * h > limits::kMaxImagePixels) {
-    return needs + "over the limit of " + std::to_string(limits::kMaxImagePixels) + " pixels (8192x8192)";
+  if (w * h > base::kMaxImagePixels) {
+    return needs + "over the limit of " + std::to_string(base::kMaxImagePixels) + " pixels (8192x8192)";
   }
   if (s.max_layers < 1) return "max_layers must be at least 1";
-  if (!(list.dpi >= limits::kMinDpi && list.dpi <= limits::kMaxDpi)) {
+  if (!(list.dpi >= base::kMinDpi && list.dpi <= base::kMaxDpi)) {
     return "dpi " + std::to_string(list.dpi) + " is out of range (10 to 4800)";
   }
   return std::nullopt;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "draw/draw_list.h"
-#include "limits/limits.h"
+#include "base/limits.h"
 #include "render/context.h"
 #include "render/image.h"
 

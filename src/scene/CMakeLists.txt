@@ -26,5 +26,5 @@ add_library(geofig_scene STATIC
 )
 add_library(geofig::scene ALIAS geofig_scene)
 target_include_directories(geofig_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geofig_scene PUBLIC geofig::geometry geofig::limits yaml-cpp PRIVATE geofig::typeset)
+target_link_libraries(geofig_scene PUBLIC geofig::geometry geofig::base yaml-cpp PRIVATE geofig::typeset)
 geofig_warnings(geofig_scene)

@@ -5,7 +5,8 @@
 #include <numbers>
 #include <vector>
 
-#include "limits/limits.h"
+#include "base/limits.h"
+#include "geometry/tolerance.h"
 
 namespace geofig::scene {
 
@@ -17,8 +18,8 @@ class Evaluator {
   Evaluator(const std::string& s, const Environment& env, const Position& at) : s_(s), env_(env), at_(at) {}
 
   Value run() {
-    if (s_.size() > limits::kMaxExpressionLength) {
-      fail("expression is longer than " + std::to_string(limits::kMaxExpressionLength) + " characters", 0);
+    if (s_.size() > base::kMaxExpressionLength) {
+      fail("expression is longer than " + std::to_string(base::kMaxExpressionLength) + " characters", 0);
     }
     Value v = expression();
     skip();
@@ -30,7 +31,7 @@ class Evaluator {
   [[noreturn]] void fail(const std::string& message, size_t where) const {
     Position p = at_;
     if (p.line > 0) p.column += int(where);
-    throw SceneError(p, message + (s_.size() > 1 ? " in " + limits::quoted(s_) : ""));
+    throw SceneError(p, message + (s_.size() > 1 ? " in " + base::quoted(s_) : ""));
   }
   [[noreturn]] void fail(const std::string& message) const { fail(message, i_); }
 
@@ -109,8 +110,8 @@ class Evaluator {
   // exponent — passes through unary(), so counting here bounds the recursion.
   struct Nesting {
     explicit Nesting(Evaluator& e) : e_(e) {
-      if (++e_.depth_ > limits::kMaxExpressionDepth) {
-        e_.fail("expression nested deeper than " + std::to_string(limits::kMaxExpressionDepth));
+      if (++e_.depth_ > base::kMaxExpressionDepth) {
+        e_.fail("expression nested deeper than " + std::to_string(base::kMaxExpressionDepth));
       }
     }
     ~Nesting() { --e_.depth_; }
@@ -287,7 +288,7 @@ class Evaluator {
     if (f == "norm") { arity(1); return vec(0).norm(); }
     if (f == "normalize") {
       arity(1);
-      if (vec(0).norm() < 1e-12) fail("normalize of the zero vector", at);
+      if (vec(0).norm() < geometry::kZeroLength) fail("normalize of the zero vector", at);
       return Vec3(vec(0).normalized());
     }
     std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",

@@ -5,8 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/limits.h"
 #include "geometry/angle_axis.h"
-#include "limits/limits.h"
+#include "geometry/tolerance.h"
 #include "scene/item_marks.h"
 
 namespace geofig::scene {
@@ -172,7 +173,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     r.check_keys(spec, {"through", "direction", "extent"}, "line");
     if (!spec["through"] || !spec["direction"]) r.fail(spec, "a line needs a point it passes through and a direction");
     const Vec3 p = r.vector(spec["through"]), d = r.vector(spec["direction"]);
-    if (d.norm() < 1e-12) r.fail(spec["direction"], "the direction is the zero vector");
+    if (d.norm() < g::kZeroLength) r.fail(spec["direction"], "the direction is the zero vector");
     double t0 = -2, t1 = 2;
     if (spec["extent"]) {
       if (!spec["extent"].IsSequence() || spec["extent"].size() != 2) r.fail(spec["extent"], "extent is [from, to]");
@@ -224,7 +225,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     r.check_keys(spec, {"between", "size"}, "right_angle");
     const auto uv = vectors_of(r, spec["between"] ? spec["between"] : spec, 2, "right_angle");
     const double size = spec["size"] ? r.number(spec["size"]) : 0.12;
-    if (uv[0].norm() < 1e-12 || uv[1].norm() < 1e-12) r.fail(spec, "a right angle needs two non-zero vectors");
+    if (uv[0].norm() < g::kZeroLength || uv[1].norm() < g::kZeroLength) r.fail(spec, "a right angle needs two non-zero vectors");
     const Vec3 a = size * uv[0].normalized(), b = size * uv[1].normalized();
     Common rc = c;
     if (!c.width) rc.width = 0.6f;
@@ -238,7 +239,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     if (!axis) r.fail(spec["axis"], axis.error().message);
     Vec3 from = r.vector(spec["from"]);
     from -= from.dot(*axis) * *axis;
-    if (from.norm() < 1e-12) r.fail(spec["from"], "the arc's from direction is along its axis");
+    if (from.norm() < g::kZeroLength) r.fail(spec["from"], "the arc's from direction is along its axis");
     const double radius = spec["radius"] ? r.number(spec["radius"]) : from.norm();
     const double angle = r.number(spec["angle"]);
     std::vector<Vec3> pts;
@@ -276,7 +277,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     m.shape = Shape::disc;
     m.center = spec["center"] ? r.vector(spec["center"]) : Vec3(Vec3::Zero());
     m.axis = spec["normal"] ? r.vector(spec["normal"]) : Vec3(Vec3::UnitZ());
-    if (m.axis.norm() < 1e-12) r.fail(spec["normal"], "the normal is the zero vector");
+    if (m.axis.norm() < g::kZeroLength) r.fail(spec["normal"], "the normal is the zero vector");
     m.radius = spec["radius"] ? r.number(spec["radius"]) : 1.0;
     m.color = with_alpha(c.has_color ? c.color : Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(0.3));
     m.lit = false;
@@ -426,8 +427,8 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     r.check_keys(spec, {"file"}, "csv_points");
     const std::filesystem::path file = std::filesystem::path(r.file()).parent_path() / r.word(spec["file"]);
     std::error_code size_error;
-    if (std::filesystem::file_size(file, size_error) > limits::kMaxCsvBytes && !size_error) {
-      r.fail(spec["file"], file.string() + " is larger than the limit of " + std::to_string(limits::kMaxCsvBytes >> 20) +
+    if (std::filesystem::file_size(file, size_error) > base::kMaxCsvBytes && !size_error) {
+      r.fail(spec["file"], file.string() + " is larger than the limit of " + std::to_string(base::kMaxCsvBytes >> 20) +
                                " MiB for a CSV file");
     }
     std::ifstream in(file);
@@ -450,12 +451,12 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     const int px = index("px"), py = index("py"), pz = index("pz");
     int cr = -1, cg = -1, cb = -1;
     if (std::find(cols.begin(), cols.end(), "r") != cols.end()) { cr = index("r"); cg = index("g"); cb = index("b"); }
-    const int antipodes = item["antipodes"] ? r.whole(item["antipodes"], 0, int(limits::kMaxCsvRows), "antipodes") : 0;
+    const int antipodes = item["antipodes"] ? r.whole(item["antipodes"], 0, int(base::kMaxCsvRows), "antipodes") : 0;
     const Color line_color = item["line_color"] ? r.color(item["line_color"]) : Color{0.33f, 0.33f, 0.33f, 1};
     std::string row;
     for (int k = 0; std::getline(in, row); ++k) {
-      if (size_t(k) >= limits::kMaxCsvRows) {
-        r.fail(spec["file"], file.string() + " has more than the limit of " + std::to_string(limits::kMaxCsvRows) + " rows");
+      if (size_t(k) >= base::kMaxCsvRows) {
+        r.fail(spec["file"], file.string() + " has more than the limit of " + std::to_string(base::kMaxCsvRows) + " rows");
       }
       std::vector<double> v;
       std::stringstream rs(row);

@@ -20,11 +20,11 @@ namespace {
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   r.check_keys(n, {"size", "dpi", "style", "columns"}, "figure");
   if (n["columns"]) {
-    f.columns = r.whole(n["columns"], 1, limits::kMaxPanels, "columns (panels per row)");
+    f.columns = r.whole(n["columns"], 1, base::kMaxPanels, "columns (panels per row)");
   }
   if (n["dpi"]) {
     f.dpi = r.number(n["dpi"]);
-    if (!(f.dpi >= limits::kMinDpi && f.dpi <= limits::kMaxDpi)) r.fail(n["dpi"], "dpi must be between 10 and 4800");
+    if (!(f.dpi >= base::kMinDpi && f.dpi <= base::kMaxDpi)) r.fail(n["dpi"], "dpi must be between 10 and 4800");
   }
   if (const YAML::Node size = n["size"]) {
     if (!size.IsSequence() || size.size() != 2) r.fail(size, "size is [width, height] in pixels, or [\"12 cm\", \"9 cm\"]");
@@ -43,17 +43,17 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
         v = r.number(e);
       }
       // Compared as a double before any conversion: 1.44e19 px is refused, not cast.
-      if (!(v >= 1 && v <= limits::kMaxImageSide)) {
+      if (!(v >= 1 && v <= base::kMaxImageSide)) {
         char shown[32];
         std::snprintf(shown, sizeof shown, "%.6g", v);
         r.fail(e, std::string("image size ") + shown + " px is beyond the limit (1 to " +
-                      std::to_string(limits::kMaxImageSide) + " px, llvmpipe's largest target)");
+                      std::to_string(base::kMaxImageSide) + " px, llvmpipe's largest target)");
       }
       px[i] = int(std::lround(v));
     }
-    if (int64_t(px[0]) * px[1] > limits::kMaxImagePixels) {
+    if (int64_t(px[0]) * px[1] > base::kMaxImagePixels) {
       r.fail(size, "image of " + std::to_string(px[0]) + "x" + std::to_string(px[1]) + " px is beyond the limit of " +
-                       std::to_string(limits::kMaxImagePixels) + " pixels (8192x8192)");
+                       std::to_string(base::kMaxImagePixels) + " pixels (8192x8192)");
     }
     f.width_px = px[0];
     f.height_px = px[1];
@@ -115,8 +115,8 @@ void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelS
   for (const auto& p : f.panels) earlier += marks_of(p);
   for (const auto& item : list) {
     add_item(r, item, style, panel, f);
-    if (earlier + marks_of(panel) > limits::kMaxMarks) {
-      r.fail(item, "the figure has more than the limit of " + std::to_string(limits::kMaxMarks) +
+    if (earlier + marks_of(panel) > base::kMaxMarks) {
+      r.fail(item, "the figure has more than the limit of " + std::to_string(base::kMaxMarks) +
                        " marks (points, lines, arrows, surfaces, meshes, texts)");
     }
   }
@@ -181,8 +181,8 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
     if (doc["draw"]) r.fail(doc["draw"], "a scene has either draw (one panel) or panels, not both");
     const YAML::Node panels = doc["panels"];
     if (!panels.IsSequence() || panels.size() == 0) r.fail(panels, "panels is a list of {camera, draw}");
-    if (panels.size() > size_t(limits::kMaxPanels)) {
-      r.fail(panels, "a figure has at most " + std::to_string(limits::kMaxPanels) + " panels");
+    if (panels.size() > size_t(base::kMaxPanels)) {
+      r.fail(panels, "a figure has at most " + std::to_string(base::kMaxPanels) + " panels");
     }
     for (const auto& p : panels) {
       r.check_keys(p, {"camera", "draw", "tag"}, "a panel");
@@ -228,19 +228,19 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
   // Frames are counted as doubles until the total is known to be within the
   // limit, so no sum of segments overflows an int.
   double total = 0;
-  const std::string most = std::to_string(limits::kMaxFrames);
+  const std::string most = std::to_string(base::kMaxFrames);
   auto frames_of = [&](const YAML::Node& f) {
     const double v = r.number(f);
-    if (!(v >= 1 && v <= double(limits::kMaxFrames)) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to " + most);
+    if (!(v >= 1 && v <= double(base::kMaxFrames)) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to " + most);
     total += v;
-    if (total > double(limits::kMaxFrames)) r.fail(f, "an animation has at most " + most + " frames in all its segments");
+    if (total > double(base::kMaxFrames)) r.fail(f, "an animation has at most " + most + " frames in all its segments");
     return int(v);
   };
   if (n["segments"]) {
     if (n["params"] || n["frames"]) r.fail(n, "animate has either frames and params, or segments");
     if (!n["segments"].IsSequence() || n["segments"].size() == 0) r.fail(n["segments"], "segments is a list of {frames, params}");
-    if (n["segments"].size() > limits::kMaxSegments) {
-      r.fail(n["segments"], "an animation has at most " + std::to_string(limits::kMaxSegments) + " segments");
+    if (n["segments"].size() > base::kMaxSegments) {
+      r.fail(n["segments"], "an animation has at most " + std::to_string(base::kMaxSegments) + " segments");
     }
     for (const auto& seg : n["segments"]) {
       r.check_keys(seg, {"frames", "params", "hold"}, "a segment");
@@ -263,22 +263,15 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
 
 }  // namespace
 
-std::string digest_of(std::string_view text) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
 
 SceneDocument parse_scene_text(const std::string& text, const std::string& path) {
-  if (text.size() > limits::kMaxSceneBytes) {
+  if (text.size() > base::kMaxSceneBytes) {
     throw SceneError(Position{path, 0, 0}, "the scene is larger than the limit of " +
-                                               std::to_string(limits::kMaxSceneBytes >> 20) + " MiB");
+                                               std::to_string(base::kMaxSceneBytes >> 20) + " MiB");
   }
   SceneDocument s;
   s.path = path;
-  s.digest = digest_of(text);
+  s.digest = base::digest_of(text);
   try {
     s.doc = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {  // yaml-cpp's own guard; its message says only "bad file"
@@ -298,9 +291,9 @@ SceneDocument parse_scene_text(const std::string& text, const std::string& path)
 SceneDocument parse_scene(const std::string& path) {
   std::error_code ec;
   const auto bytes = std::filesystem::file_size(path, ec);
-  if (!ec && bytes > limits::kMaxSceneBytes) {
+  if (!ec && bytes > base::kMaxSceneBytes) {
     throw SceneError(Position{path, 0, 0}, "the scene file is larger than the limit of " +
-                                               std::to_string(limits::kMaxSceneBytes >> 20) + " MiB");
+                                               std::to_string(base::kMaxSceneBytes >> 20) + " MiB");
   }
   std::ifstream in(path);
   if (!in) throw SceneError(Position{path, 0, 0}, "cannot read the scene file");

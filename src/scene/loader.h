@@ -11,7 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "limits/limits.h"
+#include "base/digest.h"
+#include "base/limits.h"
 #include "scene/animation.h"
 #include "scene/figure.h"
 
@@ -38,9 +39,6 @@ struct SceneDocument {
 
 SceneDocument parse_scene(const std::string& path);
 
-// FNV-1a of some bytes, as 16 hex digits: the digest a frame records of its
-// scene text (and of the files the scene loads).
-std::string digest_of(std::string_view bytes);
 SceneDocument parse_scene_text(const std::string& text, const std::string& path);
 
 // Evaluates a parsed scene: `params` override its own parameters; `frame` is

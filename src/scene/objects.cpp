@@ -12,6 +12,7 @@
 #include "geometry/motion.h"
 #include "geometry/quaternion.h"
 #include "geometry/rotation.h"
+#include "geometry/tolerance.h"
 
 namespace geofig::scene {
 
@@ -254,7 +255,7 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     r.check_keys(a, {"from", "toward", "distance"}, "along");
     if (!a["from"] || !a["toward"] || !a["distance"]) r.fail(a, "along needs from, toward and distance");
     const Vec3 u = r.vector(a["from"]), v = r.vector(a["toward"]);
-    if ((v - u).norm() < 1e-12) r.fail(a["toward"], "from and toward are the same point: no line to align with");
+    if ((v - u).norm() < geometry::kZeroLength) r.fail(a["toward"], "from and toward are the same point: no line to align with");
     rec.kind = "point";
     rec.main = "value";
     rec.set("value", Vec3(u + r.number(a["distance"]) * (v - u).normalized()));

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "limits/limits.h"
+#include "base/limits.h"
 #include "scene/style.h"
 #include "typeset/parse.h"
 
@@ -144,7 +144,7 @@ LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
   if (auto* e = std::get_if<typeset::ParseError>(&parsed)) {
     Position p = l.at;
     p.column += e->column - 1 + (text.Tag() == "!" ? 1 : 0);
-    throw SceneError(p, "label " + limits::quoted(l.text) + ": " + e->message);
+    throw SceneError(p, "label " + base::quoted(l.text) + ": " + e->message);
   }
   return l;
 }

@@ -11,5 +11,5 @@ add_library(geofig_typeset STATIC
 )
 add_library(geofig::typeset ALIAS geofig_typeset)
 target_include_directories(geofig_typeset PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(geofig_typeset PUBLIC geofig::limits PRIVATE Freetype::Freetype)
+target_link_libraries(geofig_typeset PUBLIC geofig::base PRIVATE Freetype::Freetype)
 geofig_warnings(geofig_typeset)

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <optional>
 
-#include "limits/limits.h"
+#include "base/limits.h"
 #include "typeset/symbols.h"
 
 namespace geofig::typeset {
@@ -40,9 +40,9 @@ class Parser {
   explicit Parser(const std::string& s) : src_(decode(s)) {}
 
   std::variant<Node, ParseError> parse() {
-    if (src_.chars.size() > limits::kMaxLabelLength) {
-      return ParseError{int(limits::kMaxLabelLength) + 1,
-                        "label is longer than " + std::to_string(limits::kMaxLabelLength) + " characters"};
+    if (src_.chars.size() > base::kMaxLabelLength) {
+      return ParseError{int(base::kMaxLabelLength) + 1,
+                        "label is longer than " + std::to_string(base::kMaxLabelLength) + " characters"};
     }
     Node root;
     root.kind = Node::Kind::group;
@@ -254,8 +254,8 @@ class Parser {
   // recursion, and with it the layout's (which walks the same tree).
   Node parse_atom() {
     const int col = column();
-    if (depth_ >= limits::kMaxLabelNesting) {
-      fail(col, "label nested deeper than " + std::to_string(limits::kMaxLabelNesting));
+    if (depth_ >= base::kMaxLabelNesting) {
+      fail(col, "label nested deeper than " + std::to_string(base::kMaxLabelNesting));
       return Node{};
     }
     ++depth_;

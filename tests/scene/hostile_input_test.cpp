@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "draw/figure_drawlist.h"
-#include "limits/limits.h"
+#include "base/limits.h"
 #include "scene/loader.h"
 
 namespace geofig::scene {
@@ -126,7 +126,7 @@ TEST(Hostile, CsvRowsAndSizeAreLimited) {
   {
     std::ofstream csv(kDir / "rows.csv");
     csv << "px,py,pz\n";
-    for (size_t i = 0; i <= limits::kMaxCsvRows; ++i) csv << "0,0,0\n";
+    for (size_t i = 0; i <= base::kMaxCsvRows; ++i) csv << "0,0,0\n";
   }
   EXPECT_EQ(refusal("draw:\n  - csv_points: {file: rows.csv}\n"),
             kFile + ":2:24: error: " + (kDir / "rows.csv").string() + " has more than the limit of 100000 rows");

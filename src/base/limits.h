@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-namespace geofig::limits {
+namespace geofig::base {
 
 // Scene files. yaml-cpp reads the whole file into a tree of nodes (about 30
 // bytes of memory per byte of YAML), so the file size bounds the parse.
@@ -65,4 +65,4 @@ inline std::string quoted(const std::string& text) {
   return "'" + (text.size() <= kMaxQuoted ? text : text.substr(0, kMaxQuoted) + "...") + "'";
 }
 
-}  // namespace geofig::limits
+}  // namespace geofig::base

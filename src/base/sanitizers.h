@@ -10,7 +10,7 @@
 #endif
 #endif
 
-namespace geofig::limits {
+namespace geofig::base {
 
 // Whether AddressSanitizer is on: it reserves terabytes of address space, so
 // no RLIMIT_AS can be set under it.
@@ -20,4 +20,4 @@ inline constexpr bool kAddressSanitizer = true;
 inline constexpr bool kAddressSanitizer = false;
 #endif
 
-}  // namespace geofig::limits
+}  // namespace geofig::base
