@@ -16,6 +16,7 @@ option(GEOFIG_TESTS "Build the test suite" ON)
 option(GEOFIG_FUZZ "Build the libFuzzer targets of tests/fuzz only (clang; scripts/fuzz.sh)" OFF)
 
 include(cmake/warnings.cmake)
+include(cmake/modules.cmake)
 # GCC's `undefined` leaves out float-cast-overflow (a double too large for
 # the integer it is converted to: issue #10's 1.44e19 px), so it is named.
 set(GEOFIG_SANITIZERS address,undefined,float-cast-overflow)
@@ -37,12 +38,14 @@ add_compile_options(-ffp-contract=off)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# Modules, one way (DESIGN.md): geometry <- scene <- draw <- render <- cli.
+# Modules, one way (DESIGN.md): geometry <- scene <- figure -> draw <- render <- cli;
+# figure (scene -> DrawList) is the only target that sees both scene and draw.
 add_subdirectory(src/base)
 add_subdirectory(src/geometry)
 add_subdirectory(src/typeset)
 add_subdirectory(src/scene)
 add_subdirectory(src/draw)
+add_subdirectory(src/figure)
 add_subdirectory(src/render)
 add_subdirectory(src/golden)
 if(GEOFIG_FUZZ)

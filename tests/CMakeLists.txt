@@ -37,7 +37,7 @@ gtest_discover_tests(png_file_tests PROPERTIES LABELS "files")
 # Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
 # process, so the OSMesa and EGL back ends never share one.
 add_executable(render_tests render/renderer_test.cpp)
-target_link_libraries(render_tests PRIVATE geofig::render geofig::golden GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE geofig::render geofig::figure geofig::golden GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")
 add_dependencies(render_tests geofig)
@@ -45,14 +45,14 @@ geofig_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
 
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/hostile_input_test.cpp)
-target_link_libraries(scene_tests PRIVATE geofig::scene geofig::draw GTest::gtest_main)
+target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(scene_tests)
 gtest_discover_tests(scene_tests PROPERTIES LABELS "scene")
 
 # The notes' figures through the whole pipeline (needs GL).
 add_executable(figure_tests scene/figures_test.cpp)
-target_link_libraries(figure_tests PRIVATE geofig::scene geofig::draw geofig::render geofig::golden GTest::gtest_main)
+target_link_libraries(figure_tests PRIVATE geofig::scene geofig::figure geofig::render geofig::golden GTest::gtest_main)
 target_compile_definitions(figure_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(figure_tests)
 gtest_discover_tests(figure_tests PROPERTIES LABELS "gl")
@@ -83,5 +83,9 @@ endforeach()
 
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(module_order PROPERTIES LABELS "lint")
+get_target_property(GEOFIG_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME module_headers
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_headers.sh ${CMAKE_CXX_COMPILER} ${PROJECT_BINARY_DIR} ${GEOFIG_EIGEN_INCLUDE})
+set_tests_properties(module_headers PROPERTIES LABELS "lint")
 add_test(NAME limits_doc COMMAND bash ${PROJECT_SOURCE_DIR}/tests/limits_doc.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(limits_doc PROPERTIES LABELS "lint")

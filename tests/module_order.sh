@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Fails when an include runs against the module order of DESIGN.md:
-#   geometry <- scene <- draw <- render <- cli   (golden needs no GL)
-# and when the geometry core does I/O.
+#   geometry <- scene <- figure -> draw <- render <- cli   (golden needs no GL;
+#   base is under all; figure, the scene -> DrawList adapter, alone sees both)
+# and when the geometry core does I/O. The build enforces the same order
+# (cmake/modules.cmake: a target sees only the headers of what it links);
+# this grep is the second net, and it reads the sources without building.
 set -u
 src=${1:?usage: module_order.sh SRC_DIR}
 status=0
@@ -14,11 +17,12 @@ forbid() { # module, pattern of modules it must not include
 }
 forbid base 'geometry|scene|draw|render|golden|cli|typeset|figure'
 forbid geometry 'scene|draw|render|golden|cli|typeset'
-forbid scene 'draw|render|golden|cli'
-forbid typeset 'scene|draw|render|golden|cli'
-forbid draw 'render|golden|cli'
-forbid render 'scene|geometry|golden|cli'
-forbid golden 'scene|draw|render|cli'
+forbid scene 'figure|draw|render|golden|cli'
+forbid typeset 'scene|figure|draw|render|golden|cli'
+forbid figure 'render|golden|cli'
+forbid draw 'scene|typeset|figure|render|golden|cli'
+forbid render 'scene|typeset|figure|geometry|golden|cli'
+forbid golden 'scene|figure|draw|render|cli'
 io=$(grep -rnE '#include <(iostream|fstream|cstdio|stdio\.h)>' "$src/geometry" 2>/dev/null)
 if [ -n "$io" ]; then echo "geometry does I/O:"; echo "$io"; status=1; fi
 [ $status -eq 0 ] && echo "module order: ok"

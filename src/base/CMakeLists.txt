@@ -3,4 +3,4 @@
 # the build runs under AddressSanitizer (sanitizers.h). Header-only, no deps.
 add_library(geofig_base INTERFACE)
 add_library(geofig::base ALIAS geofig_base)
-target_include_directories(geofig_base INTERFACE ${PROJECT_SOURCE_DIR}/src)
+geofig_module_headers(geofig_base base)

@@ -15,7 +15,7 @@
 #include "cli/scene_render.h"
 #include "cli/subprocess.h"
 #include "cli/whole_numbers.h"
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "base/limits.h"
 #include "render/png.h"
 #include "scene/loader.h"
@@ -229,7 +229,7 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
           continue;
         }
         if (!f) f = evaluate(k);
-        list = draw::figure_to_drawlist(*f, typesetter);
+        list = figure::figure_to_drawlist(*f, typesetter);
       } catch (const scene::SceneError& e) {
         std::fprintf(stderr, "%s (frame %d)\n", e.formatted().c_str(), k);
         writer.finish();

@@ -5,7 +5,7 @@
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
 #include "cli/scene_render.h"
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "golden/manifest.h"
 #include "golden/report.h"
 #include "scene/loader.h"
@@ -36,7 +36,7 @@ std::optional<Rendered> render_for_check(const std::filesystem::path& path, rend
                                          const typeset::Typesetter& t, std::string& error) {
   try {
     const scene::SceneDocument doc = scene::parse_scene(path.string());
-    const draw::DrawList list = draw::figure_to_drawlist(scene::evaluate_scene(doc, {}, 0), t);
+    const draw::DrawList list = figure::figure_to_drawlist(scene::evaluate_scene(doc, {}, 0), t);
     if (auto why = render::check_limits(list, renderer.settings())) {
       error = path.string() + ": error: " + *why;
       return std::nullopt;

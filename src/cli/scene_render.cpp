@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "scene/loader.h"
 
 namespace geofig::cli {
@@ -67,7 +67,7 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
     if (files) *files = figure.loaded_files;
     apply_overrides(figure, o);
     const auto t1 = Clock::now();
-    list = draw::figure_to_drawlist(figure, typesetter);
+    list = figure::figure_to_drawlist(figure, typesetter);
     drawlist_ms = ms_since(t1);
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());

@@ -1,7 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
-#include "draw/label_sheet.h"
+#include "figure/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "render/png.h"
 #include "render/renderer.h"
@@ -33,7 +33,7 @@ int sheet_command(const Args& args) {
   try {
     render::Renderer renderer(backend);
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
-    const auto list = labels ? draw::label_sheet(typeset::Typesetter()) : draw::primitive_sheet();
+    const auto list = labels ? figure::label_sheet(typeset::Typesetter()) : draw::primitive_sheet();
     auto result = renderer.render(list);
     for (const auto& w : result.warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
     render::write_file_atomically(out, render::encode_png(result.image, list.dpi));

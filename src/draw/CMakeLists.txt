@@ -1,4 +1,5 @@
-# geofig::draw — scene -> DrawList: plain data in world coordinates, no GL.
+# geofig::draw — the DrawList: plain data in world coordinates, its tessellation and dumps;
+# no GL, and nothing of the scene language (the scene -> DrawList adapter is geofig::figure).
 add_library(geofig_draw STATIC
   color.cpp
   camera.cpp
@@ -7,13 +8,8 @@ add_library(geofig_draw STATIC
   dump.cpp
   test_bitmap.cpp
   primitive_sheet.cpp
-  typeset_label.cpp
-  label_sheet.cpp
-  mesh_file.cpp
-  figure_drawlist.cpp
 )
 add_library(geofig::draw ALIAS geofig_draw)
-target_include_directories(geofig_draw PUBLIC ${PROJECT_SOURCE_DIR}/src)
-find_package(assimp REQUIRED)
-target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::base geofig::typeset geofig::scene PRIVATE assimp::assimp)
+geofig_module_headers(geofig_draw draw)
+target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::base)
 geofig_warnings(geofig_draw)

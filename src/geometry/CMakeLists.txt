@@ -16,6 +16,6 @@ add_library(geofig_geometry STATIC
   rotation_space.cpp
 )
 add_library(geofig::geometry ALIAS geofig_geometry)
-target_include_directories(geofig_geometry PUBLIC ${PROJECT_SOURCE_DIR}/src)
+geofig_module_headers(geofig_geometry geometry)
 target_link_libraries(geofig_geometry PUBLIC Eigen3::Eigen)
 geofig_warnings(geofig_geometry)

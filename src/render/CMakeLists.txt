@@ -31,7 +31,7 @@ add_library(geofig_render STATIC
   ${GEOFIG_SHADER_CPP}
 )
 add_library(geofig::render ALIAS geofig_render)
-target_include_directories(geofig_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
+geofig_module_headers(geofig_render render)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Threads REQUIRED)

@@ -25,6 +25,6 @@ add_library(geofig_scene STATIC
   ${GEOFIG_STYLE_CPP}
 )
 add_library(geofig::scene ALIAS geofig_scene)
-target_include_directories(geofig_scene PUBLIC ${PROJECT_SOURCE_DIR}/src)
+geofig_module_headers(geofig_scene scene)
 target_link_libraries(geofig_scene PUBLIC geofig::geometry geofig::base yaml-cpp PRIVATE geofig::typeset)
 geofig_warnings(geofig_scene)

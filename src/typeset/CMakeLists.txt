@@ -10,6 +10,6 @@ add_library(geofig_typeset STATIC
   typesetter.cpp
 )
 add_library(geofig::typeset ALIAS geofig_typeset)
-target_include_directories(geofig_typeset PUBLIC ${PROJECT_SOURCE_DIR}/src)
+geofig_module_headers(geofig_typeset typeset)
 target_link_libraries(geofig_typeset PUBLIC geofig::base PRIVATE Freetype::Freetype)
 geofig_warnings(geofig_typeset)

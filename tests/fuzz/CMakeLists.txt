@@ -5,12 +5,12 @@
 #    its seed corpus and every input a fuzzer ever crashed on (regressions/),
 #    so each crash found stays a test, in the normal and the asan builds.
 set(GEOFIG_FUZZ_TARGETS scene expression tex otf png_text mesh)
-set(geofig_fuzz_libs_scene geofig::scene geofig::draw)
+set(geofig_fuzz_libs_scene geofig::figure)
 set(geofig_fuzz_libs_expression geofig::scene)
 set(geofig_fuzz_libs_tex geofig::typeset)
 set(geofig_fuzz_libs_otf geofig::typeset)
 set(geofig_fuzz_libs_png_text geofig::render)
-set(geofig_fuzz_libs_mesh geofig::draw)
+set(geofig_fuzz_libs_mesh geofig::figure)
 # The scene fuzzer's seeds are also every scene of the repository.
 set(geofig_fuzz_seeds_scene ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/bench)
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "draw/mesh_file.h"
+#include "figure/mesh_file.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = geofig::fuzz::scratch_file(std::string("mesh") + kExtensions[data[0] % 4]);
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
   try {
-    (void)geofig::draw::load_mesh_file(path);
+    (void)geofig::figure::load_mesh_file(path);
   } catch (const std::runtime_error&) {
   }
   return 0;

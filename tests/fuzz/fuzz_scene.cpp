@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "fuzz_support.h"
 #include "scene/loader.h"
 
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto doc = geofig::scene::parse_scene_text(text, geofig::fuzz::scratch_file("scene.yaml"));
     const int frame = doc.animation ? doc.animation->frame_count() / 2 : 0;
     const auto figure = geofig::scene::evaluate_scene(doc, {}, frame);
-    (void)geofig::draw::figure_to_drawlist(figure, typesetter);
+    (void)geofig::figure::figure_to_drawlist(figure, typesetter);
   } catch (const geofig::scene::SceneError&) {
   }
   return 0;

@@ -7,10 +7,10 @@
 #include <iterator>
 #include <numbers>
 
-#include "draw/label_sheet.h"
+#include "figure/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "draw/tessellate.h"
-#include "draw/typeset_label.h"
+#include "figure/typeset_label.h"
 #include "golden_check.h"
 #include "render/renderer.h"
 
@@ -33,7 +33,7 @@ TEST(Renderer, PrimitiveSheetEgl) {
 
 TEST(Renderer, LabelSheet) {
   Renderer r(Backend::osmesa);
-  const auto list = draw::label_sheet(typeset::Typesetter());
+  const auto list = figure::label_sheet(typeset::Typesetter());
   test::expect_matches_golden(r.render(list).image, list.dpi, "label-sheet");
 }
 
@@ -168,7 +168,7 @@ TEST(Labels, ClippedAtTheEdgeWarns) {
   l.text = "x";
   l.anchor = Vec3(0, 0, 0);
   l.placement = draw::Anchor::center;
-  l.bitmap = std::get<draw::LabelBitmap>(draw::typeset_label(typeset::Typesetter(), "\\vec{x}", 12, list.dpi));
+  l.bitmap = std::get<draw::LabelBitmap>(figure::typeset_label(typeset::Typesetter(), "\\vec{x}", 12, list.dpi));
   list.panels[0].labels.push_back(l);
   Renderer r(Backend::osmesa);
   EXPECT_TRUE(r.render(list).warnings.empty()) << "a label in the middle fits";

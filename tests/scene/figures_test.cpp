@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "../render/golden_check.h"
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "render/renderer.h"
 #include "scene/loader.h"
 
@@ -138,7 +138,7 @@ TEST(AnimationGolden, FirstAndMiddleFrames) {
   const typeset::Typesetter t;
   render::Renderer r(render::Backend::osmesa);
   for (int k : {0, 36}) {
-    const draw::DrawList list = draw::figure_to_drawlist(evaluate_scene(doc, {}, k), t);
+    const draw::DrawList list = figure::figure_to_drawlist(evaluate_scene(doc, {}, k), t);
     char name[64];
     std::snprintf(name, sizeof name, "anim-euler-disc-%04d", k);
     test::expect_matches_golden(r.render(list).image, list.dpi, name);

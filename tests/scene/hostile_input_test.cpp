@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "base/limits.h"
 #include "scene/loader.h"
 
@@ -25,7 +25,7 @@ std::string refusal(const std::string& text) {
   try {
     const Figure f = load_scene_text(text, kFile);
     static const typeset::Typesetter t;
-    draw::figure_to_drawlist(f, t);
+    figure::figure_to_drawlist(f, t);
   } catch (const SceneError& e) {
     return e.formatted();
   }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 #include "scene/loader.h"
 
 namespace geofig::scene {
@@ -17,7 +17,7 @@ std::string refusal(const std::string& text) {
   try {
     const Figure f = load_scene_text(text, std::string(GEOFIG_BINARY_DIR) + "/test-output/bad.yaml");
     static const typeset::Typesetter t;
-    draw::figure_to_drawlist(f, t);
+    figure::figure_to_drawlist(f, t);
   } catch (const SceneError& e) {
     return e.formatted();
   }

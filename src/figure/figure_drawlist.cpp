@@ -1,15 +1,17 @@
-#include "draw/figure_drawlist.h"
+#include "figure/figure_drawlist.h"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
 #include "base/limits.h"
-#include "draw/mesh_file.h"
+#include "figure/mesh_file.h"
 #include "draw/tessellate.h"
-#include "draw/typeset_label.h"
+#include "figure/typeset_label.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
+
+using namespace geofig::draw;  // this module builds DrawLists: their types unqualified
 
 namespace {
 
@@ -229,4 +231,4 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   return list;
 }
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -8,8 +8,8 @@
 #include "scene/figure.h"
 #include "typeset/typesetter.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
 
-DrawList figure_to_drawlist(const scene::Figure& figure, const typeset::Typesetter& typesetter);
+draw::DrawList figure_to_drawlist(const scene::Figure& figure, const typeset::Typesetter& typesetter);
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -1,4 +1,4 @@
-#include "draw/mesh_file.h"
+#include "figure/mesh_file.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -18,7 +18,9 @@
 #include "base/limits.h"
 #include "base/sanitizers.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
+
+using namespace geofig::draw;  // this module builds DrawLists: their types unqualified
 
 namespace {
 
@@ -198,4 +200,4 @@ Mesh load_mesh_file(const std::string& path) {
                            ")");
 }
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -9,11 +9,11 @@
 #include "draw/draw_list.h"
 #include "typeset/typesetter.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
 
 const std::vector<std::string>& label_sheet_strings();
 
 // Throws std::runtime_error if a sheet label fails to typeset (a bug).
-DrawList label_sheet(const typeset::Typesetter& t);
+draw::DrawList label_sheet(const typeset::Typesetter& t);
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -1,10 +1,12 @@
-#include "draw/label_sheet.h"
+#include "figure/label_sheet.h"
 
 #include <stdexcept>
 
-#include "draw/typeset_label.h"
+#include "figure/typeset_label.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
+
+using namespace geofig::draw;  // this module builds DrawLists: their types unqualified
 
 const std::vector<std::string>& label_sheet_strings() {
   static const std::vector<std::string> s = {
@@ -65,4 +67,4 @@ DrawList label_sheet(const typeset::Typesetter& t) {
   return list;
 }
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

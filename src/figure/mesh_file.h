@@ -5,13 +5,13 @@
 
 #include "draw/primitives.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
 
 // Loads every mesh of the file, merged, with the file's normals (flat shading
 // when it has none). assimp reads it in a child process with a memory and a
 // time limit, so a file that crashes or exhausts assimp is an error. Throws
 // std::runtime_error saying why (missing, unreadable, empty, over the limits of
 // base/limits.h: its file size before reading, its triangles after).
-Mesh load_mesh_file(const std::string& path);
+draw::Mesh load_mesh_file(const std::string& path);
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -7,9 +7,9 @@
 #include "draw/primitives.h"
 #include "typeset/typesetter.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
 
-std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
+std::variant<draw::LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
                                                                double size_pt, double dpi);
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure

@@ -1,6 +1,8 @@
-#include "draw/typeset_label.h"
+#include "figure/typeset_label.h"
 
-namespace geofig::draw {
+namespace geofig::figure {
+
+using namespace geofig::draw;  // this module builds DrawLists: their types unqualified
 
 std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
                                                                double size_pt, double dpi) {
@@ -15,4 +17,4 @@ std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Ty
   return out;
 }
 
-}  // namespace geofig::draw
+}  // namespace geofig::figure
