@@ -46,8 +46,10 @@ Vec3 ViewTransform::clip_to_pixel(const Vec4& clip) const {
               viewport.y + (1.0 - ndc.y()) * 0.5 * viewport.height, ndc.z());
 }
 
-double ViewTransform::pixels_per_unit_at(const Camera& c, const Vec3& p) const {
-  const double half_h = 0.5 * viewport.height;
+double ViewTransform::pixels_per_unit_at(const Camera& c, const Vec3& p) const { return pixels_per_unit(c, viewport, p); }
+
+double pixels_per_unit(const Camera& c, const Viewport& vp, const Vec3& p) {
+  const double half_h = 0.5 * vp.height;
   if (c.projection == Projection::orthographic) return half_h / (0.5 * c.ortho_height);
   const double d = std::max(1e-9, view_depth(c, p));
   return half_h / (d * std::tan(c.fov_y_deg * std::numbers::pi / 360.0));
@@ -56,6 +58,11 @@ double ViewTransform::pixels_per_unit_at(const Camera& c, const Vec3& p) const {
 ViewTransform make_view_transform(const Camera& c, const Viewport& vp, double n, double f) {
   const double aspect = double(vp.width) / double(vp.height);
   return ViewTransform{projection_matrix(c, aspect, n, f) * view_matrix(c), vp};
+}
+
+Vec2 pixel_of(const Camera& c, const Viewport& vp, const Vec3& p) {
+  // Any depth range gives the same x and y: rows 0, 1 and 3 of the projection hold no near or far.
+  return make_view_transform(c, vp, 1.0, 2.0).world_to_pixel(p).head<2>();
 }
 
 double view_depth(const Camera& c, const Vec3& p) { return (p - c.eye).dot((c.target - c.eye).normalized()); }

@@ -51,6 +51,16 @@ struct ViewTransform {
 
 ViewTransform make_view_transform(const Camera& c, const Viewport& vp, double near, double far);
 
+// Pixels per world unit at a world point, for a length across the view
+// direction, in a viewport: what a tessellation needs to size itself on
+// screen. It does not depend on the depth range.
+double pixels_per_unit(const Camera& c, const Viewport& vp, const Vec3& p);
+
+// Where a world point lands in a viewport (pixels, x right, y down), before
+// any depth range is known: x and y of clip space do not depend on near and
+// far (only z does), so this agrees with every ViewTransform of the camera.
+Vec2 pixel_of(const Camera& c, const Viewport& vp, const Vec3& p);
+
 // The eye-space depth (distance along the view direction) of a world point.
 double view_depth(const Camera& c, const Vec3& p);
 

@@ -92,9 +92,8 @@ class Builder {
     p.camera.up = c.up;
     p.camera.fov_y_deg = c.fov_deg;
     p.camera.ortho_height = c.height;
-    const ViewTransform vt = make_view_transform(p.camera, vp, 0.1, 1000);
     auto segments = [&](const Vec3& center, double radius) {
-      return segments_for_radius(radius * vt.pixels_per_unit_at(p.camera, center));
+      return segments_for_radius(radius * pixels_per_unit(p.camera, vp, center));
     };
     for (const auto& m : s.surfaces) {
       Mesh mesh;
@@ -154,7 +153,7 @@ class Builder {
     }
     // A label at an arrow's tip goes beyond it, on the side the arrow points to on screen.
     auto beyond = [&](const Vec3& from, const Vec3& to) {
-      const Vec3 a = vt.world_to_pixel(from), b = vt.world_to_pixel(to);
+      const Vec2 a = pixel_of(p.camera, vp, from), b = pixel_of(p.camera, vp, to);
       const double dx = b.x() - a.x(), dy = b.y() - a.y();
       if (std::hypot(dx, dy) < 1e-6) return Anchor::above_right;
       const double angle = std::atan2(-dy, dx);  // screen y is down

@@ -98,38 +98,15 @@ void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransfor
 
 }  // namespace
 
-DepthRange fit_depth_range(const draw::Panel& p) {
-  const draw::Camera& c = p.camera;
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  auto see = [&](const Vec3& q) {
-    const double d = draw::view_depth(c, q);
-    lo = std::min(lo, d);
-    hi = std::max(hi, d);
-  };
-  for (const auto& m : p.meshes) for (const auto& q : m.positions) see(q);
-  for (const auto& l : p.polylines) for (const auto& q : l.points) see(q);
-  for (const auto& a : p.arrows) { see(a.from); see(a.to); }
-  for (const auto& q : p.points) see(q.position);
-  if (!(hi >= lo)) { lo = 1; hi = 10; }
-  const double span = std::max(hi - lo, 1e-6 * std::max(1.0, std::abs(hi)));
-  if (c.near > 0 && c.far > c.near) return DepthRange{c.near, c.far};
-  if (c.projection == draw::Projection::perspective) {
-    // Room in front for the ink's depth bias (up to a few percent of its depth).
-    const double far = hi + 0.05 * span + 1e-6;
-    return DepthRange{std::max(std::min(lo - 0.05 * span, 0.9 * lo), far * 1e-4), far};
-  }
-  return DepthRange{std::min(lo - 0.05 * span, 0.9 * lo) - 1e-3, hi + 0.05 * span + 1e-3};
-}
-
 PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
-  const DepthRange depth = fit_depth_range(panel);
+  const draw::DepthRange depth = draw::fit_depth_range(panel);
   work.near = depth.near;
   work.far = depth.far;
-  work.view = draw::make_view_transform(panel.camera, vp_hi, work.near, work.far);
-  const draw::ViewTransform vt_1x = draw::make_view_transform(panel.camera, vp, work.near, work.far);
+  work.view = draw::panel_view(panel, vp_hi);
+  const draw::ViewTransform vt_1x = draw::panel_view(panel, vp);
 
   for (const auto& m : panel.meshes) add_mesh(work, m);
   for (const auto& a : panel.arrows) {

@@ -10,6 +10,7 @@
 
 #include "draw/draw_list.h"
 #include "draw/camera.h"
+#include "draw/panel_view.h"
 #include "render/gl_api.h"
 #include "render/ink_builder.h"
 
@@ -52,14 +53,6 @@ struct PanelWork {
   double near = 0.1, far = 100;
   draw::ViewTransform view;  // into the supersampled target
 };
-
-struct DepthRange {
-  double near, far;
-};
-
-// The depth range that holds the whole panel, so depth precision is spent
-// where the figure is.
-DepthRange fit_depth_range(const draw::Panel& p);
 
 // The panel, prepared for a target supersampled by `factor` (its viewport
 // there is the panel's scaled by factor); px_per_pt is at 1x.

@@ -177,8 +177,7 @@ RenderResult Renderer::render(const draw::DrawList& list) {
 
   // Labels, on top, at the final resolution.
   for (const draw::Panel& panel : list.panels) {
-    const DepthRange depth = fit_depth_range(panel);
-    const draw::ViewTransform vt = draw::make_view_transform(panel.camera, panel.viewport, depth.near, depth.far);
+    const draw::ViewTransform vt = draw::panel_view(panel, panel.viewport);
     for (const auto& l : panel.labels) {
       const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
       composite_label(result.image, panel.viewport, l, a, px_per_pt_1x, list.background, result.warnings,
