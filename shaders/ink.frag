@@ -28,13 +28,7 @@ vec4 id_color(float id) {
   return vec4(float(i & 255u), float((i >> 8) & 255u), float((i >> 16) & 255u), 255.0) / 255.0;
 }
 
-const int KIND_STROKE = 0;
-const int KIND_POINT = 1;
-const int KIND_TRIANGLE = 2;
-const int HIDDEN_HIDE = 0;
-const int HIDDEN_DASHED = 1;
-const int HIDDEN_FADED = 2;
-const int HIDDEN_ON_TOP = 3;
+// KIND_*, HIDDEN_*, INK_PASS_* and ID_MODE_* come from render/shader_contract.h.
 
 // Coverage along a dash pattern at arc length s: 1 inside an "on" interval,
 // ramping over one pixel at its ends.
@@ -103,17 +97,17 @@ void main() {
 
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec4 color = v_color;
-  if (u_pass == 0) {
+  if (u_pass == INK_PASS_HIDDEN) {
     // Only the parts behind an opaque surface, in their hidden style.
     if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
     if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
-    if (u_pass == 1) discard;  // drawn once, over everything, in the last pass
+    if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
   } else {
     if (u_has_opaque == 1 && z >= occluder_depth(px)) discard;
     if (u_prev_is_opaque == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
-    if (u_pass == 1 && z <= texelFetch(u_layer_depth, px, 0).r) discard;
+    if (u_pass == INK_PASS_BETWEEN_LAYERS && z <= texelFetch(u_layer_depth, px, 0).r) discard;
   }
   if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);
   vec3 rgb = color.rgb;
@@ -125,7 +119,7 @@ void main() {
   }
   float alpha = color.a * coverage;
   if (alpha <= 0.0) discard;
-  if (u_id_mode == 1) {
+  if (u_id_mode == ID_MODE_OBJECT_ID) {
     if (coverage < 0.5) discard;
     o_color = id_color(v_style.w);
     return;

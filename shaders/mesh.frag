@@ -20,12 +20,12 @@ uniform vec4 u_id;
 out vec4 o_color;
 
 void main() {
-  if (u_face != 0) {
+  if (u_face != FACES_ALL) {
     // Facing by the outward normal (the tessellators' normals point out of the body).
-    bool toward = u_shading == 1 ? gl_FrontFacing : dot(v_normal, u_eye - v_world) > 0.0;
-    if ((u_face == 2) != toward) discard;
+    bool toward = u_shading == SHADING_FLAT ? gl_FrontFacing : dot(v_normal, u_eye - v_world) > 0.0;
+    if ((u_face == FACES_EYE) != toward) discard;
   }
-  if (u_peel == 1) {
+  if (u_peel == MESH_PASS_PEEL) {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float z = gl_FragCoord.z;
     if (u_has_opaque == 1 && z >= texelFetch(u_opaque_depth, px, 0).r) discard;
@@ -35,13 +35,13 @@ void main() {
       return;
     }
   }
-  if (u_id_mode == 1) {
+  if (u_id_mode == ID_MODE_OBJECT_ID) {
     o_color = u_id;
     return;
   }
   vec3 rgb = u_color.rgb;
-  if (u_shading != 0) {
-    vec3 n = u_shading == 1 ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
+  if (u_shading != SHADING_UNLIT) {
+    vec3 n = u_shading == SHADING_FLAT ? normalize(cross(dFdx(v_world), dFdy(v_world))) : normalize(v_normal);
     vec3 view = normalize(u_eye - v_world);
     if (dot(n, view) < 0.0) n = -n;  // two-sided: the inside of a sphere is lit too
     float key = max(dot(n, u_key_dir), 0.0);

@@ -16,6 +16,7 @@ add_library(geofig_render STATIC
   osmesa_context.cpp
   egl_context.cpp
   program.cpp
+  shader_contract.cpp
   ink_builder.cpp
   mesh_outline.cpp
   label_compositor.cpp

@@ -1,10 +1,21 @@
 #include "render/gpu_resources.h"
 
+#include <cstddef>
+
 #include "render/ink_builder.h"
 #include "render/panel_work.h"
 #include "render/shader_sources.h"
 
 namespace geofig::render {
+
+// The vertex layouts as the shaders read them (mesh.vert, ink.vert: locations
+// 0, 1, … in this order, floats, tightly packed).
+static_assert(offsetof(MeshVertex, position) == 0 && offsetof(MeshVertex, normal) == 3 * sizeof(float) &&
+              sizeof(MeshVertex) == 6 * sizeof(float));
+static_assert(offsetof(InkVertex, pixel) == 0 && offsetof(InkVertex, geom0) == 3 * sizeof(float) &&
+              offsetof(InkVertex, geom1) == 7 * sizeof(float) && offsetof(InkVertex, style) == 11 * sizeof(float) &&
+              offsetof(InkVertex, color) == 15 * sizeof(float) && offsetof(InkVertex, dash) == 19 * sizeof(float) &&
+              sizeof(InkVertex) == 23 * sizeof(float));
 
 GpuResources::GpuResources(const GlApi& g)
     : gl(g),
@@ -18,17 +29,21 @@ GpuResources::GpuResources(const GlApi& g)
   gl.BindBuffer(GL_ARRAY_BUFFER, mesh_vbo.id());
   gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ibo.id());
   gl.EnableVertexAttribArray(0);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(0));
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, position)));
   gl.EnableVertexAttribArray(1);
-  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(12));
+  gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
   gl.BindVertexArray(ink_vao.id());
   gl.BindBuffer(GL_ARRAY_BUFFER, ink_vbo.id());
-  const int sizes[6] = {3, 4, 4, 4, 4, 4};
-  size_t offset = 0;
+  struct Attribute {
+    GLint floats;
+    size_t offset;
+  };
+  const Attribute ink_layout[] = {{3, offsetof(InkVertex, pixel)}, {4, offsetof(InkVertex, geom0)}, {4, offsetof(InkVertex, geom1)},
+                           {4, offsetof(InkVertex, style)}, {4, offsetof(InkVertex, color)}, {4, offsetof(InkVertex, dash)}};
   for (GLuint i = 0; i < 6; ++i) {
     gl.EnableVertexAttribArray(i);
-    gl.VertexAttribPointer(i, sizes[i], GL_FLOAT, GL_FALSE, sizeof(InkVertex), reinterpret_cast<void*>(offset));
-    offset += size_t(sizes[i]) * sizeof(float);
+    gl.VertexAttribPointer(i, ink_layout[i].floats, GL_FLOAT, GL_FALSE, sizeof(InkVertex),
+                          reinterpret_cast<void*>(ink_layout[i].offset));
   }
   gl.BindVertexArray(0);
 }

@@ -9,6 +9,7 @@
 
 #include "draw/camera.h"
 #include "draw/primitives.h"
+#include "render/shader_contract.h"
 
 namespace geofig::render {
 
@@ -20,8 +21,6 @@ struct InkVertex {
   float color[4];
   float dash[4];
 };
-
-enum class InkKind { stroke = 0, point = 1, triangle = 2 };
 
 class InkBuilder {
  public:
@@ -68,6 +67,6 @@ class InkBuilder {
   std::vector<Range> ranges_;
 };
 
-float hidden_code(draw::HiddenStyle h);
+HiddenCode hidden_code(draw::HiddenStyle h);
 
 }  // namespace geofig::render

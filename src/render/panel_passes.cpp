@@ -33,7 +33,7 @@ void PanelPasses::upload() {
   gl_.Viewport(vp_.x, gl_y_, vp_.width, vp_.height);
 }
 
-void PanelPasses::use_mesh_program(int peel, int first_layer, GLuint prev_depth, int depth_only, int face) {
+void PanelPasses::use_mesh_program(const MeshPassState& state) {
   const Eigen::Matrix4f clip = work_.view.world_to_clip.cast<float>();
   Program& p = r_.mesh;
   p.use();
@@ -41,18 +41,18 @@ void PanelPasses::use_mesh_program(int peel, int first_layer, GLuint prev_depth,
   p.set("u_eye", float(cam_.eye.x()), float(cam_.eye.y()), float(cam_.eye.z()));
   p.set("u_key_dir", float(key_.x()), float(key_.y()), float(key_.z()));
   p.set("u_fill_dir", float(fill_.x()), float(fill_.y()), float(fill_.z()));
-  p.set("u_peel", peel);
-  p.set("u_first_layer", first_layer);
-  p.set("u_depth_only", depth_only);
-  p.set("u_face", face);
-  p.set("u_id_mode", 0);
+  p.set("u_peel", state.pass);
+  p.set("u_first_layer", state.first_layer ? 1 : 0);
+  p.set("u_depth_only", state.depth_only ? 1 : 0);
+  p.set("u_face", state.faces);
+  p.set("u_id_mode", IdMode::color);
   p.set("u_opaque_depth", 0);
   p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);
   p.set("u_prev_depth", 1);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE1);
-  gl_.BindTexture(GL_TEXTURE_2D, prev_depth);
+  gl_.BindTexture(GL_TEXTURE_2D, state.prev_depth);
 }
 
 void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
@@ -68,7 +68,7 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
   }
 }
 
-void PanelPasses::draw_ink(int pass, GLuint prev_depth, GLuint layer_depth, int id_mode) {
+void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode) {
   if (work_.ink.empty()) return;
   Program& p = r_.ink;
   p.use();
@@ -122,7 +122,7 @@ void PanelPasses::opaque(int msaa_samples) {
     gl_.ClearColor(paper_.r, paper_.g, paper_.b, 1.0f);
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
-  use_mesh_program(0, 1, 0);  // u_prev_depth is not read in this pass
+  use_mesh_program({});  // the opaque pass
   draw_meshes(work_.opaque);
   if (msaa) {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t_.fbo_msaa.id());
@@ -142,12 +142,12 @@ void PanelPasses::hidden_ink() {
   gl_.Enable(GL_BLEND);
   gl_.BlendEquation(GL_FUNC_ADD);
   gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-  if (!work_.opaque.empty()) draw_ink(0, t_.opaque_depth.id(), t_.opaque_depth.id());
+  if (!work_.opaque.empty()) draw_ink(InkPass::hidden, t_.opaque_depth.id(), t_.opaque_depth.id());
 }
 
 // One layer: its depth (the `pick` fragment of each pixel among those the
 // mesh program lets through), the ink behind it, then its colour over that.
-bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, int first, int face) {
+bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_peel[cur].id());
   gl_.Enable(GL_DEPTH_TEST);
   gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -157,7 +157,7 @@ bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, int first, int 
   gl_.DepthFunc(pick);
   gl_.Disable(GL_BLEND);
   gl_.BeginQuery(GL_ANY_SAMPLES_PASSED, r_.query.id());
-  use_mesh_program(1, first, prev_depth_, 1, face);
+  use_mesh_program({MeshPass::peel, first, prev_depth_, /*depth_only=*/true, faces});
   draw_meshes(work_.translucent);
   gl_.EndQuery(GL_ANY_SAMPLES_PASSED);
   GLuint any = 0;
@@ -168,12 +168,12 @@ bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, int first, int 
   gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_color.id());
   gl_.Disable(GL_DEPTH_TEST);
-  draw_ink(1, prev_depth_, t_.peel_depth[cur].id());
+  draw_ink(InkPass::between_layers, prev_depth_, t_.peel_depth[cur].id());
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_peel[cur].id());
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);
   gl_.DepthFunc(GL_EQUAL);
-  use_mesh_program(1, first, prev_depth_, 0, face);
+  use_mesh_program({MeshPass::peel, first, prev_depth_, /*depth_only=*/false, faces});
   draw_meshes(work_.translucent);
   prev_depth_ = t_.peel_depth[cur].id();
   return true;
@@ -198,14 +198,14 @@ int PanelPasses::translucent(int max_layers) {
   ensure_peeling(gl_, t_);
   if (convex_and_apart()) {
     // Back faces: cleared to 1 so that where there is none, no ink lies behind one.
-    peel_layer(0, 1.0, GL_LESS, 1, 1);
+    peel_layer(0, 1.0, GL_LESS, true, Faces::facing_away);
     // Front faces: cleared to 0, so that where there is none, the rest of the ink comes here.
-    peel_layer(1, 0.0, GL_GREATER, 1, 2);
+    peel_layer(1, 0.0, GL_GREATER, true, Faces::facing_eye);
     return 0;
   }
   int layer = 0;
   for (; layer < max_layers; ++layer) {
-    if (!peel_layer(layer % 2, 0.0, GL_GREATER, layer == 0 ? 1 : 0, 0)) break;
+    if (!peel_layer(layer % 2, 0.0, GL_GREATER, layer == 0, Faces::all)) break;
   }
   return layer;
 }
@@ -215,7 +215,7 @@ void PanelPasses::front_ink() {
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Enable(GL_BLEND);
   gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-  draw_ink(2, prev_depth_, prev_depth_);
+  draw_ink(InkPass::front, prev_depth_, prev_depth_);
   gl_.DepthMask(GL_TRUE);
 }
 
@@ -227,13 +227,13 @@ void PanelPasses::object_ids() {
   gl_.DepthMask(GL_TRUE);
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
-  use_mesh_program(0, 1, 0);  // u_prev_depth is not read in this pass
-  r_.mesh.set("u_id_mode", 1);
+  use_mesh_program({});  // as the opaque pass, writing ids
+  r_.mesh.set("u_id_mode", IdMode::object_id);
   draw_meshes(work_.opaque);
   draw_meshes(work_.translucent);
   gl_.Disable(GL_DEPTH_TEST);
-  if (!work_.opaque.empty()) draw_ink(0, t_.opaque_depth.id(), t_.opaque_depth.id(), 1);
-  draw_ink(2, t_.opaque_depth.id(), t_.opaque_depth.id(), 1);
+  if (!work_.opaque.empty()) draw_ink(InkPass::hidden, t_.opaque_depth.id(), t_.opaque_depth.id(), IdMode::object_id);
+  draw_ink(InkPass::front, t_.opaque_depth.id(), t_.opaque_depth.id(), IdMode::object_id);
 }
 
 }  // namespace geofig::render

@@ -16,6 +16,7 @@
 #include "draw/draw_list.h"
 #include "render/gpu_resources.h"
 #include "render/panel_work.h"
+#include "render/shader_contract.h"
 
 namespace geofig::render {
 
@@ -35,10 +36,18 @@ class PanelPasses {
   void object_ids();
 
  private:
-  void use_mesh_program(int peel, int first_layer, GLuint prev_depth, int depth_only = 0, int face = 0);
+  // The state of the mesh program for one pass (mesh.frag's uniforms).
+  struct MeshPassState {
+    MeshPass pass = MeshPass::opaque;
+    bool first_layer = true;  // peeling: no layer in front to peel behind yet
+    GLuint prev_depth = 0;    // peeling: the depth of the layer before (not read when first_layer)
+    bool depth_only = false;  // a peel pass that writes depth alone
+    Faces faces = Faces::all;
+  };
+  void use_mesh_program(const MeshPassState& state);
   void draw_meshes(const std::vector<MeshDraw>& draws);
-  void draw_ink(int pass, GLuint prev_depth, GLuint layer_depth, int id_mode = 0);
-  bool peel_layer(int cur, double clear, GLenum pick, int first, int face);
+  void draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode = IdMode::color);
+  bool peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces);
   bool convex_and_apart() const;
 
   GpuResources& r_;

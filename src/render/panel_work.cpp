@@ -53,7 +53,8 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
   d.base_vertex = GLint(w.mesh_vertices.size());
   d.color = m.color;
   const bool has_normals = m.normals.size() == m.positions.size();
-  d.shading = m.shading == draw::Shading::unlit ? 0 : (m.shading == draw::Shading::flat || !has_normals ? 1 : 2);
+  d.shading = m.shading == draw::Shading::unlit ? MeshShading::unlit
+              : (m.shading == draw::Shading::flat || !has_normals ? MeshShading::flat : MeshShading::lit);
   for (size_t i = 0; i < m.positions.size(); ++i) {
     const Vec3& p = m.positions[i];
     const Vec3 n = has_normals ? m.normals[i] : Vec3::UnitZ();

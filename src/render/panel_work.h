@@ -13,6 +13,7 @@
 #include "draw/panel_view.h"
 #include "render/gl_api.h"
 #include "render/ink_builder.h"
+#include "render/shader_contract.h"
 
 namespace geofig::render {
 
@@ -27,7 +28,7 @@ struct MeshDraw {
   size_t index_offset;  // in indices
   GLint base_vertex;
   draw::Rgba color;
-  int shading;  // 0 unlit, 1 flat, 2 lit
+  MeshShading shading;
   bool convex;
   int object_id;
 };

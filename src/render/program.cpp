@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "render/context.h"
+#include "render/shader_contract.h"
 
 namespace geofig::render {
 
@@ -18,8 +19,8 @@ std::string shader_log(const GlApi& gl, GLuint shader) {
 
 GlObject compile(const GlApi& gl, const char* program_name, GLenum stage, const char* common, const char* body) {
   GlObject shader(gl, GlKind::shader, gl.CreateShader(stage));
-  const char* parts[] = {"#version 450 core\n", common, "\n#line 1\n", body};
-  gl.ShaderSource(shader.id(), 4, parts, nullptr);
+  const char* parts[] = {"#version 450 core\n", shader_contract_glsl().c_str(), common, "\n#line 1\n", body};
+  gl.ShaderSource(shader.id(), 5, parts, nullptr);
   gl.CompileShader(shader.id());
   GLint ok = 0;
   gl.GetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
@@ -33,7 +34,7 @@ GlObject compile(const GlApi& gl, const char* program_name, GLenum stage, const 
 }  // namespace
 
 Program::Program(const GlApi& gl, const char* name, const char* vertex, const char* fragment, const char* common)
-    : gl_(&gl), program_(gl, GlKind::program, gl.CreateProgram()) {
+    : gl_(&gl), program_(gl, GlKind::program, gl.CreateProgram()), name_(name) {
   GlObject vs = compile(gl, name, GL_VERTEX_SHADER, "", vertex);
   GlObject fs = compile(gl, name, GL_FRAGMENT_SHADER, common, fragment);
   gl.AttachShader(program_.id(), vs.id());
@@ -54,6 +55,9 @@ GLint Program::uniform(const char* name) {
   auto it = locations_.find(name);
   if (it != locations_.end()) return it->second;
   const GLint loc = gl_->GetUniformLocation(program_.id(), name);
+#ifndef NDEBUG
+  if (loc < 0) throw RenderError("program " + name_ + " has no uniform " + name + " (a typo, or unused and removed)");
+#endif
   locations_.emplace(name, loc);
   return loc;
 }

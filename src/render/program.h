@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 #include "render/gl_object.h"
@@ -16,9 +17,18 @@ class Program {
   Program(const GlApi& gl, const char* name, const char* vertex, const char* fragment, const char* common = "");
 
   void use() const { gl_->UseProgram(program_.id()); }
-  GLint uniform(const char* name);  // -1 when the program does not use it
+  // The uniform's location. In a debug build a name the linked program does
+  // not have throws RenderError (a typo, or a uniform the compiler removed as
+  // unused), instead of GL silently ignoring location -1.
+  GLint uniform(const char* name);
 
   void set(const char* name, int v) { gl_->Uniform1i(uniform(name), v); }
+  // A code of the shader contract (shader_contract.h), as the int the shader compares.
+  template <class Code>
+    requires std::is_enum_v<Code>
+  void set(const char* name, Code v) {
+    set(name, static_cast<int>(v));
+  }
   void set(const char* name, float v) { gl_->Uniform1f(uniform(name), v); }
   void set(const char* name, float x, float y) { gl_->Uniform2f(uniform(name), x, y); }
   void set(const char* name, float x, float y, float z) { gl_->Uniform3f(uniform(name), x, y, z); }
@@ -28,6 +38,7 @@ class Program {
  private:
   const GlApi* gl_ = nullptr;
   GlObject program_;
+  std::string name_;
   std::unordered_map<std::string, GLint> locations_;
 };
 
