@@ -27,12 +27,13 @@ target_link_libraries(typeset_tests PRIVATE geofig::typeset GTest::gtest_main)
 geofig_warnings(typeset_tests)
 gtest_discover_tests(typeset_tests PROPERTIES LABELS "typeset")
 
-# PNG files and atomic writes (the render module's file half): no GL.
-add_executable(png_file_tests render/png_file_test.cpp)
-target_link_libraries(png_file_tests PRIVATE geofig::render GTest::gtest_main)
-target_compile_definitions(png_file_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
-geofig_warnings(png_file_tests)
-gtest_discover_tests(png_file_tests PROPERTIES LABELS "files")
+# The renderer's halves that need no GL: PNG files and atomic writes, the
+# InkBuilder and prepare_panel.
+add_executable(render_cpu_tests render/png_file_test.cpp render/panel_work_test.cpp)
+target_link_libraries(render_cpu_tests PRIVATE geofig::render GTest::gtest_main)
+target_compile_definitions(render_cpu_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
+geofig_warnings(render_cpu_tests)
+gtest_discover_tests(render_cpu_tests PROPERTIES LABELS "render-cpu")
 
 # Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
 # process, so the OSMesa and EGL back ends never share one.

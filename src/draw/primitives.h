@@ -36,7 +36,7 @@ enum class ArrowHead { flat, cone };
 // points. Cone: shaded 3D, a cylinder shaft and a cone head; sizes in points
 // too unless `world_units` is set (a workload may fix them in the world).
 struct Arrow {
-  Vec3 from, to;
+  Vec3 from = Vec3::Zero(), to = Vec3::Zero();
   ArrowHead head = ArrowHead::flat;
   float shaft_width_pt = 1.0f;  // flat: stroke width; cone: shaft diameter
   float head_length_pt = 7.0f;
@@ -49,7 +49,7 @@ struct Arrow {
 };
 
 struct Point {
-  Vec3 position;
+  Vec3 position = Vec3::Zero();
   float radius_pt = 2.0f;
   Rgba color = kBlack;
   bool hollow = false;          // a ring of stroke width `ring_pt` with a white inside
@@ -90,7 +90,7 @@ struct LabelBitmap {
 
 struct Label {
   std::string text;            // the source string, for dumps and reports
-  Vec3 anchor;                 // world point (or pixel position if `in_pixels`)
+  Vec3 anchor = Vec3::Zero();  // world point (or pixel position if `in_pixels`)
   bool in_pixels = false;      // anchor.x(), anchor.y() are image pixels (panel tags)
   Anchor placement = Anchor::above_right;
   float offset_pt = 3.0f;
