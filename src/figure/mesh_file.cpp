@@ -73,10 +73,12 @@ Mesh read_with_assimp(const std::string& path) {
 
 // The child's answer on the pipe: a status byte, then an error message or the
 // mesh's three arrays, each as a count and its bytes.
-bool write_all(int fd, const void* data, size_t n) {
-  const char* p = static_cast<const char*>(data);
+// Moves n bytes with `io` (read or write on a pipe), through short transfers
+// and interruptions; false when the other end closed or failed.
+template <class Byte, class Io>
+bool transfer_all(Io io, int fd, Byte* p, size_t n) {
   while (n > 0) {
-    const ssize_t k = write(fd, p, n);
+    const ssize_t k = io(fd, p, n);
     if (k < 0 && errno == EINTR) continue;
     if (k <= 0) return false;
     p += k;
@@ -85,17 +87,8 @@ bool write_all(int fd, const void* data, size_t n) {
   return true;
 }
 
-bool read_all(int fd, void* data, size_t n) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    const ssize_t k = read(fd, p, n);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) return false;
-    p += k;
-    n -= size_t(k);
-  }
-  return true;
-}
+bool write_all(int fd, const void* data, size_t n) { return transfer_all(::write, fd, static_cast<const char*>(data), n); }
+bool read_all(int fd, void* data, size_t n) { return transfer_all(::read, fd, static_cast<char*>(data), n); }
 
 template <class T>
 bool write_array(int fd, const std::vector<T>& v) {
