@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
+#include "cli/options.h"
 #include "golden/image.h"
 #include "golden/manifest.h"
 
@@ -21,24 +22,14 @@ constexpr const char* kHelp =
 }
 
 int accept_command(const Args& args) {
+  std::vector<OptionSpec> specs = GoldenLocations::specs();
+  specs.push_back({"--reason", "", "WHY"});
+  Options given;
+  if (const auto r = parse_options("accept", specs, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
   GoldenLocations at;
-  std::string reason;
-  std::vector<std::string> names;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const bool has = i + 1 < args.size();
-    if (args[i] == "--help" || args[i] == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (at.take_option(args, i)) {  // --golden DIR, --report DIR
-    } else if (args[i] == "--reason" && has) {
-      reason = args[++i];
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      std::fprintf(stderr, "geofig accept: error: unknown option '%s'\n%s", args[i].c_str(), kHelp);
-      return 1;
-    } else {
-      names.push_back(args[i]);
-    }
-  }
+  at.read(given);
+  const std::string reason = given.value("--reason").value_or("");
+  const std::vector<std::string>& names = given.operands;
   if (const char* ci = std::getenv("CI"); ci && *ci && std::string(ci) != "false") {
     std::fprintf(stderr, "geofig accept: error: CI never accepts a golden; accept on a workstation after looking at it\n");
     return 1;

@@ -12,10 +12,10 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/scene_render.h"
 #include "cli/subprocess.h"
 #include "cli/whole_numbers.h"
-#include "figure/figure_drawlist.h"
 #include "base/limits.h"
 #include "render/png.h"
 #include "scene/loader.h"
@@ -132,18 +132,18 @@ std::string resume_key(const scene::SceneDocument& doc, const std::vector<std::s
   return key;
 }
 
-int run_jobs(const Args& args, const AnimateOptions& a) {
+int run_jobs(const Options& given, const AnimateOptions& a) {
   // Each job is this command again, restricted to one shard of this shard,
   // started with an argument vector (no shell) and killed if this process dies.
   ChildProcesses children;
   for (int j = 0; j < a.jobs; ++j) {
     std::vector<std::string> argv{"geofig", "animate"};
-    for (size_t i = 0; i < args.size(); ++i) {
-      if (args[i] == "--jobs" || args[i] == "--shard" || args[i] == "--video") { ++i; continue; }
-      argv.push_back(args[i]);
+    for (const auto& [name, value] : given.given) {
+      if (name != "--jobs" && name != "--shard" && name != "--video") argv.push_back(name + "=" + value);
     }
-    argv.push_back("--shard");
-    argv.push_back(std::to_string(a.shard + j * a.shards) + "/" + std::to_string(a.shards * a.jobs));
+    argv.push_back("--shard=" + std::to_string(a.shard + j * a.shards) + "/" + std::to_string(a.shards * a.jobs));
+    argv.push_back("--");
+    for (const auto& operand : given.operands) argv.push_back(operand);
     if (!children.start("/proc/self/exe", argv)) {
       std::fprintf(stderr, "geofig animate: error: cannot start job %d: %s\n", j, std::strerror(errno));
       return 2;
@@ -214,10 +214,9 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
     render::FrameWriter writer;
     Progress progress(total);
     for (int k = start; k <= last; k += a.shards) {
-      draw::DrawList list;
+      std::optional<scene::Figure> f;
       try {
         // The key needs the files the scene loads: known once one frame is evaluated.
-        std::optional<scene::Figure> f;
         if (key.empty()) {
           f = evaluate(k);
           key = resume_key(doc, f->loaded_files, o, renderer.info());
@@ -229,19 +228,18 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
           continue;
         }
         if (!f) f = evaluate(k);
-        list = figure::figure_to_drawlist(*f, typesetter);
       } catch (const scene::SceneError& e) {
         std::fprintf(stderr, "%s (frame %d)\n", e.formatted().c_str(), k);
         writer.finish();
         return 1;
       }
-      if (auto why = render::check_limits(list, renderer.settings())) {
-        std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), why->c_str());
+      const FrameTarget target{o.out_dir / frame_name(stem, k), {{"geofig-frame", key + " frame=" + std::to_string(k)}},
+                               [&progress] { progress.frame_done(); }, " (frame " + std::to_string(k) + ")"};
+      const Outcome outcome = render_figure(*f, target, renderer, typesetter, writer);
+      if (outcome != Outcome::written) {
         writer.finish();
-        return 1;
+        return outcome == Outcome::bad_input ? 1 : 2;
       }
-      writer.submit(o.out_dir / frame_name(stem, k), renderer.render(list).image, list.dpi,
-                    {{"geofig-frame", key + " frame=" + std::to_string(k)}}, [&progress] { progress.frame_done(); });
     }
     writer.finish();
   } catch (const std::exception& e) {
@@ -251,50 +249,52 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
   return 0;
 }
 
+// animate's own options, after the shared render options.
+std::vector<OptionSpec> animate_option_specs() {
+  std::vector<OptionSpec> specs = render_option_specs();
+  specs.push_back({"--frames", "", "A:B"});
+  specs.push_back({"--shard", "", "K/N"});
+  specs.push_back({"--jobs", "", "J"});
+  specs.push_back({"--video", "", "FILE.mp4"});
+  return specs;
+}
+
+bool read_animate_options(const Options& given, AnimateOptions& a) {
+  if (auto v = given.value("--frames"); v && !parse_range(*v, a.first, a.last)) {
+    report_error("animate", "--frames " + *v + " is not A:B with 0 <= A <= B < " + std::to_string(base::kMaxFrames));
+    return false;
+  }
+  if (auto v = given.value("--shard"); v && !parse_shard(*v, a.shard, a.shards)) {
+    report_error("animate", "--shard " + *v + " is not K/N with 0 <= K < N <= " + std::to_string(base::kMaxFrames));
+    return false;
+  }
+  if (auto v = given.value("--jobs")) {
+    const auto jobs = parse_whole(*v);
+    if (!jobs || *jobs < 1 || *jobs > base::kMaxJobs) {
+      report_error("animate", "--jobs is a whole number from 1 to " + std::to_string(base::kMaxJobs));
+      return false;
+    }
+    a.jobs = int(*jobs);
+  }
+  if (auto v = given.value("--video")) a.video = *v;
+  return true;
+}
+
 }  // namespace
 
 int animate_command(const Args& args) {
-  AnimateOptions a;
-  Args rest;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& s = args[i];
-    const bool has = i + 1 < args.size();
-    if (s == "--help" || s == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (s == "--frames" && has) {
-      if (!parse_range(args[++i], a.first, a.last)) {
-        std::fprintf(stderr, "geofig animate: error: --frames %s is not A:B with 0 <= A <= B < %lld\n", args[i].c_str(),
-                     static_cast<long long>(base::kMaxFrames));
-        return 1;
-      }
-    } else if (s == "--shard" && has) {
-      if (!parse_shard(args[++i], a.shard, a.shards)) {
-        std::fprintf(stderr, "geofig animate: error: --shard %s is not K/N with 0 <= K < N <= %lld\n", args[i].c_str(),
-                     static_cast<long long>(base::kMaxFrames));
-        return 1;
-      }
-    } else if (s == "--jobs" && has) {
-      const auto jobs = parse_whole(args[++i]);
-      if (!jobs || *jobs < 1 || *jobs > base::kMaxJobs) {
-        std::fprintf(stderr, "geofig animate: error: --jobs is a whole number from 1 to %d\n", base::kMaxJobs);
-        return 1;
-      }
-      a.jobs = int(*jobs);
-    } else if (s == "--video" && has) {
-      a.video = args[++i];
-    } else {
-      rest.push_back(s);
-    }
+  Options given;
+  if (const auto r = parse_options("animate", animate_option_specs(), args, kHelp, given); r != ParseResult::ok) {
+    return exit_status(r);
   }
+  AnimateOptions a;
   RenderOptions o;
-  std::vector<std::string> inputs;
-  if (!parse_render_options(rest, o, inputs, kHelp)) return 1;
-  if (inputs.size() != 1) {
-    std::fputs(kHelp, stderr);
+  if (!read_render_options("animate", given, o) || !read_animate_options(given, a)) return 1;
+  if (given.operands.size() != 1) {
+    report_error("animate", "animate takes one scene file (geofig animate --help)");
     return 1;
   }
-  const std::filesystem::path path(inputs[0]);
+  const std::filesystem::path path(given.operands[0]);
   scene::SceneDocument doc;
   try {
     doc = scene::parse_scene(path.string());
@@ -324,7 +324,7 @@ int animate_command(const Args& args) {
     return 2;
   }
   const std::string stem = path.stem().string();
-  const int status = a.jobs > 1 ? run_jobs(args, a) : render_frames(doc, a, o, path, last);
+  const int status = a.jobs > 1 ? run_jobs(given, a) : render_frames(doc, a, o, path, last);
   if (status == 0 && !a.video.empty()) return write_video(a, o, stem, doc.animation->fps, last);
   return status;
 }

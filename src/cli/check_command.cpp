@@ -90,24 +90,22 @@ std::string environment(const render::Renderer& r) {
 }  // namespace
 
 int check_command(const Args& args) {
+  std::vector<OptionSpec> specs = render_option_specs();
+  for (auto& s : GoldenLocations::specs()) specs.push_back(s);
+  specs.push_back({"--against", "", "SCENE"});
+  Options given;
+  if (const auto r = parse_options("check", specs, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
   GoldenLocations at;
+  at.read(given);
   std::optional<std::filesystem::path> against;
-  Args rest;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const bool has = i + 1 < args.size();
-    if (args[i] == "--help" || args[i] == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (at.take_option(args, i)) {  // --golden DIR, --report DIR
-    } else if (args[i] == "--against" && has) {
-      against = args[++i];
-    } else {
-      rest.push_back(args[i]);
-    }
-  }
+  if (auto v = given.value("--against")) against = *v;
   RenderOptions o;
-  std::vector<std::string> inputs;
-  if (!parse_render_options(rest, o, inputs, kHelp)) return 1;
+  if (!read_render_options("check", given, o)) return 1;
+  const std::vector<std::string>& inputs = given.operands;
+  if (inputs.empty()) {
+    report_error("check", "name the scenes to check (geofig check --help)");
+    return 1;
+  }
   if (at.golden_dir.empty() && !against) {
     std::fprintf(stderr, "geofig check: error: name the goldens with --golden DIR (or compare --against a scene)\n");
     return 1;

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 
 namespace geofig::cli {
 
@@ -13,17 +14,12 @@ struct GoldenLocations {
   std::filesystem::path golden_dir;
   std::filesystem::path report_dir = "check-report";
 
-  // Takes `--golden DIR` or `--report DIR` at args[i], moving i onto the value; false otherwise.
-  bool take_option(const Args& args, size_t& i) {
-    if (i + 1 >= args.size()) return false;
-    if (args[i] == "--golden") {
-      golden_dir = args[++i];
-    } else if (args[i] == "--report") {
-      report_dir = args[++i];
-    } else {
-      return false;
-    }
-    return true;
+  // The two options, for a command's option table.
+  static std::vector<OptionSpec> specs() { return {{"--golden", "", "DIR"}, {"--report", "", "DIR"}}; }
+  // Reads --golden and --report from what was given.
+  void read(const Options& given) {
+    if (auto v = given.value("--golden")) golden_dir = *v;
+    if (auto v = given.value("--report")) report_dir = *v;
   }
 
   std::filesystem::path environment_file() const { return report_dir / "environment.txt"; }

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "scene/loader.h"
 
 namespace geofig::cli {
@@ -43,15 +44,19 @@ std::string json(const scene::Value& v) {
 }  // namespace
 
 int inspect_command(const Args& args) {
-  if (args.size() != 1 || args[0] == "--help" || args[0] == "-h") {
-    std::fputs("usage: geofig inspect FILE\n\nPrints every named object of the scene as JSON: bases, dual bases,\n"
-               "rotations (matrix, axis and angle, Euler vector, quaternion), motions, axes of motion…\n",
-               args.size() == 1 ? stdout : stderr);
-    return args.size() == 1 ? 0 : 1;
+  constexpr const char* kHelp =
+      "usage: geofig inspect FILE\n\nPrints every named object of the scene as JSON: bases, dual bases,\n"
+      "rotations (matrix, axis and angle, Euler vector, quaternion), motions, axes of motion…\n";
+  Options given;
+  if (const auto r = parse_options("inspect", {}, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
+  if (given.operands.size() != 1) {
+    report_error("inspect", "inspect takes one scene file (geofig inspect --help)");
+    return 1;
   }
+  const std::string& file = given.operands[0];
   try {
-    const scene::Figure f = scene::load_scene(args[0]);
-    std::string out = "{\n  \"file\": " + json_string(args[0]) + ",\n  \"objects\": {";
+    const scene::Figure f = scene::load_scene(file);
+    std::string out = "{\n  \"file\": " + json_string(file) + ",\n  \"objects\": {";
     bool first = true;
     for (const auto& [name, rec] : f.objects) {
       out += std::string(first ? "" : ",") + "\n    " + json_string(name) + ": {\"kind\": " + json_string(rec.kind);

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "render/huge_pages.h"
+#include "scene/diagnostic.h"
 
 namespace {
 
@@ -26,8 +27,9 @@ constexpr const char* kUsage =
     "                        the primitive sheet, or the label sheet\n"
     "  --help, --version\n"
     "\n"
-    "`geofig COMMAND --help` says more. Exit status: 0 success, 1 bad input,\n"
-    "2 environment failure (no GL context, unwritable output, missing fonts).\n";
+    "`geofig COMMAND --help` says more. Options take `--name value` or `--name=value`; `--` ends\n"
+    "them. Exit status: 0 success, 1 bad input, 2 environment failure (no GL context, unwritable\n"
+    "output, missing fonts), 128+N stopped by signal N.\n";
 
 }  // namespace
 
@@ -50,6 +52,9 @@ int main(int argc, char** argv) {
   if (args[0] == "check") return geofig::cli::check_command(rest);
   if (args[0] == "accept") return geofig::cli::accept_command(rest);
   if (args[0] == "sheet") return geofig::cli::sheet_command(rest);
-  std::fprintf(stderr, "geofig: error: unknown command '%s'\n%s", args[0].c_str(), kUsage);
+  const std::string guess =
+      geofig::scene::closest(args[0], {"render", "inspect", "watch", "animate", "check", "accept", "sheet"});
+  std::fprintf(stderr, "geofig: error: unknown command '%s'%s (geofig --help lists them)\n", args[0].c_str(),
+               guess.empty() ? "" : ("; did you mean '" + guess + "'?").c_str());
   return 1;
 }

@@ -2,16 +2,17 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "base/limits.h"
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
-#include "base/limits.h"
 
 namespace geofig::cli {
 
 namespace {
 constexpr const char* kHelp =
-    "usage: geofig render FILE_OR_DIR... [-o DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
+    "usage: geofig render FILE_OR_DIR... [-o|--output DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
     "                     [--param NAME=VALUE]...\n"
     "\n"
     "Renders each scene into DIR/<scene stem>.png (default figures/); a directory renders every\n"
@@ -20,88 +21,66 @@ constexpr const char* kHelp =
     "one too: the frame with that value). Exit 0, 1 (bad input), 2 (environment).\n";
 }
 
-bool parse_render_options(const Args& args, RenderOptions& o, std::vector<std::string>& inputs, const char* help) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string* {
-      if (i + 1 >= args.size()) {
-        std::fprintf(stderr, "geofig: error: %s needs a value\n", a.c_str());
-        return nullptr;
-      }
-      return &args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(help, stdout);
-      std::exit(0);
-    } else if (a == "-o") {
-      auto v = value();
-      if (!v) return false;
-      o.out_dir = *v;
-    } else if (a == "--size") {
-      auto v = value();
-      if (!v) return false;
-      const auto wh = parse_whole_pair(*v, 'x');
-      const int64_t side = base::kMaxImageSide;
-      if (!wh || wh->first < 1 || wh->second < 1 || wh->first > side || wh->second > side) {
-        std::fprintf(stderr, "geofig: error: --size %s is not WxH with both sides 1 to %lld\n", v->c_str(),
-                     static_cast<long long>(side));
-        return false;
-      }
-      if (wh->first * wh->second > base::kMaxImagePixels) {
-        std::fprintf(stderr, "geofig: error: --size %s is over the limit of %lld pixels (8192x8192)\n", v->c_str(),
-                     static_cast<long long>(base::kMaxImagePixels));
-        return false;
-      }
-      o.size = std::pair{int(wh->first), int(wh->second)};
-    } else if (a == "--dpi") {
-      auto v = value();
-      if (!v) return false;
-      char* end = nullptr;
-      const double d = std::strtod(v->c_str(), &end);
-      if (*end || !(d >= base::kMinDpi && d <= base::kMaxDpi)) {
-        std::fprintf(stderr, "geofig: error: --dpi %s is not a number from 10 to 4800\n", v->c_str());
-        return false;
-      }
-      o.dpi = d;
-    } else if (a == "--param") {
-      auto v = value();
-      if (!v) return false;
-      const auto eq = v->find('=');
-      char* end = nullptr;
-      const double d = eq == std::string::npos ? 0 : std::strtod(v->c_str() + eq + 1, &end);
-      if (eq == std::string::npos || eq == 0 || !end || *end || !std::isfinite(d)) {
-        std::fprintf(stderr, "geofig: error: --param %s is not NAME=NUMBER\n", v->c_str());
-        return false;
-      }
-      o.params[v->substr(0, eq)] = d;
-    } else if (a == "--backend") {
-      auto v = value();
-      if (!v) return false;
-      if (*v == "osmesa") o.backend = render::Backend::osmesa;
-      else if (*v == "egl") o.backend = render::Backend::egl;
-      else {
-        std::fprintf(stderr, "geofig: error: unknown backend '%s' (osmesa or egl)\n", v->c_str());
-        return false;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "geofig: error: unknown option '%s'\n%s", a.c_str(), help);
-      return false;
-    } else {
-      inputs.push_back(a);
-    }
-  }
-  if (inputs.empty()) {
-    std::fputs(help, stderr);
+std::vector<OptionSpec> render_option_specs() {
+  return {{"--output", "-o", "DIR"},
+          {"--size", "", "WxH"},
+          {"--dpi", "", "N"},
+          {"--backend", "", "osmesa|egl"},
+          {"--param", "", "NAME=VALUE"}};
+}
+
+bool read_render_options(const std::string& command, const Options& given, RenderOptions& o) {
+  auto fail = [&](const std::string& message) {
+    report_error(command, message);
     return false;
+  };
+  if (auto v = given.value("--output")) o.out_dir = *v;
+  if (auto v = given.value("--size")) {
+    const auto wh = parse_whole_pair(*v, 'x');
+    const int64_t side = base::kMaxImageSide;
+    if (!wh || wh->first < 1 || wh->second < 1 || wh->first > side || wh->second > side) {
+      return fail("--size " + *v + " is not WxH with both sides 1 to " + std::to_string(side));
+    }
+    if (wh->first * wh->second > base::kMaxImagePixels) {
+      return fail("--size " + *v + " is over the limit of " + std::to_string(base::kMaxImagePixels) + " pixels (8192x8192)");
+    }
+    o.size = std::pair{int(wh->first), int(wh->second)};
+  }
+  if (auto v = given.value("--dpi")) {
+    char* end = nullptr;
+    const double d = std::strtod(v->c_str(), &end);
+    if (v->empty() || *end || !(d >= base::kMinDpi && d <= base::kMaxDpi)) return fail("--dpi " + *v + " is not a number from 10 to 4800");
+    o.dpi = d;
+  }
+  for (const auto& p : given.values("--param")) {
+    const auto eq = p.find('=');
+    char* end = nullptr;
+    const double d = eq == std::string::npos ? 0 : std::strtod(p.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || eq == 0 || !end || *end || eq + 1 == p.size() || !std::isfinite(d)) {
+      return fail("--param " + p + " is not NAME=NUMBER");
+    }
+    o.params[p.substr(0, eq)] = d;
+  }
+  if (auto v = given.value("--backend")) {
+    if (*v == "osmesa") o.backend = render::Backend::osmesa;
+    else if (*v == "egl") o.backend = render::Backend::egl;
+    else return fail("unknown backend '" + *v + "' (osmesa or egl)");
   }
   return true;
 }
 
 int render_command(const Args& args) {
+  Options given;
+  if (const auto r = parse_options("render", render_option_specs(), args, kHelp, given); r != ParseResult::ok) {
+    return exit_status(r);
+  }
   RenderOptions o;
-  std::vector<std::string> inputs;
-  if (!parse_render_options(args, o, inputs, kHelp)) return 1;
-  const auto scenes = collect_scenes(inputs);
+  if (!read_render_options("render", given, o)) return 1;
+  if (given.operands.empty()) {
+    report_error("render", "name the scene files or folders to render (geofig render --help)");
+    return 1;
+  }
+  const auto scenes = collect_scenes(given.operands);
   if (!scenes) return 1;
   if (scenes->empty()) {
     std::printf("geofig render: no scenes found\n");

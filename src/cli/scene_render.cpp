@@ -46,51 +46,64 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 
 // GEOFIG_PROFILE=1: where one scene's time went, on stderr, so that a slow
 // figure can be understood without a profiler.
-void print_profile(const std::filesystem::path& path, double load_ms, double drawlist_ms,
+void print_profile(const std::string& scene, double load_ms, double drawlist_ms,
                    const std::vector<std::pair<std::string, double>>& phases) {
   if (!std::getenv("GEOFIG_PROFILE")) return;
-  std::fprintf(stderr, "%s: profile: load %.1f ms, drawlist %.1f ms", path.string().c_str(), load_ms, drawlist_ms);
+  std::fprintf(stderr, "%s: profile: load %.1f ms, drawlist %.1f ms", scene.c_str(), load_ms, drawlist_ms);
   for (const auto& [phase, ms] : phases) std::fprintf(stderr, ", %s %.1f ms", phase.c_str(), ms);
   std::fputc('\n', stderr);
 }
 }  // namespace
 
-Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, render::Renderer& renderer,
-                     const typeset::Typesetter& typesetter, render::FrameWriter& writer,
-                     std::vector<std::string>* files) {
+Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
+                      const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms) {
+  const std::string& scene = figure.file;
   draw::DrawList list;
-  double load_ms = 0, drawlist_ms = 0;
+  double drawlist_ms = 0;
   try {
-    const auto t0 = Clock::now();
-    scene::Figure figure = scene::load_scene(path.string(), o.params);
-    load_ms = ms_since(t0);
-    if (files) *files = figure.loaded_files;
-    apply_overrides(figure, o);
-    const auto t1 = Clock::now();
+    const auto t = Clock::now();
     list = figure::figure_to_drawlist(figure, typesetter);
-    drawlist_ms = ms_since(t1);
-  } catch (const scene::SceneError& e) {
-    std::fprintf(stderr, "%s\n", e.formatted().c_str());
+    drawlist_ms = ms_since(t);
+  } catch (const scene::SceneError& e) {  // a label or a mesh
+    std::fprintf(stderr, "%s%s\n", e.formatted().c_str(), target.context.c_str());
     return Outcome::bad_input;
   }
   if (auto why = render::check_limits(list, renderer.settings())) {
-    std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), why->c_str());
+    std::fprintf(stderr, "%s: error: %s%s\n", scene.c_str(), why->c_str(), target.context.c_str());
     return Outcome::bad_input;
   }
   try {
     auto result = renderer.render(list);
-    print_profile(path, load_ms, drawlist_ms, result.timings);
-    for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", path.string().c_str(), w.c_str());
-    const auto out = o.out_dir / (path.stem().string() + ".png");
-    // Announced once the file is in place: a write that fails (a full disk)
-    // reports its error instead, never a success line.
-    writer.submit(out, std::move(result.image), list.dpi, {},
-                  [line = path.string() + " -> " + out.string()] { std::printf("%s\n", line.c_str()); });
+    print_profile(scene, load_ms, drawlist_ms, result.timings);
+    for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
+    // Announced (by `written`) once the file is in place: a write that fails
+    // (a full disk) reports its error instead, never a success line.
+    writer.submit(target.file, std::move(result.image), list.dpi, target.text, target.written);
   } catch (const render::RenderError& e) {
-    std::fprintf(stderr, "%s: error: %s\n", path.string().c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s\n", scene.c_str(), e.what());
     return Outcome::environment;
   }
   return Outcome::written;
+}
+
+Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, render::Renderer& renderer,
+                     const typeset::Typesetter& typesetter, render::FrameWriter& writer,
+                     std::vector<std::string>* files) {
+  scene::Figure figure;
+  const auto t0 = Clock::now();
+  try {
+    figure = scene::load_scene(path.string(), o.params);
+  } catch (const scene::SceneError& e) {
+    std::fprintf(stderr, "%s\n", e.formatted().c_str());
+    return Outcome::bad_input;
+  }
+  const double load_ms = ms_since(t0);
+  if (files) *files = figure.loaded_files;
+  apply_overrides(figure, o);
+  const auto out = o.out_dir / (path.stem().string() + ".png");
+  const std::string line = path.string() + " -> " + out.string();
+  return render_figure(figure, {out, {}, [line] { std::printf("%s\n", line.c_str()); }, ""}, renderer, typesetter, writer,
+                       load_ms);
 }
 
 }  // namespace geofig::cli

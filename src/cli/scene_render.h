@@ -2,11 +2,13 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/options.h"
 #include "render/frame_writer.h"
 #include "render/renderer.h"
 #include "scene/figure.h"
@@ -22,9 +24,12 @@ struct RenderOptions {
   std::map<std::string, double> params;  // --param NAME=VALUE: fixes a scene parameter
 };
 
-// Parses the options shared by render and watch; prints and returns false on a bad one.
-bool parse_render_options(const std::vector<std::string>& args, RenderOptions& o, std::vector<std::string>& inputs,
-                          const char* help);
+// The options render, watch, animate and check share: -o, --size, --dpi,
+// --backend, --param.
+std::vector<OptionSpec> render_option_specs();
+
+// Reads them into `o`; prints `geofig COMMAND: error: …` and returns false on a bad value.
+bool read_render_options(const std::string& command, const Options& given, RenderOptions& o);
 
 // Applies --size and --dpi to an evaluated scene.
 void apply_overrides(scene::Figure& f, const RenderOptions& o);
@@ -34,6 +39,24 @@ void apply_overrides(scene::Figure& f, const RenderOptions& o);
 std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths);
 
 enum class Outcome { written, bad_input, environment };
+
+// Where one rendered figure goes: its file, the PNG text it records, what to
+// do once it is in place (print a line, count a frame), and what to add to an
+// error message (" (frame 12)").
+struct FrameTarget {
+  std::filesystem::path file;
+  render::PngText text;
+  std::function<void()> written;
+  std::string context;
+};
+
+// The one path from an evaluated figure to a file, for render, watch and every
+// frame of animate: its DrawList (labels typeset, meshes loaded), the limits,
+// the render, its warnings, and the file queued on `writer`. Prints
+// diagnostics; nothing is written for a figure that fails. `load_ms`: the
+// scene's evaluation time, for GEOFIG_PROFILE.
+Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
+                      const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms = 0);
 
 // Loads, checks and renders one scene; queues its PNG on `writer`. Prints
 // diagnostics (file:line:col: error: …) and warnings to stderr. Nothing is

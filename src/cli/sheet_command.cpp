@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "figure/label_sheet.h"
 #include "draw/primitive_sheet.h"
 #include "render/png.h"
@@ -8,25 +9,31 @@
 
 namespace geofig::cli {
 
+namespace {
+constexpr const char* kHelp =
+    "usage: geofig sheet [-o|--output FILE] [--labels] [--backend osmesa|egl]\n"
+    "\n"
+    "Renders the primitive sheet (strokes, dashes, arrows, points, hidden lines, translucent\n"
+    "surfaces, silhouettes) or, with --labels, the label sheet, into FILE\n"
+    "(default figures/primitive-sheet.png).\n";
+}  // namespace
+
 int sheet_command(const Args& args) {
-  std::string out = "figures/primitive-sheet.png";
+  Options given;
+  const std::vector<OptionSpec> specs{{"--output", "-o", "FILE"}, {"--labels", "", ""}, {"--backend", "", "osmesa|egl"}};
+  if (const auto r = parse_options("sheet", specs, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
+  if (!given.operands.empty()) {
+    report_error("sheet", "sheet takes no operands; unexpected '" + given.operands[0] + "'");
+    return 1;
+  }
+  const std::string out = given.value("--output").value_or("figures/primitive-sheet.png");
+  const bool labels = given.has("--labels");
   render::Backend backend = render::Backend::osmesa;
-  bool labels = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--labels") {
-      labels = true;
-    } else if (args[i] == "-o" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (args[i] == "--backend" && i + 1 < args.size()) {
-      const std::string b = args[++i];
-      if (b == "osmesa") backend = render::Backend::osmesa;
-      else if (b == "egl") backend = render::Backend::egl;
-      else {
-        std::fprintf(stderr, "geofig sheet: error: unknown backend '%s' (osmesa or egl)\n", b.c_str());
-        return 1;
-      }
-    } else {
-      std::fprintf(stderr, "geofig sheet: error: unknown option '%s'\n", args[i].c_str());
+  if (auto b = given.value("--backend")) {
+    if (*b == "osmesa") backend = render::Backend::osmesa;
+    else if (*b == "egl") backend = render::Backend::egl;
+    else {
+      report_error("sheet", "unknown backend '" + *b + "' (osmesa or egl)");
       return 1;
     }
   }

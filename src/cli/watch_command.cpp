@@ -13,7 +13,7 @@ namespace geofig::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: geofig watch FILE [-o DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
+    "usage: geofig watch FILE [-o|--output DIR] [--size WxH] [--dpi N] [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "\n"
     "Renders the scene, then again whenever it or a file it loads (a mesh, a CSV) is saved, printing\n"
     "diagnostics without exiting; a change of permissions (chmod) counts as a save. Every file a\n"
@@ -24,14 +24,17 @@ volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: the only way t
 }  // namespace
 
 int watch_command(const Args& args) {
+  Options given;
+  if (const auto r = parse_options("watch", render_option_specs(), args, kHelp, given); r != ParseResult::ok) {
+    return exit_status(r);
+  }
   RenderOptions o;
-  std::vector<std::string> inputs;
-  if (!parse_render_options(args, o, inputs, kHelp)) return 1;
-  if (inputs.size() != 1) {
-    std::fputs(kHelp, stderr);
+  if (!read_render_options("watch", given, o)) return 1;
+  if (given.operands.size() != 1) {
+    report_error("watch", "watch takes one scene file (geofig watch --help)");
     return 1;
   }
-  const std::filesystem::path scene(inputs[0]);
+  const std::filesystem::path scene(given.operands[0]);
   if (!std::filesystem::is_regular_file(scene)) {
     std::fprintf(stderr, "%s: error: no such scene file\n", scene.string().c_str());
     return 1;

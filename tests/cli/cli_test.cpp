@@ -213,3 +213,46 @@ TEST(Check, ReportPageInHeadlessChromium) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace geofig_cli_test;
+
+// One parser for every command (src/cli/options.h): the conventions of git,
+// ripgrep and clang.
+TEST(Conventions, EveryCommandTakesHelpAndExitsZero) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet"}) {
+    for (const char* h : {"--help", "-h"}) {
+      const Outcome o = geofig(std::string(c) + " " + h);
+      EXPECT_EQ(o.status, 0) << c << " " << h << ": " << o.err;
+      EXPECT_EQ(o.out.rfind("usage: geofig " + std::string(c), 0), 0u) << c << ": " << o.out;
+    }
+  }
+  EXPECT_EQ(geofig("--help").status, 0);
+}
+
+TEST(Conventions, ValuesWithEqualsOrApart) {
+  const fs::path a = scratch("equals-a"), b = scratch("equals-b");
+  const std::string scene = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+  ASSERT_EQ(geofig("render " + scene + " --output=" + a.string() + " --dpi=150 --size=400x300").status, 0);
+  ASSERT_EQ(geofig("render " + scene + " -o " + b.string() + " --dpi 150 --size 400x300").status, 0);
+  EXPECT_EQ(bytes(a / "dual-basis.png"), bytes(b / "dual-basis.png"));
+}
+
+TEST(Conventions, MisspeltCommandsAndOptionsGetADidYouMean) {
+  const Outcome cmd = geofig("rendr x.yaml");
+  EXPECT_EQ(cmd.status, 1);
+  EXPECT_NE(cmd.err.find("geofig: error: unknown command 'rendr'; did you mean 'render'?"), std::string::npos) << cmd.err;
+  const Outcome opt = geofig("render --sise 10x10 x.yaml");
+  EXPECT_EQ(opt.status, 1);
+  EXPECT_NE(opt.err.find("geofig render: error: unknown option '--sise'; did you mean '--size'?"), std::string::npos) << opt.err;
+  const Outcome anim = geofig("animate x.yaml --frmes 0:3");
+  EXPECT_NE(anim.err.find("geofig animate: error: unknown option '--frmes'; did you mean '--frames'?"), std::string::npos)
+      << anim.err;
+  const Outcome flag = geofig("sheet --labels=yes");
+  EXPECT_NE(flag.err.find("geofig sheet: error: --labels takes no value"), std::string::npos) << flag.err;
+  const Outcome missing = geofig("render x.yaml --dpi");
+  EXPECT_NE(missing.err.find("geofig render: error: --dpi needs a value (N)"), std::string::npos) << missing.err;
+}
+
+}  // namespace
