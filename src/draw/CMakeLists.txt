@@ -6,6 +6,8 @@ add_library(geofig_draw STATIC
   panel_view.cpp
   draw_list.cpp
   tessellate.cpp
+  mesh_outline.cpp
+  view_tessellation.cpp
   dump.cpp
   test_bitmap.cpp
   primitive_sheet.cpp

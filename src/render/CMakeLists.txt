@@ -18,7 +18,6 @@ add_library(geofig_render STATIC
   program.cpp
   shader_contract.cpp
   ink_builder.cpp
-  mesh_outline.cpp
   label_compositor.cpp
   render_targets.cpp
   gpu_resources.cpp

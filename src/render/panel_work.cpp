@@ -4,8 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "draw/tessellate.h"
-#include "render/mesh_outline.h"
+#include "draw/view_tessellation.h"
 
 namespace geofig::render {
 
@@ -72,31 +71,6 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
   }
 }
 
-// A cone arrow: cylinder shaft and cone head, tip exactly at `to`; sizes in
-// points are measured at the 1x view, so supersampling does not change them.
-void add_cone_arrow(PanelWork& w, const draw::Arrow& a, const draw::ViewTransform& vt_1x, const draw::Camera& cam,
-                    double px_per_pt_1x) {
-  const Vec3 d = a.to - a.from;
-  const double len = d.norm();
-  if (len < 1e-12) return;
-  double shaft_r = 0.5 * a.shaft_width_pt, head_len = a.head_length_pt, head_r = 0.5 * a.head_width_pt;
-  if (!a.world_units) {
-    const double to_world = px_per_pt_1x / vt_1x.pixels_per_unit_at(cam, a.to);
-    shaft_r *= to_world;
-    head_len *= to_world;
-    head_r *= to_world;
-  }
-  head_len = std::min(head_len, 0.6 * len);
-  const Vec3 dir = d / len, base = a.to - dir * head_len;
-  const int segs = draw::segments_for_radius(head_r * vt_1x.pixels_per_unit_at(cam, a.to));
-  draw::Mesh m = draw::cylinder(a.from, base + dir * (0.1 * head_len), shaft_r, std::max(12, segs / 2), true);
-  draw::append(m, draw::cone(base, a.to, head_r, segs, true));
-  m.color = a.color;
-  m.shading = draw::Shading::lit;
-  m.object_id = a.object_id;
-  add_mesh(w, m);
-}
-
 }  // namespace
 
 PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) {
@@ -107,25 +81,12 @@ PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) 
   work.near = depth.near;
   work.far = depth.far;
   work.view = draw::panel_view(panel, vp_hi);
-  const draw::ViewTransform vt_1x = draw::panel_view(panel, vp);
-
+  // What only the view can tessellate comes from draw, as for any back end.
+  const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
   for (const auto& m : panel.meshes) add_mesh(work, m);
-  for (const auto& a : panel.arrows) {
-    if (a.head == draw::ArrowHead::cone) add_cone_arrow(work, a, vt_1x, panel.camera, px_per_pt);
-  }
+  for (const auto& m : seen.arrow_meshes) add_mesh(work, m);
   InkBuilder ink(work.view, px_per_pt * factor);
-  for (const auto& m : panel.meshes) {
-    if (!m.outline) continue;
-    for (auto& pts : mesh_outline(m, panel.camera)) {
-      draw::Polyline l;
-      l.points = std::move(pts);
-      l.width_pt = m.outline_width_pt;
-      l.color = m.outline_color;
-      l.hidden = m.outline_hidden;
-      l.object_id = m.object_id;
-      ink.polyline(l);
-    }
-  }
+  for (const auto& l : seen.outlines) ink.polyline(l);
   for (const auto& l : panel.polylines) ink.polyline(l);
   for (const auto& a : panel.arrows) {
     if (a.head == draw::ArrowHead::flat) ink.flat_arrow(a);

@@ -6,6 +6,7 @@
 
 #include "draw/camera.h"
 #include "draw/tessellate.h"
+#include "draw/view_tessellation.h"
 
 namespace geofig::draw {
 namespace {
@@ -81,6 +82,80 @@ TEST(Camera, PixelsPerUnitMatchesProjection) {
   const double ppu = vt.pixels_per_unit_at(c, Vec3::Zero());
   const double measured = (vt.world_to_pixel(Vec3(0, 0, 0.01)) - vt.world_to_pixel(Vec3::Zero())).norm() / 0.01;
   EXPECT_NEAR(ppu, measured, 1e-6 * ppu);
+}
+
+}  // namespace
+}  // namespace geofig::draw
+
+namespace geofig::draw {
+namespace {
+
+// The view-dependent tessellation (view_tessellation.h): cone arrows and
+// outlines as every back end gets them.
+TEST(ViewTessellation, AConeArrowEndsAtItsTipAndIsSizedOnScreen) {
+  Panel p;
+  p.viewport = Viewport{0, 0, 400, 300};
+  p.camera.eye = Vec3(0, -8, 0);
+  p.camera.target = Vec3(0, 0, 0);
+  Arrow a;
+  a.head = ArrowHead::cone;
+  a.from = Vec3(-1, 0, 0);
+  a.to = Vec3(1, 0, 0);
+  a.object_id = 5;
+  p.arrows = {a};
+  const ViewGeometry one = tessellate_for_view(p, 1.0), two = tessellate_for_view(p, 2.0);
+  ASSERT_EQ(one.arrow_meshes.size(), 1u);
+  const Mesh& m = one.arrow_meshes[0];
+  EXPECT_EQ(m.object_id, 5);
+  double tip = -1e9;
+  for (const Vec3& q : m.positions) tip = std::max(tip, q.x());
+  EXPECT_NEAR(tip, 1.0, 1e-12) << "the tip is exactly at `to`";
+  // Twice the pixels per point: the head, sized in points, is twice as wide in the world.
+  auto head_radius = [](const Mesh& mesh) {
+    double r = 0;
+    for (const Vec3& q : mesh.positions) r = std::max(r, std::hypot(q.y(), q.z()));
+    return r;
+  };
+  EXPECT_NEAR(head_radius(two.arrow_meshes[0]), 2 * head_radius(m), 1e-9);
+}
+
+TEST(ViewTessellation, OutlinesFollowTheCamera) {
+  Panel p;
+  p.viewport = Viewport{0, 0, 400, 300};
+  Mesh c = cylinder(Vec3(0, 0, -1), Vec3(0, 0, 1), 1.0, 32, true);
+  c.outline = true;
+  c.object_id = 9;
+  p.meshes = {c};
+  p.camera.eye = Vec3(0, -8, 0);
+  p.camera.up = Vec3(0, 0, 1);
+  const ViewGeometry side = tessellate_for_view(p, 1.0);
+  ASSERT_FALSE(side.outlines.empty());
+  for (const auto& l : side.outlines) EXPECT_EQ(l.object_id, 9);
+  // From the side the silhouette is two lines along the axis, near x = +-1.
+  bool left = false, right = false;
+  for (const auto& l : side.outlines) {
+    for (const Vec3& q : l.points) {
+      left |= q.x() < -0.99;
+      right |= q.x() > 0.99;
+    }
+  }
+  EXPECT_TRUE(left && right);
+  // Seen from the side, the silhouette runs along the axis, from rim to rim;
+  // seen along the axis there is none: only the rims (creases) remain.
+  auto any_between_rims = [](const ViewGeometry& g) {
+    for (const auto& l : g.outlines) {
+      for (size_t i = 1; i < l.points.size(); ++i) {
+        if (std::abs(l.points[i].z() - l.points[i - 1].z()) > 1.0) return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_TRUE(any_between_rims(side));
+  p.camera.eye = Vec3(0, 0, 8);
+  p.camera.up = Vec3(0, 1, 0);
+  const ViewGeometry along = tessellate_for_view(p, 1.0);
+  ASSERT_FALSE(along.outlines.empty());
+  EXPECT_FALSE(any_between_rims(along));
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 #include "draw/camera.h"
 #include "draw/primitives.h"
 
-namespace geofig::render {
+namespace geofig::draw {
 
-std::vector<std::vector<draw::Vec3>> mesh_outline(const draw::Mesh& mesh, const draw::Camera& camera);
+std::vector<std::vector<Vec3>> mesh_outline(const Mesh& mesh, const Camera& camera);
 
-}  // namespace geofig::render
+}  // namespace geofig::draw

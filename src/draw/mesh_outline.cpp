@@ -1,4 +1,4 @@
-#include "render/mesh_outline.h"
+#include "draw/mesh_outline.h"
 
 #include <algorithm>
 #include <array>
@@ -8,9 +8,9 @@
 #include <map>
 #include <unordered_map>
 
-namespace geofig::render {
+namespace geofig::draw {
 
-using draw::Vec3;
+
 
 namespace {
 
@@ -30,7 +30,7 @@ std::vector<uint32_t> weld(const std::vector<Vec3>& positions, double scale) {
 
 }  // namespace
 
-std::vector<std::vector<Vec3>> mesh_outline(const draw::Mesh& mesh, const draw::Camera& camera) {
+std::vector<std::vector<Vec3>> mesh_outline(const Mesh& mesh, const Camera& camera) {
   const auto& P = mesh.positions;
   double scale = 0;
   for (const auto& p : P) scale = std::max(scale, p.cwiseAbs().maxCoeff());
@@ -47,7 +47,7 @@ std::vector<std::vector<Vec3>> mesh_outline(const draw::Mesh& mesh, const draw::
     if (a == b || b == c || a == c) continue;  // degenerate after welding (a pole)
     const Vec3& pa = welded_pos[a];
     const Vec3 n = (welded_pos[b] - pa).cross(welded_pos[c] - pa);
-    const Vec3 to_face = camera.projection == draw::Projection::perspective ? Vec3(pa - camera.eye) : view_dir;
+    const Vec3 to_face = camera.projection == Projection::perspective ? Vec3(pa - camera.eye) : view_dir;
     const bool front = n.dot(to_face) < 0;
     for (auto [u, v] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
       const uint64_t key = uint64_t(std::min(u, v)) << 32 | std::max(u, v);
@@ -105,4 +105,4 @@ std::vector<std::vector<Vec3>> mesh_outline(const draw::Mesh& mesh, const draw::
   return out;
 }
 
-}  // namespace geofig::render
+}  // namespace geofig::draw
