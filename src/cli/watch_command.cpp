@@ -3,9 +3,11 @@
 
 #include <csignal>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "cli/commands.h"
+#include "cli/options.h"
 #include "cli/scene_render.h"
 
 namespace geofig::cli {
@@ -49,8 +51,39 @@ int watch_command(const Args& args) {
     if (fd < 0) throw std::runtime_error("inotify is not available");
     // Every file any render loaded stays watched: a render that fails before
     // it reaches a mesh (the mesh missing, unreadable, broken) must still wake
-    // up when that mesh is mended.
+    // up when that mesh is mended. Editors save by writing in place or by
+    // renaming a new file over the old one, so the folders are watched and the
+    // names matched. The watches stay armed while a render runs, so a save
+    // during a render is queued and renders again, never lost.
     std::set<std::string> names{std::filesystem::absolute(scene).lexically_normal().string()};
+    std::map<int, std::string> folders;  // watch descriptor -> folder
+    auto watch_folders = [&] {
+      for (const auto& n : names) {
+        const std::string d = std::filesystem::path(n).parent_path().string();
+        bool known = false;
+        for (const auto& [wd, f] : folders) known |= f == d;
+        if (known) continue;
+        const int wd = inotify_add_watch(fd, d.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_ATTRIB);
+        if (wd >= 0) folders[wd] = d;
+      }
+    };
+    // Reads every queued event; true when one names a watched file.
+    auto saved = [&] {
+      bool any = false;
+      alignas(inotify_event) char buf[4096];
+      for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) {
+        for (ssize_t i = 0; i < n;) {
+          const auto* ev = reinterpret_cast<const inotify_event*>(buf + i);
+          const auto f = folders.find(ev->wd);
+          if (f != folders.end() && ev->len && names.count((std::filesystem::path(f->second) / ev->name).lexically_normal().string())) {
+            any = true;
+          }
+          i += ssize_t(sizeof(inotify_event) + ev->len);
+        }
+      }
+      return any;
+    };
+    watch_folders();
     for (;;) {
       std::vector<std::string> loaded;
       try {
@@ -58,43 +91,16 @@ int watch_command(const Args& args) {
         render_scene(scene, o, renderer, typesetter, writer, &loaded);
         writer.finish();
       } catch (const render::RenderError& e) {  // an unwritable output: say so, and keep watching
-        std::fprintf(stderr, "geofig watch: error: %s\n", e.what());
+        report_error("watch", e.what());
       }
       std::fflush(stdout);
       std::fflush(stderr);
-      // Editors save by writing in place or by renaming a new file over the
-      // old one, so watch the folders and match the names.
       for (const auto& f : loaded) names.insert(std::filesystem::absolute(f).lexically_normal().string());
-      std::set<std::string> dirs;
-      for (const auto& n : names) dirs.insert(std::filesystem::path(n).parent_path().string());
-      std::vector<int> watches;
-      std::vector<std::string> watch_dirs;
-      for (const auto& d : dirs) {
-        watches.push_back(inotify_add_watch(fd, d.c_str(), IN_CLOSE_WRITE | IN_MOVED_TO | IN_CREATE | IN_ATTRIB));
-        watch_dirs.push_back(d);
-      }
-      bool changed = false;
-      while (!changed && !g_stop) {
-        alignas(inotify_event) char buf[4096];
-        const ssize_t n = read(fd, buf, sizeof buf);
-        if (n <= 0) {
-          usleep(100'000);
-          continue;
-        }
-        for (ssize_t i = 0; i < n;) {
-          const auto* ev = reinterpret_cast<const inotify_event*>(buf + i);
-          for (size_t w = 0; w < watches.size(); ++w) {
-            if (watches[w] == ev->wd && ev->len &&
-                names.count((std::filesystem::path(watch_dirs[w]) / ev->name).lexically_normal().string())) {
-              changed = true;
-            }
-          }
-          i += ssize_t(sizeof(inotify_event) + ev->len);
-        }
-      }
-      for (int w : watches) inotify_rm_watch(fd, w);
+      watch_folders();
+      while (!g_stop && !saved()) usleep(100'000);
       if (g_stop) break;
-      usleep(50'000);  // let the editor finish writing
+      usleep(50'000);  // let the editor finish writing,
+      saved();         // then render the files as they are now
     }
     close(fd);
     return 0;
