@@ -111,6 +111,9 @@ bool read_array(int fd, std::vector<T>& v, uint64_t most) {
     setrlimit(RLIMIT_AS, &memory);
   }
   alarm(base::kMaxMeshReaderSeconds);
+  // A crash here is assimp's, and the parent reports it: no handler of this
+  // process's (a sanitizer's, a fuzzer's) should treat it as its own.
+  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
   // assimp's own assertion messages would read as geofig's; the parent says what failed.
   const int null = open("/dev/null", O_WRONLY);
   if (null >= 0) dup2(null, STDERR_FILENO);
