@@ -13,7 +13,6 @@ constexpr double kPi = std::numbers::pi;
 const Rgba kBlue{0.12f, 0.37f, 0.75f, 1};
 const Rgba kRed{0.84f, 0.25f, 0.17f, 1};
 const Rgba kGreen{0.17f, 0.63f, 0.17f, 1};
-const Rgba kGrey{0.45f, 0.45f, 0.45f, 1};
 
 Label tag(const char* text, int x, int y, double dpi) {
   Label l;
