@@ -284,16 +284,10 @@ bool read_animate_options(const Options& given, AnimateOptions& a) {
 
 int animate_command(const Args& args) {
   Options given;
-  if (const auto r = parse_options("animate", animate_option_specs(), args, kHelp, given); r != ParseResult::ok) {
-    return exit_status(r);
-  }
-  AnimateOptions a;
   RenderOptions o;
-  if (!read_render_options("animate", given, o) || !read_animate_options(given, a)) return 1;
-  if (given.operands.size() != 1) {
-    report_error("animate", "animate takes one scene file (geofig animate --help)");
-    return 1;
-  }
+  if (auto done = start_rendering_command("animate", animate_option_specs(), args, kHelp, 1, 1, given, o)) return *done;
+  AnimateOptions a;
+  if (!read_animate_options(given, a)) return 1;
   const std::filesystem::path path(given.operands[0]);
   scene::SceneDocument doc;
   try {

@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -94,18 +95,13 @@ int check_command(const Args& args) {
   for (auto& s : GoldenLocations::specs()) specs.push_back(s);
   specs.push_back({"--against", "", "SCENE"});
   Options given;
-  if (const auto r = parse_options("check", specs, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
+  RenderOptions o;
+  if (auto done = start_rendering_command("check", specs, args, kHelp, 1, SIZE_MAX, given, o)) return *done;
   GoldenLocations at;
   at.read(given);
   std::optional<std::filesystem::path> against;
   if (auto v = given.value("--against")) against = *v;
-  RenderOptions o;
-  if (!read_render_options("check", given, o)) return 1;
   const std::vector<std::string>& inputs = given.operands;
-  if (inputs.empty()) {
-    report_error("check", "name the scenes to check (geofig check --help)");
-    return 1;
-  }
   if (at.golden_dir.empty() && !against) {
     std::fprintf(stderr, "geofig check: error: name the goldens with --golden DIR (or compare --against a scene)\n");
     return 1;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 
@@ -69,17 +70,24 @@ bool read_render_options(const std::string& command, const Options& given, Rende
   return true;
 }
 
-int render_command(const Args& args) {
-  Options given;
-  if (const auto r = parse_options("render", render_option_specs(), args, kHelp, given); r != ParseResult::ok) {
-    return exit_status(r);
-  }
-  RenderOptions o;
-  if (!read_render_options("render", given, o)) return 1;
-  if (given.operands.empty()) {
-    report_error("render", "name the scene files or folders to render (geofig render --help)");
+std::optional<int> start_rendering_command(const std::string& command, const std::vector<OptionSpec>& specs,
+                                           const Args& args, const char* help, size_t min_operands,
+                                           size_t max_operands, Options& given, RenderOptions& o) {
+  if (const auto r = parse_options(command, specs, args, help, given); r != ParseResult::ok) return exit_status(r);
+  if (!read_render_options(command, given, o)) return 1;
+  const size_t n = given.operands.size();
+  if (n < min_operands || n > max_operands) {
+    report_error(command, std::string(max_operands == 1 ? "takes one scene file" : "needs the scenes to work on") +
+                              " (geofig " + command + " --help)");
     return 1;
   }
+  return std::nullopt;
+}
+
+int render_command(const Args& args) {
+  Options given;
+  RenderOptions o;
+  if (auto done = start_rendering_command("render", render_option_specs(), args, kHelp, 1, SIZE_MAX, given, o)) return *done;
   const auto scenes = collect_scenes(given.operands);
   if (!scenes) return 1;
   if (scenes->empty()) {

@@ -31,6 +31,14 @@ std::vector<OptionSpec> render_option_specs();
 // Reads them into `o`; prints `geofig COMMAND: error: …` and returns false on a bad value.
 bool read_render_options(const std::string& command, const Options& given, RenderOptions& o);
 
+// A rendering command's start: parses `args` against `specs` (the shared
+// options and its own), reads the shared ones into `o`, and checks that it got
+// between `min_operands` and `max_operands` scene paths. Returns the exit
+// status when the command is done already (help, a bad option), else nullopt.
+std::optional<int> start_rendering_command(const std::string& command, const std::vector<OptionSpec>& specs,
+                                           const Args& args, const char* help, size_t min_operands,
+                                           size_t max_operands, Options& given, RenderOptions& o);
+
 // Applies --size and --dpi to an evaluated scene.
 void apply_overrides(scene::Figure& f, const RenderOptions& o);
 

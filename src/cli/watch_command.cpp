@@ -27,15 +27,8 @@ volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: the only way t
 
 int watch_command(const Args& args) {
   Options given;
-  if (const auto r = parse_options("watch", render_option_specs(), args, kHelp, given); r != ParseResult::ok) {
-    return exit_status(r);
-  }
   RenderOptions o;
-  if (!read_render_options("watch", given, o)) return 1;
-  if (given.operands.size() != 1) {
-    report_error("watch", "watch takes one scene file (geofig watch --help)");
-    return 1;
-  }
+  if (auto done = start_rendering_command("watch", render_option_specs(), args, kHelp, 1, 1, given, o)) return *done;
   const std::filesystem::path scene(given.operands[0]);
   if (!std::filesystem::is_regular_file(scene)) {
     std::fprintf(stderr, "%s: error: no such scene file\n", scene.string().c_str());
