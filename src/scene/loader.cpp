@@ -225,13 +225,11 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
       s.params[kv.first.Scalar()] = ramp;
     }
   };
-  // Frames are counted as doubles until the total is known to be within the
-  // limit, so no sum of segments overflows an int.
+  // The total is a double, so no sum of segments overflows an int.
   double total = 0;
   const std::string most = std::to_string(base::kMaxFrames);
   auto frames_of = [&](const YAML::Node& f) {
-    const double v = r.number(f);
-    if (!(v >= 1 && v <= double(base::kMaxFrames)) || v != std::floor(v)) r.fail(f, "frames is a whole number from 1 to " + most);
+    const int v = r.whole(f, 1, int(base::kMaxFrames), "frames");
     total += v;
     if (total > double(base::kMaxFrames)) r.fail(f, "an animation has at most " + most + " frames in all its segments");
     return int(v);
