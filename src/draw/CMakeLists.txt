@@ -14,5 +14,5 @@ add_library(geofig_draw STATIC
 )
 add_library(geofig::draw ALIAS geofig_draw)
 geofig_module_headers(geofig_draw draw)
-target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::base)
+target_link_libraries(geofig_draw PUBLIC Eigen3::Eigen geofig::base PRIVATE geofig::geometry)
 geofig_warnings(geofig_draw)

@@ -14,8 +14,10 @@ namespace geofig::draw {
 struct Panel {
   Viewport viewport;           // pixels of the image this panel covers
   Camera camera;
+  std::vector<Surface> surfaces;  // drawn before the meshes, in this order
   std::vector<Mesh> meshes;
   std::vector<Polyline> polylines;
+  std::vector<Arc> arcs;
   std::vector<Arrow> arrows;
   std::vector<Point> points;
   std::vector<Label> labels;

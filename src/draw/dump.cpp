@@ -37,6 +37,18 @@ const char* name(HiddenStyle h) {
   }
   return "?";
 }
+const char* name(SurfaceShape s) {
+  switch (s) {
+    case SurfaceShape::parallelogram: return "parallelogram";
+    case SurfaceShape::sphere: return "sphere";
+    case SurfaceShape::hemisphere: return "hemisphere";
+    case SurfaceShape::disc: return "disc";
+    case SurfaceShape::cylinder_band: return "cylinder_band";
+    case SurfaceShape::cone: return "cone";
+  }
+  return "?";
+}
+
 const char* name(Shading s) {
   switch (s) {
     case Shading::unlit: return "unlit";
@@ -62,6 +74,17 @@ std::string dump(const DrawList& list) {
     if (c.projection == Projection::perspective) w.raw(" fov_y ").num(c.fov_y_deg);
     else w.raw(" height ").num(c.ortho_height);
     w.raw("\n");
+    for (const Surface& m : p.surfaces) {
+      w.raw("  surface #").num(m.object_id).raw(" ").raw(name(m.shape));
+      if (m.shape == SurfaceShape::parallelogram) {
+        w.raw(" origin ").vec(m.origin).raw(" u ").vec(m.u).raw(" v ").vec(m.v);
+      } else {
+        w.raw(" center ").vec(m.center).raw(" axis ").vec(m.axis).raw(" r ").num(m.radius);
+        if (m.shape == SurfaceShape::cylinder_band) w.raw(" z ").num(m.z0).raw(" ").num(m.z1);
+        if (m.shape == SurfaceShape::cone) w.raw(" height ").num(m.z1);
+      }
+      w.raw(" ").color(m.color).raw(" ").raw(name(m.shading)).raw(m.outline ? " outline" : "").raw("\n");
+    }
     for (const Mesh& m : p.meshes) {
       w.raw("  mesh #").num(m.object_id).raw(" vertices ").num(double(m.positions.size())).raw(" triangles ")
           .num(double(m.indices.size() / 3)).raw(" ").color(m.color).raw(" ").raw(name(m.shading))
@@ -76,6 +99,13 @@ std::string dump(const DrawList& list) {
       }
       w.raw("\n   ");
       for (const Vec3& q : l.points) w.raw(" ").vec(q);
+      w.raw("\n");
+    }
+    for (const Arc& a : p.arcs) {
+      w.raw("  arc #").num(a.object_id).raw(" center ").vec(a.center).raw(" axis ").vec(a.axis).raw(" from ")
+          .vec(a.from).raw(" r ").num(a.radius).raw(" angle ").num(a.angle).raw(" width ").num(a.width_pt)
+          .raw("pt ").color(a.color).raw(" hidden ").raw(name(a.hidden));
+      if (a.segments > 0) w.raw(" segments ").num(a.segments);
       w.raw("\n");
     }
     for (const Arrow& a : p.arrows) {

@@ -6,7 +6,7 @@
 
 namespace geofig::draw {
 
-DepthRange fit_depth_range(const Panel& p) {
+DepthRange fit_depth_range(const Panel& p, const std::vector<Mesh>& surfaces, const std::vector<Polyline>& arcs) {
   const Camera& c = p.camera;
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   auto see = [&](const Vec3& q) {
@@ -14,8 +14,10 @@ DepthRange fit_depth_range(const Panel& p) {
     lo = std::min(lo, d);
     hi = std::max(hi, d);
   };
+  for (const auto& m : surfaces) for (const auto& q : m.positions) see(q);
   for (const auto& m : p.meshes) for (const auto& q : m.positions) see(q);
   for (const auto& l : p.polylines) for (const auto& q : l.points) see(q);
+  for (const auto& l : arcs) for (const auto& q : l.points) see(q);
   for (const auto& a : p.arrows) { see(a.from); see(a.to); }
   for (const auto& q : p.points) see(q.position);
   if (!(hi >= lo)) { lo = 1; hi = 10; }
@@ -29,9 +31,8 @@ DepthRange fit_depth_range(const Panel& p) {
   return DepthRange{std::min(lo - 0.05 * span, 0.9 * lo) - 1e-3, hi + 0.05 * span + 1e-3};
 }
 
-ViewTransform panel_view(const Panel& p, const Viewport& viewport) {
-  const DepthRange d = fit_depth_range(p);
-  return make_view_transform(p.camera, viewport, d.near, d.far);
+ViewTransform panel_view(const Camera& camera, const DepthRange& depth, const Viewport& viewport) {
+  return make_view_transform(camera, viewport, depth.near, depth.far);
 }
 
 }  // namespace geofig::draw

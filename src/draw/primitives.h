@@ -19,14 +19,29 @@ enum class HiddenStyle { hide, dashed, faded, on_top };
 // A dash pattern in points: on, off, on, off...; empty = solid.
 using DashPattern = std::vector<float>;
 
-struct Polyline {
-  std::vector<Vec3> points;
-  bool closed = false;
+// How a stroke looks, whatever its path.
+struct StrokeStyle {
   float width_pt = 0.8f;
   Rgba color = kBlack;
   DashPattern dash;
   HiddenStyle hidden = HiddenStyle::dashed;
   int object_id = 0;
+};
+
+struct Polyline : StrokeStyle {
+  std::vector<Vec3> points;
+  bool closed = false;
+};
+
+// A circular arc, analytic: center + radius (cos t from + sin t axis x from)
+// for t from 0 to angle (eq. 7.12 of the notes). Each back end samples it for
+// its view (draw/view_tessellation.h), so it stays round at any size.
+struct Arc : StrokeStyle {
+  Vec3 center = Vec3::Zero();
+  Vec3 axis = Vec3::UnitZ();   // unit
+  Vec3 from = Vec3::UnitX();   // unit, perpendicular to axis
+  double radius = 1, angle = 0;
+  int segments = 0;            // samples along the arc; 0: from its size on screen
 };
 
 enum class ArrowHead { flat, cone };
@@ -60,21 +75,38 @@ struct Point {
 
 enum class Shading { unlit, flat, lit };
 
-struct Mesh {
-  std::vector<Vec3> positions;
-  std::vector<Vec3> normals;         // per vertex; empty = face normals
-  std::vector<uint32_t> indices;     // triangles
+// How a surface looks, whatever its shape.
+struct SurfaceStyle {
   Rgba color{0.6f, 0.7f, 0.85f, 1.0f};  // a < 1: translucent, correct in any order
   Shading shading = Shading::lit;
-  // Part of the boundary of a convex body (a sphere, a cone, a plane patch):
-  // any line of sight meets it at most once facing the eye and once facing
-  // away, so a translucent one needs no general depth peeling.
-  bool convex = false;
   bool outline = false;              // draw silhouette and boundary edges as strokes
   float outline_width_pt = 0.6f;
   Rgba outline_color = kBlack;
   HiddenStyle outline_hidden = HiddenStyle::hide;
   int object_id = 0;
+};
+
+struct Mesh : SurfaceStyle {
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;         // per vertex; empty = face normals
+  std::vector<uint32_t> indices;     // triangles
+  // Part of the boundary of a convex body (a sphere, a cone, a plane patch):
+  // any line of sight meets it at most once facing the eye and once facing
+  // away, so a translucent one needs no general depth peeling.
+  bool convex = false;
+};
+
+enum class SurfaceShape { parallelogram, sphere, hemisphere, disc, cylinder_band, cone };
+
+// A surface the figure names by its shape, analytic: tessellated for its size
+// on screen (draw/view_tessellation.h), or drawn exactly by a back end that can.
+struct Surface : SurfaceStyle {
+  SurfaceShape shape = SurfaceShape::sphere;
+  Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY();  // parallelogram: a corner and two sides
+  Vec3 center = Vec3::Zero();  // sphere, hemisphere, disc, band: the centre; cone: the apex
+  Vec3 axis = Vec3::UnitZ();   // hemisphere: towards its pole; disc: normal; band, cone: the axis
+  double radius = 1;           // cone: at height z1 above the apex
+  double z0 = 0, z1 = 1;       // band: its heights along the axis; cone: its height z1
 };
 
 // Where a label sits relative to its anchor's projected point.

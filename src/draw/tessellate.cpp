@@ -180,20 +180,6 @@ Mesh parallelogram(const Vec3& origin, const Vec3& u, const Vec3& v) {
   return m;
 }
 
-std::vector<Vec3> arc(const Vec3& center, const Vec3& axis_in, const Vec3& from_dir, double radius, double angle,
-                      int segments) {
-  const Vec3 axis = axis_in.normalized();
-  const Vec3 e1 = (from_dir - from_dir.dot(axis) * axis).normalized();
-  const Vec3 e2 = axis.cross(e1);
-  const int n = std::max(2, int(std::ceil(segments * std::abs(angle) / (2 * kPi))));
-  std::vector<Vec3> pts;
-  for (int i = 0; i <= n; ++i) {
-    const double a = angle * i / n;
-    pts.push_back(center + radius * (std::cos(a) * e1 + std::sin(a) * e2));
-  }
-  return pts;
-}
-
 void append(Mesh& a, const Mesh& b) {
   const uint32_t base = index_of(a);
   a.convex = a.positions.empty() && b.convex;  // a union of convex parts is not convex in general

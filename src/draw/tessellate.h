@@ -26,11 +26,6 @@ Mesh parallelogram(const Vec3& origin, const Vec3& u, const Vec3& v);
 // height z0 to z1 (for the rotation-space cylinder), open at both ends.
 Mesh cylinder_band(const Vec3& center, const Vec3& axis, double radius, double z0, double z1, int segments);
 
-// The arc of the circle about `axis` through `center`, starting at
-// center + radius * from_dir and turning by `angle` (right-handed about axis).
-std::vector<Vec3> arc(const Vec3& center, const Vec3& axis, const Vec3& from_dir, double radius, double angle,
-                      int segments);
-
 // Appends b to a (indices shifted).
 void append(Mesh& a, const Mesh& b);
 

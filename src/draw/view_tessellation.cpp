@@ -1,6 +1,10 @@
 #include "draw/view_tessellation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "geometry/circle_arc.h"
 
 #include "draw/mesh_outline.h"
 #include "draw/panel_view.h"
@@ -30,14 +34,48 @@ Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt,
   return m;
 }
 
+Mesh surface_mesh(const Surface& s, const Camera& camera, const Viewport& viewport) {
+  const int segments = segments_for_radius(s.radius * pixels_per_unit(camera, viewport, s.center));
+  Mesh m;
+  switch (s.shape) {
+    case SurfaceShape::parallelogram: m = parallelogram(s.origin, s.u, s.v); break;
+    case SurfaceShape::sphere: m = sphere(s.center, s.radius, segments); break;
+    case SurfaceShape::hemisphere: m = hemisphere(s.center, s.radius, s.axis, segments); break;
+    case SurfaceShape::disc: m = disc(s.center, s.axis, s.radius, segments); break;
+    case SurfaceShape::cylinder_band: m = cylinder_band(s.center, s.axis, s.radius, s.z0, s.z1, segments); break;
+    case SurfaceShape::cone:
+      m = cone(s.center + s.z1 * s.axis.normalized(), s.center, s.radius, segments, false);
+      break;
+  }
+  static_cast<SurfaceStyle&>(m) = s;
+  return m;
+}
+
+Polyline arc_polyline(const Arc& a, const Camera& camera, const Viewport& viewport) {
+  int n = a.segments;
+  if (n <= 0) {
+    const double turn = std::abs(a.angle) / (2 * std::numbers::pi);
+    n = std::max(2, int(std::ceil(segments_for_radius(a.radius * pixels_per_unit(camera, viewport, a.center)) * turn)));
+  }
+  const geometry::CircleArc path{a.center, a.axis, a.from, a.radius, a.angle};
+  Polyline l;
+  static_cast<StrokeStyle&>(l) = a;
+  l.points.reserve(size_t(n) + 1);
+  for (int i = 0; i <= n; ++i) l.points.push_back(geometry::point_on(path, a.angle * i / n));
+  return l;
+}
+
 ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
   ViewGeometry g;
-  const ViewTransform view = panel_view(panel, panel.viewport);
+  for (const auto& s : panel.surfaces) g.surfaces.push_back(surface_mesh(s, panel.camera, panel.viewport));
+  for (const auto& a : panel.arcs) g.arcs.push_back(arc_polyline(a, panel.camera, panel.viewport));
+  g.depth = fit_depth_range(panel, g.surfaces, g.arcs);
+  g.view = panel_view(panel.camera, g.depth, panel.viewport);
   for (const auto& a : panel.arrows) {
-    if (a.head == ArrowHead::cone) g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, view, px_per_pt));
+    if (a.head == ArrowHead::cone) g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt));
   }
-  for (const auto& m : panel.meshes) {
-    if (!m.outline) continue;
+  auto outline = [&](const Mesh& m) {
+    if (!m.outline) return;
     for (auto& pts : mesh_outline(m, panel.camera)) {
       Polyline l;
       l.points = std::move(pts);
@@ -47,7 +85,9 @@ ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
       l.object_id = m.object_id;
       g.outlines.push_back(std::move(l));
     }
-  }
+  };
+  for (const auto& m : g.surfaces) outline(m);
+  for (const auto& m : panel.meshes) outline(m);
   return g;
 }
 

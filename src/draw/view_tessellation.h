@@ -1,24 +1,35 @@
-// What of a panel can only be tessellated once the view is known, done in one
-// place for every back end: cone arrows, whose shaft and head are sized in
-// points on screen, become meshes; meshes that ask for an outline get their
-// silhouettes, creases and rims as the camera sees them, as polylines. (The
-// panel's surfaces are tessellated for their size on screen when the DrawList
-// is made, with draw/tessellate.h.)
+// What of a panel only the view can turn into geometry, done in one place for
+// every back end: the analytic surfaces become meshes and the arcs polylines,
+// each as fine as its size on screen needs; the depth range is fitted to all
+// of it; cone arrows, whose shaft and head are sized in points on screen,
+// become meshes; meshes that ask for an outline get their silhouettes, creases
+// and rims as the camera sees them, as polylines.
 #pragma once
 
 #include <vector>
 
 #include "draw/draw_list.h"
+#include "draw/panel_view.h"
 
 namespace geofig::draw {
 
 struct ViewGeometry {
+  std::vector<Mesh> surfaces;      // one per panel surface, in the panel's order
+  std::vector<Polyline> arcs;      // one per panel arc, in the panel's order
+  DepthRange depth{1, 10};         // holds everything the panel draws
+  ViewTransform view;              // the panel's own (1x) viewport
   std::vector<Mesh> arrow_meshes;  // one per cone arrow, in the panel's order
-  std::vector<Polyline> outlines;  // of the meshes with `outline`, in the panel's order
+  std::vector<Polyline> outlines;  // of the surfaces, then the meshes, with `outline`
 };
 
 // px_per_pt: pixels per point in the panel's own (1x) viewport.
 ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt);
+
+// An analytic surface as a mesh with as many segments as its size on screen needs.
+Mesh surface_mesh(const Surface& s, const Camera& camera, const Viewport& viewport);
+
+// An arc as a polyline: `segments` samples along it, or as many as its size on screen needs.
+Polyline arc_polyline(const Arc& a, const Camera& camera, const Viewport& viewport);
 
 // A cone arrow as a mesh: a cylinder shaft and a cone head with its tip exactly
 // at `to`; sizes in points are measured in `view` (the 1x view).

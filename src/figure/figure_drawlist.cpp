@@ -6,7 +6,7 @@
 
 #include "base/limits.h"
 #include "figure/mesh_file.h"
-#include "draw/tessellate.h"
+#include "geometry/circle_arc.h"
 #include "figure/typeset_label.h"
 
 namespace geofig::figure {
@@ -92,34 +92,33 @@ class Builder {
     p.camera.up = c.up;
     p.camera.fov_y_deg = c.fov_deg;
     p.camera.ortho_height = c.height;
-    auto segments = [&](const Vec3& center, double radius) {
-      return segments_for_radius(radius * pixels_per_unit(p.camera, vp, center));
-    };
     for (const auto& m : s.surfaces) {
-      Mesh mesh;
+      Surface surface;
       switch (m.shape) {
-        case scene::Shape::parallelogram: mesh = parallelogram(m.origin, m.u, m.v); break;
+        case scene::Shape::parallelogram: surface.shape = SurfaceShape::parallelogram; break;
         case scene::Shape::sphere:
-          mesh = m.axis.norm() > 0.5 ? hemisphere(m.center, m.radius, m.axis, segments(m.center, m.radius))
-                                     : sphere(m.center, m.radius, segments(m.center, m.radius));
+          surface.shape = m.axis.norm() > 0.5 ? SurfaceShape::hemisphere : SurfaceShape::sphere;
           break;
-        case scene::Shape::disc: mesh = disc(m.center, m.axis, m.radius, segments(m.center, m.radius)); break;
-        case scene::Shape::cylinder_band:
-          mesh = cylinder_band(m.center, m.axis, m.radius, m.z0, m.z1, segments(m.center, m.radius));
-          break;
-        case scene::Shape::cone_surface:
-          // apex at the centre, opening along the axis to `radius` at height z1
-          mesh = cone(m.center + m.z1 * m.axis.normalized(), m.center, m.radius, segments(m.center, m.radius), false);
-          break;
+        case scene::Shape::disc: surface.shape = SurfaceShape::disc; break;
+        case scene::Shape::cylinder_band: surface.shape = SurfaceShape::cylinder_band; break;
+        case scene::Shape::cone_surface: surface.shape = SurfaceShape::cone; break;  // apex at the centre
       }
-      mesh.color = rgba(m.color);
-      mesh.shading = m.lit ? Shading::lit : Shading::unlit;
-      mesh.outline = m.outline;
-      mesh.outline_hidden = hidden(m.outline_hidden);
-      mesh.outline_color = Rgba{0.25f, 0.25f, 0.25f, 1};
-      mesh.outline_width_pt = 0.5f;
-      mesh.object_id = id(m.source);
-      p.meshes.push_back(std::move(mesh));
+      surface.origin = m.origin;
+      surface.u = m.u;
+      surface.v = m.v;
+      surface.center = m.center;
+      surface.axis = m.axis;
+      surface.radius = m.radius;
+      surface.z0 = m.z0;
+      surface.z1 = m.z1;
+      surface.color = rgba(m.color);
+      surface.shading = m.lit ? Shading::lit : Shading::unlit;
+      surface.outline = m.outline;
+      surface.outline_hidden = hidden(m.outline_hidden);
+      surface.outline_color = Rgba{0.25f, 0.25f, 0.25f, 1};
+      surface.outline_width_pt = 0.5f;
+      surface.object_id = id(m.source);
+      p.surfaces.push_back(std::move(surface));
     }
     for (const auto& m : s.meshes) {
       Mesh mesh;
@@ -137,19 +136,35 @@ class Builder {
       p.meshes.push_back(std::move(mesh));
     }
     for (const auto& l : s.lines) {
-      Polyline pl;
-      pl.points = l.points;
-      pl.closed = l.closed;
-      pl.width_pt = l.width_pt;
-      pl.color = rgba(l.color);
-      pl.dash = l.dash;
-      pl.hidden = hidden(l.hidden);
-      pl.object_id = id(l.source);
-      p.polylines.push_back(pl);
-      if (l.label && !l.points.empty()) {
-        const Vec3 mid = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
-        p.labels.push_back(label(*l.label, mid, l.color));
+      StrokeStyle look;
+      look.width_pt = l.width_pt;
+      look.color = rgba(l.color);
+      look.dash = l.dash;
+      look.hidden = hidden(l.hidden);
+      look.object_id = id(l.source);
+      Vec3 middle = Vec3::Zero();
+      if (l.arc) {
+        const geometry::CircleArc& c = l.arc->arc;
+        Arc arc;
+        static_cast<StrokeStyle&>(arc) = look;
+        arc.center = c.center;
+        arc.axis = c.axis;
+        arc.from = c.from;
+        arc.radius = c.radius;
+        arc.angle = c.angle;
+        arc.segments = l.arc->segments;
+        p.arcs.push_back(std::move(arc));
+        middle = geometry::point_on(c, 0.5 * c.angle);
+      } else {
+        Polyline pl;
+        static_cast<StrokeStyle&>(pl) = look;
+        pl.points = l.points;
+        pl.closed = l.closed;
+        p.polylines.push_back(std::move(pl));
+        if (l.points.empty()) continue;
+        middle = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
       }
+      if (l.label) p.labels.push_back(label(*l.label, middle, l.color));
     }
     // A label at an arrow's tip goes beyond it, on the side the arrow points to on screen.
     auto beyond = [&](const Vec3& from, const Vec3& to) {

@@ -11,6 +11,7 @@ add_library(geofig_geometry STATIC
   rotation.cpp
   axis_of_motion.cpp
   angle_axis.cpp
+  circle_arc.cpp
   euler_vector.cpp
   quaternion.cpp
   rotation_space.cpp

@@ -77,17 +77,19 @@ PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) 
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
-  const draw::DepthRange depth = draw::fit_depth_range(panel);
-  work.near = depth.near;
-  work.far = depth.far;
-  work.view = draw::panel_view(panel, vp_hi);
   // What only the view can tessellate comes from draw, as for any back end.
   const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
+  work.near = seen.depth.near;
+  work.far = seen.depth.far;
+  work.view = draw::panel_view(panel.camera, seen.depth, vp_hi);
+  work.view_1x = seen.view;
+  for (const auto& m : seen.surfaces) add_mesh(work, m);
   for (const auto& m : panel.meshes) add_mesh(work, m);
   for (const auto& m : seen.arrow_meshes) add_mesh(work, m);
   InkBuilder ink(work.view, px_per_pt * factor);
   for (const auto& l : seen.outlines) ink.polyline(l);
   for (const auto& l : panel.polylines) ink.polyline(l);
+  for (const auto& l : seen.arcs) ink.polyline(l);
   for (const auto& a : panel.arrows) {
     if (a.head == draw::ArrowHead::flat) ink.flat_arrow(a);
   }

@@ -53,6 +53,7 @@ struct PanelWork {
   std::vector<InkVertex> ink;
   double near = 0.1, far = 100;
   draw::ViewTransform view;  // into the supersampled target
+  draw::ViewTransform view_1x;  // into the panel's own viewport (the labels)
 };
 
 // The panel, prepared for a target supersampled by `factor` (its viewport

@@ -143,9 +143,12 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   timer.mark("clear");
 
   const double px_per_pt_1x = draw::points_to_pixels(1.0, list.dpi);
-  for (const draw::Panel& panel : list.panels) {
+  std::vector<draw::ViewTransform> label_views(list.panels.size());
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
     const PanelWork work = prepare_panel(panel, S, px_per_pt_1x);
+    label_views[i] = work.view_1x;
     PanelPasses passes(r, work, panel, H, S, px_per_pt_1x, list.background);
     passes.upload();
     timer.mark("prepare");
@@ -176,8 +179,9 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   if (settings_.object_ids) result.object_ids = read_object_ids(gl, t);
 
   // Labels, on top, at the final resolution.
-  for (const draw::Panel& panel : list.panels) {
-    const draw::ViewTransform vt = draw::panel_view(panel, panel.viewport);
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    const draw::ViewTransform& vt = label_views[i];
     for (const auto& l : panel.labels) {
       const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
       composite_label(result.image, panel.viewport, l, a, px_per_pt_1x, list.background, result.warnings,

@@ -57,10 +57,7 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   const double angle = std::get<double>(*a.field("angle"));
   if (P.norm() > 1e-9 && angle > 1e-9) {
     LineMark arc = line({}, c, s);
-    for (int i = 0; i <= 48; ++i) {
-      const Mat3 Ri = g::rotation_from_angle_axis({angle * i / 48, d});
-      arc.points.push_back(Ri * P);
-    }
+    arc.arc = ArcPath{*g::arc_of_point(P, Vec3::Zero(), d, angle), 48};
     arc.dash = {2.5f, 1.5f};
     arc.label.reset();
     panel.lines.push_back(arc);

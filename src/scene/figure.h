@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/circle_arc.h"
 #include "scene/diagnostic.h"
 #include "scene/value.h"
 
@@ -48,8 +49,15 @@ struct PointMark {
   std::string source;  // the item that made it, "vector at file:line:col", for reports
 };
 
+// A circular arc kept analytic: the back end samples it for its view.
+struct ArcPath {
+  geometry::CircleArc arc;
+  int segments = 0;  // samples along the arc; 0: as many as its size on screen needs
+};
+
 struct LineMark {
-  std::vector<Vec3> points;
+  std::vector<Vec3> points;         // empty when `arc` is set
+  std::optional<ArcPath> arc;       // the line is this arc
   bool closed = false;
   Color color;
   float width_pt = 0.8f;

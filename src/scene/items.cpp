@@ -242,20 +242,19 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     if (from.norm() < g::kZeroLength) r.fail(spec["from"], "the arc's from direction is along its axis");
     const double radius = spec["radius"] ? r.number(spec["radius"]) : from.norm();
     const double angle = r.number(spec["angle"]);
-    std::vector<Vec3> pts;
-    for (int i = 0; i <= 64; ++i) {
-      pts.push_back(center + g::rotation_from_angle_axis({angle * i / 64, *axis}) * (radius * from.normalized()));
-    }
+    const auto arc = g::circle_arc(center, *axis, from, radius, angle);
+    if (!arc) r.fail(spec, arc.error().message);
     const bool with_arrow = !item["arrow"] || r.boolean(item["arrow"]);
     if (with_arrow) {
       // an arrowhead at the end, along the arc's tangent (its shaft hides under the arc)
-      const Vec3 end = pts.back();
-      const Vec3 tangent = (angle >= 0 ? 1.0 : -1.0) * axis->cross(end - center).normalized();
+      const Vec3 end = g::point_on(*arc, angle);
+      const Vec3 tangent = g::tangent_at(*arc, angle);
       ArrowMark a = arrow(end - tangent * (0.3 * radius * std::min(std::abs(angle), 1.0)), end, c, s, std::nullopt);
       a.dash.clear();
       panel.arrows.push_back(a);
     }
-    LineMark l = line(pts, c, s);
+    LineMark l = line({}, c, s);
+    l.arc = ArcPath{*arc, 64};
     l.label = c.label;
     panel.lines.push_back(l);
   } else if (kind == "sphere") {

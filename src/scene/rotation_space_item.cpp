@@ -56,10 +56,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
   };
   auto circle = [&](double radius, double z, Color col, float width, std::vector<float> dash) {
     LineMark l;
-    for (int i = 0; i <= 128; ++i) {
-      const double a = 2 * kPi * i / 128;
-      l.points.push_back(Vec3(radius * std::cos(a), radius * std::sin(a), z));
-    }
+    l.arc = ArcPath{*g::circle_arc(Vec3(0, 0, z), Vec3::UnitZ(), Vec3::UnitX(), radius, 2 * kPi), 128};
     l.color = col;
     l.width_pt = width;
     l.dash = std::move(dash);

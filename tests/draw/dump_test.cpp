@@ -24,6 +24,16 @@ TEST(Dump, SmallListIsStable) {
   l.dash = {3, 2};
   l.object_id = 7;
   p.polylines.push_back(l);
+  Arc arc;
+  arc.radius = 0.5;
+  arc.angle = 1.5;
+  arc.object_id = 9;
+  p.arcs.push_back(arc);
+  Surface disc;
+  disc.shape = SurfaceShape::disc;
+  disc.radius = 2;
+  disc.object_id = 10;
+  p.surfaces.push_back(disc);
   Arrow a;
   a.from = Vec3(0, 0, 0);
   a.to = Vec3(-1, 0, 0);
@@ -39,8 +49,11 @@ TEST(Dump, SmallListIsStable) {
             "figure 400x300 dpi 150 background rgba(1, 1, 1, 1)\n"
             "panel 0 viewport 0 0 400 300\n"
             "  camera orthographic eye (0, 0, 5) target (0, 0, 0) up (0, 1, 0) height 3\n"
+            "  surface #10 disc center (0, 0, 0) axis (0, 0, 1) r 2 rgba(0.6, 0.7, 0.85, 1) lit\n"
             "  polyline #7 width 0.8pt rgba(0, 0, 0, 1) hidden dashed dash 3 2\n"
             "    (0, 0, 0) (1, 0.5, 0)\n"
+            "  arc #9 center (0, 0, 0) axis (0, 0, 1) from (1, 0, 0) r 0.5 angle 1.5 width 0.8pt rgba(0, 0, 0, 1) "
+            "hidden dashed\n"
             "  arrow #8 flat (0, 0, 0) -> (-1, 0, 0) shaft 1 head 7x4.5pt rgba(0.121569, 0.372549, 0.74902, 1) "
             "hidden dashed\n"
             "  point #0 (0.25, -0.5, 0) r 2pt rgba(0, 0, 0, 1) hollow hidden faded\n");

@@ -44,11 +44,79 @@ TEST(Tessellate, ConeTipIsExact) {
   EXPECT_TRUE(tip);
 }
 
-TEST(Tessellate, ArcTurnsRightHanded) {
-  const auto pts = arc(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 2.0, std::numbers::pi / 2, 64);
-  EXPECT_NEAR((pts.front() - Vec3(2, 0, 0)).norm(), 0, 1e-12);
-  EXPECT_NEAR((pts.back() - Vec3(0, 2, 0)).norm(), 0, 1e-12);
-  for (const Vec3& p : pts) EXPECT_NEAR(p.norm(), 2.0, 1e-12);
+Camera front_orthographic(double height) {
+  Camera c;
+  c.projection = Projection::orthographic;
+  c.eye = Vec3(0, 0, 5);
+  c.up = Vec3(0, 1, 0);
+  c.ortho_height = height;
+  return c;
+}
+
+TEST(ViewTessellation, ArcTurnsRightHanded) {
+  Arc a;
+  a.radius = 2;
+  a.angle = std::numbers::pi / 2;
+  a.segments = 64;
+  a.object_id = 3;
+  const Polyline l = arc_polyline(a, front_orthographic(4), Viewport{0, 0, 400, 400});
+  ASSERT_EQ(l.points.size(), 65u);
+  EXPECT_NEAR((l.points.front() - Vec3(2, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((l.points.back() - Vec3(0, 2, 0)).norm(), 0, 1e-12);
+  for (const Vec3& p : l.points) EXPECT_NEAR(p.norm(), 2.0, 1e-12);
+  EXPECT_EQ(l.object_id, 3) << "the stroke keeps the arc's look";
+}
+
+TEST(ViewTessellation, ArcWithoutASampleCountIsAsFineAsItsSizeOnScreen) {
+  Arc a;
+  a.radius = 1;
+  a.angle = 2 * std::numbers::pi;
+  const Viewport vp{0, 0, 800, 800};
+  const size_t small = arc_polyline(a, front_orthographic(40), vp).points.size();
+  const size_t large = arc_polyline(a, front_orthographic(2.5), vp).points.size();
+  EXPECT_GT(large, small) << "a circle 16 times larger on screen needs more segments";
+  // Every chord stays within a quarter pixel of the circle (segments_for_radius's promise).
+  const Polyline l = arc_polyline(a, front_orthographic(2.5), vp);
+  const double px_per_unit = 800 / 2.5;
+  for (size_t i = 1; i < l.points.size(); ++i) {
+    const double sagitta = 1 - (0.5 * (l.points[i - 1] + l.points[i])).norm();
+    EXPECT_LT(sagitta * px_per_unit, 0.25);
+  }
+}
+
+TEST(ViewTessellation, SurfacesAreTessellatedForTheirSizeOnScreen) {
+  Surface s;
+  s.shape = SurfaceShape::sphere;
+  s.color = Rgba{1, 0, 0, 0.5f};
+  s.object_id = 4;
+  const Viewport vp{0, 0, 800, 800};
+  const Mesh far = surface_mesh(s, front_orthographic(40), vp), near = surface_mesh(s, front_orthographic(2.5), vp);
+  EXPECT_GT(near.positions.size(), far.positions.size());
+  EXPECT_EQ(near.object_id, 4);
+  EXPECT_EQ(near.color.a, 0.5f) << "the mesh keeps the surface's look";
+  EXPECT_TRUE(near.convex);
+  for (const Vec3& p : near.positions) EXPECT_NEAR(p.norm(), 1.0, 1e-12);
+}
+
+TEST(ViewTessellation, TheDepthRangeHoldsTheTessellatedSurfacesAndArcs) {
+  Panel p;
+  p.viewport = Viewport{0, 0, 400, 400};
+  p.camera = front_orthographic(4);
+  Surface s;
+  s.center = Vec3(0, 0, -3);  // the far side of the sphere at depth 5 + 3 + 1 = 9
+  p.surfaces.push_back(s);
+  Arc a;
+  a.center = Vec3(0, 0, 4);  // nearest at depth 1
+  a.axis = Vec3::UnitX();
+  a.from = Vec3::UnitY();
+  a.radius = 0.5;
+  a.angle = 1;
+  p.arcs.push_back(a);
+  const ViewGeometry g = tessellate_for_view(p, 1.0);
+  ASSERT_EQ(g.surfaces.size(), 1u);
+  ASSERT_EQ(g.arcs.size(), 1u);
+  EXPECT_LE(g.depth.near, 1.0);
+  EXPECT_GE(g.depth.far, 9.0);
 }
 
 TEST(Tessellate, ParallelogramCorners) {

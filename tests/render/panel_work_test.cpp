@@ -199,7 +199,7 @@ TEST(PanelWork, TheViewIsThePanelsScaledByTheSupersampling) {
   const PanelWork w = prepare_panel(panel, 3, 1.0);
   EXPECT_EQ(w.view.viewport.x, 30);
   EXPECT_EQ(w.view.viewport.width, 900);
-  const draw::DepthRange d = draw::fit_depth_range(panel);
+  const draw::DepthRange d = draw::fit_depth_range(panel, {}, {});
   EXPECT_EQ(w.near, d.near);
   EXPECT_EQ(w.far, d.far);
   // Sizes in points scale with the target: the point's radius is in target pixels.
