@@ -29,6 +29,9 @@ packages=(
   # the README's distributed lines, run for real by tests/distributed: a
   # single-node Slurm (with munge) and GNU parallel
   slurm-wlm munge parallel
+  # install and package: the man page from the help (help2man), the .deb's
+  # library dependencies (dpkg-shlibdeps, in dpkg-dev)
+  help2man dpkg-dev
 )
 
 missing=()

@@ -13,11 +13,12 @@ namespace geofig::cli {
 
 namespace {
 constexpr const char* kHelp =
-    "usage: geofig render FILE_OR_DIR... [-o|--output DIR] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
-    "                     [--param NAME=VALUE]...\n"
+    "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png] [--size WxH] [--dpi N]\n"
+    "                     [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "\n"
-    "Renders each scene into DIR/<scene stem>.png (default figures/); a directory renders every\n"
-    "*.yaml in it, in one process. A scene with bad input is reported as file:line:col: error: …\n"
+    "Renders each scene into DIR/<scene stem>.png (default figures/), or one scene into FILE.png;\n"
+    "a directory renders every *.yaml in it, in one process; - reads a scene from standard input\n"
+    "(into DIR/stdin.png, or FILE.png). A scene with bad input is reported as file:line:col: error: …\n"
     "and writes nothing; the others are still rendered. --param fixes a parameter (an animated\n"
     "one too: the frame with that value). Exit 0, 1 (bad input), 2 (environment).\n";
 }
@@ -88,8 +89,9 @@ int render_command(const Args& args) {
   Options given;
   RenderOptions o;
   if (auto done = start_rendering_command("render", render_option_specs(), args, kHelp, 1, SIZE_MAX, given, o)) return *done;
-  const auto scenes = collect_scenes(given.operands);
+  const auto scenes = collect_scenes(given.operands, true);
   if (!scenes) return 1;
+  if (!resolve_output("render", scenes->size(), o)) return 1;
   if (scenes->empty()) {
     std::printf("geofig render: no scenes found\n");
     return 0;

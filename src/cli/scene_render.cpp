@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
+#include <sstream>
 
 #include "figure/figure_drawlist.h"
 #include "scene/loader.h"
@@ -18,12 +20,20 @@ void apply_overrides(scene::Figure& f, const RenderOptions& o) {
   if (o.dpi) f.dpi = *o.dpi;
 }
 
-std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths) {
+std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths,
+                                                                  bool standard_input) {
   std::vector<std::filesystem::path> out;
   for (const auto& a : paths) {
     const std::filesystem::path p(a);
     std::error_code ec;
-    if (std::filesystem::is_directory(p, ec)) {
+    if (a == kStandardInput) {
+      if (!standard_input || std::count(paths.begin(), paths.end(), a) > 1) {
+        std::fprintf(stderr, "-: error: %s\n", standard_input ? "standard input can be read only once"
+                                                               : "this command cannot read a scene from standard input");
+        return std::nullopt;
+      }
+      out.push_back(p);
+    } else if (std::filesystem::is_directory(p, ec)) {
       std::vector<std::filesystem::path> dir;
       for (const auto& e : std::filesystem::directory_iterator(p)) {
         if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") dir.push_back(e.path());
@@ -38,6 +48,24 @@ std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vect
     }
   }
   return out;
+}
+
+bool names_a_png_file(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return ext == ".png";
+}
+
+bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o) {
+  if (!names_a_png_file(o.out_dir)) return true;
+  if (scenes != 1) {
+    report_error(command, "-o " + o.out_dir.string() + " names one file, but " + std::to_string(scenes) +
+                              " scenes are rendered; give a directory");
+    return false;
+  }
+  o.out_file = o.out_dir;
+  o.out_dir = o.out_file->parent_path().empty() ? std::filesystem::path(".") : o.out_file->parent_path();
+  return true;
 }
 
 namespace {
@@ -91,8 +119,15 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
                      std::vector<std::string>* files) {
   scene::Figure figure;
   const auto t0 = Clock::now();
+  const bool from_stdin = path == kStandardInput;
   try {
-    figure = scene::load_scene(path.string(), o.params);
+    if (from_stdin) {
+      std::stringstream text;
+      text << std::cin.rdbuf();
+      figure = scene::load_scene_text(text.str(), kStandardInputName, o.params);
+    } else {
+      figure = scene::load_scene(path.string(), o.params);
+    }
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());
     return Outcome::bad_input;
@@ -100,8 +135,8 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   const double load_ms = ms_since(t0);
   if (files) *files = figure.loaded_files;
   apply_overrides(figure, o);
-  const auto out = o.out_dir / (path.stem().string() + ".png");
-  const std::string line = path.string() + " -> " + out.string();
+  const auto out = o.out_file ? *o.out_file : o.out_dir / ((from_stdin ? "stdin" : path.stem().string()) + ".png");
+  const std::string line = (from_stdin ? kStandardInputName : path.string()) + " -> " + out.string();
   return render_figure(figure, {out, {}, [line] { std::printf("%s\n", line.c_str()); }, ""}, renderer, typesetter, writer,
                        load_ms);
 }

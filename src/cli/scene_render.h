@@ -18,6 +18,7 @@ namespace geofig::cli {
 
 struct RenderOptions {
   std::filesystem::path out_dir = "figures";
+  std::optional<std::filesystem::path> out_file;  // -o FILE.png for one scene (resolve_output)
   std::optional<std::pair<int, int>> size;
   std::optional<double> dpi;
   render::Backend backend = render::Backend::osmesa;
@@ -42,9 +43,19 @@ std::optional<int> start_rendering_command(const std::string& command, const std
 // Applies --size and --dpi to an evaluated scene.
 void apply_overrides(scene::Figure& f, const RenderOptions& o);
 
-// The scene files named: files as given, directories' *.yaml in name order.
-// Prints an error and returns nullopt for a path that does not exist.
-std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths);
+// `-` as a scene: its text is read from standard input; messages call it <stdin>.
+inline constexpr const char* kStandardInput = "-";
+inline const std::string kStandardInputName = "<stdin>";
+
+// The scene files named: files as given, directories' *.yaml in name order,
+// and `-` where the command can read standard input. Prints an error and
+// returns nullopt for a path that does not exist.
+std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths,
+                                                                  bool standard_input = false);
+
+// -o FILE.png (any case) names the file of the one scene rendered; refused
+// (printed, false) when `scenes` is not one. A directory is left as it is.
+bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o);
 
 enum class Outcome { written, bad_input, environment };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct Panel {
 struct DrawList {
   int width_px = 1600, height_px = 1200;
   double dpi = 300;
-  Rgba background = kWhite;
+  Rgba background = kWhite;    // alpha < 1: a see-through paper (PNG alpha)
+  std::optional<double> crop_margin_px;  // set: the image is cut to what is drawn, with this margin
   std::vector<Panel> panels;
   // What each object_id stands for, in words a report can show ("vector at
   // scenes/x.yaml:14:5", "label \\vec{b}_2"); ids not listed have no name.

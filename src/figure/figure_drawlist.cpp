@@ -238,6 +238,8 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   list.width_px = f.width_px;
   list.height_px = f.height_px;
   list.dpi = f.dpi;
+  list.background = rgba(f.background);
+  list.crop_margin_px = f.crop_margin_px;
   const int n = int(f.panels.size());
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
   Builder b(f, t, list.object_names);

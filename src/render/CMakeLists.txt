@@ -24,6 +24,7 @@ add_library(geofig_render STATIC
   panel_work.cpp
   panel_passes.cpp
   renderer.cpp
+  canvas.cpp
   png.cpp
   atomic_file.cpp
   frame_writer.cpp

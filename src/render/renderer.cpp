@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "render/canvas.h"
 #include "render/gpu_resources.h"
 #include "render/label_compositor.h"
 #include "render/panel_passes.h"
@@ -116,6 +117,28 @@ std::vector<uint32_t> read_object_ids(const GlApi& gl, const RenderTargets& t) {
 
 RenderResult Renderer::render(const draw::DrawList& list) {
   if (auto why = check_limits(list, settings_)) throw RenderError(*why);
+  RenderResult result;
+  if (list.background.a >= 1) {
+    result = render_on_paper(list);
+  } else {
+    // A see-through paper: the figure on white and on black paper gives its
+    // coverage and colour (render/canvas.h), composited over the paper asked for.
+    draw::DrawList on = list;
+    on.background = draw::kWhite;
+    result = render_on_paper(on);
+    on.background = draw::Rgba{0, 0, 0, 1};
+    const RenderResult on_black = render_on_paper(on);
+    result.image = composite_over(result.image, on_black.image, list.background);
+  }
+  if (list.crop_margin_px) {
+    const PixelBox box = content_box(result.image, list.background, *list.crop_margin_px);
+    result.object_ids = cropped(result.object_ids, result.image.width, box);
+    result.image = cropped(result.image, box);
+  }
+  return result;
+}
+
+RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
   GpuResources& r = *resources_;
   const GlApi& gl = r.gl;
   const int S = settings_.supersample;

@@ -69,6 +69,8 @@ class Renderer {
   const RenderSettings& settings() const { return settings_; }
 
  private:
+  RenderResult render_on_paper(const draw::DrawList& list);  // an opaque paper
+
   std::unique_ptr<GlContext> context_;       // declared first: destroyed last
   std::unique_ptr<GpuResources> resources_;  // every GL object, destroyed before the context
   RenderSettings settings_;

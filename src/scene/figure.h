@@ -131,6 +131,8 @@ struct Figure {
   int width_px = 1600, height_px = 1200;
   double dpi = 300;
   int columns = 0;                  // panels per row; 0: all in one row
+  Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
+  std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin
   StyleSpec style;
   std::vector<PanelSpec> panels;
   std::vector<std::pair<std::string, Record>> objects;  // named objects, in definition order (inspect)

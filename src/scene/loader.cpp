@@ -1,5 +1,6 @@
 #include "scene/loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,8 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include "base/limits.h"
+
 #include "scene/items.h"
 #include "scene/objects.h"
 #include "scene/style.h"
@@ -17,8 +20,26 @@ namespace geofig::scene {
 
 namespace {
 
+// A length on the page: a number of pixels, or a number (an expression) with
+// a unit, "12 cm", "30 mm", "4.5 in", "340 pt", "800 px", at the figure's dpi.
+double length_in_pixels(Reader& r, const YAML::Node& e, double dpi) {
+  const std::string w = e.IsScalar() ? e.Scalar() : "";
+  struct Unit { const char* name; double per_inch; };
+  static constexpr Unit kUnits[] = {{"cm", 2.54}, {"mm", 25.4}, {"in", 1}, {"pt", 72}, {"px", 0}};
+  for (const Unit& u : kUnits) {
+    const size_t n = std::string(u.name).size();
+    if (w.size() <= n || w.compare(w.size() - n, n, u.name) != 0) continue;
+    Position p = r.at(e);
+    const Value len = evaluate(w.substr(0, w.size() - n), r.env(), p);
+    if (!std::holds_alternative<double>(len)) r.fail(e, "a length is a number of cm, mm, in, pt or px");
+    const double v = std::get<double>(len);
+    return u.per_inch > 0 ? v / u.per_inch * dpi : v;
+  }
+  return r.number(e);
+}
+
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"size", "dpi", "style", "columns"}, "figure");
+  r.check_keys(n, {"size", "dpi", "style", "columns", "background", "crop", "margin"}, "figure");
   if (n["columns"]) {
     f.columns = r.whole(n["columns"], 1, base::kMaxPanels, "columns (panels per row)");
   }
@@ -31,17 +52,7 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
     int px[2];
     for (int i = 0; i < 2; ++i) {
       const YAML::Node e = size[size_t(i)];
-      std::string w = e.IsScalar() ? e.Scalar() : "";
-      double v;
-      if (w.size() > 2 && (w.substr(w.size() - 2) == "cm" || w.substr(w.size() - 2) == "mm")) {
-        const double unit = w.substr(w.size() - 2) == "cm" ? 1.0 / 2.54 : 1.0 / 25.4;
-        Position p = r.at(e);
-        const Value len = evaluate(w.substr(0, w.size() - 2), r.env(), p);
-        if (!std::holds_alternative<double>(len)) r.fail(e, "a length is a number of cm or mm");
-        v = std::get<double>(len) * unit * f.dpi;
-      } else {
-        v = r.number(e);
-      }
+      const double v = length_in_pixels(r, e, f.dpi);
       // Compared as a double before any conversion: 1.44e19 px is refused, not cast.
       if (!(v >= 1 && v <= base::kMaxImageSide)) {
         char shown[32];
@@ -57,6 +68,18 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
     }
     f.width_px = px[0];
     f.height_px = px[1];
+  }
+  if (const YAML::Node bg = n["background"]) {
+    // "transparent" (PNG alpha 0), or a colour, with alpha for a tinted see-through paper
+    if (bg.IsScalar() && bg.Scalar() == "transparent") f.background = Color{1, 1, 1, 0};
+    else f.background = r.color(bg);
+  }
+  if (const YAML::Node crop = n["crop"]) {
+    if (r.word(crop) != "content") r.fail(crop, "crop is 'content': the canvas cut to what the figure draws");
+    f.crop_margin_px = n["margin"] ? length_in_pixels(r, n["margin"], f.dpi) : 2.0 / 25.4 * f.dpi;
+    if (!(*f.crop_margin_px >= 0 && *f.crop_margin_px <= base::kMaxImageSide)) r.fail(n["margin"], "the margin is a length from 0 to the image's size");
+  } else if (n["margin"]) {
+    r.fail(n["margin"], "margin is the space kept around the content when the figure has crop: content");
   }
   if (const YAML::Node st = n["style"]) {
     if (st.IsScalar()) {
@@ -141,6 +164,25 @@ void define_environment(Reader& r, const YAML::Node& doc, const std::map<std::st
   }
 }
 
+// A --param must name a parameter the scene has (under params: or animated):
+// a misspelt name would otherwise be ignored and the figure silently wrong.
+void check_overrides(const SceneDocument& scene, const std::map<std::string, double>& overrides) {
+  std::vector<std::string> names;
+  if (const YAML::Node p = scene.doc["params"]; p && p.IsMap()) {
+    for (const auto& kv : p) names.push_back(kv.first.Scalar());
+  }
+  if (scene.animation) {
+    for (const auto& s : scene.animation->segments) for (const auto& kv : s.params) names.push_back(kv.first);
+  }
+  for (const auto& kv : overrides) {
+    if (std::find(names.begin(), names.end(), kv.first) != names.end()) continue;
+    std::string message = "--param " + base::quoted(kv.first) + ": the scene has no parameter of that name";
+    if (const std::string near = closest(kv.first, names); !near.empty()) message += "; did you mean '" + near + "'?";
+    else if (names.empty()) message += " (it has no params)";
+    throw SceneError(Position{scene.path, 0, 0}, message);
+  }
+}
+
 Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame) {
   const YAML::Node& doc = scene.doc;
   const std::string& path = scene.path;
@@ -153,6 +195,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
   r.check_keys(doc, {"figure", "camera", "params", "let", "draw", "panels", "animate"}, "the scene");
   if (doc["figure"]) read_figure(r, doc["figure"], f);
   std::map<std::string, double> params = scene.animation ? scene.animation->params_at(frame) : std::map<std::string, double>{};
+  check_overrides(scene, overrides);
   for (const auto& [k, v] : overrides) params[k] = v;
   define_environment(r, doc, params, &f.objects);
   // Trails evaluate a point at every frame so far, each in its own

@@ -255,4 +255,62 @@ TEST(Conventions, MisspeltCommandsAndOptionsGetADidYouMean) {
   EXPECT_NE(missing.err.find("geofig render: error: --dpi needs a value (N)"), std::string::npos) << missing.err;
 }
 
+
+TEST(Conventions, OutputFileForOneScene) {
+  const fs::path d = scratch("output-file");
+  const std::string scene = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+  const Outcome one = geofig("render " + scene + " -o " + (d / "sub" / "fig.png").string());
+  EXPECT_EQ(one.status, 0) << one.err;
+  EXPECT_TRUE(fs::is_regular_file(d / "sub" / "fig.png")) << "a file, not a directory fig.png/";
+  const Outcome two = geofig("render " + scene + " " + kAnim + " -o " + (d / "two.png").string());
+  EXPECT_EQ(two.status, 1);
+  EXPECT_NE(two.err.find("geofig render: error: -o " + (d / "two.png").string() + " names one file, but 2 scenes"),
+            std::string::npos) << two.err;
+  EXPECT_FALSE(fs::exists(d / "two.png"));
+}
+
+TEST(Conventions, AParamTheSceneDoesNotHaveIsAnError) {
+  const fs::path d = scratch("unknown-param");
+  const Outcome r = geofig("render " + kAnim + " --param thetta=1 -o " + d.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(kAnim + ": error: --param 'thetta': the scene has no parameter of that name; did you mean 'theta'?"),
+            std::string::npos) << r.err;
+  EXPECT_TRUE(pngs(d).empty());
+  EXPECT_EQ(geofig("render " + kAnim + " --param theta=1 -o " + d.string()).status, 0);
+}
+
+TEST(Conventions, SceneFromStandardInput) {
+  const fs::path d = scratch("stdin");
+  const std::string scene = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+  const Outcome r = geofig("render - -o " + (d / "piped.png").string() + " < " + scene);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "<stdin> -> " + (d / "piped.png").string() + "\n");
+  ASSERT_EQ(geofig("render " + scene + " -o " + d.string()).status, 0);
+  EXPECT_EQ(bytes(d / "piped.png"), bytes(d / "dual-basis.png")) << "the same figure as from the file";
+  const fs::path bad = d / "bad.yaml";
+  std::ofstream(bad) << "draw:\n  - vector: [1, 2,, 3]\n";
+  const Outcome e = geofig("render - -o " + d.string() + " < " + bad.string());
+  EXPECT_EQ(e.status, 1);
+  EXPECT_EQ(e.err.rfind("<stdin>:2:", 0), 0u) << e.err;
+}
+
+TEST(Output, SizesInPhysicalUnits) {
+  const fs::path d = scratch("units");
+  const fs::path scene = d / "units.yaml";
+  std::ofstream(scene) << "figure: {size: [\"2 in\", \"72 pt\"], dpi: 100}\ndraw:\n  - vector: [1, 0, 0]\n";
+  ASSERT_EQ(geofig("render " + scene.string() + " -o " + d.string()).status, 0);
+  const std::string png = bytes(d / "units.png");
+  ASSERT_GT(png.size(), 24u);
+  auto be32 = [&](size_t at) {
+    return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+           (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 200u) << "2 in at 100 dpi";
+  EXPECT_EQ(be32(20), 100u) << "72 pt is an inch";
+  std::ofstream(scene) << "figure: {size: [\"2 furlongs\", 100]}\ndraw:\n  - vector: [1, 0, 0]\n";
+  const Outcome bad = geofig("render " + scene.string() + " -o " + d.string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find(":1:20: error: unexpected 'f'"), std::string::npos) << bad.err;
+}
+
 }  // namespace

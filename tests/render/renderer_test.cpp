@@ -245,5 +245,53 @@ TEST(Process, UnwritableOutputIsAnEnvironmentError) {
   EXPECT_EQ(run_geofig("", "sheet -o /proc/no/such.png", "/dev/null"), 2);
 }
 
+
+// A see-through paper: the same figure as on white where it is opaque, alpha 0
+// where nothing is drawn, and the ink's own colour (not the paper's) at the
+// antialiased edges; the crop keeps what is drawn and the margin.
+TEST(Canvas, TransparentPaperAndCropToContent) {
+  draw::DrawList list;
+  list.width_px = 200;
+  list.height_px = 120;
+  list.dpi = 72;
+  draw::Camera cam;
+  cam.projection = draw::Projection::orthographic;
+  cam.eye = Vec3(0, 0, 5);
+  cam.up = Vec3(0, 1, 0);
+  cam.ortho_height = 6;
+  draw::Panel p = draw::full_image_panel(list, cam);
+  draw::Polyline l;
+  l.points = {Vec3(-1, 0, 0), Vec3(1, 0.5, 0)};
+  l.width_pt = 3;
+  l.color = draw::Rgba{0.1f, 0.2f, 0.8f, 1};
+  p.polylines.push_back(l);
+  list.panels.push_back(p);
+  Renderer r(Backend::osmesa);
+  const Image on_white = r.render(list).image;
+  list.background = draw::Rgba{1, 1, 1, 0};
+  const Image clear = r.render(list).image;
+  ASSERT_EQ(clear.width, 200);
+  EXPECT_EQ(clear.pixel(0, 0)[3], 0);
+  EXPECT_EQ(clear.pixel(100, 55)[3], 255);
+  int edges = 0;
+  for (int y = 0; y < clear.height; ++y) {
+    for (int x = 0; x < clear.width; ++x) {
+      const uint8_t* q = clear.pixel(x, y);
+      if (q[3] == 255) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(q[c], on_white.pixel(x, y)[c], 1);
+      } else if (q[3] > 40) {
+        ++edges;
+        EXPECT_GT(q[2], 2 * q[0]) << "an edge pixel is the stroke's blue, not faded to white";
+      }
+    }
+  }
+  EXPECT_GT(edges, 10);
+  list.crop_margin_px = 4;
+  const auto cropped_result = r.render(list).image;
+  // The stroke spans 2 x 0.5 units of 20 px each, plus its width and the margin.
+  EXPECT_NEAR(cropped_result.width, 40 + 3 + 8, 3);
+  EXPECT_NEAR(cropped_result.height, 10 + 3 + 8, 3);
+}
+
 }  // namespace
 }  // namespace geofig::render

@@ -169,7 +169,8 @@ TEST(Hostile, DeepYamlIsRefusedByYamlCppsGuard) {
 TEST(Hostile, TrailsAreComputedIncrementally) {
   const std::string text =
       "animate: {frames: 400, params: {t: {from: 0, to: 4}}}\n"
-      "let:\n  p: {point: [\"cos(t)\", \"sin(t)\", \"t/4\"]}\n"
+      "params: {u: 0}\n"
+      "let:\n  p: {point: [\"cos(t)\", \"sin(t)\", \"t/4 + u\"]}\n"
       "draw:\n  - trail: {point: p}\n";
   const SceneDocument doc = parse_scene_text(text, kFile);
   for (int k : {1, 2, 150, 399}) {  // (frame 0's trail is one point: no line yet)
