@@ -54,6 +54,10 @@ else()
   add_subdirectory(src/cli)
 endif()
 
+if(NOT GEOFIG_FUZZ)
+  include(cmake/install.cmake)
+endif()
+
 if(GEOFIG_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -2,12 +2,17 @@
 #
 # Registers one ctest per scene file (*.yaml) in DIR: `geofig check SCENE --golden GOLDEN`,
 # which passes when the scene renders to an approved golden (see `geofig check --help`).
-# A failing test leaves the report (images, differences, per-object findings, index.html)
-# under REPORT (default: <build>/golden-report). Use it in your own project:
+# A failing test leaves its report (images, differences, per-object findings, index.html)
+# under REPORT/<scene> (default: <build>/golden-report) and prints the command that accepts
+# it; `geofig accept --all --report REPORT --golden GOLDEN --reason WHY` accepts every failed
+# scene of the run at once. In your own project, after installing geofig:
 #
-#   include(/path/to/geofig/cmake/GeofigGolden.cmake)
-#   geofig_add_golden_tests(DIR ${CMAKE_SOURCE_DIR}/figures GOLDEN ${CMAKE_SOURCE_DIR}/tests/golden
-#                           GEOFIG /usr/local/bin/geofig)
+#   find_package(geofig CONFIG REQUIRED)
+#   enable_testing()
+#   geofig_add_golden_tests(DIR ${CMAKE_SOURCE_DIR}/figures GOLDEN ${CMAKE_SOURCE_DIR}/golden)
+#
+# The geofig that runs is GEOFIG if given, else geofig's own build (inside geofig's
+# tree), else the installed geofig::geofig of find_package, else geofig on PATH.
 function(geofig_add_golden_tests)
   cmake_parse_arguments(G "" "DIR;GOLDEN;REPORT;GEOFIG;LABEL" "" ${ARGN})
   if(NOT G_DIR OR NOT G_GOLDEN)
@@ -19,6 +24,8 @@ function(geofig_add_golden_tests)
   if(NOT G_GEOFIG)
     if(TARGET geofig)
       set(G_GEOFIG $<TARGET_FILE:geofig>)
+    elseif(TARGET geofig::geofig)
+      set(G_GEOFIG $<TARGET_FILE:geofig::geofig>)
     else()
       find_program(G_GEOFIG geofig REQUIRED)
     endif()

@@ -1,70 +1,117 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
 #include "cli/options.h"
 #include "golden/image.h"
 #include "golden/manifest.h"
+#include "golden/report.h"
 
 namespace geofig::cli {
 
 namespace {
 constexpr const char* kHelp =
     "usage: geofig accept NAME... --golden DIR [--report DIR] --reason \"why it is right\"\n"
+    "       geofig accept --all --golden DIR [--report DIR] --reason \"why it is right\"\n"
     "\n"
     "The only way a golden changes: takes NAME's candidate from the report of the last check\n"
-    "(default check-report/), writes DIR/NAME.png and DIR/NAME.ids.png, and records its digest,\n"
-    "the environment that rendered it (renderer, Mesa, CPU) and the reason in DIR/NAME.digests;\n"
-    "digests accepted before in the same environment stay there as comments, no longer approved.\n"
-    "Look at the candidate first. CI never accepts (it refuses when CI is set).\n";
+    "(default check-report/; a ctest run of geofig_add_golden_tests leaves one report folder per\n"
+    "test, REPORT/NAME/, found as well), writes DIR/NAME.png, DIR/NAME.ids.png and the object\n"
+    "names, and records its digest, the environment that rendered it (renderer, Mesa, CPU) and the\n"
+    "reason in DIR/NAME.digests; digests accepted before in the same environment stay there as\n"
+    "comments, no longer approved. --all accepts every failed candidate of the report, after listing\n"
+    "them. Look at the candidates first. CI never accepts (it refuses when CI is set).\n";
+
+// The report folder that holds NAME's candidate: the report itself, or
+// ctest's per-test folder REPORT/NAME/ (geofig_add_golden_tests).
+std::optional<std::filesystem::path> candidate_folder(const std::filesystem::path& report, const std::string& name) {
+  for (const auto& dir : {report, report / name}) {
+    if (std::filesystem::exists(dir / name / "actual.png")) return dir;
+  }
+  return std::nullopt;
 }
+
+// Copies the candidate of `name` from the report folder `from` into the goldens
+// and records its approval. Returns the exit status (0, or 1/2 with a message).
+int accept_one(const std::string& name, const std::filesystem::path& from, const std::filesystem::path& golden_dir,
+               const std::string& reason) {
+  const auto candidate = from / name / "actual.png";
+  std::string error;
+  const auto px = golden::read_png(candidate, &error);
+  if (!px) {
+    std::fprintf(stderr, "geofig accept: error: the candidate %s is unreadable (%s)\n", candidate.string().c_str(), error.c_str());
+    return 1;
+  }
+  std::string env = "unknown environment";
+  if (std::ifstream e(from / "environment.txt"); e) std::getline(e, env);
+  std::error_code ec;
+  std::filesystem::create_directories(golden_dir, ec);
+  std::filesystem::copy_file(candidate, golden_dir / (name + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
+  for (const auto& [file, to] : {std::pair{"ids.png", ".ids.png"}, std::pair{"names.txt", ".names.txt"}}) {
+    if (!ec && std::filesystem::exists(from / name / file)) {
+      std::filesystem::copy_file(from / name / file, golden_dir / (name + to), std::filesystem::copy_options::overwrite_existing, ec);
+    }
+  }
+  if (ec) {
+    std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", golden_dir.string().c_str(), ec.message().c_str());
+    return 2;
+  }
+  if (!golden::record_approval(golden_dir / (name + ".digests"), name, golden::digest(*px), env, reason)) {
+    std::fprintf(stderr, "geofig accept: error: cannot write %s.digests in %s\n", name.c_str(), golden_dir.string().c_str());
+    return 2;
+  }
+  std::printf("accepted %s (%s)\n", name.c_str(), golden::digest(*px).c_str());
+  return 0;
+}
+}  // namespace
 
 int accept_command(const Args& args) {
   std::vector<OptionSpec> specs = GoldenLocations::specs();
   specs.push_back({"--reason", "", "WHY"});
+  specs.push_back({"--all", "", ""});
   Options given;
   if (const auto r = parse_options("accept", specs, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
   GoldenLocations at;
   at.read(given);
   const std::string reason = given.value("--reason").value_or("");
-  const std::vector<std::string>& names = given.operands;
+  const bool all = given.has("--all");
   if (const char* ci = std::getenv("CI"); ci && *ci && std::string(ci) != "false") {
     std::fprintf(stderr, "geofig accept: error: CI never accepts a golden; accept on a workstation after looking at it\n");
     return 1;
   }
-  if (names.empty() || at.golden_dir.empty() || reason.find_first_not_of(" \t") == std::string::npos) {
-    std::fprintf(stderr, "geofig accept: error: name the goldens, --golden DIR and --reason (why the candidate is right)\n");
+  if ((given.operands.empty() == !all) || at.golden_dir.empty() || reason.find_first_not_of(" \t") == std::string::npos) {
+    std::fprintf(stderr, "geofig accept: error: name the goldens (or --all), --golden DIR and --reason (why the candidate is right)\n");
     return 1;
   }
-  std::string env = "unknown environment";
-  if (std::ifstream e(at.environment_file()); e) std::getline(e, env);
-  std::filesystem::create_directories(at.golden_dir);
-  for (const auto& n : names) {
-    const auto candidate = at.report_dir / n / "actual.png";
-    std::string error;
-    const auto px = golden::read_png(candidate, &error);
-    if (!px) {
-      std::fprintf(stderr, "geofig accept: error: no candidate for %s (%s); run geofig check first\n", n.c_str(), error.c_str());
+  std::vector<golden::Candidate> chosen;
+  if (all) {
+    chosen = golden::failed_candidates(at.report_dir);
+    if (chosen.empty()) {
+      std::fprintf(stderr, "geofig accept: error: no failed candidates in %s (a check that passed leaves none)\n",
+                   at.report_dir.string().c_str());
       return 1;
     }
-    std::error_code ec;
-    std::filesystem::copy_file(candidate, at.golden_dir / (n + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
-    for (const auto& [from, to] : {std::pair{"ids.png", ".ids.png"}, std::pair{"names.txt", ".names.txt"}}) {
-      if (!ec && std::filesystem::exists(at.report_dir / n / from)) {
-        std::filesystem::copy_file(at.report_dir / n / from, at.golden_dir / (n + to), std::filesystem::copy_options::overwrite_existing, ec);
+    std::printf("accepting %zu candidate%s:\n", chosen.size(), chosen.size() == 1 ? "" : "s");
+    for (const auto& c : chosen) std::printf("  %s  (%s)\n", c.name.c_str(), (c.report_dir / c.name).string().c_str());
+  } else {
+    for (const auto& n : given.operands) {
+      const auto from = candidate_folder(at.report_dir, n);
+      if (!from) {
+        std::fprintf(stderr,
+                     "geofig accept: error: no candidate for %s in %s (looked for %s and %s); name the report of the "
+                     "check that failed with --report DIR\n",
+                     n.c_str(), at.report_dir.string().c_str(), (at.report_dir / n / "actual.png").string().c_str(),
+                     (at.report_dir / n / n / "actual.png").string().c_str());
+        return 1;
       }
+      chosen.push_back(golden::Candidate{n, *from});
     }
-    if (ec) {
-      std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", at.golden_dir.string().c_str(), ec.message().c_str());
-      return 2;
-    }
-    if (!golden::record_approval(at.golden_dir / (n + ".digests"), n, golden::digest(*px), env, reason)) {
-      std::fprintf(stderr, "geofig accept: error: cannot write %s.digests in %s\n", n.c_str(), at.golden_dir.string().c_str());
-      return 2;
-    }
-    std::printf("accepted %s (%s)\n", n.c_str(), golden::digest(*px).c_str());
+  }
+  for (const auto& c : chosen) {
+    if (const int status = accept_one(c.name, c.report_dir, at.golden_dir, reason)) return status;
   }
   return 0;
 }

@@ -193,6 +193,7 @@ int check_command(const Args& args) {
       }
       if (r.status == golden::Status::passed) {
         std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
+        golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
       } else {
         std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
         golden::write_scene_report(at.report_dir, r, actual->pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
@@ -206,6 +207,16 @@ int check_command(const Args& args) {
       golden::write_run_report(at.report_dir, results, at.golden_dir, env);
       std::ofstream(at.environment_file()) << env << "\n";
       std::printf("report: %s\n", (at.report_dir / "index.html").string().c_str());
+      std::string names;
+      for (const auto& r : results) {
+        if (r.status == golden::Status::failed || r.status == golden::Status::missing_golden) names += " " + r.name;
+      }
+      if (!names.empty() && !against) {
+        std::printf("after looking at the report, accept with:\n  geofig accept%s --golden %s --report %s --reason \"...\"\n",
+                    names.c_str(), at.golden_dir.string().c_str(), at.report_dir.string().c_str());
+      }
+    } else {
+      golden::remove_run_report(at.report_dir);
     }
     return failed ? 1 : 0;
   } catch (const std::exception& e) {

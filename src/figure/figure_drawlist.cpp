@@ -51,9 +51,18 @@ class Builder {
   // A fresh object id, named for reports: a key that survives edits of the
   // scene elsewhere (the item's kind and its ordinal among items of that
   // kind, or a label's text), then where the item stands in the file.
-  int id(const std::string& source) const {
+  // A mark of a named object is keyed by that name ("beta_star.b2").
+  template <class Mark>
+  int id(const Mark& m) const {
+    const std::string& source = m.source;
     const std::string kind = source.substr(0, source.find(' '));
-    const std::string key = kind + " #" + std::to_string(++ordinal_[kind]);
+    std::string key;
+    if (m.name.empty()) {
+      key = kind + " #" + std::to_string(++ordinal_[kind]);
+    } else {
+      const int n = ++ordinal_["named " + m.name];
+      key = m.name + (n > 1 ? " #" + std::to_string(n) : "");
+    }
     names_[++id_] = key + " (" + source + ")";
     return id_;
   }
@@ -117,7 +126,7 @@ class Builder {
       surface.outline_hidden = hidden(m.outline_hidden);
       surface.outline_color = Rgba{0.25f, 0.25f, 0.25f, 1};
       surface.outline_width_pt = 0.5f;
-      surface.object_id = id(m.source);
+      surface.object_id = id(m);
       p.surfaces.push_back(std::move(surface));
     }
     for (const auto& m : s.meshes) {
@@ -132,7 +141,7 @@ class Builder {
       mesh.color = rgba(m.color);
       mesh.outline = m.outline;
       mesh.outline_width_pt = 0.5f;
-      mesh.object_id = id(m.source);
+      mesh.object_id = id(m);
       p.meshes.push_back(std::move(mesh));
     }
     for (const auto& l : s.lines) {
@@ -141,7 +150,7 @@ class Builder {
       look.color = rgba(l.color);
       look.dash = l.dash;
       look.hidden = hidden(l.hidden);
-      look.object_id = id(l.source);
+      look.object_id = id(l);
       Vec3 middle = Vec3::Zero();
       if (l.arc) {
         const geometry::CircleArc& c = l.arc->arc;
@@ -188,7 +197,7 @@ class Builder {
       ar.color = rgba(a.color);
       ar.dash = a.dash;
       ar.hidden = hidden(a.hidden);
-      ar.object_id = id(a.source);
+      ar.object_id = id(a);
       p.arrows.push_back(ar);
       if (a.label) {
         Label l = label(*a.label, a.label_at_middle ? Vec3(0.5 * (a.from + a.to)) : a.to, a.color);
@@ -206,7 +215,7 @@ class Builder {
       pt.color = rgba(q.color);
       pt.hollow = q.hollow;
       pt.hidden = hidden(q.hidden);
-      pt.object_id = id(q.source);
+      pt.object_id = id(q);
       p.points.push_back(pt);
       if (q.label) p.labels.push_back(label(*q.label, q.at, q.color));
     }

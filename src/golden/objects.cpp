@@ -23,11 +23,11 @@ std::string ObjectFinding::sentence() const {
     case Verdict::missing: return who + " is missing (" + std::to_string(expected_pixels) + " pixels in the golden)";
     case Verdict::added: return who + " is new (" + std::to_string(actual_pixels) + " pixels)";
     case Verdict::moved:
-      return who + " moved (" + std::to_string(shifted) + " of " + std::to_string(std::max(expected_pixels, actual_pixels)) +
-             " pixels shifted)";
+      return who + " moved (" + std::to_string(shifted) + " of the " + std::to_string(either_pixels) +
+             " pixels it covers in either image shifted)";
     case Verdict::changed:
-      return who + " changed (" + std::to_string(real) + " of " + std::to_string(std::max(expected_pixels, actual_pixels)) +
-             " pixels differ)";
+      return who + " changed (" + std::to_string(real) + " of the " + std::to_string(either_pixels) +
+             " pixels it covers in either image differ)";
   }
   return who;
 }
@@ -62,6 +62,8 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
     const size_t e = have_expected ? slot(expected_ids[i], expected_names) : a;
     slots[a].actual_pixels++;
     slots[e].expected_pixels++;
+    slots[a].either_pixels++;
+    if (e != a) slots[e].either_pixels++;
     const PixelClass k = c.classes[i];
     if (k == PixelClass::real || k == PixelClass::shift) {
       for (size_t s : {a, e}) {
@@ -73,7 +75,7 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
   std::vector<ObjectFinding> out;
   for (size_t i = 1; i < slots.size(); ++i) {
     ObjectFinding f = slots[i];
-    const double cover = double(std::max(f.expected_pixels, f.actual_pixels));
+    const double cover = double(f.either_pixels);
     if (have_expected && f.expected_pixels > 0 && f.actual_pixels == 0) f.verdict = Verdict::missing;
     else if (have_expected && f.expected_pixels == 0 && f.actual_pixels > 0) f.verdict = Verdict::added;
     else if (f.real >= 3 && double(f.real) > budget.max_real_fraction * cover) f.verdict = Verdict::changed;

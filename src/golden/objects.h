@@ -21,9 +21,10 @@ struct ObjectFinding {
   uint32_t id = 0;
   std::string name;
   long expected_pixels = 0, actual_pixels = 0;
+  long either_pixels = 0;  // where it is in the golden, the render or both: its changed pixels are among these
   long shifted = 0, real = 0;
   Verdict verdict = Verdict::unchanged;
-  std::string sentence() const;  // "vector at x.yaml:12:5 moved (38 of 40 pixels shifted)"
+  std::string sentence() const;  // "beta.b2 moved (38 of the 52 pixels it covers in either image shifted)"
 };
 
 // Budgets relative to each object's own coverage, in one place.

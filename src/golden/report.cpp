@@ -90,6 +90,61 @@ void write_scene_report(const std::filesystem::path& report_dir, const SceneResu
   j << "\n  ]\n}\n";
 }
 
+void remove_scene_report(const std::filesystem::path& report_dir, const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::exists(report_dir / name / "report.json", ec)) std::filesystem::remove_all(report_dir / name, ec);
+}
+
+void remove_run_report(const std::filesystem::path& report_dir) {
+  std::error_code ec;
+  std::filesystem::remove(report_dir / "index.html", ec);
+  std::filesystem::remove(report_dir / "environment.txt", ec);
+  if (std::filesystem::is_directory(report_dir, ec) && std::filesystem::is_empty(report_dir, ec)) {
+    std::filesystem::remove(report_dir, ec);
+  }
+}
+
+namespace {
+// The status a scene report records ("failed", "missing golden", …).
+std::string recorded_status(const std::filesystem::path& json) {
+  std::ifstream in(json);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto at = line.find("\"status\": \"");
+    if (at == std::string::npos) continue;
+    const auto from = at + 11;
+    return line.substr(from, line.find('"', from) - from);
+  }
+  return "";
+}
+}  // namespace
+
+std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir) {
+  std::vector<Candidate> out;
+  std::error_code ec;
+  auto look_in = [&](const std::filesystem::path& dir, auto& self, int depth) -> void {
+    if (!std::filesystem::is_directory(dir, ec)) return;
+    std::vector<std::filesystem::path> subdirs;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+      if (e.is_directory()) subdirs.push_back(e.path());
+    }
+    std::sort(subdirs.begin(), subdirs.end());
+    for (const auto& d : subdirs) {
+      const auto json = d / "report.json";
+      if (std::filesystem::exists(json, ec)) {
+        const std::string status = recorded_status(json);
+        if (status != "passed" && status != "error" && std::filesystem::exists(d / "actual.png", ec)) {
+          out.push_back(Candidate{d.filename().string(), dir});
+        }
+      } else if (depth > 0) {
+        self(d, self, depth - 1);
+      }
+    }
+  };
+  look_in(report_dir, look_in, 1);
+  return out;
+}
+
 void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
                       const std::filesystem::path& golden_dir, const std::string& environment) {
   std::filesystem::create_directories(report_dir);
@@ -103,7 +158,9 @@ body { font-family: sans-serif; margin: 2em; color: #222; }
 .failure { border: 1px solid #ccc; border-radius: 6px; padding: 1em; margin: 1em 0; }
 .views button { margin-right: .4em; } .views button.active { font-weight: bold; background: #dde; }
 .view { display: none; } .view.active { display: block; }
-.view img { max-width: 48%; border: 1px solid #ddd; margin-right: 1%; }
+.view img { max-width: 100%; border: 1px solid #ddd; }
+.view.side figure { display: inline-block; width: 48%; margin: 0 1% 0 0; vertical-align: top; }
+figcaption { font-weight: bold; margin-bottom: .3em; }
 .view.flicker img, .view.diff img, .view.classes img { max-width: 90%; }
 code { background: #f4f4f4; padding: .2em .4em; }
 td, th { text-align: left; padding: .1em .8em .1em 0; }
@@ -136,8 +193,12 @@ td, th { text-align: left; padding: .1em .8em .1em 0; }
     h << "<div class=\"views\"><button data-view=\"side\">side by side</button><button data-view=\"diff\">difference</button>"
          "<button data-view=\"classes\">classes</button><button data-view=\"flicker\">flicker</button></div>\n";
     const bool has_expected = r.status != Status::missing_golden;
-    h << "<div class=\"view side\">" << (has_expected ? "<img alt=\"expected\" src=\"" + n + "/expected.png\">" : std::string("<p>no golden yet</p>"))
-      << "<img alt=\"actual\" src=\"" << n << "/actual.png\"></div>\n";
+    h << "<div class=\"view side\">"
+      << (has_expected ? "<figure><figcaption>expected (the golden)</figcaption><img alt=\"expected\" src=\"" + n +
+                             "/expected.png\"></figure>"
+                       : std::string("<figure><figcaption>expected</figcaption><p>no golden yet</p></figure>"))
+      << "<figure><figcaption>actual (the candidate)</figcaption><img alt=\"actual\" src=\"" << n
+      << "/actual.png\"></figure></div>\n";
     h << "<div class=\"view diff\">" << (has_expected ? "<img alt=\"difference\" src=\"" + n + "/diff.png\">" : std::string()) << "</div>\n";
     h << "<div class=\"view classes\">" << (has_expected ? "<img alt=\"classes\" src=\"" + n + "/classes.png\">" : std::string())
       << "<p>white: same; grey: noise; yellow: shifted by a pixel; red: real</p></div>\n";

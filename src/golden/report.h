@@ -35,6 +35,22 @@ void write_scene_report(const std::filesystem::path& report_dir, const SceneResu
                         const std::vector<uint32_t>& actual_ids, const std::map<int, std::string>& names,
                         const Pixels* expected, const Comparison* c);
 
+// Removes report_dir/NAME, a scene's report, when it is one (it has report.json).
+void remove_scene_report(const std::filesystem::path& report_dir, const std::string& name);
+
+// After a run that passed: removes the run's page and environment file, and
+// the report directory itself when nothing else is left in it.
+void remove_run_report(const std::filesystem::path& report_dir);
+
+// The scenes whose candidates a report holds: every NAME/report.json under
+// report_dir, or one level deeper (ctest's per-test report folders), whose
+// status is not passed. Each with the report directory it is in.
+struct Candidate {
+  std::string name;
+  std::filesystem::path report_dir;
+};
+std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir);
+
 // Writes report_dir/index.html for the run.
 void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
                       const std::filesystem::path& golden_dir, const std::string& environment);

@@ -37,6 +37,7 @@ struct ArrowMark {
   std::optional<LabelSpec> label;  // at the tip, or at the middle
   bool label_at_middle = false;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 struct PointMark {
@@ -47,6 +48,7 @@ struct PointMark {
   Hidden hidden = Hidden::faded;
   std::optional<LabelSpec> label;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 // A circular arc kept analytic: the back end samples it for its view.
@@ -65,6 +67,7 @@ struct LineMark {
   Hidden hidden = Hidden::dashed;
   std::optional<LabelSpec> label;  // at the middle point
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 enum class Shape { parallelogram, sphere, disc, cylinder_band, cone_surface };
@@ -78,6 +81,7 @@ struct SurfaceMark {
   bool lit = true, outline = false;
   Hidden outline_hidden = Hidden::hide;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 struct MeshMark {
@@ -89,6 +93,7 @@ struct MeshMark {
   Color color;
   bool outline = true;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 struct TextMark {
@@ -96,6 +101,7 @@ struct TextMark {
   LabelSpec label;
   Color color;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
+  std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
 enum class ProjectionKind { perspective, orthographic };

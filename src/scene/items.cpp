@@ -85,15 +85,44 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
   add_item_marks(r, item, s, panel, figure, kind);
   const Position p = r.at(item);
   const std::string source = kind + " at " + p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
-  auto tag = [&](auto& marks, size_t from) {
-    for (size_t i = from; i < marks.size(); ++i) marks[i].source = source;
+  // An item that draws a named object (`basis: beta_star`) names its marks
+  // after it, so a report can say "beta_star.b2 moved": each arrow or point by
+  // the object's field it shows, else by the object and the mark's number.
+  const YAML::Node spec = kind.empty() ? YAML::Node() : item[kind];
+  const Record* object = nullptr;
+  std::string object_name;
+  if (spec && spec.IsScalar()) {
+    object_name = spec.Scalar();
+    if (auto it = r.env().objects.find(object_name); it != r.env().objects.end()) object = &it->second;
+  }
+  auto field_at = [&](const Vec3& v) -> std::string {
+    for (const auto& [field, value] : object->fields) {
+      if (const Vec3* f = std::get_if<Vec3>(&value); f && (*f - v).norm() <= 1e-12 * std::max(1.0, f->norm())) return field;
+    }
+    return "";
   };
-  tag(panel.arrows, arrows);
-  tag(panel.points, points);
-  tag(panel.lines, lines);
-  tag(panel.surfaces, surfaces);
-  tag(panel.meshes, meshes);
-  tag(panel.texts, texts);
+  const size_t made = panel.arrows.size() - arrows + panel.points.size() - points + panel.lines.size() - lines +
+                      panel.surfaces.size() - surfaces + panel.meshes.size() - meshes + panel.texts.size() - texts;
+  auto tag = [&](auto& marks, size_t from, const char* what, auto shown) {
+    for (size_t i = from; i < marks.size(); ++i) {
+      marks[i].source = source;
+      if (!object) continue;
+      const std::string field = shown(marks[i]);
+      marks[i].name = !field.empty() ? object_name + "." + field
+                      : made == 1    ? object_name
+                                     : object_name + "[" + what + " " + std::to_string(i - from + 1) + "]";
+    }
+  };
+  const auto none = [](const auto&) { return std::string(); };
+  tag(panel.arrows, arrows, "arrow", [&](const ArrowMark& a) {
+    const std::string by_vector = field_at(a.to - a.from);
+    return by_vector.empty() ? field_at(a.to) : by_vector;
+  });
+  tag(panel.points, points, "point", [&](const PointMark& m) { return field_at(m.at); });
+  tag(panel.lines, lines, "line", none);
+  tag(panel.surfaces, surfaces, "surface", none);
+  tag(panel.meshes, meshes, "mesh", none);
+  tag(panel.texts, texts, "text", none);
 }
 
 namespace {
