@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/scene_render.h"
 #include "scene/loader.h"
 
 namespace geofig::cli {
@@ -45,17 +46,18 @@ std::string json(const scene::Value& v) {
 
 int inspect_command(const Args& args) {
   constexpr const char* kHelp =
-      "usage: geofig inspect FILE\n\nPrints every named object of the scene as JSON: bases, dual bases,\n"
-      "rotations (matrix, axis and angle, Euler vector, quaternion), motions, axes of motion…\n";
+      "usage: geofig inspect FILE\n\nPrints every named object of the scene (FILE, or - for standard input) as\n"
+      "JSON: bases, dual bases, rotations (matrix, axis and angle, Euler vector, quaternion), motions,\n"
+      "axes of motion…\n";
   Options given;
   if (const auto r = parse_options("inspect", {}, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
   if (given.operands.size() != 1) {
     report_error("inspect", "inspect takes one scene file (geofig inspect --help)");
     return 1;
   }
-  const std::string& file = given.operands[0];
+  const std::string file = given.operands[0] == kStandardInput ? kStandardInputName : given.operands[0];
   try {
-    const scene::Figure f = scene::load_scene(file);
+    const scene::Figure f = scene::evaluate_scene(read_scene(given.operands[0]));
     std::string out = "{\n  \"file\": " + json_string(file) + ",\n  \"objects\": {";
     bool first = true;
     for (const auto& [name, rec] : f.objects) {

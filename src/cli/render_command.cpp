@@ -106,7 +106,7 @@ int render_command(const Args& args) {
   try {
     const typeset::Typesetter typesetter;
     render::Renderer renderer(o.backend);
-    for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
+    for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig render: warning: %s\n", w.c_str());
     render::FrameWriter writer;
     int status = 0;
     for (const auto& s : *scenes) {
@@ -119,7 +119,7 @@ int render_command(const Args& args) {
     writer.finish();
     return status;
   } catch (const std::exception& e) {  // no context, no fonts, unwritable output
-    std::fprintf(stderr, "geofig: error: %s\n", e.what());
+    report_error("render", e.what());
     return 2;
   }
 }

@@ -50,6 +50,13 @@ std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vect
   return out;
 }
 
+scene::SceneDocument read_scene(const std::filesystem::path& path) {
+  if (path != kStandardInput) return scene::parse_scene(path.string());
+  std::stringstream text;
+  text << std::cin.rdbuf();
+  return scene::parse_scene_text(text.str(), kStandardInputName);
+}
+
 bool names_a_png_file(const std::filesystem::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -121,13 +128,7 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   const auto t0 = Clock::now();
   const bool from_stdin = path == kStandardInput;
   try {
-    if (from_stdin) {
-      std::stringstream text;
-      text << std::cin.rdbuf();
-      figure = scene::load_scene_text(text.str(), kStandardInputName, o.params);
-    } else {
-      figure = scene::load_scene(path.string(), o.params);
-    }
+    figure = scene::evaluate_scene(read_scene(path), o.params);
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());
     return Outcome::bad_input;

@@ -12,6 +12,7 @@
 #include "render/frame_writer.h"
 #include "render/renderer.h"
 #include "scene/figure.h"
+#include "scene/loader.h"
 #include "typeset/typesetter.h"
 
 namespace geofig::cli {
@@ -52,6 +53,9 @@ inline const std::string kStandardInputName = "<stdin>";
 // returns nullopt for a path that does not exist.
 std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vector<std::string>& paths,
                                                                   bool standard_input = false);
+
+// The scene at `path`, or read from standard input for `-`. Throws SceneError.
+scene::SceneDocument read_scene(const std::filesystem::path& path);
 
 // -o FILE.png (any case) names the file of the one scene rendered; refused
 // (printed, false) when `scenes` is not one. A directory is left as it is.

@@ -39,14 +39,14 @@ int sheet_command(const Args& args) {
   }
   try {
     render::Renderer renderer(backend);
-    for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
+    for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
     const auto list = labels ? figure::label_sheet(typeset::Typesetter()) : draw::primitive_sheet();
     auto result = renderer.render(list);
-    for (const auto& w : result.warnings) std::fprintf(stderr, "geofig: warning: %s\n", w.c_str());
+    for (const auto& w : result.warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
     render::write_file_atomically(out, render::encode_png(result.image, list.dpi));
     std::printf("wrote %s (%s, %s)\n", out.c_str(), render::to_string(backend), renderer.info().renderer.c_str());
   } catch (const std::exception& e) {  // no context, unwritable output, missing fonts
-    std::fprintf(stderr, "geofig: error: %s\n", e.what());
+    report_error("sheet", e.what());
     return 2;
   }
   return 0;

@@ -98,7 +98,7 @@ int watch_command(const Args& args) {
     close(fd);
     return 0;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "geofig: error: %s\n", e.what());
+    report_error("watch", e.what());
     return 2;
   }
 }
