@@ -18,6 +18,11 @@ add_library(geofig_scene STATIC
   objects.cpp
   item_marks.cpp
   items.cpp
+  item_kinds_marks.cpp
+  item_kinds_surfaces.cpp
+  item_kinds_bases.cpp
+  item_kinds_data.cpp
+  item_kinds_rotations.cpp
   rotation_space_item.cpp
   axis_of_motion_item.cpp
   loader.cpp

@@ -59,4 +59,11 @@ const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_l
   r.fail(n, "'" + r.word(n) + "' is " + rec.kind + ", which this item cannot draw");
 }
 
+std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count, const char* what) {
+  if (!n.IsSequence() || n.size() != count) r.fail(n, std::string(what) + " takes " + std::to_string(count) + " vectors");
+  std::vector<Vec3> v;
+  for (const auto& e : n) v.push_back(r.vector(e));
+  return v;
+}
+
 }  // namespace geofig::scene::item_marks

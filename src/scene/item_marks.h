@@ -40,6 +40,8 @@ ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSp
 LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
 LabelSpec default_label(const std::string& tex, Placement p);
+// `count` vectors from a YAML list, refused otherwise.
+std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count, const char* what);
 // The object a reference names, refused unless it is of one of these kinds.
 const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds);
 

@@ -1,7 +1,7 @@
-// The `draw:` items of a scene: basic marks (vector, arrow, point, segment,
-// polyline, line, plane, sphere, disc, parallelogram, parallelepiped,
-// right_angle, arc, label, mesh, csv_points) and the first-class families
-// drawn as a whole (basis, frame, axis_of_motion, rotation_space).
+// The `draw:` items of a scene. What an item may be is one table, by family
+// (scene/item_kind.h): marks, surfaces, bases and frames, data, and the
+// rotation families drawn as a whole; this reads the options every item shares,
+// finds its kind there, checks its keys and builds its marks.
 #pragma once
 
 #include <vector>

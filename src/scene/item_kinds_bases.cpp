@@ -1,0 +1,73 @@
+// Bases and frames (§ 2, § 3.4): their vectors drawn bound at the origin.
+#include "scene/item_kind.h"
+
+namespace geofig::scene {
+
+namespace {
+
+using namespace item_marks;
+
+void build_basis(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  const Record& b = record_of(r, spec, {"basis", "dual basis", "frame"});
+  const int dim = int(std::get<double>(*b.field("dimension")));
+  const Vec3 o = b.kind == "frame" && !item["at"] ? std::get<Vec3>(*b.field("origin")) : at;
+  if (!c.labels.empty() && int(c.labels.size()) != dim) r.fail(item["labels"], "give one label per basis vector");
+  std::vector<Vec3> vs;
+  for (int i = 0; i < dim; ++i) {
+    vs.push_back(std::get<Vec3>(*b.field("b" + std::to_string(i + 1))));
+    std::optional<LabelSpec> l;
+    if (!c.labels.empty()) l = c.labels[size_t(i)];
+    panel.arrows.push_back(arrow(o, o + vs.back(), c, s, l));
+  }
+  if (item["span"] && r.boolean(item["span"])) {
+    Common dc = c;
+    dc.dashed = true;
+    dc.width = 0.5f;
+    if (dim == 2) {
+      LineMark l = line({o + vs[0], o + vs[0] + vs[1], o + vs[1]}, dc, s);
+      l.label.reset();
+      panel.lines.push_back(l);
+    } else {
+      for (int i = 0; i < 3; ++i) {
+        const Vec3& u = vs[size_t(i)];
+        const Vec3& v = vs[size_t((i + 1) % 3)];
+        const Vec3& w = vs[size_t((i + 2) % 3)];
+        for (const Vec3& base : {Vec3(o + v), Vec3(o + w), Vec3(o + v + w)}) {
+          LineMark l = line({base, base + u}, dc, s);
+          l.label.reset();
+          panel.lines.push_back(l);
+        }
+      }
+    }
+  }
+}
+
+void build_frame(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  const Record& f = record_of(r, spec, {"frame"});
+  const int dim = int(std::get<double>(*f.field("dimension")));
+  const Vec3 o = std::get<Vec3>(*f.field("origin"));
+  for (int i = 0; i < dim; ++i) {
+    std::optional<LabelSpec> l;
+    if (!c.labels.empty() && size_t(i) < c.labels.size()) l = c.labels[size_t(i)];
+    panel.arrows.push_back(arrow(o, o + std::get<Vec3>(*f.field("b" + std::to_string(i + 1))), c, s, l));
+  }
+  PointMark p;
+  p.at = o;
+  p.color = c.color;
+  p.radius_pt = 2.2f;
+  if (item["origin_label"]) p.label = r.label(item["origin_label"], Placement::below_left);
+  panel.points.push_back(p);
+}
+
+}  // namespace
+
+std::vector<ItemKind> basis_kinds() {
+  return {
+      {"basis", {"span"}, build_basis},
+      {"frame", {"origin_label"}, build_frame},
+  };
+}
+
+}  // namespace geofig::scene

@@ -1,0 +1,169 @@
+// Marks: vectors, arrows, points, segments, polylines, lines, right angles, arcs, labels,
+// free vectors and rulers (§ 3.1-3.3).
+#include "scene/item_kind.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/angle_axis.h"
+#include "geometry/circle_arc.h"
+#include "geometry/tolerance.h"
+
+namespace geofig::scene {
+
+namespace {
+
+namespace g = geofig::geometry;
+using namespace item_marks;
+
+void build_vector(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  panel.arrows.push_back(arrow(at, at + r.vector(spec), c, s, c.label));
+}
+
+void build_arrow(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"from", "to"}, "arrow");
+  if (!spec["from"] || !spec["to"]) r.fail(spec, "an arrow needs from and to");
+  panel.arrows.push_back(arrow(r.vector(spec["from"]), r.vector(spec["to"]), c, s, c.label));
+}
+
+void build_point(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  PointMark p;
+  p.at = r.vector(spec);
+  p.color = c.color;
+  p.hollow = c.hollow;
+  p.radius_pt = c.radius_pt.value_or(2.2f);
+  p.hidden = c.hidden.value_or(Hidden::faded);
+  p.label = c.label;
+  panel.points.push_back(p);
+}
+
+void build_segment(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  panel.lines.push_back(line(vectors_of(r, spec, 2, "segment"), c, s));
+}
+
+void build_polyline(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  if (!spec.IsSequence() || spec.size() < 2) r.fail(spec, "a polyline takes at least two points");
+  std::vector<Vec3> pts;
+  for (const auto& p : spec) pts.push_back(r.vector(p));
+  LineMark l = line(pts, c, s);
+  if (item["closed"]) l.closed = r.boolean(item["closed"]);
+  panel.lines.push_back(l);
+}
+
+void build_line(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"through", "direction", "extent"}, "line");
+  if (!spec["through"] || !spec["direction"]) r.fail(spec, "a line needs a point it passes through and a direction");
+  const Vec3 p = r.vector(spec["through"]), d = r.vector(spec["direction"]);
+  if (d.norm() < g::kZeroLength) r.fail(spec["direction"], "the direction is the zero vector");
+  double t0 = -2, t1 = 2;
+  if (spec["extent"]) {
+    if (!spec["extent"].IsSequence() || spec["extent"].size() != 2) r.fail(spec["extent"], "extent is [from, to]");
+    t0 = r.number(spec["extent"][0]);
+    t1 = r.number(spec["extent"][1]);
+  }
+  panel.lines.push_back(line({p + t0 * d, p + t1 * d}, c, s));
+}
+
+void build_right_angle(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"between", "size"}, "right_angle");
+  const auto uv = vectors_of(r, spec["between"] ? spec["between"] : spec, 2, "right_angle");
+  const double size = spec["size"] ? r.number(spec["size"]) : 0.12;
+  if (uv[0].norm() < g::kZeroLength || uv[1].norm() < g::kZeroLength) r.fail(spec, "a right angle needs two non-zero vectors");
+  const Vec3 a = size * uv[0].normalized(), b = size * uv[1].normalized();
+  Common rc = c;
+  if (!c.width) rc.width = 0.6f;
+  panel.lines.push_back(line({at + a, at + a + b, at + b}, rc, s));
+}
+
+void build_arc(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"center", "axis", "from", "angle", "radius"}, "arc");
+  if (!spec["axis"] || !spec["from"] || !spec["angle"]) r.fail(spec, "an arc needs an axis, a from direction and an angle");
+  const Vec3 center = spec["center"] ? r.vector(spec["center"]) : Vec3(Vec3::Zero());
+  auto axis = g::unit_axis(r.vector(spec["axis"]));
+  if (!axis) r.fail(spec["axis"], axis.error().message);
+  Vec3 from = r.vector(spec["from"]);
+  from -= from.dot(*axis) * *axis;
+  if (from.norm() < g::kZeroLength) r.fail(spec["from"], "the arc's from direction is along its axis");
+  const double radius = spec["radius"] ? r.number(spec["radius"]) : from.norm();
+  const double angle = r.number(spec["angle"]);
+  const auto arc = g::circle_arc(center, *axis, from, radius, angle);
+  if (!arc) r.fail(spec, arc.error().message);
+  const bool with_arrow = !item["arrow"] || r.boolean(item["arrow"]);
+  if (with_arrow) {
+    // an arrowhead at the end, along the arc's tangent (its shaft hides under the arc)
+    const Vec3 end = g::point_on(*arc, angle);
+    const Vec3 tangent = g::tangent_at(*arc, angle);
+    ArrowMark a = arrow(end - tangent * (0.3 * radius * std::min(std::abs(angle), 1.0)), end, c, s, std::nullopt);
+    a.dash.clear();
+    panel.arrows.push_back(a);
+  }
+  LineMark l = line({}, c, s);
+  l.arc = ArcPath{*arc, 64};
+  l.label = c.label;
+  panel.lines.push_back(l);
+}
+
+void build_label(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  panel.texts.push_back(text_mark(at, r.label(spec, c.placement), c.color));
+}
+
+// A free vector (§ 3.3): the class of all its translates, drawn bound at several anchors.
+void build_free_vector(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  const Vec3 v = r.vector(spec);
+  if (!item["anchors"] || !item["anchors"].IsSequence() || item["anchors"].size() == 0) {
+    r.fail(item, "a free vector needs its anchors, the points it is drawn from");
+  }
+  bool first = true;
+  for (const auto& a : item["anchors"]) {
+    const Vec3 p = r.vector(a);
+    panel.arrows.push_back(arrow(p, p + v, c, s, first ? c.label : std::nullopt));
+    first = false;
+  }
+}
+
+// A marked ruler (§ 3.1, Fig. 3.1): a bar from its origin to its mark, the mark an arrow.
+void build_ruler(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"from", "to"}, "ruler");
+  if (!spec["from"] || !spec["to"]) r.fail(spec, "a ruler needs from and to (its origin and its mark)");
+  const Vec3 a = r.vector(spec["from"]), b = r.vector(spec["to"]);
+  Common bar = c;
+  bar.color = c.has_color ? with_alpha(c.color, 0.35) : Color{0.55f, 0.45f, 0.3f, 0.35f};
+  bar.width = c.width.value_or(7.0f);
+  LineMark band = line({a, b}, bar, s);
+  band.label.reset();
+  panel.lines.push_back(band);
+  Common mark = c;
+  mark.width = 1.0f;
+  panel.arrows.push_back(arrow(a, b, mark, s, c.label));
+}
+
+}  // namespace
+
+std::vector<ItemKind> mark_kinds() {
+  return {
+      {"vector", {"at"}, build_vector},
+      {"arrow", {}, build_arrow},
+      {"point", {}, build_point},
+      {"segment", {}, build_segment},
+      {"polyline", {"closed"}, build_polyline},
+      {"line", {}, build_line},
+      {"right_angle", {"size"}, build_right_angle},
+      {"arc", {"arrow"}, build_arc},
+      {"label", {}, build_label},
+      {"free_vector", {"anchors"}, build_free_vector},
+      {"ruler", {}, build_ruler},
+  };
+}
+
+}  // namespace geofig::scene
