@@ -46,7 +46,7 @@ add_dependencies(render_tests geofig)
 geofig_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
 
-add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/hostile_input_test.cpp)
+add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(scene_tests)

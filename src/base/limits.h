@@ -50,6 +50,12 @@ inline constexpr std::size_t kMaxCsvRows = 100'000;
 inline constexpr std::uintmax_t kMaxCsvBytes = 32u << 20;  // 32 MiB
 inline constexpr std::size_t kMaxMarks = 200'000;
 inline constexpr int kMaxPanels = 64;
+// Loops of a draw list (`for:`): the values of one loop, all its variables
+// together; and how deep loops nest.
+inline constexpr std::size_t kMaxLoopValues = 10'000;
+inline constexpr int kMaxLoopNesting = 8;
+// Samples of one curve, the adaptive ones included.
+inline constexpr int kMaxCurveSamples = 20'000;
 
 // Animation: frames of one scene (all segments together); at 30 fps, 9 hours.
 inline constexpr std::int64_t kMaxFrames = 1'000'000;

@@ -18,6 +18,8 @@ add_library(geofig_scene STATIC
   objects.cpp
   item_marks.cpp
   items.cpp
+  loops.cpp
+  label_numbers.cpp
   item_kinds_marks.cpp
   item_kinds_surfaces.cpp
   item_kinds_bases.cpp

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
+#include "base/limits.h"
 #include "geometry/angle_axis.h"
 #include "geometry/circle_arc.h"
 #include "geometry/tolerance.h"
@@ -148,6 +151,75 @@ void build_ruler(ItemContext& x) {
   panel.arrows.push_back(arrow(a, b, mark, s, c.label));
 }
 
+// A parametric curve (a helix, a path of rotations in a diagram): its point
+// expression evaluated along `over: {t: [a, b]}`, at `samples` even steps, or
+// adaptively: 64 steps, each split while its middle point strays from the
+// chord by more than 1/500 of the curve's size, so it is smooth where it bends.
+void build_curve(ItemContext& x) {
+  [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
+  r.check_keys(spec, {"point", "over", "samples"}, "curve");
+  if (!spec["point"] || !spec["over"]) r.fail(spec, "a curve needs its point expression and over: {t: [from, to]}");
+  const YAML::Node over = spec["over"];
+  if (!over.IsMap() || over.size() != 1) r.fail(over, "over names one variable and its interval: {t: [0, 2*pi]}");
+  const std::string var = over.begin()->first.Scalar();
+  const YAML::Node interval = over.begin()->second;
+  if (!interval.IsSequence() || interval.size() != 2) r.fail(interval, "the interval is [from, to]");
+  Environment& env = r.env();
+  if (env.params.count(var) || env.objects.count(var)) {
+    r.fail(over.begin()->first, "'" + var + "' is already a parameter or an object of the scene; name the curve's variable otherwise");
+  }
+  const double t0 = r.number(interval[0]), t1 = r.number(interval[1]);
+  if (!(t1 != t0)) r.fail(interval, "the interval is empty");
+  auto point = [&](double t) {
+    env.params[var] = t;
+    return r.vector(spec["point"]);
+  };
+  std::vector<double> ts;
+  std::vector<Vec3> pts;
+  const int even = spec["samples"] ? r.whole(spec["samples"], 2, base::kMaxCurveSamples, "samples") : 64;
+  for (int i = 0; i <= even; ++i) {
+    ts.push_back(t0 + (t1 - t0) * i / even);
+    pts.push_back(point(ts.back()));
+  }
+  if (!spec["samples"]) {
+    Eigen::AlignedBox3d box;
+    for (const Vec3& p : pts) box.extend(p);
+    const double tolerance = 2e-3 * std::max(box.diagonal().norm(), 1e-12);
+    for (int pass = 0; pass < 8; ++pass) {
+      std::vector<double> t2{ts[0]};
+      std::vector<Vec3> p2{pts[0]};
+      bool split = false;
+      for (size_t i = 1; i < ts.size(); ++i) {
+        const double tm = 0.5 * (ts[i - 1] + ts[i]);
+        const Vec3 m = point(tm);
+        if ((m - 0.5 * (pts[i - 1] + pts[i])).norm() > tolerance && p2.size() + (ts.size() - i) + 2 <= size_t(base::kMaxCurveSamples)) {
+          t2.push_back(tm);
+          p2.push_back(m);
+          split = true;
+        }
+        t2.push_back(ts[i]);
+        p2.push_back(pts[i]);
+      }
+      ts.swap(t2);
+      pts.swap(p2);
+      if (!split) break;
+    }
+  }
+  env.params.erase(var);
+  if (item["arrow"] && r.boolean(item["arrow"])) {
+    // The head along the curve's last stretch (a twentieth of its length), so
+    // its shaft lies under the curve.
+    double length = 0;
+    for (size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+    size_t from = pts.size() - 1;
+    for (double back = 0; from > 0 && back < 0.05 * length; --from) back += (pts[from] - pts[from - 1]).norm();
+    ArrowMark a = arrow(pts[from], pts.back(), c, s, std::nullopt);
+    a.dash.clear();
+    panel.arrows.push_back(a);
+  }
+  panel.lines.push_back(line(std::move(pts), c, s));
+}
+
 }  // namespace
 
 std::vector<ItemKind> mark_kinds() {
@@ -163,6 +235,7 @@ std::vector<ItemKind> mark_kinds() {
       {"label", {}, build_label},
       {"free_vector", {"anchors"}, build_free_vector},
       {"ruler", {}, build_ruler},
+      {"curve", {"arrow"}, build_curve},
   };
 }
 

@@ -13,6 +13,7 @@
 #include "base/limits.h"
 
 #include "scene/items.h"
+#include "scene/loops.h"
 #include "scene/objects.h"
 #include "scene/style.h"
 
@@ -132,17 +133,30 @@ size_t marks_of(const PanelSpec& p) {
   return p.arrows.size() + p.points.size() + p.lines.size() + p.surfaces.size() + p.meshes.size() + p.texts.size();
 }
 
-void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelSpec& panel, Figure& f) {
-  if (!list.IsSequence()) r.fail(list, "draw is a list of items");
-  size_t earlier = 0;  // the marks of the panels before this one
-  for (const auto& p : f.panels) earlier += marks_of(p);
+// The items of a draw list, loops (scene/loops.h) unrolled as they are read.
+void add_items(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelSpec& panel, Figure& f, size_t earlier,
+               int loop_depth) {
   for (const auto& item : list) {
+    if (is_loop(item)) {
+      for_each_iteration(r, item, loop_depth, [&](const YAML::Node& body) {
+        add_items(r, body, style, panel, f, earlier, loop_depth + 1);
+      });
+      continue;
+    }
     add_item(r, item, style, panel, f);
     if (earlier + marks_of(panel) > base::kMaxMarks) {
       r.fail(item, "the figure has more than the limit of " + std::to_string(base::kMaxMarks) +
                        " marks (points, lines, arrows, surfaces, meshes, texts)");
     }
   }
+}
+
+void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelSpec& panel, Figure& f) {
+  if (!list.IsSequence()) r.fail(list, "draw is a list of items");
+  if (list.size() == 0) r.fail(list, "draw is empty: the figure would show nothing");
+  size_t earlier = 0;  // the marks of the panels before this one
+  for (const auto& p : f.panels) earlier += marks_of(p);
+  add_items(r, list, style, panel, f, earlier, 0);
 }
 
 // Parameters and named objects: the part of a scene a frame changes.
@@ -232,13 +246,15 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
       PanelSpec spec;
       spec.camera = p["camera"] ? read_camera(r, p["camera"]) : camera;
       if (p["tag"]) spec.tag = r.word(p["tag"]);
-      if (p["draw"]) read_draw(r, p["draw"], f.style, spec, f);
+      if (!p["draw"]) r.fail(p, "the panel has no draw: the items it shows");
+      read_draw(r, p["draw"], f.style, spec, f);
       f.panels.push_back(std::move(spec));
     }
   } else {
     PanelSpec spec;
     spec.camera = camera;
-    if (doc["draw"]) read_draw(r, doc["draw"], f.style, spec, f);
+    if (!doc["draw"]) throw SceneError(Position{path, 1, 1}, "the scene has no draw: the items the figure shows");
+    read_draw(r, doc["draw"], f.style, spec, f);
     f.panels.push_back(std::move(spec));
   }
   return f;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/limits.h"
+#include "scene/label_numbers.h"
 #include "scene/style.h"
 #include "typeset/parse.h"
 
@@ -137,8 +138,10 @@ LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
     if (!text) fail(n, "a label needs its text");
     if (n["placement"]) l.placement = this->placement(n["placement"]);
   }
-  l.text = word(text);
   l.at = at(text);
+  Position inside = l.at;
+  if (text.Tag() == "!") ++inside.column;  // a quoted string: its text starts after the quote
+  l.text = with_numbers(word(text), env_, inside);
   // An unsupported command is bad input, reported now at its column.
   auto parsed = typeset::parse_label(l.text);
   if (auto* e = std::get_if<typeset::ParseError>(&parsed)) {

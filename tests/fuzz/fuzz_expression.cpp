@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const Environment env = [] {
     const Figure f = load_scene_text(
         "params: {t: 0.5}\nlet:\n  v: {vector: [1, 2, 3]}\n  b: {basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}\n"
-        "  R: {rotation: {axis: [0, 0, 1], angle: t}}\n",
+        "  R: {rotation: {axis: [0, 0, 1], angle: t}}\ndraw: [{point: origin}]\n",
         "fuzz.yaml");
     Environment e;
     e.params["t"] = 0.5;

@@ -1,0 +1,103 @@
+#include "scene/label_numbers.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+
+namespace geofig::scene {
+
+namespace {
+
+// FORMAT: `.Nf`, `.Ng`, `.Ne` or `d`; empty: at most three decimals, trimmed.
+std::string formatted(double v, const std::string& format, const Position& at) {
+  char buf[64];
+  if (format.empty()) {
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    std::string s = buf;
+    if (s.find('.') != std::string::npos) {
+      s.erase(s.find_last_not_of('0') + 1);
+      if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? "0" : s;
+  }
+  if (format == "d") {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return std::string(buf) == "-0" ? "0" : buf;
+  }
+  const char kind = format.back();
+  int digits = -1;
+  if (format.size() >= 3 && format[0] == '.' && (kind == 'f' || kind == 'g' || kind == 'e')) {
+    const std::string n = format.substr(1, format.size() - 2);
+    if (!n.empty() && n.size() <= 2 && n.find_first_not_of("0123456789") == std::string::npos) digits = std::stoi(n);
+  }
+  if (digits < 0 || digits > 17) {
+    throw SceneError(at, "unknown number format '" + format + "' (.2f, .3g, .1e or d)");
+  }
+  const char spec[] = {'%', '.', '*', kind, '\0'};
+  std::snprintf(buf, sizeof buf, spec, digits, v);
+  std::string s = buf;
+  // 1.5e-05 -> 1.5 \times 10^{-5}: TeX, as a textbook writes it.
+  if (const size_t e = s.find('e'); e != std::string::npos) {
+    const int exponent = std::stoi(s.substr(e + 1));
+    s = s.substr(0, e) + " \\times 10^{" + std::to_string(exponent) + "}";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string with_numbers(const std::string& text, const Environment& env, const Position& at) {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const size_t open = text.find("{=", i);
+    if (open == std::string::npos) break;
+    out += text.substr(i, open - i);
+    // The matching brace, counting those of a vector literal or a call inside.
+    int depth = 0;
+    size_t close = std::string::npos;
+    for (size_t j = open + 2; j < text.size(); ++j) {
+      if (text[j] == '{') ++depth;
+      if (text[j] == '}' && depth-- == 0) {
+        close = j;
+        break;
+      }
+    }
+    Position here = at;
+    here.column += int(open);
+    if (close == std::string::npos) throw SceneError(here, "'{=' without its closing '}'");
+    std::string inside = text.substr(open + 2, close - open - 2);
+    std::string format;
+    const size_t expr_offset = open + 2;
+    Position format_at = at;
+    if (const size_t colon = inside.rfind(':'); colon != std::string::npos) {
+      format = inside.substr(colon + 1);
+      const size_t lead = std::min(format.find_first_not_of(' '), format.size());
+      format_at.column += int(expr_offset + colon + 1 + lead);
+      format.erase(0, lead);
+      format.erase(format.find_last_not_of(' ') + 1);
+      inside = inside.substr(0, colon);
+    }
+    const size_t lead = inside.find_first_not_of(' ');
+    if (lead == std::string::npos) throw SceneError(here, "'{= }' holds no expression");
+    inside.erase(0, lead);
+    Position expr_at = at;
+    expr_at.column += int(expr_offset + lead);
+    const Value v = evaluate(inside, env, expr_at);
+    auto show = [&](double d) {
+      if (!std::isfinite(d)) throw SceneError(expr_at, "the value is not a finite number");
+      return formatted(d, format, format_at);
+    };
+    if (const double* d = std::get_if<double>(&v)) {
+      out += show(*d);
+    } else if (const Vec3* x = std::get_if<Vec3>(&v)) {
+      out += "(" + show(x->x()) + ", " + show(x->y()) + ", " + show(x->z()) + ")";
+    } else {
+      throw SceneError(expr_at, "a label shows numbers and vectors; this is a matrix or a name (show its entries)");
+    }
+    i = close + 1;
+  }
+  return out + text.substr(std::min(i, text.size()));
+}
+
+}  // namespace geofig::scene

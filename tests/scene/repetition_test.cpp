@@ -1,0 +1,163 @@
+// Scene language 2: loops over draw items, parametric curves, computed
+// numbers in labels, and the refusals that go with them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+#include "scene/loader.h"
+
+namespace geofig::scene {
+namespace {
+
+const std::string kFile = "lecture.yaml";
+
+Figure load(const std::string& text) { return load_scene_text(text, kFile); }
+
+std::string refusal(const std::string& text) {
+  try {
+    load(text);
+  } catch (const SceneError& e) {
+    return e.formatted();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return "";
+}
+
+TEST(Loop, RepeatsItsItemsWithTheVariableInEveryExpressionAndLabel) {
+  const Figure f = load(
+      "params: {r: 2}\n"
+      "draw:\n"
+      "  - for: {k: range(5)}\n"
+      "    draw:\n"
+      "      - point: '[r*cos(k*pi/2), r*sin(k*pi/2), k]'\n"
+      "        label: 'P_{= k}'\n");
+  const auto& pts = f.panels[0].points;
+  ASSERT_EQ(pts.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    const double a = k * std::numbers::pi / 2;
+    EXPECT_NEAR((pts[size_t(k)].at - Vec3(2 * std::cos(a), 2 * std::sin(a), k)).norm(), 0, 1e-15);
+    EXPECT_EQ(pts[size_t(k)].label->text, "P_" + std::to_string(k));
+  }
+}
+
+TEST(Loop, NestsAndTakesListsRangesAndLinspace) {
+  const Figure f = load(
+      "draw:\n"
+      "  - for: {i: [1, 2], j: 'range(0, 3)'}\n"   // every combination, i outermost
+      "    draw:\n"
+      "      - for: {s: 'linspace(0, 1, 3)'}\n"
+      "        draw: [{point: '[i, j, s]'}]\n");
+  const auto& pts = f.panels[0].points;
+  ASSERT_EQ(pts.size(), 2u * 3u * 3u);
+  EXPECT_EQ(pts[0].at, Vec3(1, 0, 0));
+  EXPECT_EQ(pts[2].at, Vec3(1, 0, 1));
+  EXPECT_EQ(pts[3].at, Vec3(1, 1, 0));
+  EXPECT_EQ(pts[17].at, Vec3(2, 2, 1));
+  const Figure stepped = load("draw:\n  - for: {x: 'range(1, 2, 0.25)'}\n    draw: [{point: '[x, 0, 0]'}]\n");
+  ASSERT_EQ(stepped.panels[0].points.size(), 4u) << "1, 1.25, 1.5, 1.75: the end is excluded";
+  EXPECT_EQ(stepped.panels[0].points[3].at.x(), 1.75);
+}
+
+TEST(Loop, Refusals) {
+  EXPECT_EQ(refusal("draw:\n  - for: {k: range(3)}\n"), kFile + ":2:5: error: a loop needs the items it repeats, draw: [...]");
+  EXPECT_EQ(refusal("params: {k: 1}\ndraw:\n  - for: {k: range(3)}\n    draw: [{point: origin}]\n"),
+            kFile + ":3:11: error: 'k' is already a parameter or an object of the scene; name the loop variable otherwise");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: 'range(0, 1e9)'}\n    draw: [{point: origin}]\n"),
+            kFile + ":2:14: error: the loop has more than the limit of 10000 values");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: 'range(1, 5, 0)'}\n    draw: [{point: origin}]\n"),
+            kFile + ":2:14: error: the step of a range is a non-zero number");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: 'steps(4)'}\n    draw: [{point: origin}]\n"),
+            kFile + ":2:14: error: a loop's values are a list, range(n), range(a, b[, step]) or linspace(a, b, n)");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: range(3)}\n    draw: [{point: origin}]\n    color: red\n"),
+            kFile + ":4:5: error: unknown field 'color' in a loop");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: 'range(zz)'}\n    draw: [{point: origin}]\n").rfind(kFile + ":2:21: error:", 0), 0u)
+      << "an error inside a bound is at its column";
+}
+
+TEST(Curve, IsItsPointExpressionSampledOverTheInterval) {
+  const Figure f = load(
+      "params: {h: 0.5}\n"
+      "draw:\n"
+      "  - curve: {point: '[cos(t), sin(t), h*t]', over: {t: [0, 2*pi]}, samples: 100}\n"
+      "    label: helix\n");
+  const auto& l = f.panels[0].lines.at(0);
+  ASSERT_EQ(l.points.size(), 101u);
+  for (size_t i = 0; i < l.points.size(); ++i) {
+    const double t = 2 * std::numbers::pi * double(i) / 100;
+    EXPECT_NEAR((l.points[i] - Vec3(std::cos(t), std::sin(t), 0.5 * t)).norm(), 0, 1e-14);
+  }
+  EXPECT_EQ(l.label->text, "helix");
+}
+
+TEST(Curve, AdaptiveSamplesFollowTheBends) {
+  // A curve straight on [0, 1] and tightly bent on [1, 1.2]: the adaptive
+  // samples crowd where it bends, and no chord strays from it by more than
+  // 1/500 of its size.
+  const Figure f = load(
+      "draw:\n"
+      "  - curve: {point: '[s, max(0, s - 1)^2 * 50 * sin(40*s), 0]', over: {s: [0, 1.2]}}\n"
+      "    arrow: true\n");
+  const auto& pts = f.panels[0].lines.at(0).points;
+  double straight = 0, bent = 0;
+  for (const Vec3& p : pts) (p.x() < 1 ? straight : bent) += 1;
+  EXPECT_GT(bent / 0.2, 2 * straight / 1.0) << "samples crowd where the curve bends";
+  Eigen::AlignedBox3d box;
+  for (const Vec3& p : pts) box.extend(p);
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const double s = 0.5 * (pts[i - 1].x() + pts[i].x());
+    const Vec3 on(s, std::pow(std::max(0.0, s - 1), 2) * 50 * std::sin(40 * s), 0);
+    EXPECT_LT((on - 0.5 * (pts[i - 1] + pts[i])).norm(), 2.5e-3 * box.diagonal().norm()) << "chord " << i;
+  }
+  ASSERT_EQ(f.panels[0].arrows.size(), 1u) << "arrow: true puts a head at the end";
+  EXPECT_EQ(f.panels[0].arrows[0].to, pts.back());
+  EXPECT_LE(pts.size(), 20000u);
+}
+
+TEST(Curve, Refusals) {
+  EXPECT_EQ(refusal("draw:\n  - curve: {point: '[t, 0, 0]'}\n"),
+            kFile + ":2:12: error: a curve needs its point expression and over: {t: [from, to]}");
+  EXPECT_EQ(refusal("draw:\n  - curve: {point: '[t, 0, 0]', over: {t: [1, 1]}}\n"),
+            kFile + ":2:43: error: the interval is empty");
+  EXPECT_EQ(refusal("draw:\n  - curve: {point: 't', over: {t: [0, 1]}}\n").rfind(kFile + ":2:20: error:", 0), 0u)
+      << "a point that is not a vector is refused at its expression";
+}
+
+TEST(LabelNumbers, ShowTheCoresValuesFormatted) {
+  const Figure f = load(
+      "let:\n"
+      "  b: {basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}\n"
+      "  F: {frame: {origin: [0, 0, 0], basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}}\n"
+      "  c: {coordinates: {of: [2, 3, 1], in: F}}\n"
+      "draw:\n"
+      "  - label: 'x = {= c.value : .2f}, {= b.b2}, {= 1/3}, {= 12345678.9 : .2e}, {= -0.0001}, {= 2.6 : d}'\n");
+  ASSERT_EQ(f.panels[0].texts.size(), 1u);
+  const std::string& t = f.panels[0].texts[0].label.text;
+  // x = x1 b1 + x2 b2 + x3 b3 with b = [1,0,0],[1,1,0],[0,1,1]: x3 = 1, x2 = 2, x1 = 0
+  EXPECT_EQ(t.rfind("x = (0.00, 2.00, 1.00), ", 0), 0u) << t;
+  EXPECT_NE(t.find("(1, 1, 0)"), std::string::npos) << t;
+  EXPECT_NE(t.find("0.333,"), std::string::npos) << t;
+  EXPECT_NE(t.find("1.23 \\times 10^{7}"), std::string::npos) << t;
+  EXPECT_NE(t.find(", 0, 3"), std::string::npos) << t << ": -0.0001 at three decimals is 0, 2.6 whole is 3";
+}
+
+TEST(LabelNumbers, Refusals) {
+  EXPECT_EQ(refusal("draw:\n  - label: 'x = {= nosuch}'\n    at: origin\n").rfind(kFile + ":2:20: error:", 0), 0u)
+      << "an unknown name is reported at its column in the label";
+  EXPECT_EQ(refusal("draw:\n  - label: 'x = {= 1/3 : %d}'\n"),
+            kFile + ":2:26: error: unknown number format '%d' (.2f, .3g, .1e or d)");
+  EXPECT_EQ(refusal("draw:\n  - label: 'x = {= 1/3'\n"), kFile + ":2:17: error: '{=' without its closing '}'");
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {axis: ez, angle: 1}}\ndraw:\n  - label: '{= R.matrix}'\n"),
+            kFile + ":4:16: error: a label shows numbers and vectors; this is a matrix or a name (show its entries)");
+}
+
+TEST(Draw, EmptyOrMissingIsRefused) {
+  EXPECT_EQ(refusal("let:\n  v: {vector: [1, 0, 0]}\n"), kFile + ":1:1: error: the scene has no draw: the items the figure shows");
+  EXPECT_EQ(refusal("draw: []\n"), kFile + ":1:7: error: draw is empty: the figure would show nothing");
+  EXPECT_EQ(refusal("panels:\n  - tag: (a)\n"), kFile + ":2:5: error: the panel has no draw: the items it shows");
+}
+
+}  // namespace
+}  // namespace geofig::scene
