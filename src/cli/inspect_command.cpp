@@ -39,6 +39,7 @@ std::string json(const scene::Value& v) {
     }
     return s + "]";
   }
+  if (auto* m = std::get_if<scene::Motion>(&v)) return "{\"R\": " + json(m->R) + ", \"o_prime\": " + json(m->o_prime) + "}";
   return json_string(std::get<std::string>(v));
 }
 

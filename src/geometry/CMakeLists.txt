@@ -8,6 +8,7 @@ add_library(geofig_geometry STATIC
   affine_space.cpp
   line_intersection.cpp
   motion.cpp
+  motion_algebra.cpp
   rotation.cpp
   axis_of_motion.cpp
   angle_axis.cpp

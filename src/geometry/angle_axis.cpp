@@ -11,7 +11,7 @@ namespace geofig::geometry {
 
 Result<Vec3> unit_axis(const Vec3& direction) {
   if (!direction.allFinite()) return make_error(ErrorKind::zero_vector, "the axis has a NaN or infinite coordinate");
-  const double n = direction.norm();
+  const double n = direction.stableNorm();  // [1e200, 0, 0] is an axis too: no overflowed square
   if (n < kZeroLength) return make_error(ErrorKind::zero_vector, "the axis is the zero vector and has no direction");
   return Vec3(direction / n);
 }

@@ -8,7 +8,12 @@
 namespace geofig::geometry {
 
 Mat3 exp_euler_vector(const Vec3& e) {
-  const double theta = e.norm();
+  const double theta = e.stableNorm();  // [1e155, 0, 0]: no overflowed square
+  if (theta > 1e6) {
+    // Huge angles: [e]_x^2 would overflow; with the unit axis v = e / theta the
+    // same R is I + sin(theta) [v]_x + (1 - cos theta) [v]_x^2 (eq. 7.23).
+    return rotation_from_angle_axis({theta, Vec3(e / theta)});
+  }
   const Mat3 E = skew(e);
   // eq. 7.51 with [v]_× = [e]_× / theta: sin(theta)/theta and
   // (1 - cos theta)/theta^2 multiply [e]_× and [e]_×^2. Both are even series

@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "base/limits.h"
+#include "geometry/angle_axis.h"
+#include "geometry/motion_algebra.h"
+#include "geometry/rotation.h"
 #include "geometry/tolerance.h"
 
 namespace geofig::scene {
@@ -55,12 +58,24 @@ class Evaluator {
     fail(std::string("expected a number, found ") + type_name(v), where);
   }
 
+  // Every operation's result is finite, or the expression is refused where
+  // the operation stands: 1e308*10 and 2^5000 overflow, they are not drawn.
+  Value finite(Value v, size_t at) const {
+    bool ok = true;
+    if (auto* d = std::get_if<double>(&v)) ok = std::isfinite(*d);
+    else if (auto* x = std::get_if<Vec3>(&v)) ok = x->allFinite();
+    else if (auto* m = std::get_if<Mat3>(&v)) ok = m->allFinite();
+    else if (auto* mo = std::get_if<Motion>(&v)) ok = mo->R.allFinite() && mo->o_prime.allFinite();
+    if (!ok) fail("the result is not a finite number (it overflows, or is undefined)", at);
+    return v;
+  }
+
   Value expression() {
     Value v = term();
     for (;;) {
       const size_t at = (skip(), i_);
-      if (eat('+')) v = add(v, term(), +1, at);
-      else if (eat('-')) v = add(v, term(), -1, at);
+      if (eat('+')) v = finite(add(v, term(), +1, at), at);
+      else if (eat('-')) v = finite(add(v, term(), -1, at), at);
       else return v;
     }
   }
@@ -78,7 +93,7 @@ class Evaluator {
     Value v = unary();
     for (;;) {
       const size_t at = (skip(), i_);
-      if (eat('*')) v = multiply(v, unary(), at);
+      if (eat('*')) v = finite(multiply(v, unary(), at), at);
       else if (eat('/')) {
         const Value d = unary();
         const double den = number_of(d, at);
@@ -86,7 +101,8 @@ class Evaluator {
         if (auto* x = std::get_if<double>(&v)) v = *x / den;
         else if (auto* u = std::get_if<Vec3>(&v)) v = Vec3(*u / den);
         else if (auto* m = std::get_if<Mat3>(&v)) v = Mat3(*m / den);
-        else fail("cannot divide a word", at);
+        else fail(std::string("cannot divide ") + type_name(v), at);
+        v = finite(v, at);
       } else {
         return v;
       }
@@ -103,6 +119,11 @@ class Evaluator {
     if (y && std::holds_alternative<Mat3>(a)) return Mat3(*y * std::get<Mat3>(a));
     if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Vec3>(b)) return Vec3(std::get<Mat3>(a) * std::get<Vec3>(b));
     if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Mat3>(b)) return Mat3(std::get<Mat3>(a) * std::get<Mat3>(b));
+    // Motions: m2 * m1 is m2 after m1; m * x moves the point x (eq. 4.7).
+    if (auto* m = std::get_if<Motion>(&a)) {
+      if (auto* m1 = std::get_if<Motion>(&b)) return geometry::compose(*m, *m1);
+      if (auto* x = std::get_if<Vec3>(&b)) return Vec3(geometry::alibi(*m, *x));
+    }
     fail(std::string("cannot multiply ") + type_name(a) + " by " + type_name(b) + " (use dot or cross for vectors)", at);
   }
 
@@ -135,8 +156,32 @@ class Evaluator {
     Value base = postfix();
     const size_t at = (skip(), i_);
     if (eat('^')) {
-      const Value e = unary();
-      return std::pow(number_of(base, at), number_of(e, at));
+      const size_t eat_at = (skip(), i_);
+      const double e = number_of(unary(), eat_at);
+      // m^k: k times m (k whole, negative: the inverse); m^t for real t: the
+      // screw along m's axis of motion (§ 29-31), t -> m^t x a helix.
+      if (auto* m = std::get_if<Motion>(&base)) {
+        if (std::abs(e) > double(base::kMaxLoopValues) * 1e3) fail("the power of a motion is too large", eat_at);
+        if (e == std::floor(e)) return finite(geometry::power(*m, long(e)), at);
+        return finite(geometry::screw_power(*m, e), at);
+      }
+      if (auto* R = std::get_if<Mat3>(&base)) {
+        if (e != std::floor(e) || std::abs(e) > 1e6) fail("a matrix takes whole powers (up to a million)", eat_at);
+        Mat3 b = *R;
+        if (e < 0) {
+          if (std::abs(b.determinant()) < geometry::kIndependenceTolerance * std::max(1.0, b.norm())) {
+            fail("the matrix is singular: no negative powers", at);
+          }
+          b = b.inverse().eval();
+        }
+        Mat3 p = Mat3::Identity();
+        for (long n = long(std::abs(e)); n > 0; n >>= 1) {
+          if (n & 1) p = p * b;
+          b = (b * b).eval();
+        }
+        return finite(p, at);
+      }
+      return finite(std::pow(number_of(base, at), e), at);
     }
     return base;
   }
@@ -191,7 +236,7 @@ class Evaluator {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       const std::string name = identifier();
-      if (eat('(')) return call(name, at);
+      if (eat('(')) return finite(call(name, at), at);
       return path(name, at);
     }
     fail("unexpected '" + std::string(1, c) + "'");
@@ -230,6 +275,9 @@ class Evaluator {
       } else {
         i_ = dot;  // a component of the main value: read below
       }
+    }
+    if (!have_field && r.kind == "motion") {  // a motion's name stands for the motion itself
+      return Motion{std::get<Mat3>(*r.field("R")), std::get<Vec3>(*r.field("o_prime"))};
     }
     if (!have_field) {
       if (r.main.empty()) fail("'" + name + "' is " + r.kind + "; name one of its fields, e.g. " + name + "." + r.fields.front().first, at);
@@ -285,14 +333,43 @@ class Evaluator {
     if (f == "max") { arity(2); return std::max(num(0), num(1)); }
     if (f == "dot") { arity(2); return vec(0).dot(vec(1)); }
     if (f == "cross") { arity(2); return Vec3(vec(0).cross(vec(1))); }
-    if (f == "norm") { arity(1); return vec(0).norm(); }
+    // stableNorm: [1e200, 0, 0] has norm 1e200, not an overflowed square root.
+    if (f == "norm") { arity(1); return vec(0).stableNorm(); }
     if (f == "normalize") {
       arity(1);
-      if (vec(0).norm() < geometry::kZeroLength) fail("normalize of the zero vector", at);
-      return Vec3(vec(0).normalized());
+      if (vec(0).stableNorm() < geometry::kZeroLength) fail("normalize of the zero vector", at);
+      return Vec3(vec(0).stableNormalized());
     }
+    auto mat = [&](size_t k) -> Mat3 {
+      if (auto* m = std::get_if<Mat3>(&args[k])) return *m;
+      fail(f + " needs a matrix, found " + type_name(args[k]), at);
+    };
+    if (f == "rotation") {  // about an axis by an angle: eq. 7.17 / 7.25
+      arity(2);
+      const auto axis = geometry::unit_axis(vec(0));
+      if (!axis) fail(axis.error().message, at);
+      return Mat3(geometry::rotation_from_angle_axis({num(1), *axis}));
+    }
+    if (f == "motion") {  // motion(R, o'): x -> R x + o' (eq. 4.7); R must be a rotation
+      arity(2);
+      const auto m = geometry::make_motion(mat(0), vec(1));
+      if (!m) fail(m.error().message, at);
+      return *m;
+    }
+    if (f == "inverse") {
+      arity(1);
+      if (auto* m = std::get_if<Motion>(&args[0])) return geometry::inverse(*m);  // eq. 4.5, 4.12
+      const Mat3 M = mat(0);
+      if (std::abs(M.determinant()) < geometry::kIndependenceTolerance * std::max(1.0, M.norm())) {
+        fail("the matrix is singular: it has no inverse", at);
+      }
+      return Mat3(M.inverse());
+    }
+    if (f == "transpose") { arity(1); return Mat3(mat(0).transpose()); }
+    if (f == "det") { arity(1); return mat(0).determinant(); }
     std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
-                                   "min", "max", "dot", "cross", "norm", "normalize"};
+                                   "min", "max", "dot", "cross", "norm", "normalize", "rotation", "motion", "inverse",
+                                   "transpose", "det"};
     const std::string guess = closest(f, known);
     fail("unknown function '" + f + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
   }

@@ -47,11 +47,17 @@ void build_frame(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   const Record& f = record_of(r, spec, {"frame"});
   const int dim = int(std::get<double>(*f.field("dimension")));
-  const Vec3 o = std::get<Vec3>(*f.field("origin"));
+  // `motion: m`: the frame moved with a body, origin m(o) and vectors R b_i
+  // (eq. 4.7); `scale`: its vectors drawn that many times as long.
+  const Motion m = item["motion"] ? motion_of(r, item["motion"]) : Motion{Mat3::Identity(), Vec3::Zero()};
+  const double scale = item["scale"] ? r.number(item["scale"]) : 1.0;
+  if (!(scale > 0)) r.fail(item["scale"], "the scale of a frame is a positive number");
+  const Vec3 o = m.R * std::get<Vec3>(*f.field("origin")) + m.o_prime;
   for (int i = 0; i < dim; ++i) {
     std::optional<LabelSpec> l;
     if (!c.labels.empty() && size_t(i) < c.labels.size()) l = c.labels[size_t(i)];
-    panel.arrows.push_back(arrow(o, o + std::get<Vec3>(*f.field("b" + std::to_string(i + 1))), c, s, l));
+    const Vec3 b = m.R * std::get<Vec3>(*f.field("b" + std::to_string(i + 1)));
+    panel.arrows.push_back(arrow(o, o + scale * b, c, s, l));
   }
   PointMark p;
   p.at = o;
@@ -66,7 +72,7 @@ void build_frame(ItemContext& x) {
 std::vector<ItemKind> basis_kinds() {
   return {
       {"basis", {"span"}, build_basis},
-      {"frame", {"origin_label"}, build_frame},
+      {"frame", {"origin_label", "motion", "scale"}, build_frame},
   };
 }
 

@@ -97,9 +97,9 @@ void build_mesh(ItemContext& x) {
   m.file = file.string();
   m.at = r.at(spec["file"]);
   if (spec["motion"]) {
-    const Record& mo = record_of(r, spec["motion"], {"motion"});
-    m.R = std::get<Mat3>(*mo.field("R"));
-    m.t = std::get<Vec3>(*mo.field("o_prime"));
+    const Motion mo = motion_of(r, spec["motion"]);
+    m.R = mo.R;
+    m.t = mo.o_prime;
   }
   m.scale = spec["scale"] ? r.number(spec["scale"]) : 1.0;
   m.color = c.has_color ? c.color : Color{0.78f, 0.74f, 0.68f, 1};

@@ -66,4 +66,10 @@ std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count,
   return v;
 }
 
+Motion motion_of(const Reader& r, const YAML::Node& n) {
+  const Value v = r.value(n);
+  if (const Motion* m = std::get_if<Motion>(&v)) return *m;
+  r.fail(n, std::string("expected a motion, found ") + type_name(v));
+}
+
 }  // namespace geofig::scene::item_marks

@@ -42,6 +42,8 @@ TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
 LabelSpec default_label(const std::string& tex, Placement p);
 // `count` vectors from a YAML list, refused otherwise.
 std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count, const char* what);
+// A motion: the name of one, or an expression (`m^k`, `m2 * inverse(m1)`).
+Motion motion_of(const Reader& r, const YAML::Node& n);
 // The object a reference names, refused unless it is of one of these kinds.
 const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds);
 

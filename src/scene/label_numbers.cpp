@@ -81,6 +81,7 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
     const size_t lead = inside.find_first_not_of(' ');
     if (lead == std::string::npos) throw SceneError(here, "'{= }' holds no expression");
     inside.erase(0, lead);
+    inside.erase(inside.find_last_not_of(' ') + 1);
     Position expr_at = at;
     expr_at.column += int(expr_offset + lead);
     const Value v = evaluate(inside, env, expr_at);

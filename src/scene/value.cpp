@@ -7,6 +7,7 @@ const char* type_name(const Value& v) {
     case 0: return "a number";
     case 1: return "a vector";
     case 2: return "a matrix";
+    case 4: return "a motion";
     default: return "a word";
   }
 }

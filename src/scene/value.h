@@ -1,5 +1,6 @@
-// Values of the scene language: numbers, vectors and 3x3 matrices, and the
-// records of named objects, whose fields are referred to by path (beta.b1).
+// Values of the scene language: numbers, vectors, 3x3 matrices and rigid
+// motions, and the records of named objects, whose fields are referred to by
+// path (beta.b1).
 #pragma once
 
 #include <map>
@@ -7,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "geometry/motion.h"
 #include "geometry/types.h"
 
 namespace geofig::scene {
@@ -14,7 +16,8 @@ namespace geofig::scene {
 using geometry::Mat3;
 using geometry::Vec3;
 
-using Value = std::variant<double, Vec3, Mat3, std::string>;
+using geometry::Motion;
+using Value = std::variant<double, Vec3, Mat3, std::string, Motion>;
 
 const char* type_name(const Value& v);
 
