@@ -1,6 +1,7 @@
 #include "geometry/independence.h"
 
 #include <Eigen/SVD>
+#include <iomanip>
 #include <sstream>
 
 #include "geometry/tolerance.h"
@@ -26,8 +27,11 @@ Result<bool> check_basis(const BasisMatrix& basis, const char* what) {
   if (largest <= 0.0 || smallest <= kIndependenceTolerance * largest) {
     std::ostringstream m;
     m << "the vectors of " << what << " are not independent (rank "
-      << (largest <= 0.0 ? 0 : (s.array() > kIndependenceTolerance * largest).count()) << " < "
-      << basis.cols() << "), so it is not a basis";
+      << (largest <= 0.0 ? 0 : (s.array() > kIndependenceTolerance * largest).count()) << " < " << basis.cols();
+    // Nearly dependent vectors: say how far from a basis they are, so a figure
+    // of numbers typed with too few digits is understood.
+    if (smallest > 0.0) m << " to working precision: condition number " << std::setprecision(3) << largest / smallest;
+    m << "), so it is not a basis";
     return make_error(ErrorKind::singular_basis, m.str());
   }
   return true;

@@ -8,7 +8,9 @@
 #include "base/limits.h"
 #include "geometry/angle_axis.h"
 #include "geometry/motion_algebra.h"
+#include "geometry/euler_vector.h"
 #include "geometry/rotation.h"
+#include "geometry/rotation_space.h"
 #include "geometry/tolerance.h"
 
 namespace geofig::scene {
@@ -365,11 +367,39 @@ class Evaluator {
       }
       return Mat3(M.inverse());
     }
+    // A rotation's parameters and its point in the diagrams of the rotation space (Fig. 7.2).
+    auto rotation_arg = [&](size_t k) -> Mat3 {
+      const auto R = geometry::check_rotation(mat(k));
+      if (!R) fail(f + " needs a rotation: " + R.error().message, at);
+      return *R;
+    };
+    if (f == "euler_vector") { arity(1); return Vec3(geometry::log_rotation(rotation_arg(0))); }  // theta v, eq. 7.51
+    if (f == "angle") { arity(1); return geometry::rotation_angle(rotation_arg(0)); }
+    if (f == "axis") {
+      arity(1);
+      const auto v = geometry::rotation_axis(rotation_arg(0));
+      if (!v) fail("the identity has no axis", at);
+      return *v;
+    }
+    static const std::map<std::string, geometry::RotationDiagram> diagrams = {
+        {"cylinder_point", geometry::RotationDiagram::cylinder}, {"cone_point", geometry::RotationDiagram::cone},
+        {"disc_point", geometry::RotationDiagram::disc}, {"sphere_point", geometry::RotationDiagram::sphere}};
+    if (auto d = diagrams.find(f); d != diagrams.end()) {
+      arity(1);
+      const Mat3 R = rotation_arg(0);
+      const auto pairs = geometry::angle_axis_from_rotation(R);
+      geometry::AngleAxis aa = pairs.identity ? geometry::AngleAxis{0.0, Vec3::UnitX()} : pairs.pairs[0];
+      if (std::abs(aa.axis.z()) > 1e-9) fail(f + ": the diagrams of Fig. 7.2 show rotations about axes in the xy plane", at);
+      aa.axis.z() = 0;
+      aa.axis.normalize();
+      return Vec3(geometry::diagram_point(d->second, aa));
+    }
     if (f == "transpose") { arity(1); return Mat3(mat(0).transpose()); }
     if (f == "det") { arity(1); return mat(0).determinant(); }
     std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
                                    "min", "max", "dot", "cross", "norm", "normalize", "rotation", "motion", "inverse",
-                                   "transpose", "det"};
+                                   "transpose", "det", "euler_vector", "angle", "axis", "cylinder_point",
+                                   "cone_point", "disc_point", "sphere_point"};
     const std::string guess = closest(f, known);
     fail("unknown function '" + f + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
   }

@@ -21,24 +21,12 @@ void build_trail(ItemContext& x) {
   r.check_keys(spec, {"point"}, "trail");
   if (!spec["point"]) r.fail(spec, "a trail needs the point it follows");
   const double jump = item["jump"] ? r.number(item["jump"]) : 1.0;
-  std::vector<Vec3> pts = r.trail ? r.trail(spec["point"]) : std::vector<Vec3>{};
-  if (pts.empty()) pts.push_back(r.vector(spec["point"]));
-  std::vector<Vec3> piece{pts.front()};
-  auto flush = [&] {
-    if (piece.size() >= 2) {
-      LineMark l = line(piece, c, s);
-      l.label.reset();
-      panel.lines.push_back(l);
-    }
-  };
-  for (size_t i = 1; i < pts.size(); ++i) {
-    if ((pts[i] - pts[i - 1]).norm() > jump) {
-      flush();
-      piece.clear();
-    }
-    piece.push_back(pts[i]);
+  const std::vector<Vec3> pts = r.trail ? r.trail(spec["point"]) : std::vector<Vec3>{};
+  if (pts.empty()) {
+    r.fail(item, "a trail follows a point through the frames of an animation, and this scene has no animate: "
+                 "(a curve draws a path in a still figure)");
   }
-  flush();
+  add_broken_path(pts, jump, c, s, panel);
   PointMark head;
   head.at = pts.back();
   head.color = c.color;

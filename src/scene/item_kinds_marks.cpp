@@ -217,7 +217,12 @@ void build_curve(ItemContext& x) {
     a.dash.clear();
     panel.arrows.push_back(a);
   }
-  panel.lines.push_back(line(std::move(pts), c, s));
+  if (item["jump"]) {
+    // A path of rotations through an identified boundary (the ball's antipodes): no chord across the diagram.
+    add_broken_path(pts, r.number(item["jump"]), c, s, panel);
+  } else {
+    panel.lines.push_back(line(std::move(pts), c, s));
+  }
 }
 
 }  // namespace
@@ -235,7 +240,7 @@ std::vector<ItemKind> mark_kinds() {
       {"label", {}, build_label},
       {"free_vector", {"anchors"}, build_free_vector},
       {"ruler", {}, build_ruler},
-      {"curve", {"arrow"}, build_curve},
+      {"curve", {"arrow", "jump"}, build_curve},
   };
 }
 

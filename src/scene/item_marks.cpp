@@ -72,4 +72,24 @@ Motion motion_of(const Reader& r, const YAML::Node& n) {
   r.fail(n, std::string("expected a motion, found ") + type_name(v));
 }
 
+void add_broken_path(const std::vector<Vec3>& pts, double jump, const Common& c, const StyleSpec& s, PanelSpec& panel) {
+  if (pts.empty()) return;
+  std::vector<Vec3> piece{pts.front()};
+  auto flush = [&] {
+    if (piece.size() >= 2) {
+      LineMark l = line(piece, c, s);
+      l.label.reset();
+      panel.lines.push_back(l);
+    }
+  };
+  for (size_t i = 1; i < pts.size(); ++i) {
+    if ((pts[i] - pts[i - 1]).norm() > jump) {
+      flush();
+      piece.clear();
+    }
+    piece.push_back(pts[i]);
+  }
+  flush();
+}
+
 }  // namespace geofig::scene::item_marks

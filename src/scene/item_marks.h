@@ -38,6 +38,10 @@ Color with_alpha(Color c, double a);
 std::vector<float> dash_of(const Common& c);
 ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSpec& s, std::optional<LabelSpec> label);
 LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
+// The lines of a path of points, broken where successive points are farther
+// apart than `jump` (across an identified boundary of a diagram, say);
+// without its label.
+void add_broken_path(const std::vector<Vec3>& pts, double jump, const Common& c, const StyleSpec& s, PanelSpec& panel);
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
 LabelSpec default_label(const std::string& tex, Placement p);
 // `count` vectors from a YAML list, refused otherwise.

@@ -160,7 +160,11 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     rec = b;
     rec.kind = "frame";
     rec.main = "origin";
-    rec.fields.insert(rec.fields.begin(), {"origin", r.vector(a["origin"])});
+    const Vec3 origin = r.vector(a["origin"]);
+    if (std::get<double>(*rec.field("dimension")) == 2 && origin.z() != 0.0) {
+      r.fail(a["origin"], "a frame of two vectors lies in the plane z = 0, its origin too");
+    }
+    rec.fields.insert(rec.fields.begin(), {"origin", origin});
   } else if (kind == "rotation") {
     rec = rotation_record(rotation_from_spec(r, a));
   } else if (kind == "motion") {

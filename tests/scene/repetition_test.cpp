@@ -1,5 +1,6 @@
 // Scene language 2: loops over draw items, parametric curves, computed
-// numbers in labels, and the refusals that go with them.
+// numbers in labels, motions in expressions, the rotation-space points of a
+// rotation, and the refusals that go with them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -157,6 +158,81 @@ TEST(Draw, EmptyOrMissingIsRefused) {
   EXPECT_EQ(refusal("let:\n  v: {vector: [1, 0, 0]}\n"), kFile + ":1:1: error: the scene has no draw: the items the figure shows");
   EXPECT_EQ(refusal("draw: []\n"), kFile + ":1:7: error: draw is empty: the figure would show nothing");
   EXPECT_EQ(refusal("panels:\n  - tag: (a)\n"), kFile + ":2:5: error: the panel has no draw: the items it shows");
+}
+
+
+TEST(Motions, ComposeInvertAndPowerInExpressions) {
+  const Figure f = load(
+      "let:\n"
+      "  m: {motion: {rotation: {axis: ez, angle: 90 deg}, translation: [0, 0, 1]}}\n"
+      "  n: {motion: {rotation: {axis: ex, angle: 90 deg}, translation: [1, 0, 0]}}\n"
+      "draw:\n"
+      "  - point: 'm * [1, 0, 0]'\n"                 // R x + o' = (0, 1, 1)
+      "  - point: '(n * m) * [1, 0, 0]'\n"           // n after m: (1, 0, 0) + Rx (0, 1, 1) = (1, -1, 1)
+      "  - point: 'inverse(m) * (m * [0.3, 0.2, 0.1])'\n"
+      "  - point: 'm^4 * [1, 0, 0]'\n"               // four quarter turns and four steps up
+      "  - point: 'm^-1 * [0, 1, 1]'\n"
+      "  - point: 'm^0.5 * [1, 0, 0]'\n"             // half the screw: 45 degrees, half a step
+      "  - point: 'motion(rotation(ez, pi), [0, 0, 0]) * [1, 2, 3]'\n");
+  const auto& p = f.panels[0].points;
+  ASSERT_EQ(p.size(), 7u);
+  const double h = std::sqrt(0.5);
+  const Vec3 expected[] = {{0, 1, 1}, {1, -1, 1}, {0.3, 0.2, 0.1}, {1, 0, 4}, {1, 0, 0}, {h, h, 0.5}, {-1, -2, 3}};
+  for (size_t i = 0; i < 7; ++i) EXPECT_NEAR((p[i].at - expected[i]).norm(), 0, 1e-12) << i;
+  EXPECT_EQ(refusal("let:\n  m: {motion: {rotation: {axis: ez, angle: 1}}}\ndraw:\n  - point: 'm + m'\n"),
+            kFile + ":4:15: error: cannot add a motion to a motion in 'm + m'");
+  EXPECT_EQ(refusal("draw:\n  - point: 'motion([[1, 0], [0, 1]], origin) * origin'\n").rfind(kFile + ":2:", 0), 0u);
+}
+
+TEST(Refusal, OverflowIsRefusedWhereItHappens) {
+  EXPECT_EQ(refusal("draw:\n  - point: '[1e308*10, 0, 0]'\n"),
+            kFile + ":2:19: error: the result is not a finite number (it overflows, or is undefined) in '[1e308*10, 0, 0]'");
+  EXPECT_EQ(refusal("params: {a: 2^5000}\ndraw: [{point: origin}]\n"),
+            kFile + ":1:14: error: the result is not a finite number (it overflows, or is undefined) in '2^5000'");
+}
+
+TEST(Scaling, HugeButFiniteMagnitudesAreComputedNotZeroed) {
+  const Figure f = load(
+      "let:\n"
+      "  R: {rotation: {axis: [1e200, 0, 0], angle: 90 deg}}\n"
+      "  E: {rotation: {euler_vector: [1e155, 0, 0]}}\n"
+      "draw:\n"
+      "  - point: 'normalize([1e200, 1e200, 0])'\n"
+      "  - point: 'R * ey'\n"
+      "  - point: 'E * ex'\n");
+  const auto& p = f.panels[0].points;
+  EXPECT_NEAR((p[0].at - Vec3(std::sqrt(0.5), std::sqrt(0.5), 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((p[1].at - Vec3(0, 0, 1)).norm(), 0, 1e-15) << "the axis [1e200, 0, 0] is e_x";
+  EXPECT_NEAR((p[2].at - Vec3(1, 0, 0)).norm(), 0, 1e-12) << "a rotation about e_x, finite";
+}
+
+TEST(Refusal, MeaninglessFiguresOfNearlyDependentOrMisplacedThings) {
+  const std::string near_dependent = refusal("let:\n  b: {basis: [[1, 0, 0], [0, 1, 0], [1, 1, 1e-13]]}\ndraw: [{basis: b}]\n");
+  EXPECT_NE(near_dependent.find("not independent (rank 2 < 3 to working precision: condition number 3e+13)"),
+            std::string::npos) << near_dependent;
+  EXPECT_EQ(refusal("let:\n  F: {frame: {origin: [0, 0, 1], basis: [[1, 0], [0, 1]]}}\ndraw: [{frame: F}]\n"),
+            kFile + ":2:23: error: a frame of two vectors lies in the plane z = 0, its origin too");
+  EXPECT_EQ(refusal("draw:\n  - trail: {point: origin}\n"),
+            kFile + ":2:5: error: a trail follows a point through the frames of an animation, and this scene has no "
+                    "animate: (a curve draws a path in a still figure)");
+}
+
+TEST(RotationSpace, ARotationsPointInEachDiagram) {
+  const Figure f = load(
+      "let:\n  R: {rotation: {axis: ex, angle: 90 deg}}\n"
+      "draw:\n"
+      "  - point: euler_vector(R)\n"
+      "  - point: cylinder_point(R)\n"
+      "  - point: disc_point(R)\n"
+      "  - point: sphere_point(R)\n");
+  const auto& p = f.panels[0].points;
+  const double h = std::sqrt(0.5), q = std::numbers::pi / 2;
+  EXPECT_NEAR((p[0].at - Vec3(q, 0, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((p[1].at - Vec3(1, 0, q)).norm(), 0, 1e-12) << "(v1, v2, theta)";
+  EXPECT_NEAR((p[2].at - Vec3(q, 0, 0)).norm(), 0, 1e-12) << "theta v";
+  EXPECT_NEAR((p[3].at - Vec3(h, 0, h)).norm(), 0, 1e-12) << "(q2, q3, q1)";
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {axis: ez, angle: 1}}\ndraw:\n  - point: disc_point(R)\n"),
+            kFile + ":4:12: error: disc_point: the diagrams of Fig. 7.2 show rotations about axes in the xy plane in 'disc_point(R)'");
 }
 
 }  // namespace
