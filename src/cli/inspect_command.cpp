@@ -1,4 +1,4 @@
-#include <cmath>
+#include <charconv>
 #include <cstdio>
 #include <string>
 
@@ -11,11 +11,13 @@ namespace geofig::cli {
 
 namespace {
 
+// The shortest decimal that reads back to the same double (std::to_chars),
+// so a number inspect prints is the core's number, not a rounding of it.
+// Values are finite: the scene refuses infinities and NaNs before.
 std::string number(double v) {
-  if (std::abs(v) < 1e-15) v = 0;
   char b[32];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return b;
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  return std::string(b, r.ptr);
 }
 
 std::string json_string(const std::string& s) {

@@ -2,6 +2,10 @@
 // written or overwritten on bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
 #include "run_geofig.h"
 
 namespace {
@@ -35,6 +39,21 @@ TEST(Cli, InspectPrintsTheObjects) {
   EXPECT_NE(r.out.find("\"beta_star\": {\"kind\": \"dual basis\", \"b1\": [1, -1, 1], \"b2\": [0, 1, -1], \"b3\": [0, 0, 1]"),
             std::string::npos)
       << r.out;
+}
+
+TEST(Cli, InspectPrintsNumbersThatReadBackToTheSameDouble) {
+  const fs::path d = scratch("inspect-digits");
+  std::ofstream(d / "r.yaml") << "let:\n  R: {rotation: {axis: ez, angle: 1}}\n  s: {vector: [0.1, 1e-300, 123456789.123]}\n"
+                                 "draw: [{point: origin}]\n";
+  const Outcome r = geofig("inspect " + (d / "r.yaml").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  char cos1[32];
+  std::snprintf(cos1, sizeof cos1, "%.17g", std::cos(1.0));
+  EXPECT_EQ(std::strtod(cos1, nullptr), std::strtod("0.5403023058681398", nullptr));
+  EXPECT_NE(r.out.find("\"matrix\": [[0.5403023058681398, -0.8414709848078965, 0]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"value\": [0.1, 1e-300, 123456789.123]"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos);
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }
 
 TEST(Cli, UsageErrorsAndHelp) {
