@@ -70,6 +70,9 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 # geofig's own figures through its own harness: one `geofig check` per scene.
 include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden")
+# The examples beyond the notes, each showing one construct of the language.
+geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes/examples GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden/examples
+                        LABEL "gl;golden")
 
 # The fuzz targets replayed over their corpora and regressions (tests/fuzz).
 add_subdirectory(fuzz)

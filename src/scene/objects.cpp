@@ -168,10 +168,21 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
   } else if (kind == "rotation") {
     rec = rotation_record(rotation_from_spec(r, a));
   } else if (kind == "motion") {
-    r.check_keys(a, {"rotation", "translation"}, "motion");
-    if (!a["rotation"]) r.fail(a, "a motion needs its rotation (and a translation o')");
-    const Mat3 R = rotation_from_spec(r, a["rotation"]);
-    const Vec3 o = a["translation"] ? r.vector(a["translation"]) : Vec3(Vec3::Zero());
+    // {rotation, translation}, or an expression of motions: 'n * m', 'm^3', 'motion(R, o)'
+    Mat3 R;
+    Vec3 o;
+    if (a.IsScalar()) {
+      const Value v = r.value(a);
+      const Motion* mv = std::get_if<Motion>(&v);
+      if (!mv) r.fail(a, std::string("a motion's expression gives a motion, this gives ") + type_name(v));
+      R = mv->R;
+      o = mv->o_prime;
+    } else {
+      r.check_keys(a, {"rotation", "translation"}, "motion");
+      if (!a["rotation"]) r.fail(a, "a motion needs its rotation (and a translation o')");
+      R = rotation_from_spec(r, a["rotation"]);
+      o = a["translation"] ? r.vector(a["translation"]) : Vec3(Vec3::Zero());
+    }
     auto m = g::make_motion(R, o);
     if (!m) r.fail(a, m.error().message);
     rec.kind = "motion";
