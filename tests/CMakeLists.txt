@@ -101,3 +101,8 @@ add_test(NAME install.consumer COMMAND ${PROJECT_SOURCE_DIR}/tests/install/consu
 add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/tests/install/deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME install.completion COMMAND ${PROJECT_SOURCE_DIR}/tests/install/completion.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.consumer install.deb install.completion PROPERTIES LABELS install SKIP_RETURN_CODE 77)
+
+# The scene reference's examples render (tests/docs_examples.sh).
+add_test(NAME docs.examples COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_examples.sh $<TARGET_FILE:geofig>
+         ${PROJECT_SOURCE_DIR}/docs/scene-language.md ${PROJECT_BINARY_DIR}/test-output/docs)
+set_tests_properties(docs.examples PROPERTIES LABELS "gl;lint")
