@@ -8,6 +8,7 @@ add_executable(geometry_tests
   geometry/rotation_test.cpp
   geometry/circle_arc_test.cpp
   geometry/motion_algebra_test.cpp
+  geometry/euler_angles_test.cpp
   geometry/representation_battery_test.cpp
   geometry/axis_of_motion_test.cpp
   geometry/rotation_space_test.cpp

@@ -1,5 +1,7 @@
 #include "geometry/quaternion.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "geometry/tolerance.h"
@@ -60,6 +62,22 @@ Quaternion quaternion_product(const Quaternion& q, const Quaternion& p) {
        q(2), q(3), q(0), -q(1),
        q(3), -q(2), q(1), q(0);  // eq. 7.114
   return Q * p;
+}
+
+Quaternion slerp(const Quaternion& q0, const Quaternion& q1_in, double t) {
+  Quaternion q1 = q1_in;
+  double c = q0.dot(q1);
+  if (c < 0) {  // -q1 is the same rotation, on the shorter arc
+    q1 = -q1;
+    c = -c;
+  }
+  c = std::min(c, 1.0);
+  const double w = std::acos(c);
+  if (w < 1e-6) {  // nearly equal: the chord, normalised, agrees to O(w^3)
+    return Quaternion(((1 - t) * q0 + t * q1).normalized());
+  }
+  const double s = std::sin(w);
+  return Quaternion((std::sin((1 - t) * w) / s) * q0 + (std::sin(t * w) / s) * q1);
 }
 
 Quaternion quaternion_conjugate(const Quaternion& q) { return Quaternion(q(0), -q(1), -q(2), -q(3)); }

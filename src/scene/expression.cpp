@@ -9,6 +9,7 @@
 #include "geometry/angle_axis.h"
 #include "geometry/motion_algebra.h"
 #include "geometry/euler_vector.h"
+#include "geometry/quaternion.h"
 #include "geometry/rotation.h"
 #include "geometry/rotation_space.h"
 #include "geometry/tolerance.h"
@@ -394,12 +395,24 @@ class Evaluator {
       aa.axis.normalize();
       return Vec3(geometry::diagram_point(d->second, aa));
     }
+    if (f == "slerp") {  // slerp(R0, R1, t): constant angular speed along the shorter arc of the quaternion sphere
+      arity(3);
+      const Mat3 R0 = rotation_arg(0), R1 = rotation_arg(1);
+      return Mat3(geometry::rotation_from_quaternion(
+          geometry::slerp(geometry::quaternion_from_rotation(R0), geometry::quaternion_from_rotation(R1), num(2))));
+    }
+    if (f == "rotation2d") {  // eq. 4.10, in the plane z = 0
+      arity(1);
+      Mat3 R = Mat3::Identity();
+      R.topLeftCorner<2, 2>() = geometry::rotation_2d(num(0));
+      return R;
+    }
     if (f == "transpose") { arity(1); return Mat3(mat(0).transpose()); }
     if (f == "det") { arity(1); return mat(0).determinant(); }
     std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
                                    "min", "max", "dot", "cross", "norm", "normalize", "rotation", "motion", "inverse",
                                    "transpose", "det", "euler_vector", "angle", "axis", "cylinder_point",
-                                   "cone_point", "disc_point", "sphere_point"};
+                                   "cone_point", "disc_point", "sphere_point", "slerp", "rotation2d"};
     const std::string guess = closest(f, known);
     fail("unknown function '" + f + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
   }

@@ -5,6 +5,7 @@
 #include "geometry/affine_space.h"
 #include "geometry/angle_axis.h"
 #include "geometry/axis_of_motion.h"
+#include "geometry/euler_angles.h"
 #include "geometry/dual_basis.h"
 #include "geometry/euler_vector.h"
 #include "geometry/independence.h"
@@ -21,7 +22,7 @@ namespace g = geofig::geometry;
 const std::vector<std::string>& object_kinds() {
   static const std::vector<std::string> k = {"number", "point", "vector", "basis", "dual_of", "frame", "rotation",
                                              "motion", "axis_of_motion", "moved", "coordinates", "rodrigues",
-                                             "solution_space", "change_of_frame", "along", "intersection"};
+                                             "solution_space", "change_of_frame", "along", "intersection", "euler_angles"};
   return k;
 }
 
@@ -77,10 +78,35 @@ Record rotation_record(const Mat3& R) {
   return rec;
 }
 
+// The axis sequence of Euler angles: `order: zyx` (the default), turning
+// about the rotating axes unless `extrinsic: true` (the fixed ones).
+g::EulerSequence euler_sequence(const Reader& r, const YAML::Node& n) {
+  const bool extrinsic = n["extrinsic"] && r.boolean(n["extrinsic"]);
+  const std::string order = n["order"] ? r.word(n["order"]) : "zyx";
+  const auto s = g::parse_euler_sequence(order, !extrinsic);
+  if (!s) {
+    r.fail(n["order"], "an Euler order is three axes, no two neighbours equal: xyz yzx zxy xzy zyx yxz (Tait-Bryan) "
+                       "or xyx xzx yxy yzy zxz zyz (proper Euler)");
+  }
+  return *s;
+}
+
 Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
-  if (n.IsScalar()) return std::get<Mat3>(*object_of(r, n, "rotation").field("matrix"));
-  r.check_keys(n, {"matrix", "axis", "angle", "euler_vector", "quaternion", "tolerance"}, "rotation");
+  if (n.IsScalar()) {  // a rotation's name, or an expression of rotations: 'R2 * R1', 'rotation(ez, 1)^3'
+    const Value v = r.value(n);
+    const Mat3* M = std::get_if<Mat3>(&v);
+    if (!M) r.fail(n, std::string("a rotation's expression gives a matrix, this gives ") + type_name(v));
+    if (auto ok = g::check_rotation(*M); !ok) r.fail(n, ok.error().message);
+    return *M;
+  }
+  r.check_keys(n, {"matrix", "axis", "angle", "euler_vector", "quaternion", "tolerance", "euler", "order", "extrinsic"},
+               "rotation");
   const double tol = n["tolerance"] ? r.number(n["tolerance"]) : g::kRotationTolerance;
+  if (n["euler"]) {  // Euler angles [a, b, c] about the axes of `order`
+    const YAML::Node e = n["euler"];
+    if (!e.IsSequence() || e.size() != 3) r.fail(e, "euler is three angles, [a, b, c], about the axes of order");
+    return g::rotation_from_euler(euler_sequence(r, n), {r.number(e[0]), r.number(e[1]), r.number(e[2])});
+  }
   if (n["matrix"]) {
     const Mat3 R = r.matrix(n["matrix"]);
     if (auto ok = g::check_rotation(R, tol); !ok) r.fail(n["matrix"], ok.error().message);  // eq. 4.24-4.26
@@ -104,7 +130,7 @@ Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
     }
     return g::rotation_from_quaternion(*unit);  // eq. 7.62
   }
-  r.fail(n, "a rotation needs a matrix, an axis and angle, an euler_vector or a quaternion");
+  r.fail(n, "a rotation needs a matrix, an axis and angle, an euler_vector, a quaternion or euler angles");
 }
 
 }  // namespace
@@ -231,6 +257,17 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     rec.kind = "coordinates";
     rec.main = "value";
     rec.set("value", c);
+  } else if (kind == "euler_angles") {
+    // The Euler angles of a rotation in a sequence: a, b, c and whether it is at gimbal lock.
+    r.check_keys(a, {"of", "order", "extrinsic"}, "euler_angles");
+    if (!a["of"]) r.fail(a, "euler_angles needs the rotation it describes, of: R");
+    const g::EulerSequence seq = euler_sequence(r, a);
+    const g::EulerAngles e = g::euler_from_rotation(seq, rotation_from_spec(r, a["of"]));
+    rec.kind = "euler angles";
+    rec.set("a", e.angles[0]);
+    rec.set("b", e.angles[1]);
+    rec.set("c", e.angles[2]);
+    rec.set("gimbal_lock", e.gimbal_lock ? 1.0 : 0.0);
   } else if (kind == "rodrigues") {
     r.check_keys(a, {"axis", "angle", "vector"}, "rodrigues");
     if (!a["axis"] || !a["angle"] || !a["vector"]) r.fail(a, "rodrigues needs an axis, an angle and a vector");

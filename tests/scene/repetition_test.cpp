@@ -235,5 +235,29 @@ TEST(RotationSpace, ARotationsPointInEachDiagram) {
             kFile + ":4:12: error: disc_point: the diagrams of Fig. 7.2 show rotations about axes in the xy plane in 'disc_point(R)'");
 }
 
+
+TEST(Rotations, EulerAnglesSlerpAndThePlaneRotation) {
+  const Figure f = load(
+      "let:\n"
+      "  R: {rotation: {euler: [30 deg, 20 deg, 10 deg], order: ZYX}}\n"             // z-y'-x''
+      "  Q: {rotation: {euler: [10 deg, 20 deg, 30 deg], order: xyz, extrinsic: true}}\n"  // the same matrix
+      "  e: {euler_angles: {of: R, order: zyx}}\n"
+      "  g: {euler_angles: {of: 'rotation(ey, pi/2)', order: zyx}}\n"
+      "  S: {rotation: 'slerp(rotation(ez, 0), rotation(ez, 1), 0.25)'}\n"
+      "draw:\n"
+      "  - point: 'R * ex - Q * ex'\n"
+      "  - point: '[e.a, e.b, e.c] / (1 deg)'\n"
+      "  - point: '[g.b, g.gimbal_lock, angle(S)]'\n"
+      "  - point: 'rotation2d(90 deg) * [1, 0]'\n");
+  const auto& p = f.panels[0].points;
+  EXPECT_NEAR(p[0].at.norm(), 0, 1e-15) << "intrinsic ZYX (a, b, c) = extrinsic XYZ (c, b, a)";
+  EXPECT_NEAR((p[1].at - Vec3(30, 20, 10)).norm(), 0, 1e-12);
+  EXPECT_NEAR((p[2].at - Vec3(std::numbers::pi / 2, 1, 0.25)).norm(), 0, 1e-12) << "gimbal lock at b = 90 deg; slerp a quarter of the way";
+  EXPECT_NEAR((p[3].at - Vec3(0, 1, 0)).norm(), 0, 1e-15);
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {euler: [1, 2, 3], order: zzx}}\ndraw: [{point: origin}]\n").rfind(kFile + ":2:43: error: an Euler order is three axes", 0), 0u);
+  EXPECT_EQ(refusal("let:\n  R: {rotation: '2 * rotation(ez, 1)'}\ndraw: [{point: origin}]\n").rfind(kFile + ":2:17: error:", 0), 0u)
+      << "an expression that is not a rotation";
+}
+
 }  // namespace
 }  // namespace geofig::scene
