@@ -85,7 +85,7 @@ class Builder {
     l.placement = anchor(spec.placement);
     l.offset_pt = spec.placement == scene::Placement::center ? 0.0f : 2.5f;
     l.bitmap = std::get<LabelBitmap>(std::move(r));
-    l.color = Rgba{color.r, color.g, color.b, 1};
+    l.color = Rgba{color.r, color.g, color.b, color.a};  // a faded item's labels fade with it
     l.halo_pt = float(f_.style.halo_pt);
     l.object_id = label_id(spec.text);
     return l;

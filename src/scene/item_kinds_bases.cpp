@@ -1,15 +1,24 @@
 // Bases and frames (§ 2, § 3.4): their vectors drawn bound at the origin.
 #include "scene/item_kind.h"
 
+#include "scene/objects.h"
+
 namespace geofig::scene {
 
 namespace {
 
 using namespace item_marks;
 
+// A named basis or frame, or one written inline: `basis: [[1, 0], [0.3, 1]]`,
+// `frame: {origin: o, basis: [...]}`.
+Record named_or_inline(ItemContext& x, std::initializer_list<const char*> kinds) {
+  if (x.spec.IsScalar()) return record_of(x.r, x.spec, kinds);
+  return object_record(x.r, x.kind, x.spec);
+}
+
 void build_basis(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
-  const Record& b = record_of(r, spec, {"basis", "dual basis", "frame"});
+  const Record b = named_or_inline(x, {"basis", "dual basis", "frame"});
   const int dim = int(std::get<double>(*b.field("dimension")));
   const Vec3 o = b.kind == "frame" && !item["at"] ? std::get<Vec3>(*b.field("origin")) : at;
   if (!c.labels.empty() && int(c.labels.size()) != dim) r.fail(item["labels"], "give one label per basis vector");
@@ -45,7 +54,7 @@ void build_basis(ItemContext& x) {
 
 void build_frame(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
-  const Record& f = record_of(r, spec, {"frame"});
+  const Record f = named_or_inline(x, {"frame"});
   const int dim = int(std::get<double>(*f.field("dimension")));
   // `motion: m`: the frame moved with a body, origin m(o) and vectors R b_i
   // (eq. 4.7); `scale`: its vectors drawn that many times as long.

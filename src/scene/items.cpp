@@ -180,8 +180,22 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     r.fail(kind_node, "unknown item '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
   }
   keys(k->keys);
+  const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
+               texts = panel.texts.size(), surfaces = panel.surfaces.size();
   ItemContext x{r, item, spec, kind, c, s, panel, figure, at};
   k->build(x);
+  // `opacity` of an item of line art fades all it draws, labels included (an
+  // item that draws a surface uses it for the surface).
+  if (c.opacity && panel.surfaces.size() == surfaces) {
+    const float o = float(*c.opacity);
+    auto fade = [o](auto& marks, size_t from) {
+      for (size_t i = from; i < marks.size(); ++i) marks[i].color.a *= o;
+    };
+    fade(panel.arrows, arrows);
+    fade(panel.points, points);
+    fade(panel.lines, lines);
+    fade(panel.texts, texts);
+  }
 }
 
 }  // namespace

@@ -135,6 +135,19 @@ Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
 
 }  // namespace
 
+Record object_record(Reader& r, const std::string& kind, const YAML::Node& args) {
+  // An object written inline in an item: defined under a name no scene can
+  // write (it has spaces), read back, and forgotten.
+  const Position p = r.at(args);
+  const std::string name = "inline " + kind + " at " + std::to_string(p.line) + ":" + std::to_string(p.column);
+  YAML::Node spec(YAML::NodeType::Map);
+  spec[kind] = args;
+  define_object(r, name, spec);
+  Record rec = r.env().objects.at(name);
+  r.env().objects.erase(name);
+  return rec;
+}
+
 void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
   Environment& env = r.env();
   if (env.objects.count(name) || env.params.count(name)) r.fail(spec, "'" + name + "' is defined twice");
@@ -142,6 +155,12 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     const Value v = r.value(spec);
     if (auto* d = std::get_if<double>(&v)) {
       env.params[name] = *d;
+      return;
+    }
+    if (const Motion* m = std::get_if<Motion>(&v)) {  // `L: 'n * m'`: a motion like {motion: ...}
+      YAML::Node as_motion(YAML::NodeType::Map);
+      as_motion["motion"] = spec;
+      define_object(r, name, as_motion);
       return;
     }
     Record rec;

@@ -14,6 +14,10 @@ namespace geofig::scene {
 // a parameter, anything else a record). Throws SceneError.
 void define_object(Reader& r, const std::string& name, const YAML::Node& spec);
 
+// The record of an object written inline, `kind: args` (a basis or frame in
+// the item that draws it). Throws SceneError.
+Record object_record(Reader& r, const std::string& kind, const YAML::Node& args);
+
 // The names of the object kinds, for messages and the language reference.
 const std::vector<std::string>& object_kinds();
 

@@ -259,5 +259,26 @@ TEST(Rotations, EulerAnglesSlerpAndThePlaneRotation) {
       << "an expression that is not a rotation";
 }
 
+
+TEST(Styles, OpacityFadesLineArtAndItsLabelsAndBasesMayBeInline) {
+  const Figure f = load(
+      "let:\n"
+      "  m: {motion: {rotation: {axis: ez, angle: 90 deg}, translation: [1, 0, 0]}}\n"
+      "  L: 'm^2'\n"                                      // an object that is an expression of motions
+      "draw:\n"
+      "  - vector: [1, 0, 0]\n    opacity: 0.4\n    label: faint\n"
+      "  - basis: [[1, 0, 0], [0, 2, 0], [0, 0, 1]]\n"   // inline
+      "  - frame: {origin: [0, 0, 0], basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n    motion: L\n    scale: 0.5\n"
+      "  - plane: {span: [ex, ey]}\n    opacity: 0.2\n");
+  const auto& p = f.panels[0];
+  EXPECT_FLOAT_EQ(p.arrows[0].color.a, 0.4f);
+  EXPECT_FLOAT_EQ(p.arrows[1].color.a, 1.0f);
+  EXPECT_EQ(p.arrows[2].to, Vec3(0, 2, 0));
+  // L = m^2: the origin goes to R(180) 0 + R(90) (1,0,0) + (1,0,0) = (1, 1, 0); e_x to -e_x
+  EXPECT_NEAR((p.arrows[4].from - Vec3(1, 1, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((p.arrows[4].to - p.arrows[4].from - Vec3(-0.5, 0, 0)).norm(), 0, 1e-15);
+  EXPECT_FLOAT_EQ(p.surfaces[0].color.a, 0.2f) << "a surface's opacity stays the surface's";
+}
+
 }  // namespace
 }  // namespace geofig::scene
