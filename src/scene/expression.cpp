@@ -227,12 +227,27 @@ class Evaluator {
       return v;
     }
     if (eat('[')) {
-      std::vector<double> xs;
+      std::vector<Value> elements;
+      std::vector<size_t> where;
       do {
-        const size_t el = (skip(), i_);
-        xs.push_back(number_of(expression(), el));
+        where.push_back((skip(), i_));
+        elements.push_back(expression());
       } while (eat(','));
       expect(']');
+      // [[a, b, c], [d, e, f], [g, h, i]]: a matrix, row by row (2x2 rows fill its top left)
+      if (std::holds_alternative<Vec3>(elements[0])) {
+        if (elements.size() != 2 && elements.size() != 3) fail("a matrix has 2 or 3 rows", at);
+        Mat3 M = Mat3::Identity();
+        for (size_t row = 0; row < elements.size(); ++row) {
+          const Vec3* v = std::get_if<Vec3>(&elements[row]);
+          if (!v) fail("every row of a matrix is a vector", where[row]);
+          M.row(Eigen::Index(row)) = v->transpose();
+        }
+        if (elements.size() == 2) M(2, 2) = 1;
+        return M;
+      }
+      std::vector<double> xs;
+      for (size_t k = 0; k < elements.size(); ++k) xs.push_back(number_of(elements[k], where[k]));
       if (xs.size() == 2) xs.push_back(0.0);  // a 2D figure's vectors lie in z = 0
       if (xs.size() != 3) fail("a vector has 2 or 3 coordinates, this one has " + std::to_string(xs.size()), at);
       return Vec3(xs[0], xs[1], xs[2]);

@@ -22,7 +22,8 @@ namespace g = geofig::geometry;
 const std::vector<std::string>& object_kinds() {
   static const std::vector<std::string> k = {"number", "point", "vector", "basis", "dual_of", "frame", "rotation",
                                              "motion", "axis_of_motion", "moved", "coordinates", "rodrigues",
-                                             "solution_space", "change_of_frame", "along", "intersection", "euler_angles"};
+                                             "solution_space", "change_of_frame", "along", "intersection", "euler_angles",
+                                             "linear_function"};
   return k;
 }
 
@@ -276,6 +277,26 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     rec.kind = "coordinates";
     rec.main = "value";
     rec.set("value", c);
+  } else if (kind == "linear_function") {
+    // h in L* by its coordinates h_beta* in the dual basis of beta (§ 10): as a
+    // vector of the standard dual, h = h1 b1* + h2 b2* + h3 b3* (eq. 2.59), so
+    // that h(x) = h_beta*^T x_beta (eq. 2.64) is dot(h, x) in any expression,
+    // and its coordinates in the dual of another basis gamma are h(gamma_i),
+    // [dot(h, gamma.b1), ...] (eq. 2.69-2.70).
+    r.check_keys(a, {"coordinates", "in"}, "linear_function");
+    if (!a["coordinates"] || !a["in"]) r.fail(a, "a linear function needs its coordinates and the basis whose dual they are in");
+    const Record& b = object_of(r, a["in"], "basis");
+    const int dim = int(std::get<double>(*b.field("dimension")));
+    auto dual = g::dual_basis(basis_matrix(b).topRows(dim));  // eq. 2.79
+    if (!dual) r.fail(a["in"], dual.error().message);
+    const Vec3 h = r.vector(a["coordinates"]);
+    if (dim == 2 && h.z() != 0) r.fail(a["coordinates"], "the dual of a plane basis has two coordinates");
+    Vec3 covector = Vec3::Zero();
+    covector.head(dim) = *dual * h.head(dim);
+    rec.kind = "linear function";
+    rec.main = "covector";
+    rec.set("covector", covector);
+    rec.set("coordinates", h);
   } else if (kind == "euler_angles") {
     // The Euler angles of a rotation in a sequence: a, b, c and whether it is at gimbal lock.
     r.check_keys(a, {"of", "order", "extrinsic"}, "euler_angles");

@@ -181,7 +181,7 @@ TEST(Motions, ComposeInvertAndPowerInExpressions) {
   for (size_t i = 0; i < 7; ++i) EXPECT_NEAR((p[i].at - expected[i]).norm(), 0, 1e-12) << i;
   EXPECT_EQ(refusal("let:\n  m: {motion: {rotation: {axis: ez, angle: 1}}}\ndraw:\n  - point: 'm + m'\n"),
             kFile + ":4:15: error: cannot add a motion to a motion in 'm + m'");
-  EXPECT_EQ(refusal("draw:\n  - point: 'motion([[1, 0], [0, 1]], origin) * origin'\n").rfind(kFile + ":2:", 0), 0u);
+  EXPECT_EQ(refusal("draw:\n  - point: 'motion([[2, 0], [0, 1]], origin) * origin'\n").rfind(kFile + ":2:", 0), 0u);
 }
 
 TEST(Refusal, OverflowIsRefusedWhereItHappens) {
@@ -278,6 +278,33 @@ TEST(Styles, OpacityFadesLineArtAndItsLabelsAndBasesMayBeInline) {
   EXPECT_NEAR((p.arrows[4].from - Vec3(1, 1, 0)).norm(), 0, 1e-15);
   EXPECT_NEAR((p.arrows[4].to - p.arrows[4].from - Vec3(-0.5, 0, 0)).norm(), 0, 1e-15);
   EXPECT_FLOAT_EQ(p.surfaces[0].color.a, 0.2f) << "a surface's opacity stays the surface's";
+}
+
+
+TEST(LinearFunctions, EvaluateAndChangeBasisAsEquations264To272) {
+  // x = [2, 3, 1] in the standard basis; beta = [[1,0,0],[1,1,0],[0,1,1]];
+  // h has coordinates [1, 2, -1] in beta*. Then h(x) = h_beta*^T x_beta (2.64).
+  const Figure f = load(
+      "let:\n"
+      "  beta: {basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}\n"
+      "  gamma: {basis: [[2, 0, 0], [0, 1, 0], [0, 1, 3]]}\n"
+      "  F: {frame: {origin: [0, 0, 0], basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}}\n"
+      "  h: {linear_function: {coordinates: [1, 2, -1], in: beta}}\n"
+      "  xb: {coordinates: {of: [2, 3, 1], in: F}}\n"
+      "  M: '[[1, 0, 0], [1, 1, 0], [0, 1, 1]]'\n"   // rows b1, b2, b3: M = B^T
+      "draw:\n"
+      "  - point: '[dot(h, [2, 3, 1]), dot([1, 2, -1], xb), 0]'\n"
+      "  - point: '[dot(h, gamma.b1), dot(h, gamma.b2), dot(h, gamma.b3)]'\n"
+      "  - point: 'M * h'\n");
+  const auto& p = f.panels[0].points;
+  EXPECT_NEAR(p[0].at.x(), p[0].at.y(), 1e-14) << "h(x) from the covector equals h_beta*^T x_beta";
+  // h's coordinates in beta* are h(b_i): B^T h_std gives them back.
+  EXPECT_NEAR((p[2].at - Vec3(1, 2, -1)).norm(), 0, 1e-14);
+  // h_std = B^-T h_beta*: B = [b1 b2 b3] columns; h(gamma_1) = h_std . (2, 0, 0)
+  Eigen::Matrix3d B;
+  B << 1, 1, 0, 0, 1, 1, 0, 0, 1;
+  const Vec3 h_std = B.transpose().inverse() * Vec3(1, 2, -1);
+  EXPECT_NEAR((p[1].at - Vec3(h_std.dot(Vec3(2, 0, 0)), h_std.dot(Vec3(0, 1, 0)), h_std.dot(Vec3(0, 1, 3)))).norm(), 0, 1e-14);
 }
 
 }  // namespace
