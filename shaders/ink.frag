@@ -65,7 +65,9 @@ float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (count
 
 void main() {
   int kind = int(v_style.x + 0.5);
-  int hidden = int(v_style.z + 0.5);
+  int hidden_code = int(v_style.z + 0.5);
+  bool behind_translucent_too = hidden_code >= HIDDEN_BEHIND_TRANSLUCENT;
+  int hidden = behind_translucent_too ? hidden_code - HIDDEN_BEHIND_TRANSLUCENT : hidden_code;
   vec2 p = v_pixel;
   float coverage;
   float z_ndc;
@@ -108,6 +110,14 @@ void main() {
     if (u_has_opaque == 1 && z >= occluder_depth(px)) discard;
     if (u_prev_is_opaque == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
     if (u_pass == INK_PASS_BETWEEN_LAYERS && z <= texelFetch(u_layer_depth, px, 0).r) discard;
+    // Behind a translucent layer, in the hidden style when the stroke asks for
+    // it. Where a layer has no surface its depth is the cleared 0: the ink
+    // there is in front of every surface of the pixel, drawn as it is.
+    if (u_pass == INK_PASS_BETWEEN_LAYERS && behind_translucent_too && texelFetch(u_layer_depth, px, 0).r > 0.0) {
+      if (hidden == HIDDEN_HIDE) discard;
+      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
+      else color.a *= u_hidden_fade;
+    }
   }
   if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);
   vec3 rgb = color.rgb;

@@ -25,6 +25,9 @@ struct StrokeStyle {
   Rgba color = kBlack;
   DashPattern dash;
   HiddenStyle hidden = HiddenStyle::dashed;
+  // The parts behind translucent surfaces too are drawn in the hidden style
+  // (a line through a glass plane dashed where it is behind it).
+  bool hidden_behind_translucent = false;
   int object_id = 0;
 };
 
@@ -60,6 +63,7 @@ struct Arrow {
   DashPattern dash;             // flat only: the shaft's dashes (a construction vector)
   Rgba color = kBlack;
   HiddenStyle hidden = HiddenStyle::dashed;
+  bool hidden_behind_translucent = false;  // as StrokeStyle's
   int object_id = 0;
 };
 
@@ -70,6 +74,7 @@ struct Point {
   bool hollow = false;          // a ring of stroke width `ring_pt` with a white inside
   float ring_pt = 0.8f;
   HiddenStyle hidden = HiddenStyle::faded;
+  bool hidden_behind_translucent = false;  // as StrokeStyle's
   int object_id = 0;
 };
 

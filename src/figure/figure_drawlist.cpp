@@ -150,6 +150,7 @@ class Builder {
       look.color = rgba(l.color);
       look.dash = l.dash;
       look.hidden = hidden(l.hidden);
+      look.hidden_behind_translucent = l.hidden_behind_translucent;
       look.object_id = id(l);
       Vec3 middle = Vec3::Zero();
       if (l.arc) {
@@ -197,6 +198,7 @@ class Builder {
       ar.color = rgba(a.color);
       ar.dash = a.dash;
       ar.hidden = hidden(a.hidden);
+      ar.hidden_behind_translucent = a.hidden_behind_translucent;
       ar.object_id = id(a);
       p.arrows.push_back(ar);
       if (a.label) {
@@ -215,6 +217,7 @@ class Builder {
       pt.color = rgba(q.color);
       pt.hollow = q.hollow;
       pt.hidden = hidden(q.hidden);
+      pt.hidden_behind_translucent = q.hidden_behind_translucent;
       pt.object_id = id(q);
       p.points.push_back(pt);
       if (q.label) p.labels.push_back(label(*q.label, q.at, q.color));

@@ -19,6 +19,10 @@ HiddenCode hidden_code(draw::HiddenStyle h) {
   return HiddenCode::hide;
 }
 
+double hidden_style(draw::HiddenStyle h, bool behind_translucent) {
+  return double(int(hidden_code(h)) + (behind_translucent ? kHiddenBehindTranslucent : 0));
+}
+
 namespace {
 constexpr double kAaMargin = 1.5;  // pixels beyond the shape, for the coverage ramp
 
@@ -86,12 +90,12 @@ void InkBuilder::segment_quad(const Projected& a, const Projected& b, double hw,
 }
 
 void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
-                             const draw::DashPattern& dash, draw::HiddenStyle hidden, int object_id) {
+                             const draw::DashPattern& dash, double hidden, int object_id) {
   if (pts.size() < 2) return;
   const size_t start = vertices_.size();
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
   const double hw = 0.5 * width_pt * px_per_pt_;
-  set4(style, double(InkKind::stroke), hw, double(hidden_code(hidden)), object_id);
+  set4(style, double(InkKind::stroke), hw, hidden, object_id);
   set_color(col, color);
   for (size_t i = 0; i < std::min<size_t>(4, dash.size()); ++i) dsh[i] = float(dash[i] * px_per_pt_);
   if (dash.size() == 1) dsh[1] = dsh[0];  // one number: equal on and off
@@ -108,7 +112,8 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
 
 void InkBuilder::polyline(const draw::Polyline& l) { polyline(l, l.object_id); }
 void InkBuilder::polyline(const draw::Polyline& l, int object_id) {
-  stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, l.hidden, object_id);
+  stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, hidden_style(l.hidden, l.hidden_behind_translucent),
+              object_id);
 }
 
 void InkBuilder::point(const draw::Point& p) {
@@ -119,7 +124,7 @@ void InkBuilder::point(const draw::Point& p) {
   InkVertex v{};
   set4(v.geom0, q.x(), q.y(), r, p.hollow ? p.ring_pt * px_per_pt_ : 0.0);
   set4(v.geom1, q.z(), 0, 0, 0);
-  set4(v.style, double(InkKind::point), r, double(hidden_code(p.hidden)), p.object_id);
+  set4(v.style, double(InkKind::point), r, hidden_style(p.hidden, p.hidden_behind_translucent), p.object_id);
   set_color(v.color, p.color);
   const double e = r + kAaMargin;
   const size_t start = vertices_.size();
@@ -145,7 +150,7 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   const Projected shaft_end{from.xy + (tip.xy - from.xy) * t_shaft, from.z + (tip.z - from.z) * t_shaft};
   const size_t start = vertices_.size();
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
-  set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, double(hidden_code(a.hidden)), a.object_id);
+  set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(col, a.color);
   for (size_t i = 0; i < std::min<size_t>(4, a.dash.size()); ++i) dsh[i] = float(a.dash[i] * px_per_pt_);
   if (a.dash.size() == 1) dsh[1] = dsh[0];
@@ -155,7 +160,7 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   InkVertex v{};
   set4(v.geom0, p0.x(), p0.y(), p1.x(), p1.y());
   set4(v.geom1, p2.x(), p2.y(), tip.z, 0);
-  set4(v.style, double(InkKind::triangle), 0, double(hidden_code(a.hidden)), a.object_id);
+  set4(v.style, double(InkKind::triangle), 0, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(v.color, a.color);
   const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);
   const Vec2 hi = p0.cwiseMax(p1).cwiseMax(p2) + Vec2(kAaMargin, kAaMargin);

@@ -50,7 +50,7 @@ class InkBuilder {
   void segment_quad(const Projected& a, const Projected& b, double half_width, double arc0,
                     const float style[4], const float color[4], const float dash[4]);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
-                   const draw::DashPattern& dash, draw::HiddenStyle hidden, int object_id);
+                   const draw::DashPattern& dash, double hidden, int object_id);
   void quad(const draw::Vec2& lo, const draw::Vec2& hi, double z, const InkVertex& proto);
 
   draw::ViewTransform view_;
@@ -68,5 +68,7 @@ class InkBuilder {
 };
 
 HiddenCode hidden_code(draw::HiddenStyle h);
+// The style value the shader reads: the code, plus kHiddenBehindTranslucent when asked.
+double hidden_style(draw::HiddenStyle h, bool behind_translucent);
 
 }  // namespace geofig::render

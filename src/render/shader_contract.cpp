@@ -9,7 +9,7 @@ struct Constant {
   int value;
 };
 
-// One row per value of the enums in shader_contract.h.
+// One row per value of the enums (and flags) in shader_contract.h.
 constexpr Constant kConstants[] = {
     {"KIND_STROKE", int(InkKind::stroke)},
     {"KIND_POINT", int(InkKind::point)},
@@ -18,6 +18,7 @@ constexpr Constant kConstants[] = {
     {"HIDDEN_DASHED", int(HiddenCode::dashed)},
     {"HIDDEN_FADED", int(HiddenCode::faded)},
     {"HIDDEN_ON_TOP", int(HiddenCode::on_top)},
+    {"HIDDEN_BEHIND_TRANSLUCENT", kHiddenBehindTranslucent},
     {"INK_PASS_HIDDEN", int(InkPass::hidden)},
     {"INK_PASS_BETWEEN_LAYERS", int(InkPass::between_layers)},
     {"INK_PASS_FRONT", int(InkPass::front)},

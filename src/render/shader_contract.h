@@ -14,6 +14,9 @@ namespace geofig::render {
 enum class InkKind : int { stroke = 0, point = 1, triangle = 2 };
 // ink.frag: how its parts hidden behind an opaque surface are drawn (style[2]).
 enum class HiddenCode : int { hide = 0, dashed = 1, faded = 2, on_top = 3 };
+// Added to a HiddenCode: the parts behind translucent surfaces are drawn in
+// the hidden style too (draw::StrokeStyle::hidden_behind_translucent).
+inline constexpr int kHiddenBehindTranslucent = 4;
 // ink.frag u_pass: which ink pass draws.
 enum class InkPass : int { hidden = 0, between_layers = 1, front = 2 };
 // mesh.frag u_shading.

@@ -34,6 +34,7 @@ struct ArrowMark {
   float width_pt = 1.0f;
   std::vector<float> dash;    // flat only: a dashed (construction) shaft
   Hidden hidden = Hidden::dashed;
+  bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;  // at the tip, or at the middle
   bool label_at_middle = false;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
@@ -46,6 +47,7 @@ struct PointMark {
   float radius_pt = 2.2f;
   bool hollow = false;
   Hidden hidden = Hidden::faded;
+  bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
@@ -65,6 +67,7 @@ struct LineMark {
   float width_pt = 0.8f;
   std::vector<float> dash;  // points; empty = solid
   Hidden hidden = Hidden::dashed;
+  bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;  // at the middle point
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object

@@ -23,6 +23,7 @@ struct Common {
   std::vector<LabelSpec> labels;
   Placement placement = Placement::automatic;
   std::optional<Hidden> hidden;
+  bool hidden_behind_all = false;  // hidden style behind translucent surfaces too
   std::optional<float> width;
   bool dashed = false;
   bool cone = false;

@@ -40,7 +40,7 @@ namespace {
 
 const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
                                                          "dashed", "style", "opacity", "outline", "hollow", "radius",
-                                                         "label_at"};
+                                                         "label_at", "hidden_behind"};
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -55,6 +55,14 @@ Common read_common(Reader& r, const YAML::Node& item) {
     for (const auto& l : item["labels"]) c.labels.push_back(r.label(l, c.placement));
   }
   if (item["hidden"]) c.hidden = r.hidden(item["hidden"]);
+  if (item["hidden_behind"]) {
+    const std::string w = r.word(item["hidden_behind"]);
+    if (w != "opaque" && w != "all") {
+      r.fail(item["hidden_behind"], "hidden_behind is opaque (the hidden style behind opaque surfaces only) or all "
+                                    "(behind translucent ones too)");
+    }
+    c.hidden_behind_all = w == "all";
+  }
   if (item["width"]) c.width = float(r.number(item["width"]));
   if (item["dashed"]) c.dashed = r.boolean(item["dashed"]);
   if (item["style"]) {
@@ -186,6 +194,14 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
   k->build(x);
   // `opacity` of an item of line art fades all it draws, labels included (an
   // item that draws a surface uses it for the surface).
+  if (c.hidden_behind_all) {
+    auto behind_all = [](auto& marks, size_t from) {
+      for (size_t i = from; i < marks.size(); ++i) marks[i].hidden_behind_translucent = true;
+    };
+    behind_all(panel.arrows, arrows);
+    behind_all(panel.points, points);
+    behind_all(panel.lines, lines);
+  }
   if (c.opacity && panel.surfaces.size() == surfaces) {
     const float o = float(*c.opacity);
     auto fade = [o](auto& marks, size_t from) {

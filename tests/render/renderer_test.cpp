@@ -293,5 +293,43 @@ TEST(Canvas, TransparentPaperAndCropToContent) {
   EXPECT_NEAR(cropped_result.height, 10 + 3 + 8, 3);
 }
 
+
+// A line behind a translucent plane, when asked, is drawn in its hidden style
+// (dashed) where the plane covers it, and solid where nothing does.
+TEST(HiddenLines, BehindTranslucentSurfacesWhenAsked) {
+  draw::DrawList list;
+  list.width_px = 400;
+  list.height_px = 200;
+  list.dpi = 144;
+  draw::Camera cam;
+  cam.projection = draw::Projection::orthographic;
+  cam.eye = Vec3(0, 0, 5);
+  cam.up = Vec3(0, 1, 0);
+  cam.ortho_height = 2;
+  draw::Panel p = draw::full_image_panel(list, cam);
+  draw::Mesh glass = draw::parallelogram(Vec3(-2, -1, 0), Vec3(2, 0, 0), Vec3(0, 2, 0));  // the left half, x < 0
+  glass.color = draw::Rgba{0.5f, 0.7f, 0.9f, 0.3f};
+  glass.shading = draw::Shading::unlit;
+  p.meshes.push_back(glass);
+  draw::Polyline l;
+  l.points = {Vec3(-1.8, 0, -1), Vec3(1.8, 0, -1)};  // behind the glass on the left
+  l.width_pt = 1.5f;
+  l.hidden = draw::HiddenStyle::dashed;
+  p.polylines.push_back(l);
+  list.panels.push_back(p);
+  Renderer r(Backend::osmesa);
+  auto gaps = [&](const Image& im, int x0, int x1) {  // pixels of the line's row that are not ink
+    int n = 0;
+    for (int x = x0; x < x1; ++x) n += im.pixel(x, 100)[0] > 100;
+    return n;
+  };
+  const Image plain = r.render(list).image;
+  EXPECT_EQ(gaps(plain, 30, 190), 0) << "by default a line shows through translucent surfaces";
+  list.panels[0].polylines[0].hidden_behind_translucent = true;
+  const Image asked = r.render(list).image;
+  EXPECT_GT(gaps(asked, 30, 190), 30) << "dashed behind the glass";
+  EXPECT_EQ(gaps(asked, 210, 370), 0) << "solid where nothing covers it";
+}
+
 }  // namespace
 }  // namespace geofig::render
