@@ -13,6 +13,7 @@
 #include "base/limits.h"
 
 #include "scene/items.h"
+#include "scene/label_numbers.h"
 #include "scene/loops.h"
 #include "scene/objects.h"
 #include "scene/style.h"
@@ -138,7 +139,7 @@ void add_items(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelS
                int loop_depth) {
   for (const auto& item : list) {
     if (is_loop(item)) {
-      for_each_iteration(r, item, loop_depth, [&](const YAML::Node& body) {
+      for_each_iteration(r, item, loop_depth, "draw", [&](const YAML::Node& body) {
         add_items(r, body, style, panel, f, earlier, loop_depth + 1);
       });
       continue;
@@ -159,6 +160,28 @@ void read_draw(Reader& r, const YAML::Node& list, const StyleSpec& style, PanelS
   add_items(r, list, style, panel, f, earlier, 0);
 }
 
+// The definitions of `let`: a map of names to objects, or a list of such maps
+// and loops whose names may carry the loop's values ('P{= k}').
+void define_objects(Reader& r, const YAML::Node& let, std::vector<std::pair<std::string, Record>>* objects, int depth) {
+  Environment& env = r.env();
+  auto define = [&](const YAML::Node& map) {
+    for (const auto& kv : map) {
+      const std::string name = with_numbers(kv.first.Scalar(), env, r.at(kv.first));
+      define_object(r, name, kv.second);
+      if (auto it = env.objects.find(name); objects && it != env.objects.end()) objects->emplace_back(name, it->second);
+    }
+  };
+  if (let.IsMap()) return define(let);
+  for (const auto& entry : let) {
+    if (!entry.IsMap()) r.fail(entry, "an entry of let is a map of names to objects, or a loop");
+    if (entry["for"]) {
+      for_each_iteration(r, entry, depth, "let", [&](const YAML::Node& body) { define_objects(r, body, objects, depth + 1); });
+    } else {
+      define(entry);
+    }
+  }
+}
+
 // Parameters and named objects: the part of a scene a frame changes.
 void define_environment(Reader& r, const YAML::Node& doc, const std::map<std::string, double>& overrides,
                         std::vector<std::pair<std::string, Record>>* objects) {
@@ -169,12 +192,8 @@ void define_environment(Reader& r, const YAML::Node& doc, const std::map<std::st
   }
   for (const auto& [k, v] : overrides) env.params[k] = v;
   if (const YAML::Node let = doc["let"]) {
-    if (!let.IsMap()) r.fail(let, "let is a map of names to objects");
-    for (const auto& kv : let) {
-      const std::string name = kv.first.Scalar();
-      define_object(r, name, kv.second);
-      if (auto it = env.objects.find(name); objects && it != env.objects.end()) objects->emplace_back(name, it->second);
-    }
+    if (!let.IsMap() && !let.IsSequence()) r.fail(let, "let is a map of names to objects, or a list of such maps and loops");
+    define_objects(r, let, objects, 0);
   }
 }
 

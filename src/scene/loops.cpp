@@ -77,16 +77,19 @@ std::vector<double> loop_values(const Reader& r, const YAML::Node& range) {
   r.fail(range, "a loop's values are a list, range(n), range(a, b[, step]) or linspace(a, b, n)");
 }
 
-void for_each_iteration(Reader& r, const YAML::Node& loop, int depth,
+void for_each_iteration(Reader& r, const YAML::Node& loop, int depth, const char* body_key,
                         const std::function<void(const YAML::Node& body)>& body) {
-  r.check_keys(loop, {"for", "draw"}, "a loop");
+  r.check_keys(loop, {"for", body_key}, "a loop");
   if (depth >= base::kMaxLoopNesting) {
     r.fail(loop, "loops nest deeper than the limit of " + std::to_string(base::kMaxLoopNesting));
   }
   const YAML::Node vars = loop["for"];
   if (!vars.IsMap() || vars.size() == 0) r.fail(vars, "for is a map of variables to their values: {k: range(5)}");
-  const YAML::Node draw = loop["draw"];
-  if (!draw || !draw.IsSequence() || draw.size() == 0) r.fail(loop, "a loop needs the items it repeats, draw: [...]");
+  const YAML::Node draw = loop[body_key];
+  const bool is_draw = std::string(body_key) == "draw";
+  if (!draw || (is_draw ? !draw.IsSequence() : !draw.IsMap()) || draw.size() == 0) {
+    r.fail(loop, is_draw ? "a loop needs the items it repeats, draw: [...]" : "a loop needs the objects it defines, let: {...}");
+  }
   Environment& env = r.env();
   std::vector<std::pair<std::string, std::vector<double>>> axes;
   size_t combinations = 1;

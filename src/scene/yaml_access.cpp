@@ -153,7 +153,10 @@ LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
 }
 
 const Record& Reader::object(const YAML::Node& n) const {
-  const std::string name = word(n);
+  // In a loop, a reference may carry the loop's values: `frame: 'F{= k}'`.
+  Position inside = at(n);
+  if (n.Tag() == "!") ++inside.column;
+  const std::string name = with_numbers(word(n), env_, inside);
   auto it = env_.objects.find(name);
   if (it == env_.objects.end()) {
     std::vector<std::string> known;

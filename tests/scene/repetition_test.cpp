@@ -307,5 +307,29 @@ TEST(LinearFunctions, EvaluateAndChangeBasisAsEquations264To272) {
   EXPECT_NEAR((p[1].at - Vec3(h_std.dot(Vec3(2, 0, 0)), h_std.dot(Vec3(0, 1, 0)), h_std.dot(Vec3(0, 1, 3)))).norm(), 0, 1e-14);
 }
 
+
+TEST(Loop, DefinesNamedObjectsInALetList) {
+  const Figure f = load(
+      "let:\n"
+      "  - m: {motion: {rotation: {axis: ez, angle: 90 deg}, translation: [0, 0, 1]}}\n"
+      "  - for: {k: range(3)}\n"
+      "    let:\n"
+      "      'P{= k}': {point: 'm^k * [1, 0, 0]'}\n"
+      "      'F{= k}': {frame: {origin: 'm^k * [1, 0, 0]', basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}\n"
+      "draw:\n"
+      "  - point: P2\n"
+      "  - for: {k: [0, 2]}\n"
+      "    draw:\n"
+      "      - frame: 'F{= k}'\n");
+  EXPECT_NEAR((f.panels[0].points[0].at - Vec3(-1, 0, 2)).norm(), 0, 1e-15);
+  ASSERT_EQ(f.panels[0].points.size(), 3u) << "P2, and the origins of F0 and F2";
+  EXPECT_NEAR((f.panels[0].points[2].at - Vec3(-1, 0, 2)).norm(), 0, 1e-15);
+  std::vector<std::string> names;
+  for (const auto& [n, r] : f.objects) names.push_back(n);
+  EXPECT_EQ(names, (std::vector<std::string>{"m", "P0", "F0", "P1", "F1", "P2", "F2"}));
+  EXPECT_EQ(refusal("let:\n  - for: {k: range(2)}\n    let:\n      'P': {point: [0, 0, 0]}\ndraw: [{point: origin}]\n"),
+            kFile + ":4:12: error: 'P' is defined twice");
+}
+
 }  // namespace
 }  // namespace geofig::scene
