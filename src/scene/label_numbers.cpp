@@ -93,8 +93,15 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
       out += show(*d);
     } else if (const Vec3* x = std::get_if<Vec3>(&v)) {
       out += "(" + show(x->x()) + ", " + show(x->y()) + ", " + show(x->z()) + ")";
+    } else if (const Mat3* m = std::get_if<Mat3>(&v)) {
+      out += "\\begin{bmatrix}";
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) out += (col ? " & " : " ") + show((*m)(row, col));
+        out += row < 2 ? " \\\\" : " ";
+      }
+      out += "\\end{bmatrix}";
     } else {
-      throw SceneError(expr_at, "a label shows numbers and vectors; this is a matrix or a name (show its entries)");
+      throw SceneError(expr_at, "a label shows numbers, vectors and matrices; this is " + std::string(type_name(v)));
     }
     i = close + 1;
   }

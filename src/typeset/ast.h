@@ -22,6 +22,7 @@ struct Node {
     delimited,  // \left `codepoint` kids[0] \right `right` (0 for '.')
     space,      // `em` wide (negative for \!)
     text,       // kids are symbols in the text font, spaces between words included
+    matrix,     // kids are the rows, each a group of cells (groups): \begin{matrix} a & b \\ c & d \end{matrix}
   };
   Kind kind = Kind::group;
   int column = 0;  // 1-based, in the label source

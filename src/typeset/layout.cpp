@@ -116,6 +116,7 @@ Box Layout::node(const Node& n, Style s, bool cramped, AtomClass& klass) {
     case Node::Kind::fraction: klass = AtomClass::inner; return fraction(n, s, cramped);
     case Node::Kind::radical: return radical(n, s, cramped);
     case Node::Kind::delimited: klass = AtomClass::inner; return delimited(n, s, cramped);
+    case Node::Kind::matrix: klass = AtomClass::inner; return matrix(n, s, cramped);
     case Node::Kind::space: {
       Box b;
       b.width = n.em * em(s);
@@ -370,6 +371,55 @@ Box Layout::delimited(const Node& n, Style s, bool cramped) {
     out.append(r, out.width, 0);
     out.width += r.width;
   }
+  return out;
+}
+
+// A matrix as amsmath sets one: cells centred in their columns, columns a
+// quad apart (2 \arraycolsep), rows at least a baseline (1.2 em) apart with
+// a jot of room, the block centred on the math axis.
+Box Layout::matrix(const Node& n, Style s, bool cramped) {
+  std::vector<std::vector<Box>> cells;
+  size_t columns = 0;
+  for (const Node& row : n.kids) {
+    cells.emplace_back();
+    for (const Node& cell : row.kids) cells.back().push_back(list(cell.kids, s, cramped));
+    columns = std::max(columns, cells.back().size());
+  }
+  std::vector<double> width(columns, 0.0);
+  for (const auto& row : cells) {
+    for (size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].width);
+  }
+  const double gap = em(s), strut_h = 0.7 * em(s), strut_d = 0.3 * em(s), jot = 0.25 * em(s);
+  std::vector<double> height, depth;
+  for (const auto& row : cells) {
+    double h = strut_h, d = strut_d;
+    for (const Box& b : row) {
+      h = std::max(h, b.height);
+      d = std::max(d, b.depth);
+    }
+    height.push_back(h);
+    depth.push_back(d);
+  }
+  double total = 0;
+  for (size_t r = 0; r < cells.size(); ++r) total += height[r] + depth[r] + (r ? jot : 0);
+  const double axis = font_units(fonts_.math->math()->constants().axis_height, s);
+  const double pad = 0.2 * em(s);  // clear of the brackets around it
+  Box out;
+  double top = axis + total / 2;  // the block's top edge, y up from the baseline
+  for (size_t r = 0; r < cells.size(); ++r) {
+    const double baseline = top - height[r];
+    double x = pad;
+    for (size_t c = 0; c < columns; ++c) {
+      if (c < cells[r].size()) out.append(cells[r][c], x + (width[c] - cells[r][c].width) / 2, baseline);
+      x += width[c] + (c + 1 < columns ? gap : 0);
+    }
+    top = baseline - depth[r] - jot;
+  }
+  double w = 2 * pad;
+  for (size_t c = 0; c < columns; ++c) w += width[c] + (c + 1 < columns ? gap : 0);
+  out.width = w;
+  out.height = std::max(out.height, axis + total / 2);
+  out.depth = std::max(out.depth, total / 2 - axis);
   return out;
 }
 

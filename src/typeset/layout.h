@@ -54,6 +54,7 @@ class Layout {
   Box fraction(const Node& n, Style s, bool cramped);
   Box radical(const Node& n, Style s, bool cramped);
   Box delimited(const Node& n, Style s, bool cramped);
+  Box matrix(const Node& n, Style s, bool cramped);
   Box delimiter_glyph(char32_t cp, double target, Style s) const;
   uint32_t vertical_variant(uint32_t glyph, double target, Style s) const;
   Box glyph_box(const Font& f, uint32_t g, Style s, bool math_font) const;

@@ -138,6 +138,7 @@ class Parser {
         out.kids.push_back(parse_scripts(std::move(empty)));
         continue;
       }
+      if (in_matrix_ && (c == U'&' || (c == U'\\' && (peek(1) == U'\\' || match_command("end"))))) return;  // a cell ends
       if (c == U'\\' && (match_command("right"))) {
         if (right_allowed_) return;
         fail(column(), "\\right without \\left");
@@ -381,6 +382,7 @@ class Parser {
       r.kids.push_back(parse_argument("\\sqrt"));
       return r;
     }
+    if (name == "begin") return parse_matrix(col);
     if (name == "left") {
       Node d;
       d.kind = Node::Kind::delimited;
@@ -412,8 +414,93 @@ class Parser {
     return Node{};
   }
 
+  // `{name}` after \begin or \end.
+  std::string environment_name(const char* after) {
+    while (peek() == U' ') ++pos_;
+    std::string env;
+    if (peek() != U'{') {
+      fail(column(), std::string("expected {matrix} after ") + after);
+      return env;
+    }
+    ++pos_;
+    while (!at_end() && peek() != U'}' && peek() < 128) env.push_back(char(src_.chars[pos_++]));
+    if (peek() != U'}') {
+      fail(column(), std::string("unclosed environment name after ") + after);
+      return env;
+    }
+    ++pos_;
+    return env;
+  }
+
+  // \begin{matrix|pmatrix|bmatrix|vmatrix} cells & … \\ rows \end{…}: a
+  // matrix node, inside \left( \right) and the like for the bracketed ones.
+  Node parse_matrix(int col) {
+    const std::string env = environment_name("\\begin");
+    if (error_) return Node{};
+    static const std::pair<const char*, std::pair<char32_t, char32_t>> kEnvironments[] = {
+        {"matrix", {0, 0}}, {"pmatrix", {U'(', U')'}}, {"bmatrix", {U'[', U']'}}, {"vmatrix", {U'|', U'|'}}};
+    const std::pair<char32_t, char32_t>* fences = nullptr;
+    for (const auto& [n, f] : kEnvironments) {
+      if (env == n) fences = &f;
+    }
+    if (!fences) {
+      fail(col, "unknown environment '" + env + "' (matrix, pmatrix, bmatrix, vmatrix)");
+      return Node{};
+    }
+    Node m;
+    m.kind = Node::Kind::matrix;
+    m.column = col;
+    m.klass = AtomClass::inner;
+    Node row;
+    row.kind = Node::Kind::group;
+    const bool saved = in_matrix_;
+    in_matrix_ = true;
+    for (;;) {
+      Node cell;
+      cell.kind = Node::Kind::group;
+      cell.column = column();
+      parse_math_list(cell, false, false);
+      if (error_) break;
+      row.kids.push_back(std::move(cell));
+      if (at_end()) {
+        fail(col, "\\begin{" + env + "} without \\end{" + env + "}");
+        break;
+      }
+      if (peek() == U'&') {
+        ++pos_;
+        continue;
+      }
+      if (peek(1) == U'\\') {  // \\: the next row
+        pos_ += 2;
+        m.kids.push_back(std::move(row));
+        row = Node{};
+        row.kind = Node::Kind::group;
+        continue;
+      }
+      read_command_name();  // \end
+      if (environment_name("\\end") != env && !error_) fail(col, "\\begin{" + env + "} ended by another environment");
+      break;
+    }
+    in_matrix_ = saved;
+    if (!row.kids.empty()) m.kids.push_back(std::move(row));
+    if (error_ || !fences->first) return m;
+    Node d;
+    d.kind = Node::Kind::delimited;
+    d.column = col;
+    d.klass = AtomClass::inner;
+    d.codepoint = fences->first;
+    d.right = fences->second;
+    Node body;
+    body.kind = Node::Kind::group;
+    body.column = col;
+    body.kids.push_back(std::move(m));
+    d.kids.push_back(std::move(body));
+    return d;
+  }
+
   Source src_;
   size_t pos_ = 0;
+  bool in_matrix_ = false;
   Alphabet alphabet_ = Alphabet::italic;
   bool right_allowed_ = false;
   int depth_ = 0;

@@ -150,8 +150,8 @@ TEST(LabelNumbers, Refusals) {
   EXPECT_EQ(refusal("draw:\n  - label: 'x = {= 1/3 : %d}'\n"),
             kFile + ":2:26: error: unknown number format '%d' (.2f, .3g, .1e or d)");
   EXPECT_EQ(refusal("draw:\n  - label: 'x = {= 1/3'\n"), kFile + ":2:17: error: '{=' without its closing '}'");
-  EXPECT_EQ(refusal("let:\n  R: {rotation: {axis: ez, angle: 1}}\ndraw:\n  - label: '{= R.matrix}'\n"),
-            kFile + ":4:16: error: a label shows numbers and vectors; this is a matrix or a name (show its entries)");
+  const Figure m = load("let:\n  R: {rotation: {axis: ez, angle: 90 deg}}\ndraw:\n  - label: 'R = {= R : d}'\n");
+  EXPECT_EQ(m.panels[0].texts[0].label.text, "R = \\begin{bmatrix} 0 & -1 & 0 \\\\ 1 & 0 & 0 \\\\ 0 & 0 & 1 \\end{bmatrix}");
 }
 
 TEST(Draw, EmptyOrMissingIsRefused) {

@@ -190,5 +190,26 @@ TEST(Rasterize, BitmapHoldsTheInkWithItsBaseline) {
   for (int x = 0; x < b.width; ++x) EXPECT_EQ(b.coverage[size_t(x)], 0);
 }
 
+
+TEST(Layout, MatricesAlignTheirCellsAndCentreOnTheAxis) {
+  const Box m = lay("\\begin{matrix} 1 & 22 \\\\ 333 & 4 \\end{matrix}");
+  ASSERT_EQ(m.glyphs.size(), 7u);
+  // Row 1: "1" and "22"; row 2: "333" and "4". Cells of a row share a baseline,
+  // rows are stacked downwards, and each column's cells are centred on one line.
+  EXPECT_DOUBLE_EQ(m.glyphs[0].y, m.glyphs[1].y);
+  EXPECT_DOUBLE_EQ(m.glyphs[3].y, m.glyphs[6].y);
+  EXPECT_GT(m.glyphs[0].y - m.glyphs[3].y, 1.2 * kEm - 1e-9) << "a baseline apart at least";
+  const double digit = setter().fonts().math->metrics(glyph(U'1')).advance * kEm / 1000;  // lining figures: one width
+  EXPECT_NEAR(m.glyphs[0].x + 0.5 * digit, m.glyphs[3].x + 1.5 * digit, 1e-9) << "column 1 centred";
+  EXPECT_NEAR(m.glyphs[1].x + digit, m.glyphs[6].x + 0.5 * digit, 1e-9) << "column 2 centred";
+  // The block's middle is on the math axis (AxisHeight 250 units).
+  const double middle = 0.5 * (m.height - m.depth);
+  EXPECT_NEAR(middle, 0.25 * kEm, 1e-9);
+  const Box b = lay("\\begin{bmatrix} a \\end{bmatrix}");
+  EXPECT_EQ(b.glyphs.size(), 3u) << "the bracketed one has its two brackets";
+  EXPECT_EQ(refuse("\\begin{matrix} a & b").message, "\\begin{matrix} without \\end{matrix}");
+  EXPECT_EQ(refuse("\\begin{cases} a \\end{cases}").message, "unknown environment 'cases' (matrix, pmatrix, bmatrix, vmatrix)");
+}
+
 }  // namespace
 }  // namespace geofig::typeset
