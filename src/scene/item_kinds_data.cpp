@@ -59,7 +59,7 @@ void build_csv_points(ItemContext& x) {
     for (size_t i = 0; i < cols.size(); ++i) {
       if (cols[i] == name) return int(i);
     }
-    r.fail(spec["file"], std::string("the CSV file has no column ") + name);
+    x.r.fail(x.spec["file"], std::string("the CSV file has no column ") + name);  // (lambdas cannot capture bindings in clang 14)
   };
   const int px = index("px"), py = index("py"), pz = index("pz");
   int cr = -1, cg = -1, cb = -1;

@@ -170,9 +170,9 @@ void build_curve(ItemContext& x) {
   }
   const double t0 = r.number(interval[0]), t1 = r.number(interval[1]);
   if (!(t1 != t0)) r.fail(interval, "the interval is empty");
-  auto point = [&](double t) {
+  auto point = [&](double t) {  // through x: clang 14's lambdas cannot capture structured bindings
     env.params[var] = t;
-    return r.vector(spec["point"]);
+    return x.r.vector(x.spec["point"]);
   };
   std::vector<double> ts;
   std::vector<Vec3> pts;
