@@ -249,23 +249,29 @@ TEST(Process, UnwritableOutputIsAnEnvironmentError) {
 // A see-through paper: the same figure as on white where it is opaque, alpha 0
 // where nothing is drawn, and the ink's own colour (not the paper's) at the
 // antialiased edges; the crop keeps what is drawn and the margin.
-TEST(Canvas, TransparentPaperAndCropToContent) {
+// A list of one panel looking down -z at the xy plane, `height` units tall.
+draw::DrawList front_view(int width, int height_px, double dpi, double height) {
   draw::DrawList list;
-  list.width_px = 200;
-  list.height_px = 120;
-  list.dpi = 72;
+  list.width_px = width;
+  list.height_px = height_px;
+  list.dpi = dpi;
   draw::Camera cam;
   cam.projection = draw::Projection::orthographic;
   cam.eye = Vec3(0, 0, 5);
   cam.up = Vec3(0, 1, 0);
-  cam.ortho_height = 6;
-  draw::Panel p = draw::full_image_panel(list, cam);
+  cam.ortho_height = height;
+  list.panels.push_back(draw::full_image_panel(list, cam));
+  return list;
+}
+
+TEST(Canvas, TransparentPaperAndCropToContent) {
+  draw::DrawList list = front_view(200, 120, 72, 6);
+  draw::Panel& p = list.panels[0];
   draw::Polyline l;
   l.points = {Vec3(-1, 0, 0), Vec3(1, 0.5, 0)};
   l.width_pt = 3;
   l.color = draw::Rgba{0.1f, 0.2f, 0.8f, 1};
   p.polylines.push_back(l);
-  list.panels.push_back(p);
   Renderer r(Backend::osmesa);
   const Image on_white = r.render(list).image;
   list.background = draw::Rgba{1, 1, 1, 0};
@@ -297,16 +303,8 @@ TEST(Canvas, TransparentPaperAndCropToContent) {
 // A line behind a translucent plane, when asked, is drawn in its hidden style
 // (dashed) where the plane covers it, and solid where nothing does.
 TEST(HiddenLines, BehindTranslucentSurfacesWhenAsked) {
-  draw::DrawList list;
-  list.width_px = 400;
-  list.height_px = 200;
-  list.dpi = 144;
-  draw::Camera cam;
-  cam.projection = draw::Projection::orthographic;
-  cam.eye = Vec3(0, 0, 5);
-  cam.up = Vec3(0, 1, 0);
-  cam.ortho_height = 2;
-  draw::Panel p = draw::full_image_panel(list, cam);
+  draw::DrawList list = front_view(400, 200, 144, 2);
+  draw::Panel& p = list.panels[0];
   draw::Mesh glass = draw::parallelogram(Vec3(-2, -1, 0), Vec3(2, 0, 0), Vec3(0, 2, 0));  // the left half, x < 0
   glass.color = draw::Rgba{0.5f, 0.7f, 0.9f, 0.3f};
   glass.shading = draw::Shading::unlit;
@@ -316,7 +314,6 @@ TEST(HiddenLines, BehindTranslucentSurfacesWhenAsked) {
   l.width_pt = 1.5f;
   l.hidden = draw::HiddenStyle::dashed;
   p.polylines.push_back(l);
-  list.panels.push_back(p);
   Renderer r(Backend::osmesa);
   auto gaps = [&](const Image& im, int x0, int x1) {  // pixels of the line's row that are not ink
     int n = 0;
