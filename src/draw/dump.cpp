@@ -91,7 +91,7 @@ std::string dump(const DrawList& list) {
           .raw(m.outline ? " outline" : "").raw("\n");
     }
     for (const Polyline& l : p.polylines) {
-      w.raw("  polyline #").num(l.object_id).raw(l.closed ? " closed" : "").raw(" width ").num(l.width_pt)
+      w.raw("  polyline #").num(l.object_id).raw(l.closed ? " closed" : "").raw(l.head.at_end ? " head" : "").raw(" width ").num(l.width_pt)
           .raw("pt ").color(l.color).raw(" hidden ").raw(name(l.hidden));
       if (!l.dash.empty()) {
         w.raw(" dash");
@@ -106,6 +106,7 @@ std::string dump(const DrawList& list) {
           .vec(a.from).raw(" r ").num(a.radius).raw(" angle ").num(a.angle).raw(" width ").num(a.width_pt)
           .raw("pt ").color(a.color).raw(" hidden ").raw(name(a.hidden));
       if (a.segments > 0) w.raw(" segments ").num(a.segments);
+      if (a.head.at_end) w.raw(" head");
       w.raw("\n");
     }
     for (const Arrow& a : p.arrows) {

@@ -31,9 +31,18 @@ struct StrokeStyle {
   int object_id = 0;
 };
 
+// A head at the end of a curve (an arc, a polyline): aligned with the curve
+// over the head's own length on screen and with the stroke ending under it,
+// so no straight spur shows beside a curved line (draw/view_tessellation.h).
+struct CurveHead {
+  bool at_end = false;
+  float length_pt = 7.0f, width_pt = 4.5f;
+};
+
 struct Polyline : StrokeStyle {
   std::vector<Vec3> points;
   bool closed = false;
+  CurveHead head;
 };
 
 // A circular arc, analytic: center + radius (cos t from + sin t axis x from)
@@ -45,6 +54,7 @@ struct Arc : StrokeStyle {
   Vec3 from = Vec3::UnitX();   // unit, perpendicular to axis
   double radius = 1, angle = 0;
   int segments = 0;            // samples along the arc; 0: from its size on screen
+  CurveHead head;
 };
 
 enum class ArrowHead { flat, cone };
@@ -61,6 +71,7 @@ struct Arrow {
   float head_width_pt = 4.5f;   // full width of the head at its base
   bool world_units = false;     // cone only: the three sizes above are world lengths
   DashPattern dash;             // flat only: the shaft's dashes (a construction vector)
+  bool head_only = false;       // flat only: no shaft (the head of a curve, which is its shaft)
   Rgba color = kBlack;
   HiddenStyle hidden = HiddenStyle::dashed;
   bool hidden_behind_translucent = false;  // as StrokeStyle's

@@ -60,9 +60,71 @@ Polyline arc_polyline(const Arc& a, const Camera& camera, const Viewport& viewpo
   const geometry::CircleArc path{a.center, a.axis, a.from, a.radius, a.angle};
   Polyline l;
   static_cast<StrokeStyle&>(l) = a;
+  l.head = a.head;
   l.points.reserve(size_t(n) + 1);
   for (int i = 0; i <= n; ++i) l.points.push_back(geometry::point_on(path, a.angle * i / n));
   return l;
+}
+
+namespace {
+// The point `back` pixels from the end of `pts` along their screen path, as a
+// world point, and the index of the segment it lies in.
+std::pair<Vec3, size_t> back_along(const std::vector<Vec3>& pts, const ViewTransform& view, double back) {
+  double walked = 0;
+  for (size_t i = pts.size() - 1; i > 0; --i) {
+    const Vec3 a = view.world_to_pixel(pts[i]), b = view.world_to_pixel(pts[i - 1]);
+    const double len = (b.head<2>() - a.head<2>()).norm();
+    if (walked + len >= back && len > 0) {
+      const double t = (back - walked) / len;
+      return {Vec3(pts[i] + t * (pts[i - 1] - pts[i])), i - 1};
+    }
+    walked += len;
+  }
+  return {pts.front(), 0};
+}
+}  // namespace
+
+void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads) {
+  if (!curve.head.at_end || curve.points.size() < 2) return;
+  const double head_px = curve.head.length_pt * px_per_pt;
+  const auto [base, base_segment] = back_along(curve.points, view, head_px);
+  Arrow a;
+  a.from = base;
+  a.to = curve.points.back();
+  a.head_only = true;
+  a.head_length_pt = curve.head.length_pt;
+  a.head_width_pt = curve.head.width_pt;
+  a.shaft_width_pt = curve.width_pt;
+  a.color = curve.color;
+  a.hidden = curve.hidden;
+  a.hidden_behind_translucent = curve.hidden_behind_translucent;
+  a.object_id = curve.object_id;
+  heads.push_back(a);
+  // The stroke runs on under the head to the head's middle, where the head is
+  // wider than it, or -- where the curve bends so tightly that it would leave
+  // the head's sides before -- to its last point still well inside.
+  const Vec2 b = view.world_to_pixel(base).head<2>(), tip = view.world_to_pixel(a.to).head<2>();
+  const double len = (tip - b).norm();
+  std::vector<Vec3> kept(curve.points.begin(), curve.points.begin() + long(base_segment) + 1);
+  kept.push_back(base);
+  if (len > 0) {
+    const Vec2 d = (tip - b) / len, n(-d.y(), d.x());
+    const double half_base = 0.5 * curve.head.width_pt * px_per_pt * std::min(1.0, len / head_px);
+    const double half_stroke = 0.5 * curve.width_pt * px_per_pt;
+    auto inside = [&](const Vec3& p) {
+      const Vec2 q = view.world_to_pixel(p).head<2>() - b;
+      const double along = q.dot(d);
+      return std::abs(q.dot(n)) + half_stroke <= half_base * (1 - along / len);
+    };
+    const auto [middle, middle_segment] = back_along(curve.points, view, 0.5 * head_px);
+    bool left = false;
+    for (size_t i = base_segment + 1; i <= middle_segment && !left; ++i) {
+      if (inside(curve.points[i])) kept.push_back(curve.points[i]);
+      else left = true;
+    }
+    if (!left && inside(middle)) kept.push_back(middle);
+  }
+  curve.points = std::move(kept);
 }
 
 ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
@@ -73,6 +135,12 @@ ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
   g.view = panel_view(panel.camera, g.depth, panel.viewport);
   for (const auto& a : panel.arrows) {
     if (a.head == ArrowHead::cone) g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt));
+  }
+  for (auto& l : g.arcs) put_head_on(l, g.view, px_per_pt, g.heads);
+  for (const auto& l : panel.polylines) {
+    if (!l.head.at_end) continue;
+    g.headed.push_back(l);
+    put_head_on(g.headed.back(), g.view, px_per_pt, g.heads);
   }
   auto outline = [&](const Mesh& m) {
     if (!m.outline) return;

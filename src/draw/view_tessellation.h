@@ -20,7 +20,17 @@ struct ViewGeometry {
   ViewTransform view;              // the panel's own (1x) viewport
   std::vector<Mesh> arrow_meshes;  // one per cone arrow, in the panel's order
   std::vector<Polyline> outlines;  // of the surfaces, then the meshes, with `outline`
+  // The panel's polylines with a head, their strokes ending under it (drawn
+  // instead of those polylines), and the heads of these and of the arcs.
+  std::vector<Polyline> headed;
+  std::vector<Arrow> heads;
 };
+
+// For a curve with a head at its end: the head, a flat head-only arrow from
+// the curve's point one head length back (on screen) to its tip, and the curve
+// cut at half that length, under the head. A curve shorter than its head gets
+// the head along its whole length.
+void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads);
 
 // px_per_pt: pixels per point in the panel's own (1x) viewport.
 ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt);

@@ -153,6 +153,7 @@ class Builder {
       look.hidden_behind_translucent = l.hidden_behind_translucent;
       look.object_id = id(l);
       Vec3 middle = Vec3::Zero();
+      const CurveHead head{l.head, float(f_.style.head_length_pt), float(f_.style.head_width_pt)};
       if (l.arc) {
         const geometry::CircleArc& c = l.arc->arc;
         Arc arc;
@@ -163,6 +164,7 @@ class Builder {
         arc.radius = c.radius;
         arc.angle = c.angle;
         arc.segments = l.arc->segments;
+        arc.head = head;
         p.arcs.push_back(std::move(arc));
         middle = geometry::point_on(c, 0.5 * c.angle);
       } else {
@@ -170,6 +172,7 @@ class Builder {
         static_cast<StrokeStyle&>(pl) = look;
         pl.points = l.points;
         pl.closed = l.closed;
+        pl.head = head;
         p.polylines.push_back(std::move(pl));
         if (l.points.empty()) continue;
         middle = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];

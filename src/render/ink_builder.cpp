@@ -140,8 +140,9 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   if (len < 1e-9) return;  // seen end-on: nothing to draw as line art
   d /= len;
   const Vec2 n(-d.y(), d.x());
-  // The head is never longer than 60 % of the arrow, so short arrows keep a shaft.
-  const double head_len = std::min(a.head_length_pt * px_per_pt_, 0.6 * len);
+  // The head is never longer than 60 % of the arrow, so short arrows keep a
+  // shaft; a head-only arrow (a curve's) is its whole length at most.
+  const double head_len = std::min(a.head_length_pt * px_per_pt_, (a.head_only ? 1.0 : 0.6) * len);
   const double head_half = 0.5 * a.head_width_pt * px_per_pt_ * head_len / (a.head_length_pt * px_per_pt_);
   const double t_base = 1.0 - head_len / len;
   const Projected base{from.xy + (tip.xy - from.xy) * t_base, from.z + (tip.z - from.z) * t_base};
@@ -154,7 +155,7 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   set_color(col, a.color);
   for (size_t i = 0; i < std::min<size_t>(4, a.dash.size()); ++i) dsh[i] = float(a.dash[i] * px_per_pt_);
   if (a.dash.size() == 1) dsh[1] = dsh[0];
-  segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
+  if (!a.head_only) segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
   // Head: a triangle, tip exactly at `to`.
   const Vec2 p0 = tip.xy, p1 = base.xy + n * head_half, p2 = base.xy - n * head_half;
   InkVertex v{};

@@ -62,6 +62,7 @@ struct ArcPath {
 struct LineMark {
   std::vector<Vec3> points;         // empty when `arc` is set
   std::optional<ArcPath> arc;       // the line is this arc
+  bool head = false;                // an arrowhead at its end, along the line
   bool closed = false;
   Color color;
   float width_pt = 0.8f;

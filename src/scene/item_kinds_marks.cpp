@@ -99,17 +99,9 @@ void build_arc(ItemContext& x) {
   const double angle = r.number(spec["angle"]);
   const auto arc = g::circle_arc(center, *axis, from, radius, angle);
   if (!arc) r.fail(spec, arc.error().message);
-  const bool with_arrow = !item["arrow"] || r.boolean(item["arrow"]);
-  if (with_arrow) {
-    // an arrowhead at the end, along the arc's tangent (its shaft hides under the arc)
-    const Vec3 end = g::point_on(*arc, angle);
-    const Vec3 tangent = g::tangent_at(*arc, angle);
-    ArrowMark a = arrow(end - tangent * (0.3 * radius * std::min(std::abs(angle), 1.0)), end, c, s, std::nullopt);
-    a.dash.clear();
-    panel.arrows.push_back(a);
-  }
   LineMark l = line({}, c, s);
   l.arc = ArcPath{*arc, 64};
+  l.head = !item["arrow"] || r.boolean(item["arrow"]);  // along the arc at its tip (draw/view_tessellation)
   l.label = c.label;
   panel.lines.push_back(l);
 }
@@ -206,23 +198,14 @@ void build_curve(ItemContext& x) {
     }
   }
   env.params.erase(var);
-  if (item["arrow"] && r.boolean(item["arrow"])) {
-    // The head along the curve's last stretch (a twentieth of its length), so
-    // its shaft lies under the curve.
-    double length = 0;
-    for (size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
-    size_t from = pts.size() - 1;
-    for (double back = 0; from > 0 && back < 0.05 * length; --from) back += (pts[from] - pts[from - 1]).norm();
-    ArrowMark a = arrow(pts[from], pts.back(), c, s, std::nullopt);
-    a.dash.clear();
-    panel.arrows.push_back(a);
-  }
   if (item["jump"]) {
     // A path of rotations through an identified boundary (the ball's antipodes): no chord across the diagram.
     add_broken_path(pts, r.number(item["jump"]), c, s, panel);
   } else {
     panel.lines.push_back(line(std::move(pts), c, s));
   }
+  // The head along the curve's end on screen (draw/view_tessellation), on its last piece.
+  if (item["arrow"] && r.boolean(item["arrow"]) && !panel.lines.empty()) panel.lines.back().head = true;
 }
 
 }  // namespace

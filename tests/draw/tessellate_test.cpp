@@ -226,5 +226,50 @@ TEST(ViewTessellation, OutlinesFollowTheCamera) {
   EXPECT_FALSE(any_between_rims(along));
 }
 
+
+// An arrowhead on a curve: no ink of the stroke outside the head's silhouette
+// near the tip, on arcs of small and of large radius on screen (a straight
+// shaft along the tangent would show beside the arc as a spur).
+TEST(ViewTessellation, ACurvesHeadCoversTheEndOfItsStroke) {
+  const double px_per_pt = 300.0 / 72;
+  for (double radius : {0.18, 0.5, 3.0}) {  // 36, 100 and 600 px on screen
+    Panel p;
+    p.viewport = Viewport{0, 0, 800, 800};
+    p.camera = front_orthographic(4);
+    Arc a;
+    a.radius = radius;
+    a.angle = std::min(1.2 / radius, 2.5);  // at most 1.2 units long, less than a turn
+    a.segments = 256;
+    a.width_pt = 0.8f;
+    a.head = CurveHead{true, 7.5f, 4.8f};
+    p.arcs.push_back(a);
+    const ViewGeometry g = tessellate_for_view(p, px_per_pt);
+    ASSERT_EQ(g.heads.size(), 1u);
+    const Arrow& h = g.heads[0];
+    EXPECT_TRUE(h.head_only);
+    const Vec2 tip = g.view.world_to_pixel(h.to).head<2>(), base = g.view.world_to_pixel(h.from).head<2>();
+    const double len = (tip - base).norm(), head_px = 7.5 * px_per_pt;
+    EXPECT_NEAR(len, head_px, 0.05 * head_px) << "the head spans its own length of the curve";
+    const Vec2 d = (tip - base) / len, n(-d.y(), d.x());
+    const double half_base = 0.5 * 4.8 * px_per_pt * std::min(1.0, len / head_px);
+    // Every point of the stroke within the head's reach lies inside the head, clear of its sides by
+    // the stroke's half width.
+    const double half_stroke = 0.5 * 0.8 * px_per_pt;
+    const auto& stroke = g.arcs[0].points;
+    int near_tip = 0;
+    for (const Vec3& q3 : stroke) {
+      const Vec2 q = g.view.world_to_pixel(q3).head<2>();
+      const double along = (q - base).dot(d);  // 0 at the base, len at the tip
+      if (along < 0) continue;
+      ++near_tip;
+      const double across = std::abs((q - base).dot(n));
+      const double half_width_here = half_base * (1 - along / len);
+      EXPECT_LE(across + half_stroke, half_width_here + 0.25) << "radius " << radius << ", " << along << " px along the head";
+    }
+    EXPECT_GT(near_tip, 0) << "the stroke runs under the head";
+    EXPECT_LT((g.view.world_to_pixel(stroke.back()).head<2>() - tip).norm(), 0.6 * len) << "and ends under it";
+  }
+}
+
 }  // namespace
 }  // namespace geofig::draw

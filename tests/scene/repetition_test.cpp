@@ -112,8 +112,8 @@ TEST(Curve, AdaptiveSamplesFollowTheBends) {
     const Vec3 on(s, std::pow(std::max(0.0, s - 1), 2) * 50 * std::sin(40 * s), 0);
     EXPECT_LT((on - 0.5 * (pts[i - 1] + pts[i])).norm(), 2.5e-3 * box.diagonal().norm()) << "chord " << i;
   }
-  ASSERT_EQ(f.panels[0].arrows.size(), 1u) << "arrow: true puts a head at the end";
-  EXPECT_EQ(f.panels[0].arrows[0].to, pts.back());
+  EXPECT_TRUE(f.panels[0].lines.at(0).head) << "arrow: true puts a head at the end (placed along the curve on screen)";
+  EXPECT_TRUE(f.panels[0].arrows.empty()) << "the head is the curve's, not a separate arrow";
   EXPECT_LE(pts.size(), 20000u);
 }
 
