@@ -155,18 +155,18 @@ class Builder {
       Vec3 middle = Vec3::Zero();
       const CurveHead head{l.head, float(f_.style.head_length_pt), float(f_.style.head_width_pt)};
       if (l.arc) {
-        const geometry::CircleArc& c = l.arc->arc;
+        const geometry::CircleArc& circle = l.arc->arc;
         Arc arc;
         static_cast<StrokeStyle&>(arc) = look;
-        arc.center = c.center;
-        arc.axis = c.axis;
-        arc.from = c.from;
-        arc.radius = c.radius;
-        arc.angle = c.angle;
+        arc.center = circle.center;
+        arc.axis = circle.axis;
+        arc.from = circle.from;
+        arc.radius = circle.radius;
+        arc.angle = circle.angle;
         arc.segments = l.arc->segments;
         arc.head = head;
         p.arcs.push_back(std::move(arc));
-        middle = geometry::point_on(c, 0.5 * c.angle);
+        middle = geometry::point_on(circle, 0.5 * circle.angle);
       } else {
         Polyline pl;
         static_cast<StrokeStyle&>(pl) = look;
