@@ -125,7 +125,7 @@ class Evaluator {
     // Motions: m2 * m1 is m2 after m1; m * x moves the point x (eq. 4.7).
     if (auto* m = std::get_if<Motion>(&a)) {
       if (auto* m1 = std::get_if<Motion>(&b)) return geometry::compose(*m, *m1);
-      if (auto* x = std::get_if<Vec3>(&b)) return Vec3(geometry::alibi(*m, *x));
+      if (auto* point = std::get_if<Vec3>(&b)) return Vec3(geometry::alibi(*m, *point));
     }
     fail(std::string("cannot multiply ") + type_name(a) + " by " + type_name(b) + " (use dot or cross for vectors)", at);
   }

@@ -158,7 +158,7 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
       env.params[name] = *d;
       return;
     }
-    if (const Motion* m = std::get_if<Motion>(&v)) {  // `L: 'n * m'`: a motion like {motion: ...}
+    if (std::holds_alternative<Motion>(v)) {  // `L: 'n * m'`: a motion like {motion: ...}
       YAML::Node as_motion(YAML::NodeType::Map);
       as_motion["motion"] = spec;
       define_object(r, name, as_motion);
