@@ -88,15 +88,33 @@ Common read_common(Reader& r, const YAML::Node& item) {
 }  // namespace
 
 namespace {
+// Builds the item's marks; its kind and common options come back in `kind_out` and `c_out`.
 void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure,
-                    std::string& kind_out);
+                    std::string& kind_out, Common& c_out);
 }  // namespace
 
 void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure) {
+  // The marks this item makes are those past these sizes of the panel's lists.
   const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
                surfaces = panel.surfaces.size(), meshes = panel.meshes.size(), texts = panel.texts.size();
   std::string kind;
-  add_item_marks(r, item, s, panel, figure, kind);
+  Common c;
+  add_item_marks(r, item, s, panel, figure, kind, c);
+  // `hidden_behind: all`: the hidden style behind translucent surfaces too.
+  if (c.hidden_behind_all) {
+    for (size_t i = arrows; i < panel.arrows.size(); ++i) panel.arrows[i].hidden_behind_translucent = true;
+    for (size_t i = points; i < panel.points.size(); ++i) panel.points[i].hidden_behind_translucent = true;
+    for (size_t i = lines; i < panel.lines.size(); ++i) panel.lines[i].hidden_behind_translucent = true;
+  }
+  // `opacity` of an item of line art fades all it draws, labels included (an
+  // item that draws a surface uses it for the surface).
+  if (c.opacity && panel.surfaces.size() == surfaces) {
+    const float o = float(*c.opacity);
+    for (size_t i = arrows; i < panel.arrows.size(); ++i) panel.arrows[i].color.a *= o;
+    for (size_t i = points; i < panel.points.size(); ++i) panel.points[i].color.a *= o;
+    for (size_t i = lines; i < panel.lines.size(); ++i) panel.lines[i].color.a *= o;
+    for (size_t i = texts; i < panel.texts.size(); ++i) panel.texts[i].color.a *= o;
+  }
   const Position p = r.at(item);
   const std::string source = kind + " at " + p.file + ":" + std::to_string(p.line) + ":" + std::to_string(p.column);
   // An item that draws a named object (`basis: beta_star`) names its marks
@@ -142,7 +160,7 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
 namespace {
 
 void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure,
-                    std::string& kind_out) {
+                    std::string& kind_out, Common& c_out) {
   if (!item.IsMap() || item.size() == 0) r.fail(item, "a draw item is a map such as {vector: [1, 0, 0]}");
   // The kind is the first key that is not a common option.
   std::string kind;
@@ -163,7 +181,8 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
   }
   if (kind.empty()) r.fail(item, "the item names no kind (vector, point, basis, …)");
   kind_out = kind;
-  Common c = read_common(r, item);
+  Common& c = c_out;
+  c = read_common(r, item);
   auto keys = [&](const std::vector<const char*>& extra) {
     std::vector<const char*> all(kCommonKeys);
     all.push_back(kind.c_str());
@@ -188,30 +207,8 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     r.fail(kind_node, "unknown item '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
   }
   keys(k->keys);
-  const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
-               texts = panel.texts.size(), surfaces = panel.surfaces.size();
   ItemContext x{r, item, spec, kind, c, s, panel, figure, at};
   k->build(x);
-  // `opacity` of an item of line art fades all it draws, labels included (an
-  // item that draws a surface uses it for the surface).
-  if (c.hidden_behind_all) {
-    auto behind_all = [](auto& marks, size_t from) {
-      for (size_t i = from; i < marks.size(); ++i) marks[i].hidden_behind_translucent = true;
-    };
-    behind_all(panel.arrows, arrows);
-    behind_all(panel.points, points);
-    behind_all(panel.lines, lines);
-  }
-  if (c.opacity && panel.surfaces.size() == surfaces) {
-    const float o = float(*c.opacity);
-    auto fade = [o](auto& marks, size_t from) {
-      for (size_t i = from; i < marks.size(); ++i) marks[i].color.a *= o;
-    };
-    fade(panel.arrows, arrows);
-    fade(panel.points, points);
-    fade(panel.lines, lines);
-    fade(panel.texts, texts);
-  }
 }
 
 }  // namespace
