@@ -21,7 +21,7 @@ panels:
         motion: n * m
         scale: 0.7
         color: red
-        origin_label: 'n\,m'
+        origin_label: {text: 'n\,m', placement: right}
   - tag: '(b)'
     draw:
       - frame: F
@@ -31,9 +31,9 @@ panels:
         motion: n
         scale: 0.7
         color: blue
-        origin_label: 'n'
+        origin_label: {text: 'n', placement: below}
       - frame: F
         motion: m * n
         scale: 0.7
         color: red
-        origin_label: 'm\,n'
+        origin_label: {text: 'm\,n', placement: above_left}

@@ -15,7 +15,17 @@ draw:
         motion: L^k
         scale: 0.45
         color: blue
-        origin_label: 'F_{= k}'
+  # each label on the side of its origin that the links and axes leave free
+  - for: {k: range(3)}
+    draw:
+      - label: {text: 'F_{= k}', placement: below_right}
+        at: 'L^k * origin'
+        color: blue
+  - for: {k: [3, 4]}
+    draw:
+      - label: {text: 'F_{= k}', placement: right}
+        at: 'L^k * origin'
+        color: blue
   - for: {k: range(4)}
     draw:
       - segment: ['L^k * origin', 'L^(k + 1) * origin']
