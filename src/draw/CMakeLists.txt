@@ -8,6 +8,7 @@ add_library(geofig_draw STATIC
   tessellate.cpp
   mesh_outline.cpp
   view_tessellation.cpp
+  screen_shapes.cpp
   dump.cpp
   test_bitmap.cpp
   primitive_sheet.cpp

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/outline.h"
 #include "draw/camera.h"
 #include "draw/color.h"
 
@@ -134,6 +135,9 @@ struct LabelBitmap {
   int width = 0, height = 0;
   int baseline = 0;  // pixel row of the baseline, from the top
   std::vector<uint8_t> coverage;
+  // The same ink as outlines in the bitmap's pixels (y down from its
+  // top-left), for vector output; empty for a label given as coverage only.
+  base::Outline outline;
 };
 
 struct Label {

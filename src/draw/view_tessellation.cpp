@@ -159,4 +159,20 @@ ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
   return g;
 }
 
+LineArt line_art(const Panel& panel, const ViewGeometry& seen) {
+  LineArt art;
+  for (const auto& l : seen.outlines) art.strokes.push_back(&l);
+  for (const auto& l : panel.polylines) {
+    if (!l.head.at_end) art.strokes.push_back(&l);  // a headed one is drawn as tessellated, below
+  }
+  for (const auto& l : seen.headed) art.strokes.push_back(&l);
+  for (const auto& l : seen.arcs) art.strokes.push_back(&l);
+  for (const auto& a : panel.arrows) {
+    if (a.head == ArrowHead::flat) art.arrows.push_back(&a);
+  }
+  for (const auto& a : seen.heads) art.arrows.push_back(&a);
+  for (const auto& p : panel.points) art.points.push_back(&p);
+  return art;
+}
+
 }  // namespace geofig::draw

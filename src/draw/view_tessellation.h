@@ -26,6 +26,16 @@ struct ViewGeometry {
   std::vector<Arrow> heads;
 };
 
+// The line art of a panel as every back end draws it, in this order: the
+// outlines, the polylines (those with a head as `headed` has them), the arcs,
+// the flat arrows, the curves' heads, the points. Pointers into `panel` and `seen`.
+struct LineArt {
+  std::vector<const Polyline*> strokes;
+  std::vector<const Arrow*> arrows;
+  std::vector<const Point*> points;
+};
+LineArt line_art(const Panel& panel, const ViewGeometry& seen);
+
 // For a curve with a head at its end: the head, a flat head-only arrow from
 // the curve's point one head length back (on screen) to its tip, and the curve
 // cut at half that length, under the head. A curve shorter than its head gets

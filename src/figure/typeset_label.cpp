@@ -8,12 +8,14 @@ std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Ty
                                                                double size_pt, double dpi) {
   auto r = t.typeset(text, size_pt, dpi);
   if (auto* e = std::get_if<typeset::TypesetError>(&r)) return *e;
-  auto& b = std::get<typeset::Typeset>(r).bitmap;
+  auto& set = std::get<typeset::Typeset>(r);
+  auto& b = set.bitmap;
   LabelBitmap out;
   out.width = b.width;
   out.height = b.height;
   out.baseline = b.baseline;
   out.coverage = std::move(b.coverage);
+  out.outline = std::move(set.outline);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "render/ink_builder.h"
 
+
 #include <algorithm>
 #include <cmath>
 
@@ -40,20 +41,6 @@ void set3(float* d, double a, double b, double c) {
 void set_color(float* d, const draw::Rgba& c) { set4(d, c.r, c.g, c.b, c.a); }
 }  // namespace
 
-bool InkBuilder::project_segment(const Vec3& a, const Vec3& b, Projected& pa, Projected& pb) const {
-  Vec4 ca = view_.world_to_clip * Vec4(a.x(), a.y(), a.z(), 1.0);
-  Vec4 cb = view_.world_to_clip * Vec4(b.x(), b.y(), b.z(), 1.0);
-  // Near plane in clip space: z >= -w. Keep the part in front.
-  const double da = ca.z() + ca.w(), db = cb.z() + cb.w();
-  if (da < 0 && db < 0) return false;
-  if (da < 0) ca = ca + (cb - ca) * (da / (da - db));
-  if (db < 0) cb = cb + (ca - cb) * (db / (db - da));
-  const Vec3 qa = view_.clip_to_pixel(ca), qb = view_.clip_to_pixel(cb);
-  pa = {qa.head<2>(), std::clamp(qa.z(), -1.0, 1.0)};
-  pb = {qb.head<2>(), std::clamp(qb.z(), -1.0, 1.0)};
-  return true;
-}
-
 void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex& proto) {
   const Vec2 corners[6] = {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()},
                            {lo.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
@@ -64,7 +51,7 @@ void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex&
   }
 }
 
-void InkBuilder::segment_quad(const Projected& a, const Projected& b, double hw, double arc0, const float style[4],
+void InkBuilder::segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double hw, double arc0, const float style[4],
                               const float color[4], const float dash[4]) {
   InkVertex proto{};
   set4(proto.geom0, a.xy.x(), a.xy.y(), b.xy.x(), b.xy.y());
@@ -102,8 +89,8 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
   double arc = 0;
   const size_t n = closed ? pts.size() : pts.size() - 1;
   for (size_t i = 0; i < n; ++i) {
-    Projected a, b;
-    if (!project_segment(pts[i], pts[(i + 1) % pts.size()], a, b)) continue;
+    draw::ScreenPoint a, b;
+    if (!draw::project_segment(view_, pts[i], pts[(i + 1) % pts.size()], a, b)) continue;
     segment_quad(a, b, hw, arc, style, col, dsh);
     arc += (b.xy - a.xy).norm();
   }
@@ -133,39 +120,25 @@ void InkBuilder::point(const draw::Point& p) {
 }
 
 void InkBuilder::flat_arrow(const draw::Arrow& a) {
-  Projected from, tip;
-  if (!project_segment(a.from, a.to, from, tip)) return;
-  Vec2 d = tip.xy - from.xy;
-  const double len = d.norm();
-  if (len < 1e-9) return;  // seen end-on: nothing to draw as line art
-  d /= len;
-  const Vec2 n(-d.y(), d.x());
-  // The head is never longer than 60 % of the arrow, so short arrows keep a
-  // shaft; a head-only arrow (a curve's) is its whole length at most.
-  const double head_len = std::min(a.head_length_pt * px_per_pt_, (a.head_only ? 1.0 : 0.6) * len);
-  const double head_half = 0.5 * a.head_width_pt * px_per_pt_ * head_len / (a.head_length_pt * px_per_pt_);
-  const double t_base = 1.0 - head_len / len;
-  const Projected base{from.xy + (tip.xy - from.xy) * t_base, from.z + (tip.z - from.z) * t_base};
-  // Shaft: from `from` to a little past the base, under the head, so no gap shows.
-  const double t_shaft = std::min(1.0, t_base + 0.3 * head_len / len);
-  const Projected shaft_end{from.xy + (tip.xy - from.xy) * t_shaft, from.z + (tip.z - from.z) * t_shaft};
+  const auto shape = draw::flat_arrow_shape(a, view_, px_per_pt_);
+  if (!shape) return;
   const size_t start = vertices_.size();
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
   set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(col, a.color);
   for (size_t i = 0; i < std::min<size_t>(4, a.dash.size()); ++i) dsh[i] = float(a.dash[i] * px_per_pt_);
   if (a.dash.size() == 1) dsh[1] = dsh[0];
-  if (!a.head_only) segment_quad(from, shaft_end, style[1], 0, style, col, dsh);
+  if (shape->has_shaft) segment_quad(shape->from, shape->shaft_end, style[1], 0, style, col, dsh);
   // Head: a triangle, tip exactly at `to`.
-  const Vec2 p0 = tip.xy, p1 = base.xy + n * head_half, p2 = base.xy - n * head_half;
+  const Vec2 p0 = shape->tip.xy, p1 = shape->base_left, p2 = shape->base_right;
   InkVertex v{};
   set4(v.geom0, p0.x(), p0.y(), p1.x(), p1.y());
-  set4(v.geom1, p2.x(), p2.y(), tip.z, 0);
+  set4(v.geom1, p2.x(), p2.y(), shape->tip.z, 0);
   set4(v.style, double(InkKind::triangle), 0, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(v.color, a.color);
   const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);
   const Vec2 hi = p0.cwiseMax(p1).cwiseMax(p2) + Vec2(kAaMargin, kAaMargin);
-  quad(lo, hi, tip.z, v);
+  quad(lo, hi, shape->tip.z, v);
   close_primitive(start);
 }
 

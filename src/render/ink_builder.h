@@ -9,6 +9,7 @@
 
 #include "draw/camera.h"
 #include "draw/primitives.h"
+#include "draw/screen_shapes.h"
 #include "render/shader_contract.h"
 
 namespace geofig::render {
@@ -41,13 +42,7 @@ class InkBuilder {
   size_t primitives() const { return ranges_.size(); }
 
  private:
-  struct Projected {
-    draw::Vec2 xy;
-    double z;
-  };
-  // Clips the segment to the near plane; false when nothing is left.
-  bool project_segment(const draw::Vec3& a, const draw::Vec3& b, Projected& pa, Projected& pb) const;
-  void segment_quad(const Projected& a, const Projected& b, double half_width, double arc0,
+  void segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double half_width, double arc0,
                     const float style[4], const float color[4], const float dash[4]);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                    const draw::DashPattern& dash, double hidden, int object_id);

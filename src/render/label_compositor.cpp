@@ -28,6 +28,17 @@ Vec2 label_origin(const draw::Label& l, const Vec2& a, double px_per_pt) {
   return a;
 }
 
+bool label_fits(const draw::Viewport& vp, int image_width, int image_height, const draw::Label& l, const Vec2& o) {
+  const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
+  const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
+  const int vx1 = std::min(image_width, vp.x + vp.width), vy1 = std::min(image_height, vp.y + vp.height);
+  return x0 >= vx0 && y0 >= vy0 && x0 + l.bitmap.width <= vx1 && y0 + l.bitmap.height <= vy1;
+}
+
+std::string clipped_label_warning(const draw::Label& l) {
+  return "label " + base::quoted(l.text) + " is clipped at the edge of its panel";
+}
+
 namespace {
 
 // Coverage of the halo: the label's coverage dilated by a disc of radius r.
@@ -65,9 +76,7 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
   const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
   const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
   const int vx1 = std::min(image.width, vp.x + vp.width), vy1 = std::min(image.height, vp.y + vp.height);
-  if (x0 < vx0 || y0 < vy0 || x0 + b.width > vx1 || y0 + b.height > vy1) {
-    warnings.push_back("label " + base::quoted(l.text) + " is clipped at the edge of its panel");
-  }
+  if (!label_fits(vp, image.width, image.height, l, o)) warnings.push_back(clipped_label_warning(l));
   const int r = std::max(0, int(std::lround(l.halo_pt * px_per_pt)));
   const int W = b.width + 2 * r, H = b.height + 2 * r;
   const std::vector<uint8_t> halo = dilate(b, r, W, H);

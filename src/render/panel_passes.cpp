@@ -1,5 +1,7 @@
 #include "render/panel_passes.h"
 
+#include <algorithm>
+
 #include <Eigen/Core>
 
 namespace geofig::render {
@@ -119,7 +121,7 @@ void PanelPasses::opaque(int msaa_samples) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_msaa.id());
     gl_.Viewport(vp_.x - ox0, gl_y_ - oy0, vp_.width, vp_.height);
     gl_.Scissor(0, 0, ow, oh);
-    gl_.ClearColor(paper_.r, paper_.g, paper_.b, 1.0f);
+    gl_.ClearColor(paper_.r, paper_.g, paper_.b, paper_.a);
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
   use_mesh_program({});  // the opaque pass
@@ -165,7 +167,10 @@ bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, bool first, Fac
   gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   if (!any) return false;
   gl_.Enable(GL_BLEND);
-  gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  // Over, in premultiplied colour and in alpha alike: on an opaque paper the
+  // alpha stays 1; on a clear one (the surface layers of vector output) it
+  // becomes the layers' own coverage.
+  gl_.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_color.id());
   gl_.Disable(GL_DEPTH_TEST);
   draw_ink(InkPass::between_layers, prev_depth_, t_.peel_depth[cur].id());
@@ -234,6 +239,32 @@ void PanelPasses::object_ids() {
   gl_.Disable(GL_DEPTH_TEST);
   if (!work_.opaque.empty()) draw_ink(InkPass::hidden, t_.opaque_depth.id(), t_.opaque_depth.id(), IdMode::object_id);
   draw_ink(InkPass::front, t_.opaque_depth.id(), t_.opaque_depth.id(), IdMode::object_id);
+}
+
+void PanelPasses::nearest_surface_depth() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LESS);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.Disable(GL_BLEND);
+  use_mesh_program({});  // as the opaque pass: depth tested and written
+  draw_meshes(work_.translucent);
+  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.Disable(GL_DEPTH_TEST);
+}
+
+std::vector<float> PanelPasses::read_depth() const {
+  std::vector<float> raw(size_t(vp_.width) * size_t(vp_.height));
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl_.ReadPixels(vp_.x, gl_y_, vp_.width, vp_.height, GL_DEPTH_COMPONENT, GL_FLOAT, raw.data());
+  std::vector<float> rows(raw.size());
+  const size_t w = size_t(vp_.width);
+  for (int y = 0; y < vp_.height; ++y) {  // GL's rows are bottom-up
+    std::copy_n(&raw[size_t(vp_.height - 1 - y) * w], w, &rows[size_t(y) * w]);
+  }
+  return rows;
 }
 
 }  // namespace geofig::render

@@ -34,6 +34,12 @@ class PanelPasses {
   int translucent(int max_layers);
   void front_ink();
   void object_ids();
+  // Vector output (Renderer::render_surface_layers): the translucent meshes'
+  // depth, nearest wins, into the opaque depth, so it holds the nearest
+  // surface of either kind.
+  void nearest_surface_depth();
+  // The opaque depth of the panel's viewport, window depth per pixel, rows top down.
+  std::vector<float> read_depth() const;
 
  private:
   // The state of the mesh program for one pass (mesh.frag's uniforms).

@@ -87,17 +87,10 @@ PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) 
   for (const auto& m : panel.meshes) add_mesh(work, m);
   for (const auto& m : seen.arrow_meshes) add_mesh(work, m);
   InkBuilder ink(work.view, px_per_pt * factor);
-  for (const auto& l : seen.outlines) ink.polyline(l);
-  for (const auto& l : panel.polylines) {
-    if (!l.head.at_end) ink.polyline(l);  // a headed one is drawn as tessellated, below
-  }
-  for (const auto& l : seen.headed) ink.polyline(l);
-  for (const auto& l : seen.arcs) ink.polyline(l);
-  for (const auto& a : panel.arrows) {
-    if (a.head == draw::ArrowHead::flat) ink.flat_arrow(a);
-  }
-  for (const auto& a : seen.heads) ink.flat_arrow(a);
-  for (const auto& p : panel.points) ink.point(p);
+  const draw::LineArt art = draw::line_art(panel, seen);
+  for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
+  for (const draw::Arrow* a : art.arrows) ink.flat_arrow(*a);
+  for (const draw::Point* p : art.points) ink.point(*p);
   work.ink = ink.sorted_vertices();
   return work;
 }

@@ -138,10 +138,9 @@ RenderResult Renderer::render(const draw::DrawList& list) {
   return result;
 }
 
-RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
+void Renderer::begin(const draw::DrawList& list, int S, const draw::Rgba& paper) {
   GpuResources& r = *resources_;
   const GlApi& gl = r.gl;
-  const int S = settings_.supersample;
   ensure_targets(gl, r.targets, list.width_px, list.height_px, S, settings_.msaa, settings_.object_ids);
   RenderTargets& t = r.targets;
   if (settings_.object_ids) {
@@ -150,19 +149,26 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
     gl.ClearColor(0, 0, 0, 0);
     gl.Clear(GL_COLOR_BUFFER_BIT);
   }
-  const int W = t.width * S, H = t.height * S;
-  RenderResult result;
-  PhaseTimer timer(gl, result.timings);
-
   gl.Disable(GL_DITHER);
   gl.Disable(GL_FRAMEBUFFER_SRGB);
   gl.Disable(GL_CULL_FACE);
   gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
-  gl.Viewport(0, 0, W, H);
+  gl.Viewport(0, 0, t.width * S, t.height * S);
   gl.Disable(GL_SCISSOR_TEST);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  gl.ClearColor(list.background.r, list.background.g, list.background.b, 1.0f);
+  gl.ClearColor(paper.r, paper.g, paper.b, paper.a);
   gl.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
+  GpuResources& r = *resources_;
+  const GlApi& gl = r.gl;
+  const int S = settings_.supersample;
+  RenderResult result;
+  PhaseTimer timer(gl, result.timings);
+  begin(list, S, draw::Rgba{list.background.r, list.background.g, list.background.b, 1.0f});
+  RenderTargets& t = r.targets;
+  const int H = t.height * S;
   timer.mark("clear");
 
   const double px_per_pt_1x = draw::points_to_pixels(1.0, list.dpi);
@@ -213,6 +219,69 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
   }
   timer.mark("labels");
   return result;
+}
+
+SurfaceLayers Renderer::render_surface_layers(const draw::DrawList& list) {
+  if (auto why = check_limits(list, settings_)) throw RenderError(*why);
+  GpuResources& r = *resources_;
+  const GlApi& gl = r.gl;
+  const draw::Rgba clear{0, 0, 0, 0};
+  begin(list, 1, clear);
+  RenderTargets& t = r.targets;
+  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
+  // Each panel's work, its ink left out: the surfaces alone.
+  std::vector<PanelWork> works;
+  works.reserve(list.panels.size());
+  for (const draw::Panel& panel : list.panels) {
+    works.push_back(panel.viewport.width > 0 && panel.viewport.height > 0 ? prepare_panel(panel, 1, px_per_pt) : PanelWork{});
+    works.back().ink.clear();
+  }
+  SurfaceLayers out;
+  out.panels.resize(list.panels.size());
+  const auto each_panel = [&](const auto& pass) {
+    for (size_t i = 0; i < list.panels.size(); ++i) {
+      const draw::Panel& panel = list.panels[i];
+      if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
+      PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
+      passes.upload();
+      pass(passes, out.panels[i], works[i]);
+    }
+  };
+  // The opaque surfaces and their depth; the panels do not overlap, so each
+  // keeps its part of the depth buffer while the others are drawn.
+  each_panel([&](PanelPasses& passes, PanelDepth& d, const PanelWork& w) {
+    passes.opaque(settings_.msaa);
+    d.viewport = w.view_1x.viewport;
+    d.view = w.view_1x;
+    d.near = w.near;
+    d.far = w.far;
+    d.has_opaque = !w.opaque.empty();
+    d.has_translucent = !w.translucent.empty();
+    d.opaque = passes.read_depth();
+  });
+  for (size_t i = 0; i < list.panels.size(); ++i) out.panels[i].orthographic = list.panels[i].camera.projection == draw::Projection::orthographic;
+  downsample(r, 1);
+  out.opaque = read_image(gl, t.width, t.height);
+  // The translucent layers, peeled against that depth, over a clear paper.
+  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
+  gl.Disable(GL_SCISSOR_TEST);
+  gl.ClearColor(0, 0, 0, 0);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  each_panel([&](PanelPasses& passes, PanelDepth&, const PanelWork&) { passes.translucent(settings_.max_layers); });
+  downsample(r, 1);
+  out.translucent = read_image(gl, t.width, t.height);
+  // Last, as it overwrites the opaque depth the peeling read: the nearest surface.
+  each_panel([&](PanelPasses& passes, PanelDepth& d, const PanelWork& w) {
+    if (w.translucent.empty()) {
+      d.nearest = d.opaque;
+      return;
+    }
+    passes.nearest_surface_depth();
+    d.nearest = passes.read_depth();
+  });
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_BLEND);
+  return out;
 }
 
 }  // namespace geofig::render

@@ -54,6 +54,28 @@ struct RenderResult {
   std::vector<std::pair<std::string, double>> timings;
 };
 
+// What the vector back end (vector/) asks of the GL renderer for one panel:
+// the depth that decides which ink its surfaces hide, exactly as the PNG's
+// passes see it (the same view, depth range and multisampled resolve, at 1x).
+struct PanelDepth {
+  draw::Viewport viewport;   // of the image
+  draw::ViewTransform view;  // world -> image pixels and NDC depth
+  double near = 0.1, far = 100;
+  bool orthographic = false;
+  bool has_opaque = false, has_translucent = false;
+  // Window depth per pixel of the viewport, rows top down: of the opaque
+  // surfaces (1 where there is none), and of the nearest surface of either kind.
+  std::vector<float> opaque, nearest;
+};
+
+// The panels' surfaces, without ink or labels, as two premultiplied RGBA
+// images on a clear paper: the opaque surfaces, and the translucent ones in
+// front of them (what lies between the two is the ink seen through glass).
+struct SurfaceLayers {
+  Image opaque, translucent;
+  std::vector<PanelDepth> panels;  // one per panel of the list
+};
+
 class Renderer {
  public:
   explicit Renderer(Backend backend, RenderSettings settings = {}, bool allow_gpu = false);
@@ -65,11 +87,17 @@ class Renderer {
   // check_limits refuses.
   RenderResult render(const draw::DrawList& list);
 
+  // For vector output: the surfaces and the depth of every panel, rendered
+  // with these settings at 1x (supersampling does not apply). Throws as render.
+  SurfaceLayers render_surface_layers(const draw::DrawList& list);
+
   const ContextInfo& info() const { return context_->info(); }
   const RenderSettings& settings() const { return settings_; }
 
  private:
   RenderResult render_on_paper(const draw::DrawList& list);  // an opaque paper
+  // The targets made to fit and cleared to `paper`, with the fixed GL state every render starts from.
+  void begin(const draw::DrawList& list, int supersample, const draw::Rgba& paper);
 
   std::unique_ptr<GlContext> context_;       // declared first: destroyed last
   std::unique_ptr<GpuResources> resources_;  // every GL object, destroyed before the context

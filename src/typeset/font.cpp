@@ -68,6 +68,68 @@ const GlyphMetrics& Font::metrics(uint32_t glyph) const {
   return metrics_.emplace(glyph, m).first->second;
 }
 
+namespace {
+
+// FT_Outline_Decompose's callbacks: font units (y up) into the y-down frame
+// of the caller, quadratic segments raised to cubics (exactly).
+struct OutlineSink {
+  base::Outline& out;
+  double scale, x, y;
+  bool open = false;
+  double last_x = 0, last_y = 0;  // the current point, in the caller's frame
+  void point(const FT_Vector* v, double& px, double& py) const {
+    px = x + scale * double(v->x);
+    py = y - scale * double(v->y);
+  }
+};
+
+int sink_move(const FT_Vector* to, void* user) {
+  auto& s = *static_cast<OutlineSink*>(user);
+  if (s.open) s.out.close();
+  s.point(to, s.last_x, s.last_y);
+  s.out.move_to(s.last_x, s.last_y);
+  s.open = true;
+  return 0;
+}
+int sink_line(const FT_Vector* to, void* user) {
+  auto& s = *static_cast<OutlineSink*>(user);
+  s.point(to, s.last_x, s.last_y);
+  s.out.line_to(s.last_x, s.last_y);
+  return 0;
+}
+int sink_conic(const FT_Vector* control, const FT_Vector* to, void* user) {
+  auto& s = *static_cast<OutlineSink*>(user);
+  double qx, qy, ex, ey;
+  s.point(control, qx, qy);
+  s.point(to, ex, ey);
+  s.out.cubic_to(s.last_x + 2.0 / 3.0 * (qx - s.last_x), s.last_y + 2.0 / 3.0 * (qy - s.last_y),
+                 ex + 2.0 / 3.0 * (qx - ex), ey + 2.0 / 3.0 * (qy - ey), ex, ey);
+  s.last_x = ex;
+  s.last_y = ey;
+  return 0;
+}
+int sink_cubic(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
+  auto& s = *static_cast<OutlineSink*>(user);
+  double ax, ay, bx, by;
+  s.point(c1, ax, ay);
+  s.point(c2, bx, by);
+  s.point(to, s.last_x, s.last_y);
+  s.out.cubic_to(ax, ay, bx, by, s.last_x, s.last_y);
+  return 0;
+}
+
+}  // namespace
+
+void Font::append_outline(uint32_t glyph, double size_px, double x, double y, base::Outline& out) const {
+  FT_Face face = impl_->face;
+  if (FT_Load_Glyph(face, glyph, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP)) return;
+  if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE) return;
+  OutlineSink sink{out, size_px / double(units_per_em_), x, y};
+  const FT_Outline_Funcs funcs{sink_move, sink_line, sink_conic, sink_cubic, 0, 0};
+  FT_Outline_Decompose(&face->glyph->outline, &funcs, &sink);
+  if (sink.open) out.close();
+}
+
 GlyphBitmap Font::render(uint32_t glyph, double size_px, double dx, double dy) const {
   GlyphBitmap out;
   FT_Face face = impl_->face;

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "base/outline.h"
 #include "typeset/math_table.h"
 #include "typeset/script_variants.h"
 
@@ -41,6 +42,9 @@ class Font {
   std::optional<uint32_t> glyph(char32_t codepoint) const;
   const GlyphMetrics& metrics(uint32_t glyph) const;
   GlyphBitmap render(uint32_t glyph, double size_px, double dx, double dy) const;
+  // Appends the glyph's outline as designed (unhinted, in font units scaled
+  // exactly), set at `size_px` with its pen at (x, y) of a y-down frame.
+  void append_outline(uint32_t glyph, double size_px, double x, double y, base::Outline& out) const;
   const MathTable* math() const { return math_ ? &*math_ : nullptr; }
   // The glyph's script-size variant at script level 1 or 2 ('ssty'); the glyph itself at level 0
   // or when the font has none.

@@ -21,6 +21,14 @@ std::variant<Typeset, TypesetError> Typesetter::typeset(const std::string& label
   Typeset out;
   out.box = layout.lay_out(root);
   out.bitmap = rasterize(out.box);
+  out.outline = outline_of(out.box, out.bitmap);
+  return out;
+}
+
+base::Outline outline_of(const Box& box, const Bitmap& b) {
+  base::Outline out;
+  for (const PlacedGlyph& g : box.glyphs) g.font->append_outline(g.glyph, g.size_px, b.origin_x + g.x, b.baseline - g.y, out);
+  for (const Rule& r : box.rules) out.rectangle(b.origin_x + r.x, b.baseline - (r.y + r.height), r.width, r.height);
   return out;
 }
 

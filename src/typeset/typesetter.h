@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "base/outline.h"
 #include "typeset/font.h"
 #include "typeset/layout.h"
 #include "typeset/parse.h"
@@ -24,6 +25,10 @@ struct Bitmap {
 struct Typeset {
   Bitmap bitmap;
   Box box;  // the layout, in pixels, y up from the baseline at origin_x
+  // The same ink as the bitmap, as the fonts' outlines and the rules'
+  // rectangles, in the bitmap's pixels (y down from its top-left corner):
+  // what a vector back end draws instead of the coverage.
+  base::Outline outline;
 };
 
 struct TypesetError {
@@ -45,5 +50,8 @@ class Typesetter {
 
 // Renders a laid-out box (pixels, y up) into a bitmap with a one-pixel margin.
 Bitmap rasterize(const Box& box);
+
+// The box's glyphs and rules as outlines in the frame of `bitmap` (its rasterization).
+base::Outline outline_of(const Box& box, const Bitmap& bitmap);
 
 }  // namespace geofig::typeset
