@@ -1,0 +1,231 @@
+#include "vector/ink_pieces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "draw/screen_shapes.h"
+
+namespace geofig::vector {
+
+using draw::HiddenStyle;
+using draw::Vec2;
+
+namespace {
+
+// The PNG's hidden style (render/panel_passes.cpp, shaders/ink.frag): dashes
+// of 2.4 pt with gaps of 1.8 pt for strokes; 30 % opacity for the rest.
+constexpr double kHiddenDashOnPt = 2.4, kHiddenDashOffPt = 1.8, kHiddenFade = 0.3;
+
+// How an item's primitives look where they are seen a given way.
+struct ItemLook {
+  HiddenStyle hidden;
+  bool hidden_behind_translucent;
+  draw::Rgba color;
+  std::vector<double> dash_px;  // the item's own dashes
+};
+
+struct Styled {
+  bool drawn = false;
+  Layer layer = Layer::front;
+  draw::Rgba color;
+  std::vector<double> dash_px;
+};
+
+Styled style_for(const ItemLook& look, Seen seen, bool stroke, double px_per_pt) {
+  Styled s{true, Layer::front, look.color, look.dash_px};
+  if (look.hidden == HiddenStyle::on_top || seen == Seen::front) return s;
+  const bool hidden_style = seen == Seen::hidden || look.hidden_behind_translucent;
+  s.layer = seen == Seen::hidden ? Layer::hidden : Layer::behind_glass;
+  if (!hidden_style) return s;
+  switch (look.hidden) {
+    case HiddenStyle::hide: s.drawn = false; break;
+    case HiddenStyle::dashed:
+      if (stroke) {
+        s.dash_px = {kHiddenDashOnPt * px_per_pt, kHiddenDashOffPt * px_per_pt};
+        break;
+      }
+      [[fallthrough]];  // a point or a head has no dashes: faded
+    case HiddenStyle::faded: s.color.a *= float(kHiddenFade); break;
+    case HiddenStyle::on_top: break;
+  }
+  return s;
+}
+
+std::vector<double> dashes_px(const draw::DashPattern& d, double px_per_pt) {
+  std::vector<double> out;
+  for (float v : d) out.push_back(v * px_per_pt);
+  if (out.size() == 1) out.push_back(out[0]);  // one number: equal on and off
+  return out;
+}
+
+// One primitive's pieces, with the key it is sorted by.
+struct Primitive {
+  double depth = 0;  // mean NDC depth: larger is farther
+  std::vector<Piece> pieces;
+};
+
+class Builder {
+ public:
+  Builder(const draw::ViewTransform& view, const DepthOracle& oracle, double px_per_pt)
+      : view_(view), oracle_(oracle), px_per_pt_(px_per_pt) {}
+
+  // A path, cut into runs where what hides it changes, the runs joined across
+  // its vertices while they are seen alike.
+  void stroke(const std::vector<draw::Vec3>& pts, bool closed, double width_pt, const ItemLook& look) {
+    if (pts.size() < 2) return;
+    Primitive prim;
+    double z_sum = 0;
+    int z_count = 0;
+    double arc = 0;
+    std::optional<StrokeRun> run;
+    Seen run_seen = Seen::front;
+    const double width_px = width_pt * px_per_pt_;
+    const auto finish = [&](bool at_path_end) {
+      if (!run) return;
+      run->round_end = at_path_end;
+      const Styled st = style_for(look, run_seen, true, px_per_pt_);
+      if (st.drawn && run->points.size() >= 2) {
+        run->dash_px = st.dash_px;
+        prim.pieces.push_back({st.layer, st.color, std::move(*run), {}});
+      }
+      run.reset();
+    };
+    const size_t n = closed ? pts.size() : pts.size() - 1;
+    for (size_t i = 0; i < n; ++i) {
+      draw::ScreenPoint a, b;
+      if (!draw::project_segment(view_, pts[i], pts[(i + 1) % pts.size()], a, b)) {
+        finish(false);
+        continue;
+      }
+      z_sum += a.z + b.z;
+      z_count += 2;
+      const double len = (b.xy - a.xy).norm();
+      for (const Run& r : runs_along(oracle_, a, b)) {
+        const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
+        if (run && run_seen != r.seen) finish(false);
+        if (!run) {
+          run = StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0 && !closed, false};
+          run_seen = r.seen;
+        }
+        run->points.push_back(p1);
+      }
+      arc += len;
+    }
+    finish(!closed);
+    prim.depth = z_count ? z_sum / z_count : 0;
+    add(std::move(prim));
+  }
+
+  void arrow(const draw::Arrow& a) {
+    const auto shape = draw::flat_arrow_shape(a, view_, px_per_pt_);
+    if (!shape) return;
+    const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, dashes_px(a.dash, px_per_pt_)};
+    Primitive prim;
+    if (shape->has_shaft) {
+      Builder shaft(view_, oracle_, px_per_pt_);
+      shaft.stroke_screen(shape->from, shape->shaft_end, a.shaft_width_pt, look);
+      for (auto& p : shaft.primitives_) prim.pieces.insert(prim.pieces.end(), p.pieces.begin(), p.pieces.end());
+    }
+    // The head is tested pixel by pixel at its tip's depth, as the PNG tests it.
+    const Vec2 lo = shape->tip.xy.cwiseMin(shape->base_left).cwiseMin(shape->base_right);
+    const Vec2 hi = shape->tip.xy.cwiseMax(shape->base_left).cwiseMax(shape->base_right);
+    add_area(prim, look, Triangle{shape->tip.xy, shape->base_left, shape->base_right}, lo, hi, shape->tip.z);
+    // The mean depth of the PNG's quads: the shaft's ends once, the head's tip twice as often.
+    prim.depth = shape->has_shaft ? (shape->from.z + shape->shaft_end.z + 2 * shape->tip.z) / 4 : shape->tip.z;
+    add(std::move(prim));
+  }
+
+  void point(const draw::Point& p) {
+    const draw::Vec4 c = view_.world_to_clip * draw::Vec4(p.position.x(), p.position.y(), p.position.z(), 1.0);
+    if (c.z() + c.w() < 0) return;
+    const draw::Vec3 q = view_.clip_to_pixel(c);
+    const ItemLook look{p.hidden, p.hidden_behind_translucent, p.color, {}};
+    Primitive prim;
+    prim.depth = q.z();
+    const double r = p.radius_pt * px_per_pt_;
+    add_area(prim, look, Disc{q.head<2>(), r, p.hollow ? (p.radius_pt - p.ring_pt) * px_per_pt_ : 0.0},
+             q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r), q.z());
+    add(std::move(prim));
+  }
+
+  std::vector<Piece> sorted() {
+    std::stable_sort(primitives_.begin(), primitives_.end(), [](const Primitive& a, const Primitive& b) { return a.depth > b.depth; });
+    std::vector<Piece> out;
+    for (int layer = 0; layer < 3; ++layer) {
+      for (const Primitive& p : primitives_) {
+        for (const Piece& piece : p.pieces) {
+          if (int(piece.layer) == layer) out.push_back(piece);
+        }
+      }
+    }
+    return out;
+  }
+
+ private:
+  // A segment already on screen (an arrow's shaft).
+  void stroke_screen(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double width_pt, const ItemLook& look) {
+    Primitive prim;
+    for (const Run& r : runs_along(oracle_, a, b)) {
+      const Styled st = style_for(look, r.seen, true, px_per_pt_);
+      if (!st.drawn) continue;
+      const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
+      const double len = (b.xy - a.xy).norm();
+      prim.pieces.push_back({st.layer, st.color, StrokeRun{{p0, p1}, width_pt * px_per_pt_, st.dash_px, r.t0 * len, r.t0 == 0, false}, {}});
+    }
+    add(std::move(prim));
+  }
+
+  // A filled shape over the pixels lo..hi, all at depth z: one piece when
+  // every pixel is seen alike, else one per way it is seen, each clipped to
+  // its pixels.
+  void add_area(Primitive& prim, const ItemLook& look, const std::variant<StrokeRun, Triangle, Disc>& shape, const Vec2& lo,
+                const Vec2& hi, double z) {
+    const int x0 = int(std::floor(lo.x())) - 1, x1 = int(std::ceil(hi.x())) + 1;
+    const int y0 = int(std::floor(lo.y())) - 1, y1 = int(std::ceil(hi.y())) + 1;
+    std::vector<PixelSpan> spans[3];
+    for (int y = y0; y < y1; ++y) {
+      int start = x0;
+      Seen current = oracle_.classify(Vec2(x0 + 0.5, y + 0.5), z);
+      for (int x = x0 + 1; x < x1; ++x) {
+        const Seen s = oracle_.classify(Vec2(x + 0.5, y + 0.5), z);
+        if (s == current) continue;
+        spans[int(current)].push_back({y, start, x});
+        start = x;
+        current = s;
+      }
+      spans[int(current)].push_back({y, start, x1});
+    }
+    const int kinds = int(!spans[0].empty()) + int(!spans[1].empty()) + int(!spans[2].empty());
+    for (const Seen seen : {Seen::front, Seen::behind_translucent, Seen::hidden}) {
+      if (spans[int(seen)].empty()) continue;
+      const Styled st = style_for(look, seen, false, px_per_pt_);
+      if (!st.drawn) continue;
+      prim.pieces.push_back({st.layer, st.color, shape, kinds > 1 ? spans[int(seen)] : std::vector<PixelSpan>{}});
+    }
+  }
+
+  void add(Primitive p) {
+    if (!p.pieces.empty()) primitives_.push_back(std::move(p));
+  }
+
+  const draw::ViewTransform& view_;
+  const DepthOracle& oracle_;
+  double px_per_pt_;
+  std::vector<Primitive> primitives_;
+};
+
+}  // namespace
+
+std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry& seen, const DepthOracle& oracle,
+                              double px_per_pt) {
+  Builder b(seen.view, oracle, px_per_pt);
+  const draw::LineArt art = draw::line_art(panel, seen);
+  for (const draw::Polyline* l : art.strokes) {
+    b.stroke(l->points, l->closed, l->width_pt, {l->hidden, l->hidden_behind_translucent, l->color, dashes_px(l->dash, px_per_pt)});
+  }
+  for (const draw::Arrow* a : art.arrows) b.arrow(*a);
+  for (const draw::Point* p : art.points) b.point(*p);
+  return b.sorted();
+}
+
+}  // namespace geofig::vector

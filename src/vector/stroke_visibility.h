@@ -1,0 +1,45 @@
+// Which parts of a stroke the panel's surfaces hide, decided as the PNG's ink
+// shader decides it, so a PDF dashes a line exactly where the PNG does: the
+// same depth (render::PanelDepth, from the GL renderer's own opaque pass),
+// the same relative bias towards the eye for ink lying on a surface, the same
+// farthest-within-a-pixel occluder so a silhouette is not hidden by its own
+// surface. Along a segment, samples every half pixel classify it, and each
+// switch is refined by bisection to 1/256 px (Cole & Finkelstein, "Two Fast
+// Methods for High-Quality Line Visibility", IEEE TVCG 2010).
+#pragma once
+
+#include <vector>
+
+#include "draw/screen_shapes.h"
+#include "render/renderer.h"
+
+namespace geofig::vector {
+
+enum class Seen {
+  front,               // in front of every surface: drawn as it is
+  behind_translucent,  // behind a translucent surface only: seen through it
+  hidden,              // behind an opaque surface: in the item's hidden style
+};
+
+// A stretch of a segment, by its parameters along it (0 at its start, 1 at its end).
+struct Run {
+  double t0, t1;
+  Seen seen;
+};
+
+class DepthOracle {
+ public:
+  explicit DepthOracle(const render::PanelDepth& depth) : d_(depth) {}
+  // The point at image pixel `px` with NDC depth `z_ndc`.
+  Seen classify(const draw::Vec2& px, double z_ndc) const;
+
+ private:
+  double biased_window_depth(double z_ndc) const;
+  float at(const std::vector<float>& depth, int x, int y) const;  // clamped to the viewport
+  const render::PanelDepth& d_;
+};
+
+// The runs of the segment a-b, in order, covering [0, 1]; adjacent runs differ.
+std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b);
+
+}  // namespace geofig::vector

@@ -1,0 +1,336 @@
+#include "vector/vector_figure.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "draw/view_tessellation.h"
+#include "render/label_compositor.h"
+#include "vector/ink_pieces.h"
+
+namespace geofig::vector {
+
+using draw::Vec2;
+
+namespace {
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(std::string("cairo: ") + what + ": " + cairo_status_to_string(status));
+}
+
+void set_color(cairo_t* cr, const draw::Rgba& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+
+// A premultiplied RGBA image (render::Image) cut to where it is not clear, as
+// a Cairo image (premultiplied ARGB in native words), painted at its place.
+void paint_image(cairo_t* cr, const render::Image& image) {
+  int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (image.pixel(x, y)[3] == 0) continue;
+      x0 = std::min(x0, x); x1 = std::max(x1, x); y0 = std::min(y0, y); y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < 0) return;
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
+  check(cairo_surface_status(s.get()), "image");
+  cairo_surface_flush(s.get());
+  unsigned char* data = cairo_image_surface_get_data(s.get());
+  const int stride = cairo_image_surface_get_stride(s.get());
+  for (int y = 0; y < h; ++y) {
+    auto* row = reinterpret_cast<uint32_t*>(data + size_t(y) * size_t(stride));
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = image.pixel(x0 + x, y0 + y);
+      row[x] = uint32_t(p[3]) << 24 | uint32_t(p[0]) << 16 | uint32_t(p[1]) << 8 | uint32_t(p[2]);
+    }
+  }
+  cairo_surface_mark_dirty(s.get());
+  cairo_set_source_surface(cr, s.get(), x0, y0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+  cairo_paint(cr);
+}
+
+void clip_to(cairo_t* cr, const draw::Viewport& v) {
+  cairo_reset_clip(cr);
+  cairo_rectangle(cr, v.x, v.y, v.width, v.height);
+  cairo_clip(cr);
+}
+
+// Whether a dash pattern is on at arc length s.
+bool dash_on_at(const std::vector<double>& dash, double s) {
+  double period = 0;
+  for (double d : dash) period += d;
+  if (dash.empty() || period <= 0) return true;
+  double m = std::fmod(s, period);
+  for (size_t i = 0; i < dash.size(); ++i) {
+    if (m < dash[i]) return i % 2 == 0;
+    m -= dash[i];
+  }
+  return true;
+}
+
+// A run as one stroke of its colour. Dashes end square, as the PNG's do; the
+// path's own ends are round, and a cut where the run goes behind something is
+// square. A solid run has round caps, the one at a cut clipped away; a dashed
+// one is square-capped, with a disc where a path's end falls in a dash (not
+// for a translucent dash, where the disc would darken its overlap). No group
+// is used: SVG renderers do not all lay a group down at an opacity right.
+void stroke_run(cairo_t* cr, const StrokeRun& s, const draw::Rgba& color) {
+  double length = 0;
+  for (size_t i = 1; i < s.points.size(); ++i) length += (s.points[i] - s.points[i - 1]).norm();
+  const bool closed = s.points.size() > 2 && (s.points.back() - s.points.front()).norm() < 1e-9;
+  const bool dashed = !s.dash_px.empty();
+  const double hw = 0.5 * s.width_px;
+  cairo_save(cr);
+  if (!dashed && !closed && !(s.round_start && s.round_end)) {
+    // Everything but a box just past each cut end, where the round cap would be.
+    double x0, y0, x1, y1;
+    cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
+    cairo_new_path(cr);
+    cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+    for (const bool start : {true, false}) {
+      if (start ? s.round_start : s.round_end) continue;
+      const Vec2 end = start ? s.points.front() : s.points.back();
+      const Vec2 prev = start ? s.points[1] : s.points[s.points.size() - 2];
+      if ((end - prev).norm() < 1e-12) continue;
+      const Vec2 d = (end - prev).normalized(), n(-d.y(), d.x());
+      const double e = hw + 1;
+      const Vec2 a = end - n * e, b = end + d * e - n * e, c = end + d * e + n * e, f = end + n * e;
+      cairo_move_to(cr, a.x(), a.y());
+      cairo_line_to(cr, b.x(), b.y());
+      cairo_line_to(cr, c.x(), c.y());
+      cairo_line_to(cr, f.x(), f.y());
+      cairo_close_path(cr);
+    }
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    cairo_clip(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  }
+  set_color(cr, color);
+  cairo_new_path(cr);
+  cairo_move_to(cr, s.points[0].x(), s.points[0].y());
+  for (size_t i = 1; i < s.points.size(); ++i) {
+    Vec2 p = s.points[i];
+    // Cairo writes a closed axis-aligned path into a PDF as a rectangle
+    // (`re`), whose dashes start at another corner: a dashed path that comes
+    // back to its start stops 1/128 px short of it, so its dashes run on from
+    // where it starts, as in the PNG.
+    if (closed && dashed && i + 1 == s.points.size()) p -= (p - s.points[i - 1]).normalized() / 128.0;
+    cairo_line_to(cr, p.x(), p.y());
+  }
+  cairo_set_line_width(cr, s.width_px);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, dashed ? CAIRO_LINE_CAP_BUTT : CAIRO_LINE_CAP_ROUND);
+  cairo_set_dash(cr, s.dash_px.data(), int(s.dash_px.size()), s.dash_offset_px);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  if (dashed && !closed && color.a >= 1) {
+    for (const bool start : {true, false}) {
+      if (!(start ? s.round_start : s.round_end)) continue;
+      if (!dash_on_at(s.dash_px, start ? s.dash_offset_px : s.dash_offset_px + length)) continue;
+      const Vec2& p = start ? s.points.front() : s.points.back();
+      cairo_arc(cr, p.x(), p.y(), hw, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+  cairo_restore(cr);
+}
+
+void draw_piece(cairo_t* cr, const Piece& piece, const draw::Rgba& paper) {
+  if (!piece.clip.empty()) {
+    cairo_save(cr);
+    for (const PixelSpan& span : piece.clip) cairo_rectangle(cr, span.x0, span.y, span.x1 - span.x0, 1);
+    cairo_clip(cr);
+  }
+  set_color(cr, piece.color);
+  if (const auto* s = std::get_if<StrokeRun>(&piece.shape)) {
+    stroke_run(cr, *s, piece.color);
+  } else if (const auto* t = std::get_if<Triangle>(&piece.shape)) {
+    cairo_move_to(cr, t->a.x(), t->a.y());
+    cairo_line_to(cr, t->b.x(), t->b.y());
+    cairo_line_to(cr, t->c.x(), t->c.y());
+    cairo_close_path(cr);
+    cairo_fill(cr);
+  } else if (const auto* d = std::get_if<Disc>(&piece.shape)) {
+    cairo_arc(cr, d->center.x(), d->center.y(), d->radius_px, 0, 2 * M_PI);
+    cairo_fill(cr);
+    if (d->hole_px > 0) {
+      cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, paper.a);
+      cairo_arc(cr, d->center.x(), d->center.y(), d->hole_px, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+  if (!piece.clip.empty()) cairo_restore(cr);
+}
+
+void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
+  cairo_new_path(cr);
+  size_t k = 0;
+  for (const base::Outline::Op op : o.ops) {
+    switch (op) {
+      case base::Outline::Op::move: cairo_move_to(cr, o.points[k][0] + dx, o.points[k][1] + dy); k += 1; break;
+      case base::Outline::Op::line: cairo_line_to(cr, o.points[k][0] + dx, o.points[k][1] + dy); k += 1; break;
+      case base::Outline::Op::cubic:
+        cairo_curve_to(cr, o.points[k][0] + dx, o.points[k][1] + dy, o.points[k + 1][0] + dx, o.points[k + 1][1] + dy,
+                       o.points[k + 2][0] + dx, o.points[k + 2][1] + dy);
+        k += 3;
+        break;
+      case base::Outline::Op::close: cairo_close_path(cr); break;
+    }
+  }
+}
+
+// A label as render/label_compositor.h sets it in the PNG: at the same
+// whole-pixel origin, over a halo of the paper (at 85 %, the halo width all
+// round the glyphs), its glyphs filled in its colour. On a see-through paper
+// there is no halo: a PDF cannot knock out what lies under it, as the PNG's
+// does, without turning the page into pixels.
+void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px_per_pt, const draw::Rgba& paper) {
+  if (l.bitmap.outline.empty()) return;
+  const double x0 = std::round(origin.x()), y0 = std::round(origin.y());
+  const double r = std::max(0.0, double(std::lround(l.halo_pt * px_per_pt)));
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  if (r > 0 && paper.a > 0) {
+    // The halo: the glyphs' outline stroked 2r wide. It covers the glyphs'
+    // strokes (never wider than 2r) and the paper around them; no group, so
+    // every renderer lays it down alike.
+    outline_path(cr, l.bitmap.outline, x0, y0);
+    cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, 0.85 * paper.a);
+    cairo_set_line_width(cr, 2 * r);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_stroke(cr);
+  }
+  outline_path(cr, l.bitmap.outline, x0, y0);
+  set_color(cr, l.color);
+  cairo_fill(cr);
+}
+
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::vector<uint8_t>*>(closure);
+  out->insert(out->end(), data, data + length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+
+// The figure in the image's pixels: the opaque surfaces, the ink hidden by
+// them and the ink behind glass, the translucent surfaces, the ink in front,
+// the labels; each panel's ink and labels clipped to the panel.
+void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
+                 const std::vector<std::vector<Piece>>& pieces, std::vector<std::string>* warnings) {
+  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
+  const draw::Rgba& paper = list.background;
+  const auto draw_layers = [&](std::initializer_list<Layer> which) {
+    for (size_t i = 0; i < list.panels.size(); ++i) {
+      clip_to(cr, list.panels[i].viewport);
+      for (const Layer layer : which) {
+        for (const Piece& p : pieces[i]) {
+          if (p.layer == layer) draw_piece(cr, p, paper);
+        }
+      }
+    }
+    cairo_reset_clip(cr);
+  };
+  paint_image(cr, layers.opaque);
+  draw_layers({Layer::hidden, Layer::behind_glass});
+  paint_image(cr, layers.translucent);
+  draw_layers({Layer::front});
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    clip_to(cr, panel.viewport);
+    const draw::ViewTransform& view = layers.panels.at(i).view;
+    for (const draw::Label& l : panel.labels) {
+      const Vec2 a = l.in_pixels ? Vec2(l.anchor.head<2>()) : Vec2(view.world_to_pixel(l.anchor).head<2>());
+      const Vec2 o = render::label_origin(l, a, px_per_pt);
+      if (warnings && !render::label_fits(panel.viewport, list.width_px, list.height_px, l, o)) {
+        warnings->push_back(render::clipped_label_warning(l));
+      }
+      draw_label(cr, l, o, px_per_pt, paper);
+    }
+  }
+  cairo_reset_clip(cr);
+  check(cairo_status(cr), "drawing");
+}
+
+}  // namespace
+
+VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format) {
+  VectorResult result;
+  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
+  std::vector<std::vector<Piece>> pieces(list.panels.size());
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
+    const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
+    const DepthOracle oracle(layers.panels.at(i));
+    pieces[i] = ink_pieces(panel, seen, oracle, px_per_pt);
+  }
+
+  // The page: the whole image, or the ink's extent with the margin (whole
+  // pixels, as the PNG's crop), measured on a recording of the figure.
+  double x0 = 0, y0 = 0, x1 = list.width_px, y1 = list.height_px;
+  if (list.crop_margin_px) {
+    SurfacePtr recording(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, nullptr));
+    {
+      ContextPtr rc(cairo_create(recording.get()));
+      draw_figure(rc.get(), list, layers, pieces, nullptr);
+    }
+    double ex, ey, ew, eh;
+    cairo_recording_surface_ink_extents(recording.get(), &ex, &ey, &ew, &eh);
+    if (ew > 0 && eh > 0) {
+      const double m = std::round(std::max(0.0, *list.crop_margin_px));
+      x0 = std::max(0.0, std::floor(ex) - m);
+      y0 = std::max(0.0, std::floor(ey) - m);
+      x1 = std::min(double(list.width_px), std::ceil(ex + ew) + m);
+      y1 = std::min(double(list.height_px), std::ceil(ey + eh) + m);
+    }
+  }
+  const double width_pt = (x1 - x0) / px_per_pt, height_pt = (y1 - y0) / px_per_pt;
+  SurfacePtr page(format == Format::pdf
+                      ? cairo_pdf_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt)
+                      : cairo_svg_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt));
+  check(cairo_surface_status(page.get()), "page");
+  if (format == Format::pdf) {
+    // Identical bytes for identical figures: a fixed creator and date.
+    cairo_pdf_surface_set_metadata(page.get(), CAIRO_PDF_METADATA_CREATOR, "geofig");
+    cairo_pdf_surface_set_metadata(page.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+  } else {
+    cairo_svg_surface_set_document_unit(page.get(), CAIRO_SVG_UNIT_PT);
+  }
+  {
+    ContextPtr pc(cairo_create(page.get()));
+    cairo_t* c = pc.get();
+    if (list.background.a > 0) {
+      const draw::Rgba& paper = list.background;
+      cairo_set_source_rgba(c, paper.r, paper.g, paper.b, paper.a);
+      cairo_paint(c);
+    }
+    // Drawn in the image's pixels, at the page's scale.
+    cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
+    cairo_translate(c, -x0, -y0);
+    draw_figure(c, list, layers, pieces, &result.warnings);
+  }
+  cairo_surface_finish(page.get());
+  check(cairo_surface_status(page.get()), "writing");
+  return result;
+}
+
+VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
+  return write_vector_figure(list, renderer.render_surface_layers(list), format);
+}
+
+}  // namespace geofig::vector

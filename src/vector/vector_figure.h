@@ -1,0 +1,32 @@
+// A DrawList as a vector PDF or SVG page, through Cairo: the same figure the
+// PNG shows, with its line art as paths (each stroke split into the runs its
+// surfaces hide, ink_pieces.h), its shaded surfaces as the GL renderer's
+// images at the figure's dpi under the line art (render::SurfaceLayers), and
+// its labels as the fonts' outlines over a halo stroked from them. The page is
+// the figure's physical size (its pixels at its dpi), and the bytes depend on
+// the figure alone: no dates, a fixed creator.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "render/renderer.h"
+
+namespace geofig::vector {
+
+enum class Format { pdf, svg };
+
+struct VectorResult {
+  std::vector<uint8_t> bytes;
+  std::vector<std::string> warnings;  // as the PNG's: a label clipped at the edge of its panel
+};
+
+// Throws std::runtime_error when Cairo fails.
+VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format);
+
+// Renders the surfaces with `renderer`, then writes the page.
+VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format);
+
+}  // namespace geofig::vector
