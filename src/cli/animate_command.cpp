@@ -233,7 +233,7 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
         writer.finish();
         return 1;
       }
-      const FrameTarget target{o.out_dir / frame_name(stem, k), {{"geofig-frame", key + " frame=" + std::to_string(k)}},
+      const FrameTarget target{o.out_dir / frame_name(stem, k), scene::OutputFormat::png, {{"geofig-frame", key + " frame=" + std::to_string(k)}},
                                [&progress] { progress.frame_done(); }, " (frame " + std::to_string(k) + ")"};
       const Outcome outcome = render_figure(*f, target, renderer, typesetter, writer);
       if (outcome != Outcome::written) {

@@ -1,6 +1,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -9,14 +10,17 @@
 #include "figure/figure_drawlist.h"
 #include "golden/manifest.h"
 #include "golden/report.h"
+#include "cli/vector_raster.h"
 #include "scene/loader.h"
+#include "vector/vector_figure.h"
 
 namespace geofig::cli {
 
 namespace {
 
 constexpr const char* kHelp =
-    "usage: geofig check SCENE... --golden DIR [--report DIR] [--against SCENE] [--backend osmesa|egl]\n"
+    "usage: geofig check SCENE... --golden DIR [--report DIR] [--against SCENE] [--format png|pdf|svg]\n"
+    "                    [--backend osmesa|egl]\n"
     "\n"
     "Renders each scene (an animated one at frame 0) and compares it with DIR/<stem>.png on decoded\n"
     "pixels: an approved digest (DIR/<stem>.digests) passes at once; otherwise a tolerant comparison\n"
@@ -25,26 +29,33 @@ constexpr const char* kHelp =
     "report directory (default check-report/), the actual and expected images, an amplified\n"
     "difference, a class map, the findings and report.json per scene, and index.html for the run.\n"
     "A missing golden fails and writes the candidate. --against compares with another scene's\n"
-    "rendering instead of a golden. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
+    "rendering instead of a golden. A PDF or SVG format (--format pdf,svg, or the scene's formats)\n"
+    "checks the vector figure too: rasterized at the figure's dpi (pdftocairo, rsvg-convert), it must\n"
+    "match the same PNG golden within the vector tier, which allows for another rasterizer's\n"
+    "anti-aliasing. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
 
 struct Rendered {
   golden::Pixels pixels;
   std::vector<uint32_t> ids;
   std::map<int, std::string> names;
+  draw::DrawList list;
+  std::vector<scene::OutputFormat> formats;  // the scene's own
 };
 
 std::optional<Rendered> render_for_check(const std::filesystem::path& path, render::Renderer& renderer,
                                          const typeset::Typesetter& t, std::string& error) {
   try {
     const scene::SceneDocument doc = scene::parse_scene(path.string());
-    const draw::DrawList list = figure::figure_to_drawlist(scene::evaluate_scene(doc, {}, 0), t);
+    const scene::Figure figure = scene::evaluate_scene(doc, {}, 0);
+    draw::DrawList list = figure::figure_to_drawlist(figure, t);
     if (auto why = render::check_limits(list, renderer.settings())) {
       error = path.string() + ": error: " + *why;
       return std::nullopt;
     }
     auto r = renderer.render(list);
+    std::map<int, std::string> names = list.object_names;
     return Rendered{golden::Pixels{r.image.width, r.image.height, std::move(r.image.rgba)}, std::move(r.object_ids),
-                    list.object_names};
+                    std::move(names), std::move(list), figure.formats};
   } catch (const scene::SceneError& e) {
     error = e.formatted();
     return std::nullopt;
@@ -67,6 +78,7 @@ bool read_overrides(const std::filesystem::path& manifest, golden::Thresholds& t
     if (key == "noise_delta") t.noise_delta = int(value);
     else if (key == "max_shift_fraction") t.max_shift_fraction = value;
     else if (key == "max_real_pixels") t.max_real_pixels = long(value);
+    else if (key == "vector_max_real_pixels") t.vector_max_real_pixels = long(value);
     else {
       error = manifest.string() + ":" + std::to_string(n) + ": error: unknown threshold '" + key + "'";
       return false;
@@ -94,9 +106,11 @@ int check_command(const Args& args) {
   std::vector<OptionSpec> specs = render_option_specs();
   for (auto& s : GoldenLocations::specs()) specs.push_back(s);
   specs.push_back({"--against", "", "SCENE"});
+  specs.push_back(format_option_spec());
   Options given;
   RenderOptions o;
   if (auto done = start_rendering_command("check", specs, args, kHelp, 1, SIZE_MAX, given, o)) return *done;
+  if (!read_format_option("check", given, o)) return 1;
   GoldenLocations at;
   at.read(given);
   std::optional<std::filesystem::path> against;
@@ -125,81 +139,115 @@ int check_command(const Args& args) {
       }
     }
     for (const auto& path : *scenes) {
-      golden::SceneResult r;
-      r.name = path.stem().string();
-      r.scene = path.string();
+      golden::SceneResult scene_result;
+      scene_result.name = path.stem().string();
+      scene_result.scene = path.string();
       std::string error;
       const auto actual = render_for_check(path, renderer, typesetter, error);
       if (!actual) {
-        r.status = golden::Status::error;
-        r.message = error;
+        scene_result.status = golden::Status::error;
+        scene_result.message = error;
         std::fprintf(stderr, "%s\n", error.c_str());
-        results.push_back(r);
+        results.push_back(scene_result);
         continue;
       }
-      r.digest = golden::digest(actual->pixels);
-      r.pixels = long(actual->pixels.width) * actual->pixels.height;
       std::optional<golden::Pixels> expected;
       std::vector<uint32_t> expected_ids;
       std::map<int, std::string> expected_names;
       golden::Thresholds thresholds;
+      std::set<std::string> approved;
       if (against) {
         expected = reference->pixels;
         expected_ids = reference->ids;
         expected_names = reference->names;
       } else {
-        const auto png = at.golden_dir / (r.name + ".png");
-        const auto manifest = at.golden_dir / (r.name + ".digests");
+        const auto png = at.golden_dir / (scene_result.name + ".png");
+        const auto manifest = at.golden_dir / (scene_result.name + ".digests");
         if (!std::filesystem::exists(png)) {
-          r.status = golden::Status::missing_golden;
-          r.message = "no golden " + png.string() + "; the candidate is in the report";
+          scene_result.status = golden::Status::missing_golden;
+          scene_result.message = "no golden " + png.string() + "; the candidate is in the report";
         } else {
-          if (golden::read_approved_digests(manifest).count(r.digest)) r.exact = true;
+          approved = golden::read_approved_digests(manifest);
           if (!read_overrides(manifest, thresholds, error)) {
             std::fprintf(stderr, "%s\n", error.c_str());
             return 1;
           }
           expected = golden::read_png(png, &error);
           if (!expected) {
-            r.status = golden::Status::error;
-            r.message = error;
+            scene_result.status = golden::Status::error;
+            scene_result.message = error;
           }
-          if (auto ids = golden::read_png(at.golden_dir / (r.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
-          expected_names = golden::read_names(at.golden_dir / (r.name + ".names.txt"));
+          if (auto ids = golden::read_png(at.golden_dir / (scene_result.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
+          expected_names = golden::read_names(at.golden_dir / (scene_result.name + ".names.txt"));
         }
       }
-      golden::Comparison c;
-      if (expected && !r.exact) {
-        c = golden::compare(actual->pixels, *expected, thresholds);
-        r.noise = c.noise;
-        r.shift = c.shift;
-        r.real = c.real;
-        if (!c.size_matches) {
-          r.status = golden::Status::failed;
-          r.message = "the image is " + std::to_string(actual->pixels.width) + "x" + std::to_string(actual->pixels.height) +
-                      ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
+      // The PNG first, always: the vector formats are judged against its golden.
+      std::vector<scene::OutputFormat> formats{scene::OutputFormat::png};
+      for (const auto f : o.formats.empty() ? actual->formats : o.formats) {
+        if (f != scene::OutputFormat::png) formats.push_back(f);
+      }
+      for (const scene::OutputFormat format : formats) {
+        golden::SceneResult r = scene_result;
+        const bool vector_format = format != scene::OutputFormat::png;
+        golden::Pixels pixels;
+        if (vector_format) {
+          // Named for its file (`fig.pdf`); no digest can be approved for it:
+          // another program's raster, it is held to the vector tier alone.
+          r.name += std::string(".") + scene::format_name(format);
+          const auto bytes = vector::render_vector_figure(actual->list, renderer,
+                                                          format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
+          auto raster = rasterize_vector(bytes.bytes, format, actual->list.dpi, error);
+          if (!raster) {
+            std::fprintf(stderr, "geofig check: error: %s\n", error.c_str());
+            return 2;
+          }
+          pixels = std::move(*raster);
         } else {
-          r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names);
-          bool object_failed = false;
-          for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
-          if (!c.passes(thresholds, r.pixels) || object_failed) {
+          pixels = actual->pixels;
+        }
+        const golden::Thresholds tier = vector_format ? golden::vector_thresholds(thresholds) : thresholds;
+        r.digest = golden::digest(pixels);
+        r.pixels = long(pixels.width) * pixels.height;
+        r.exact = !vector_format && approved.count(r.digest);
+        golden::Comparison c;
+        if (expected && !r.exact && r.status == golden::Status::passed) {
+          c = golden::compare(pixels, *expected, tier);
+          r.noise = c.noise;
+          r.shift = c.shift;
+          r.real = c.real;
+          if (!c.size_matches) {
             r.status = golden::Status::failed;
-            r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
-            for (const auto& f : r.objects) {
-              if (f.verdict != golden::Verdict::unchanged) r.message += "; " + f.sentence();
+            r.message = "the image is " + std::to_string(pixels.width) + "x" + std::to_string(pixels.height) +
+                        ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
+          } else {
+            // Objects are judged on the PNG alone: a vector raster's edges are another program's.
+            if (!vector_format) r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names);
+            bool object_failed = false;
+            for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
+            if (!c.passes(tier, r.pixels) || object_failed) {
+              r.status = golden::Status::failed;
+              r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
+              for (const auto& f : r.objects) {
+                if (f.verdict != golden::Verdict::unchanged) r.message += "; " + f.sentence();
+              }
             }
           }
         }
+        if (r.status == golden::Status::passed) {
+          if (vector_format) {
+            std::printf("PASS %s (within the vector tier: %ld shifted, %ld real pixels)\n", r.name.c_str(), r.shift, r.real);
+          } else {
+            std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
+          }
+          golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
+        } else {
+          std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
+          golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
+                                     expected && !r.exact ? &c : nullptr);
+        }
+        r.vector = vector_format;
+        results.push_back(std::move(r));
       }
-      if (r.status == golden::Status::passed) {
-        std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
-        golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
-      } else {
-        std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
-        golden::write_scene_report(at.report_dir, r, actual->pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
-                                   expected && !r.exact ? &c : nullptr);
-      }
-      results.push_back(std::move(r));
     }
     const bool failed = std::any_of(results.begin(), results.end(),
                                     [](const golden::SceneResult& x) { return x.status != golden::Status::passed; });
@@ -209,7 +257,8 @@ int check_command(const Args& args) {
       std::printf("report: %s\n", (at.report_dir / "index.html").string().c_str());
       std::string names;
       for (const auto& r : results) {
-        if (r.status == golden::Status::failed || r.status == golden::Status::missing_golden) names += " " + r.name;
+        // A vector figure is not accepted: its golden is the PNG's, and it must match that.
+        if (!r.vector && (r.status == golden::Status::failed || r.status == golden::Status::missing_golden)) names += " " + r.name;
       }
       if (!names.empty() && !against) {
         std::printf("after looking at the report, accept with:\n  geofig accept%s --golden %s --report %s --reason \"...\"\n",

@@ -13,12 +13,15 @@ namespace geofig::cli {
 
 namespace {
 constexpr const char* kHelp =
-    "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png] [--size WxH] [--dpi N]\n"
-    "                     [--backend osmesa|egl] [--param NAME=VALUE]...\n"
+    "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png|FILE.pdf|FILE.svg] [--format png|pdf|svg]\n"
+    "                     [--size WxH] [--dpi N] [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "\n"
     "Renders each scene into DIR/<scene stem>.png (default figures/), or one scene into FILE.png;\n"
     "a directory renders every *.yaml in it, in one process; - reads a scene from standard input\n"
-    "(into DIR/stdin.png, or FILE.png). A scene with bad input is reported as file:line:col: error: …\n"
+    "(into DIR/stdin.png, or FILE.png). --format pdf or svg (or -o FILE.pdf, FILE.svg) writes a vector\n"
+    "figure instead: line art as paths with the PNG's hidden lines, labels as outlines, shaded surfaces\n"
+    "as an image at the dpi; a comma list (--format pdf,png) writes each, as does a scene's\n"
+    "figure: {formats: [pdf, png]}. A scene with bad input is reported as file:line:col: error: …\n"
     "and writes nothing; the others are still rendered. --param fixes a parameter (an animated\n"
     "one too: the frame with that value). Exit 0, 1 (bad input), 2 (environment).\n";
 }
@@ -88,7 +91,10 @@ std::optional<int> start_rendering_command(const std::string& command, const std
 int render_command(const Args& args) {
   Options given;
   RenderOptions o;
-  if (auto done = start_rendering_command("render", render_option_specs(), args, kHelp, 1, SIZE_MAX, given, o)) return *done;
+  std::vector<OptionSpec> specs = render_option_specs();
+  specs.push_back(format_option_spec());
+  if (auto done = start_rendering_command("render", specs, args, kHelp, 1, SIZE_MAX, given, o)) return *done;
+  if (!read_format_option("render", given, o)) return 1;
   const auto scenes = collect_scenes(given.operands, true);
   if (!scenes) return 1;
   if (!resolve_output("render", scenes->size(), o)) return 1;

@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "figure/figure_drawlist.h"
+#include "render/atomic_file.h"
 #include "scene/loader.h"
+#include "vector/vector_figure.h"
 
 namespace geofig::cli {
 
@@ -57,14 +59,52 @@ scene::SceneDocument read_scene(const std::filesystem::path& path) {
   return scene::parse_scene_text(text.str(), kStandardInputName);
 }
 
-bool names_a_png_file(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".png";
+namespace {
+// The format a file name's extension names (any case), or nullopt.
+std::optional<scene::OutputFormat> format_of_file(const std::filesystem::path& p) {
+  const std::string ext = p.extension().string();
+  if (ext.size() < 2) return std::nullopt;
+  return scene::format_named(ext.substr(1));
+}
+}  // namespace
+
+OptionSpec format_option_spec() { return {"--format", "", "png|pdf|svg"}; }
+
+bool read_format_option(const std::string& command, const Options& given, RenderOptions& o) {
+  const auto v = given.value("--format");
+  if (!v) return true;
+  std::stringstream words(*v);
+  std::string w;
+  while (std::getline(words, w, ',')) {
+    const auto f = scene::format_named(w);
+    if (!f) {
+      report_error(command, "--format " + *v + ": unknown format '" + w + "' (" + scene::kFormatWords + ")");
+      return false;
+    }
+    if (std::find(o.formats.begin(), o.formats.end(), *f) == o.formats.end()) o.formats.push_back(*f);
+  }
+  if (o.formats.empty()) {
+    report_error(command, "--format needs a format (" + std::string(scene::kFormatWords) + ")");
+    return false;
+  }
+  return true;
+}
+
+std::vector<scene::OutputFormat> formats_for(const scene::Figure& figure, const RenderOptions& o) {
+  if (!o.formats.empty()) return o.formats;
+  if (!figure.formats.empty()) return figure.formats;
+  return {scene::OutputFormat::png};
 }
 
 bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o) {
-  if (!names_a_png_file(o.out_dir)) return true;
+  const auto format = format_of_file(o.out_dir);
+  if (!format) return true;
+  if (!o.formats.empty() && (o.formats.size() != 1 || o.formats[0] != *format)) {
+    report_error(command, "-o " + o.out_dir.string() + " names a " + scene::format_name(*format) +
+                              " file, but --format asks for another; give a directory for several formats");
+    return false;
+  }
+  o.formats = {*format};
   if (scenes != 1) {
     report_error(command, "-o " + o.out_dir.string() + " names one file, but " + std::to_string(scenes) +
                               " scenes are rendered; give a directory");
@@ -108,13 +148,23 @@ Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, re
     return Outcome::bad_input;
   }
   try {
+    if (target.format != scene::OutputFormat::png) {
+      const auto t = Clock::now();
+      const auto v = vector::render_vector_figure(
+          list, renderer, target.format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
+      print_profile(scene, load_ms, drawlist_ms, {{"vector", ms_since(t)}});
+      for (const auto& w : v.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
+      render::write_file_atomically(target.file, v.bytes);
+      if (target.written) target.written();
+      return Outcome::written;
+    }
     auto result = renderer.render(list);
     print_profile(scene, load_ms, drawlist_ms, result.timings);
     for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
     // Announced (by `written`) once the file is in place: a write that fails
     // (a full disk) reports its error instead, never a success line.
     writer.submit(target.file, std::move(result.image), list.dpi, target.text, target.written);
-  } catch (const render::RenderError& e) {
+  } catch (const std::runtime_error& e) {  // the renderer, Cairo, a file that cannot be written
     std::fprintf(stderr, "%s: error: %s\n", scene.c_str(), e.what());
     return Outcome::environment;
   }
@@ -136,10 +186,18 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   const double load_ms = ms_since(t0);
   if (files) *files = figure.loaded_files;
   apply_overrides(figure, o);
-  const auto out = o.out_file ? *o.out_file : o.out_dir / ((from_stdin ? "stdin" : path.stem().string()) + ".png");
-  const std::string line = (from_stdin ? kStandardInputName : path.string()) + " -> " + out.string();
-  return render_figure(figure, {out, {}, [line] { std::printf("%s\n", line.c_str()); }, ""}, renderer, typesetter, writer,
-                       load_ms);
+  const std::string shown = from_stdin ? kStandardInputName : path.string();
+  Outcome worst = Outcome::written;
+  for (const scene::OutputFormat format : formats_for(figure, o)) {
+    const auto out = o.out_file ? *o.out_file
+                                : o.out_dir / ((from_stdin ? "stdin" : path.stem().string()) + "." + scene::format_name(format));
+    const std::string line = shown + " -> " + out.string();
+    const Outcome r = render_figure(figure, {out, format, {}, [line] { std::printf("%s\n", line.c_str()); }, ""}, renderer,
+                                    typesetter, writer, load_ms);
+    if (r != Outcome::written) worst = r;
+    if (r == Outcome::bad_input) break;  // the same in every format
+  }
+  return worst;
 }
 
 }  // namespace geofig::cli

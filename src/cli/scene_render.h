@@ -24,7 +24,17 @@ struct RenderOptions {
   std::optional<double> dpi;
   render::Backend backend = render::Backend::osmesa;
   std::map<std::string, double> params;  // --param NAME=VALUE: fixes a scene parameter
+  std::vector<scene::OutputFormat> formats;  // --format (or -o FILE.pdf): instead of the scene's
 };
+
+// --format png|pdf|svg (a comma-separated list), for the commands that write figures.
+OptionSpec format_option_spec();
+// Reads --format into o.formats; prints an error and returns false on a bad word.
+bool read_format_option(const std::string& command, const Options& given, RenderOptions& o);
+
+// The formats a scene is written in: -o FILE.pdf's or --format's, else the
+// scene's `formats`, else PNG.
+std::vector<scene::OutputFormat> formats_for(const scene::Figure& figure, const RenderOptions& o);
 
 // The options render, watch, animate and check share: -o, --size, --dpi,
 // --backend, --param.
@@ -57,8 +67,9 @@ std::optional<std::vector<std::filesystem::path>> collect_scenes(const std::vect
 // The scene at `path`, or read from standard input for `-`. Throws SceneError.
 scene::SceneDocument read_scene(const std::filesystem::path& path);
 
-// -o FILE.png (any case) names the file of the one scene rendered; refused
-// (printed, false) when `scenes` is not one. A directory is left as it is.
+// -o FILE.png, FILE.pdf or FILE.svg (any case) names the file of the one
+// scene rendered, in that format; refused (printed, false) when `scenes` is
+// not one, or when --format asks for another. A directory is left as it is.
 bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o);
 
 enum class Outcome { written, bad_input, environment };
@@ -68,6 +79,7 @@ enum class Outcome { written, bad_input, environment };
 // error message (" (frame 12)").
 struct FrameTarget {
   std::filesystem::path file;
+  scene::OutputFormat format = scene::OutputFormat::png;
   render::PngText text;
   std::function<void()> written;
   std::string context;
@@ -81,7 +93,8 @@ struct FrameTarget {
 Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms = 0);
 
-// Loads, checks and renders one scene; queues its PNG on `writer`. Prints
+// Loads, checks and renders one scene in each of its formats (PNGs queued on
+// `writer`, vector files written at once). Prints
 // diagnostics (file:line:col: error: …) and warnings to stderr. Nothing is
 // written for a scene that fails. `files` receives the files it loaded.
 Outcome render_scene(const std::filesystem::path& scene, const RenderOptions& o, render::Renderer& renderer,

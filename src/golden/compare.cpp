@@ -1,5 +1,7 @@
 #include "golden/compare.h"
 
+#include <algorithm>
+
 #include <cstdlib>
 
 namespace geofig::golden {
@@ -26,6 +28,13 @@ bool matches_nearby(const Pixels& a, const Pixels& b, int x, int y, int delta) {
 }
 
 }  // namespace
+
+Thresholds vector_thresholds(const Thresholds& png) {
+  Thresholds t = png;
+  t.noise_delta = std::max(png.noise_delta, 48);
+  t.max_real_pixels = png.vector_max_real_pixels;
+  return t;
+}
 
 bool Comparison::passes(const Thresholds& t, long total_pixels) const {
   return size_matches && real <= t.max_real_pixels && double(shift) <= t.max_shift_fraction * double(total_pixels);

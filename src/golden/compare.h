@@ -16,7 +16,16 @@ struct Thresholds {
   int noise_delta = 3;            // a channel differing by at most this is noise
   double max_shift_fraction = 0.005;  // of all pixels, at most this many may be "shift"
   long max_real_pixels = 0;       // pixels that differ beyond noise and shift
+  long vector_max_real_pixels = 64;  // the same, for a PDF's or SVG's raster (vector_thresholds)
 };
+
+// The tier a vector figure's raster is held to against the PNG golden: the
+// same strokes, hidden runs, surfaces and labels, rasterized by another
+// program (poppler's or librsvg's anti-aliasing, glyphs from outlines rather
+// than FreeType's coverage, the surface image resampled): a channel may differ
+// by more, and more pixels may be "shift". What is left as "real" is a part
+// drawn or hidden differently. Derived from a golden's own thresholds.
+Thresholds vector_thresholds(const Thresholds& png);
 
 enum class PixelClass : uint8_t { same = 0, noise = 1, shift = 2, real = 3 };
 

@@ -78,7 +78,8 @@ void write_scene_report(const std::filesystem::path& report_dir, const SceneResu
   }
   std::ofstream j(dir / "report.json");
   j << "{\n  \"scene\": \"" << escape(r.scene, true) << "\",\n  \"status\": \"" << to_string(r.status)
-    << "\",\n  \"exact\": " << (r.exact ? "true" : "false") << ",\n  \"message\": \"" << escape(r.message, true)
+    << "\",\n  \"exact\": " << (r.exact ? "true" : "false") << ",\n  \"vector\": " << (r.vector ? "true" : "false")
+    << ",\n  \"message\": \"" << escape(r.message, true)
     << "\",\n  \"digest\": \"" << r.digest << "\",\n  \"pixels\": " << r.pixels << ",\n  \"noise\": " << r.noise
     << ",\n  \"shift\": " << r.shift << ",\n  \"real\": " << r.real << ",\n  \"objects\": [";
   for (size_t i = 0; i < r.objects.size(); ++i) {
@@ -106,17 +107,23 @@ void remove_run_report(const std::filesystem::path& report_dir) {
 
 namespace {
 // The status a scene report records ("failed", "missing golden", …).
-std::string recorded_status(const std::filesystem::path& json) {
+// The value of a top-level field of a report.json, as written above (one a line).
+std::string recorded_field(const std::filesystem::path& json, const std::string& key) {
   std::ifstream in(json);
   std::string line;
+  const std::string tag = "\"" + key + "\": ";
   while (std::getline(in, line)) {
-    const auto at = line.find("\"status\": \"");
+    const auto at = line.find(tag);
     if (at == std::string::npos) continue;
-    const auto from = at + 11;
-    return line.substr(from, line.find('"', from) - from);
+    std::string v = line.substr(at + tag.size());
+    while (!v.empty() && (v.back() == ',' || v.back() == ' ')) v.pop_back();
+    if (v.size() >= 2 && v.front() == '"') v = v.substr(1, v.find('"', 1) - 1);
+    return v;
   }
   return "";
 }
+std::string recorded_status(const std::filesystem::path& json) { return recorded_field(json, "status"); }
+bool recorded_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
 }  // namespace
 
 std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir) {
@@ -133,7 +140,7 @@ std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir
       const auto json = d / "report.json";
       if (std::filesystem::exists(json, ec)) {
         const std::string status = recorded_status(json);
-        if (status != "passed" && status != "error" && std::filesystem::exists(d / "actual.png", ec)) {
+        if (status != "passed" && status != "error" && !recorded_vector(json) && std::filesystem::exists(d / "actual.png", ec)) {
           out.push_back(Candidate{d.filename().string(), dir});
         }
       } else if (depth > 0) {

@@ -28,6 +28,9 @@ struct SceneResult {
   std::string digest;      // of the actual pixels
   long noise = 0, shift = 0, real = 0, pixels = 0;
   std::vector<ObjectFinding> objects;
+  // A vector figure's raster (NAME is `stem.pdf`), judged against the PNG's
+  // golden: never a candidate to accept, since its golden is the PNG's.
+  bool vector = false;
 };
 
 // Writes report_dir/NAME/{actual,expected,diff,classes,ids}.png and report.json.

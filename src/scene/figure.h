@@ -9,6 +9,7 @@
 
 #include "geometry/circle_arc.h"
 #include "scene/diagnostic.h"
+#include "scene/output_format.h"
 #include "scene/value.h"
 
 namespace geofig::scene {
@@ -143,6 +144,7 @@ struct Figure {
   int columns = 0;                  // panels per row; 0: all in one row
   Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
   std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin
+  std::vector<OutputFormat> formats;     // figure: {formats: [pdf, png]}; empty: as the command says (PNG)
   StyleSpec style;
   std::vector<PanelSpec> panels;
   std::vector<std::pair<std::string, Record>> objects;  // named objects, in definition order (inspect)

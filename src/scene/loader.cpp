@@ -41,7 +41,21 @@ double length_in_pixels(Reader& r, const YAML::Node& e, double dpi) {
 }
 
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"size", "dpi", "style", "columns", "background", "crop", "margin"}, "figure");
+  r.check_keys(n, {"size", "dpi", "style", "columns", "background", "crop", "margin", "formats"}, "figure");
+  if (const YAML::Node formats = n["formats"]) {
+    // formats: pdf, or formats: [pdf, png]: each file the figure is written as
+    if (!formats.IsScalar() && !(formats.IsSequence() && formats.size() > 0)) {
+      r.fail(formats, std::string("formats is a format or a list of them (") + kFormatWords + ")");
+    }
+    const auto add = [&](const YAML::Node& e) {
+      const auto format = format_named(r.word(e));
+      if (!format) r.fail(e, "unknown format '" + e.Scalar() + "' (" + kFormatWords + ")");
+      if (std::find(f.formats.begin(), f.formats.end(), *format) != f.formats.end()) r.fail(e, "format " + e.Scalar() + " is listed twice");
+      f.formats.push_back(*format);
+    };
+    if (formats.IsScalar()) add(formats);
+    else for (const YAML::Node& e : formats) add(e);
+  }
   if (n["columns"]) {
     f.columns = r.whole(n["columns"], 1, base::kMaxPanels, "columns (panels per row)");
   }

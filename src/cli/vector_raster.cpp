@@ -1,0 +1,41 @@
+#include "cli/vector_raster.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/subprocess.h"
+
+namespace geofig::cli {
+
+std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, double dpi,
+                                               std::string& error) {
+  const bool pdf = format == scene::OutputFormat::pdf;
+  const std::string program = pdf ? "pdftocairo" : "rsvg-convert";
+  if (!on_path(program)) {
+    error = program + " is not installed (scripts/setup.sh installs it): it rasterizes the " + scene::format_name(format) +
+            " to compare it";
+    return std::nullopt;
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("geofig-raster-" + std::to_string(getpid()));
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path in = dir / (std::string("figure.") + scene::format_name(format)), out = dir / "figure.png";
+  std::ofstream(in, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  char resolution[32];
+  std::snprintf(resolution, sizeof resolution, "%.6g", dpi);
+  const std::vector<std::string> argv =
+      pdf ? std::vector<std::string>{program, "-png", "-r", resolution, "-singlefile", in.string(), (dir / "figure").string()}
+          : std::vector<std::string>{program, "-d", resolution, "-p", resolution, "-o", out.string(), in.string()};
+  const ChildOutcome run = run_program(argv);
+  std::optional<golden::Pixels> pixels;
+  if (!run.ok) error = program + " " + run.how;
+  else pixels = golden::read_png(out, &error);
+  fs::remove_all(dir, ec);
+  return pixels;
+}
+
+}  // namespace geofig::cli

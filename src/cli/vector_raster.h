@@ -1,0 +1,24 @@
+// A vector figure rasterized for comparison with its PNG golden: a PDF by
+// poppler's pdftocairo, an SVG by librsvg's rsvg-convert (both Debian
+// packages, installed by scripts/setup.sh), at the figure's dpi, so one pixel
+// of the raster is one pixel of the PNG. pdftocairo, not pdftoppm: poppler's
+// own rasterizer snaps thin strokes to whole pixels ("stroke adjustment"),
+// which no viewer of a LaTeX document does and which would hide real
+// differences among its own.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "golden/image.h"
+#include "scene/output_format.h"
+
+namespace geofig::cli {
+
+// nullopt, with `error` saying why (the rasterizer missing or failing), when it cannot.
+std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, double dpi,
+                                               std::string& error);
+
+}  // namespace geofig::cli

@@ -1,0 +1,33 @@
+// The files a figure is written as: a PNG at its dpi, or a vector PDF or SVG
+// (vector/). The word names the format in a scene, on the command line and as
+// the file's extension.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace geofig::scene {
+
+enum class OutputFormat { png, pdf, svg };
+
+inline const char* format_name(OutputFormat f) {
+  switch (f) {
+    case OutputFormat::png: return "png";
+    case OutputFormat::pdf: return "pdf";
+    case OutputFormat::svg: return "svg";
+  }
+  return "png";
+}
+
+// The format of a word (any case), or nullopt.
+inline std::optional<OutputFormat> format_named(std::string word) {
+  for (char& c : word) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  for (const OutputFormat f : {OutputFormat::png, OutputFormat::pdf, OutputFormat::svg}) {
+    if (word == format_name(f)) return f;
+  }
+  return std::nullopt;
+}
+
+inline constexpr const char* kFormatWords = "png, pdf or svg";
+
+}  // namespace geofig::scene
