@@ -22,6 +22,8 @@ declare -A command=(
   [W3]="render bench/w3-quaternion-sphere.yaml -o $out/w3"
   [W2]="animate bench/w2-rotation.yaml -o $out/w2"
   [W2j]="animate bench/w2-rotation.yaml -o $out/w2j --jobs 2"
+  [W1pdf]="render bench/w1-dual-basis.yaml -o $out/w1pdf --format pdf"
+  [W1svg]="render bench/w1-dual-basis.yaml -o $out/w1svg --format svg"
 )
 
 measure() { # workload -> "median_s max_rss_mib"
@@ -68,3 +70,14 @@ shards() {
 read -r jobs _ < <(measure W2j)
 split=$(for ((i = 0; i < runs; i++)); do shards; done | median)
 printf 'W2 split: --jobs 2 %.2f s, two --shard K/2 processes side by side %.2f s (one process: see W2)\n' "$jobs" "$split"
+
+# Vector output (#14): W1 as PDF and SVG, whole process, against W1's PNG
+# render measured now on this machine; targets: at most 1.5x the PNG's time,
+# the PDF under 150 kB.
+read -r png_s _ < <(measure W1)
+for f in pdf svg; do
+  read -r s mib < <(measure "W1$f")
+  "$geofig" render bench/w1-dual-basis.yaml -o "$out/size.$f" >/dev/null 2>&1
+  printf 'W1 %s: %.2f s (%.2fx the PNG'"'"'s %.2f s; target at most 1.5x), %s kB, peak %s MiB\n' "$f" "$s" \
+    "$(ratio "$s" "$png_s")" "$png_s" "$(( $(stat -c %s "$out/size.$f") / 1024 ))" "$mib"
+done

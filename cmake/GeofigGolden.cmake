@@ -1,7 +1,10 @@
-# geofig_add_golden_tests(DIR <scenes> GOLDEN <goldens> [REPORT <dir>] [GEOFIG <exe>] [LABEL <label>])
+# geofig_add_golden_tests(DIR <scenes> GOLDEN <goldens> [REPORT <dir>] [GEOFIG <exe>] [LABEL <label>]
+#                         [FORMATS png pdf svg])
 #
 # Registers one ctest per scene file (*.yaml) in DIR: `geofig check SCENE --golden GOLDEN`,
 # which passes when the scene renders to an approved golden (see `geofig check --help`).
+# FORMATS pdf svg checks the vector figures too, rasterized, against the same PNG golden
+# (`--format`; they need poppler-utils and librsvg2-bin).
 # A failing test leaves its report (images, differences, per-object findings, index.html)
 # under REPORT/<scene> (default: <build>/golden-report) and prints the command that accepts
 # it; `geofig accept --all --report REPORT --golden GOLDEN --reason WHY` accepts every failed
@@ -14,7 +17,7 @@
 # The geofig that runs is GEOFIG if given, else geofig's own build (inside geofig's
 # tree), else the installed geofig::geofig of find_package, else geofig on PATH.
 function(geofig_add_golden_tests)
-  cmake_parse_arguments(G "" "DIR;GOLDEN;REPORT;GEOFIG;LABEL" "" ${ARGN})
+  cmake_parse_arguments(G "" "DIR;GOLDEN;REPORT;GEOFIG;LABEL" "FORMATS" ${ARGN})
   if(NOT G_DIR OR NOT G_GOLDEN)
     message(FATAL_ERROR "geofig_add_golden_tests needs DIR and GOLDEN")
   endif()
@@ -33,11 +36,16 @@ function(geofig_add_golden_tests)
   if(NOT G_LABEL)
     set(G_LABEL golden)
   endif()
+  set(format_args "")
+  if(G_FORMATS)
+    string(REPLACE ";" "," formats "${G_FORMATS}")
+    set(format_args --format ${formats})
+  endif()
   file(GLOB scenes CONFIGURE_DEPENDS ${G_DIR}/*.yaml)
   foreach(scene IN LISTS scenes)
     get_filename_component(stem ${scene} NAME_WE)
     add_test(NAME golden.${stem}
-             COMMAND ${G_GEOFIG} check ${scene} --golden ${G_GOLDEN} --report ${G_REPORT}/${stem})
+             COMMAND ${G_GEOFIG} check ${scene} --golden ${G_GOLDEN} --report ${G_REPORT}/${stem} ${format_args})
     set_tests_properties(golden.${stem} PROPERTIES LABELS "${G_LABEL}")
   endforeach()
 endfunction()

@@ -20,6 +20,9 @@ packages=(
   libstb-dev libdeflate-dev
   # labels: FreeType and the Latin Modern fonts (Latin Modern Math has the MATH table)
   libfreetype-dev fonts-lmodern
+  # vector output (PDF, SVG) through Cairo; its tests rasterize them with
+  # poppler's pdftocairo and librsvg's rsvg-convert
+  libcairo2-dev poppler-utils librsvg2-bin
   # scenes and meshes
   libyaml-cpp-dev libassimp-dev
   # animation: `geofig animate --video` joins frames with ffmpeg (and its test needs it)

@@ -48,6 +48,17 @@ add_dependencies(render_tests geofig)
 geofig_warnings(render_tests)
 gtest_discover_tests(render_tests PROPERTIES LABELS "gl")
 
+# Vector output: visibility from a depth buffer without GL; the PDF and SVG
+# against the PNG on llvmpipe.
+add_executable(vector_cpu_tests vector/stroke_visibility_test.cpp)
+target_link_libraries(vector_cpu_tests PRIVATE geofig::vector GTest::gtest_main)
+geofig_warnings(vector_cpu_tests)
+gtest_discover_tests(vector_cpu_tests PROPERTIES LABELS "vector")
+add_executable(vector_tests vector/vector_figure_test.cpp)
+target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure GTest::gtest_main)
+geofig_warnings(vector_tests)
+gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
+
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -70,10 +81,12 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 
 # geofig's own figures through its own harness: one `geofig check` per scene.
 include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
-geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden")
+# Each also as PDF and SVG, rasterized, against the same golden (the vector tier).
+geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden"
+                        FORMATS png pdf svg)
 # The examples beyond the notes, each showing one construct of the language.
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes/examples GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden/examples
-                        LABEL "gl;golden")
+                        LABEL "gl;golden" FORMATS png pdf svg)
 
 # The fuzz targets replayed over their corpora and regressions (tests/fuzz).
 add_subdirectory(fuzz)

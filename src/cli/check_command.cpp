@@ -196,7 +196,7 @@ int check_command(const Args& args) {
           r.name += std::string(".") + scene::format_name(format);
           const auto bytes = vector::render_vector_figure(actual->list, renderer,
                                                           format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
-          auto raster = rasterize_vector(bytes.bytes, format, actual->list.dpi, error);
+          auto raster = rasterize_vector(bytes.bytes, format, bytes.width_px, bytes.height_px, error);
           if (!raster) {
             std::fprintf(stderr, "geofig check: error: %s\n", error.c_str());
             return 2;

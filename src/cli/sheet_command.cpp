@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/commands.h"
 #include "cli/options.h"
@@ -6,6 +8,8 @@
 #include "draw/primitive_sheet.h"
 #include "render/png.h"
 #include "render/renderer.h"
+#include "scene/output_format.h"
+#include "vector/vector_figure.h"
 
 namespace geofig::cli {
 
@@ -15,7 +19,7 @@ constexpr const char* kHelp =
     "\n"
     "Renders the primitive sheet (strokes, dashes, arrows, points, hidden lines, translucent\n"
     "surfaces, silhouettes) or, with --labels, the label sheet, into FILE\n"
-    "(default figures/primitive-sheet.png).\n";
+    "(default figures/primitive-sheet.png); FILE.pdf or FILE.svg writes it as a vector figure.\n";
 }  // namespace
 
 int sheet_command(const Args& args) {
@@ -41,9 +45,19 @@ int sheet_command(const Args& args) {
     render::Renderer renderer(backend);
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
     const auto list = labels ? figure::label_sheet(typeset::Typesetter()) : draw::primitive_sheet();
-    auto result = renderer.render(list);
-    for (const auto& w : result.warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
-    render::write_file_atomically(out, render::encode_png(result.image, list.dpi));
+    const auto format = scene::format_named(std::filesystem::path(out).extension().string().substr(std::min<size_t>(1, out.size())));
+    std::vector<std::string> warnings;
+    if (format && *format != scene::OutputFormat::png) {
+      auto v = vector::render_vector_figure(list, renderer,
+                                            *format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
+      warnings = v.warnings;
+      render::write_file_atomically(out, v.bytes);
+    } else {
+      auto result = renderer.render(list);
+      warnings = result.warnings;
+      render::write_file_atomically(out, render::encode_png(result.image, list.dpi));
+    }
+    for (const auto& w : warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
     std::printf("wrote %s (%s, %s)\n", out.c_str(), render::to_string(backend), renderer.info().renderer.c_str());
   } catch (const std::exception& e) {  // no context, unwritable output, missing fonts
     report_error("sheet", e.what());

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -10,8 +9,8 @@
 
 namespace geofig::cli {
 
-std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, double dpi,
-                                               std::string& error) {
+std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, int width,
+                                               int height, std::string& error) {
   const bool pdf = format == scene::OutputFormat::pdf;
   const std::string program = pdf ? "pdftocairo" : "rsvg-convert";
   if (!on_path(program)) {
@@ -25,11 +24,11 @@ std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes
   fs::create_directories(dir, ec);
   const fs::path in = dir / (std::string("figure.") + scene::format_name(format)), out = dir / "figure.png";
   std::ofstream(in, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
-  char resolution[32];
-  std::snprintf(resolution, sizeof resolution, "%.6g", dpi);
+  const std::string w = std::to_string(width), h = std::to_string(height);
   const std::vector<std::string> argv =
-      pdf ? std::vector<std::string>{program, "-png", "-r", resolution, "-singlefile", in.string(), (dir / "figure").string()}
-          : std::vector<std::string>{program, "-d", resolution, "-p", resolution, "-o", out.string(), in.string()};
+      pdf ? std::vector<std::string>{program, "-png", "-scale-to-x", w, "-scale-to-y", h, "-singlefile", in.string(),
+                                     (dir / "figure").string()}
+          : std::vector<std::string>{program, "-w", w, "-h", h, "-o", out.string(), in.string()};
   const ChildOutcome run = run_program(argv);
   std::optional<golden::Pixels> pixels;
   if (!run.ok) error = program + " " + run.how;

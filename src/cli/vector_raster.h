@@ -17,8 +17,11 @@
 
 namespace geofig::cli {
 
-// nullopt, with `error` saying why (the rasterizer missing or failing), when it cannot.
-std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, double dpi,
-                                               std::string& error);
+// The page rasterized to width x height pixels (its size at its dpi, which a
+// rasterizer might otherwise round up by one where the page's size in points
+// is not whole); nullopt, with `error` saying why (the rasterizer missing or
+// failing), when it cannot.
+std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, int width,
+                                               int height, std::string& error);
 
 }  // namespace geofig::cli

@@ -175,11 +175,13 @@ bool PanelPasses::peel_layer(int cur, double clear, GLenum pick, bool first, Fac
   gl_.Disable(GL_DEPTH_TEST);
   draw_ink(InkPass::between_layers, prev_depth_, t_.peel_depth[cur].id());
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_peel[cur].id());
+  if (hooks_.before_colour) hooks_.before_colour();
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);
   gl_.DepthFunc(GL_EQUAL);
   use_mesh_program({MeshPass::peel, first, prev_depth_, /*depth_only=*/false, faces});
   draw_meshes(work_.translucent);
+  if (hooks_.after_colour) hooks_.after_colour();
   prev_depth_ = t_.peel_depth[cur].id();
   return true;
 }
@@ -241,22 +243,8 @@ void PanelPasses::object_ids() {
   draw_ink(InkPass::front, t_.opaque_depth.id(), t_.opaque_depth.id(), IdMode::object_id);
 }
 
-void PanelPasses::nearest_surface_depth() {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
-  gl_.Enable(GL_DEPTH_TEST);
-  gl_.DepthFunc(GL_LESS);
-  gl_.DepthMask(GL_TRUE);
-  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  gl_.Disable(GL_BLEND);
-  use_mesh_program({});  // as the opaque pass: depth tested and written
-  draw_meshes(work_.translucent);
-  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  gl_.Disable(GL_DEPTH_TEST);
-}
-
 std::vector<float> PanelPasses::read_depth() const {
   std::vector<float> raw(size_t(vp_.width) * size_t(vp_.height));
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
   gl_.ReadPixels(vp_.x, gl_y_, vp_.width, vp_.height, GL_DEPTH_COMPONENT, GL_FLOAT, raw.data());
   std::vector<float> rows(raw.size());
@@ -265,6 +253,19 @@ std::vector<float> PanelPasses::read_depth() const {
     std::copy_n(&raw[size_t(vp_.height - 1 - y) * w], w, &rows[size_t(y) * w]);
   }
   return rows;
+}
+
+Image PanelPasses::read_colour() const {
+  Image img;
+  img.width = vp_.width;
+  img.height = vp_.height;
+  std::vector<uint8_t> raw(size_t(vp_.width) * size_t(vp_.height) * 4);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.ReadPixels(vp_.x, gl_y_, vp_.width, vp_.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+  img.rgba.resize(raw.size());
+  const size_t row = size_t(vp_.width) * 4;
+  for (int y = 0; y < vp_.height; ++y) std::copy_n(&raw[size_t(vp_.height - 1 - y) * row], row, &img.rgba[size_t(y) * row]);
+  return img;
 }
 
 }  // namespace geofig::render

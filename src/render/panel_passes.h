@@ -10,11 +10,13 @@
 //   5. object_ids: which object is in front at each pixel (for `geofig check`).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "draw/draw_list.h"
 #include "render/gpu_resources.h"
+#include "render/image.h"
 #include "render/panel_work.h"
 #include "render/shader_contract.h"
 
@@ -34,12 +36,19 @@ class PanelPasses {
   int translucent(int max_layers);
   void front_ink();
   void object_ids();
-  // Vector output (Renderer::render_surface_layers): the translucent meshes'
-  // depth, nearest wins, into the opaque depth, so it holds the nearest
-  // surface of either kind.
-  void nearest_surface_depth();
-  // The opaque depth of the panel's viewport, window depth per pixel, rows top down.
+  // Vector output (Renderer::render_surface_layers): each translucent layer
+  // on its own. `before_colour` runs when the layer's depth is known, before
+  // its colour is composited (into the bound framebuffer, which holds that
+  // depth); `after_colour` once it is.
+  struct LayerHooks {
+    std::function<void()> before_colour;
+    std::function<void()> after_colour;
+  };
+  void set_layer_hooks(LayerHooks hooks) { hooks_ = std::move(hooks); }
+  // Of the panel's viewport, rows top down, from the bound framebuffer: its
+  // window depth per pixel; its premultiplied colour.
   std::vector<float> read_depth() const;
+  Image read_colour() const;
 
  private:
   // The state of the mesh program for one pass (mesh.frag's uniforms).
@@ -67,6 +76,7 @@ class PanelPasses {
   double px_per_pt_;
   draw::Rgba paper_;
   draw::Vec3 key_, fill_;  // towards the two soft lights near the camera
+  LayerHooks hooks_;
   GLuint prev_depth_ = 0;  // the layer behind the next one (opaque depth at first)
 };
 

@@ -116,6 +116,21 @@ std::vector<uint32_t> read_object_ids(const GlApi& gl, const RenderTargets& t) {
 }  // namespace
 
 RenderResult Renderer::render(const draw::DrawList& list) {
+  RenderResult result = render_uncropped(list);
+  if (list.crop_margin_px) {
+    const PixelBox box = content_box(result.image, list.background, *list.crop_margin_px);
+    result.object_ids = cropped(result.object_ids, result.image.width, box);
+    result.image = cropped(result.image, box);
+  }
+  return result;
+}
+
+PixelBox Renderer::crop_box(const draw::DrawList& list) {
+  if (!list.crop_margin_px) return PixelBox{0, 0, list.width_px, list.height_px};
+  return content_box(render_uncropped(list).image, list.background, *list.crop_margin_px);
+}
+
+RenderResult Renderer::render_uncropped(const draw::DrawList& list) {
   if (auto why = check_limits(list, settings_)) throw RenderError(*why);
   RenderResult result;
   if (list.background.a >= 1) {
@@ -129,11 +144,6 @@ RenderResult Renderer::render(const draw::DrawList& list) {
     on.background = draw::Rgba{0, 0, 0, 1};
     const RenderResult on_black = render_on_paper(on);
     result.image = composite_over(result.image, on_black.image, list.background);
-  }
-  if (list.crop_margin_px) {
-    const PixelBox box = content_box(result.image, list.background, *list.crop_margin_px);
-    result.object_ids = cropped(result.object_ids, result.image.width, box);
-    result.image = cropped(result.image, box);
   }
   return result;
 }
@@ -156,6 +166,7 @@ void Renderer::begin(const draw::DrawList& list, int S, const draw::Rgba& paper)
   gl.Viewport(0, 0, t.width * S, t.height * S);
   gl.Disable(GL_SCISSOR_TEST);
   gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.DepthMask(GL_TRUE);  // whatever the last render left: the passes' depth clears need it
   gl.ClearColor(paper.r, paper.g, paper.b, paper.a);
   gl.Clear(GL_COLOR_BUFFER_BIT);
 }
@@ -229,56 +240,48 @@ SurfaceLayers Renderer::render_surface_layers(const draw::DrawList& list) {
   begin(list, 1, clear);
   RenderTargets& t = r.targets;
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
-  // Each panel's work, its ink left out: the surfaces alone.
-  std::vector<PanelWork> works;
-  works.reserve(list.panels.size());
-  for (const draw::Panel& panel : list.panels) {
-    works.push_back(panel.viewport.width > 0 && panel.viewport.height > 0 ? prepare_panel(panel, 1, px_per_pt) : PanelWork{});
-    works.back().ink.clear();
-  }
   SurfaceLayers out;
   out.panels.resize(list.panels.size());
-  const auto each_panel = [&](const auto& pass) {
-    for (size_t i = 0; i < list.panels.size(); ++i) {
-      const draw::Panel& panel = list.panels[i];
-      if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-      PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
-      passes.upload();
-      pass(passes, out.panels[i], works[i]);
-    }
-  };
-  // The opaque surfaces and their depth; the panels do not overlap, so each
-  // keeps its part of the depth buffer while the others are drawn.
-  each_panel([&](PanelPasses& passes, PanelDepth& d, const PanelWork& w) {
+  // The opaque surfaces of every panel first, then each panel's translucent
+  // layers: the panels do not overlap, so each keeps its part of the opaque
+  // depth while the others are drawn.
+  std::vector<PanelWork> works(list.panels.size());
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
+    works[i] = prepare_panel(panel, 1, px_per_pt);
+    works[i].ink.clear();  // the surfaces alone
+    PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
+    passes.upload();
     passes.opaque(settings_.msaa);
-    d.viewport = w.view_1x.viewport;
-    d.view = w.view_1x;
-    d.near = w.near;
-    d.far = w.far;
-    d.has_opaque = !w.opaque.empty();
-    d.has_translucent = !w.translucent.empty();
+    PanelDepth& d = out.panels[i];
+    d.viewport = works[i].view_1x.viewport;
+    d.view = works[i].view_1x;
+    d.near = works[i].near;
+    d.far = works[i].far;
+    d.orthographic = panel.camera.projection == draw::Projection::orthographic;
+    d.has_opaque = !works[i].opaque.empty();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_opaque.id());
     d.opaque = passes.read_depth();
-  });
-  for (size_t i = 0; i < list.panels.size(); ++i) out.panels[i].orthographic = list.panels[i].camera.projection == draw::Projection::orthographic;
+  }
   downsample(r, 1);
   out.opaque = read_image(gl, t.width, t.height);
-  // The translucent layers, peeled against that depth, over a clear paper.
-  gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_color.id());
-  gl.Disable(GL_SCISSOR_TEST);
-  gl.ClearColor(0, 0, 0, 0);
-  gl.Clear(GL_COLOR_BUFFER_BIT);
-  each_panel([&](PanelPasses& passes, PanelDepth&, const PanelWork&) { passes.translucent(settings_.max_layers); });
-  downsample(r, 1);
-  out.translucent = read_image(gl, t.width, t.height);
-  // Last, as it overwrites the opaque depth the peeling read: the nearest surface.
-  each_panel([&](PanelPasses& passes, PanelDepth& d, const PanelWork& w) {
-    if (w.translucent.empty()) {
-      d.nearest = d.opaque;
-      return;
-    }
-    passes.nearest_surface_depth();
-    d.nearest = passes.read_depth();
-  });
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    if (panel.viewport.width <= 0 || panel.viewport.height <= 0 || works[i].translucent.empty()) continue;
+    PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
+    passes.upload();
+    PanelDepth& d = out.panels[i];
+    passes.set_layer_hooks({[&] {
+                              gl.ClearColor(0, 0, 0, 0);
+                              gl.Clear(GL_COLOR_BUFFER_BIT);  // the layer's colour alone
+                            },
+                            [&] {
+                              d.layer_depths.push_back(passes.read_depth());
+                              d.layers.push_back(passes.read_colour());
+                            }});
+    passes.translucent(settings_.max_layers);
+  }
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_BLEND);
   return out;

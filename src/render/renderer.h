@@ -19,6 +19,7 @@
 
 #include "draw/draw_list.h"
 #include "base/limits.h"
+#include "render/canvas.h"
 #include "render/context.h"
 #include "render/image.h"
 
@@ -55,24 +56,31 @@ struct RenderResult {
 };
 
 // What the vector back end (vector/) asks of the GL renderer for one panel:
-// the depth that decides which ink its surfaces hide, exactly as the PNG's
-// passes see it (the same view, depth range and multisampled resolve, at 1x).
+// its surfaces as images and the depth that decides which ink they hide and
+// which translucent layers lie over it, exactly as the PNG's passes see them
+// (the same view, depth range, multisampled resolve and depth peeling, at 1x).
 struct PanelDepth {
   draw::Viewport viewport;   // of the image
   draw::ViewTransform view;  // world -> image pixels and NDC depth
   double near = 0.1, far = 100;
   bool orthographic = false;
-  bool has_opaque = false, has_translucent = false;
-  // Window depth per pixel of the viewport, rows top down: of the opaque
-  // surfaces (1 where there is none), and of the nearest surface of either kind.
-  std::vector<float> opaque, nearest;
+  bool has_opaque = false;
+  // Window depth per pixel of the viewport, rows top down, of the opaque
+  // surfaces (1 where there is none).
+  std::vector<float> opaque;
+  // The translucent layers as the PNG peels them, back to front: each its
+  // depth (per pixel as above; where a layer has no surface it holds the
+  // peel's clear value, 0, or 1 for the back faces of convex bodies) and its
+  // colour alone, premultiplied, over a clear paper (the viewport's size).
+  std::vector<std::vector<float>> layer_depths;
+  std::vector<Image> layers;
 };
 
-// The panels' surfaces, without ink or labels, as two premultiplied RGBA
-// images on a clear paper: the opaque surfaces, and the translucent ones in
-// front of them (what lies between the two is the ink seen through glass).
+// The opaque surfaces of every panel, without ink or labels, as one
+// premultiplied RGBA image on a clear paper, and each panel's depth and
+// translucent layers.
 struct SurfaceLayers {
-  Image opaque, translucent;
+  Image opaque;
   std::vector<PanelDepth> panels;  // one per panel of the list
 };
 
@@ -87,6 +95,11 @@ class Renderer {
   // check_limits refuses.
   RenderResult render(const draw::DrawList& list);
 
+  // The box `crop: content` cuts the PNG to: where the figure is not paper,
+  // with its margin (the whole image when the list asks for no crop), so a
+  // vector page can be cut to the same pixels. Renders the figure.
+  PixelBox crop_box(const draw::DrawList& list);
+
   // For vector output: the surfaces and the depth of every panel, rendered
   // with these settings at 1x (supersampling does not apply). Throws as render.
   SurfaceLayers render_surface_layers(const draw::DrawList& list);
@@ -95,6 +108,7 @@ class Renderer {
   const RenderSettings& settings() const { return settings_; }
 
  private:
+  RenderResult render_uncropped(const draw::DrawList& list);
   RenderResult render_on_paper(const draw::DrawList& list);  // an opaque paper
   // The targets made to fit and cleared to `paper`, with the fixed GL state every render starts from.
   void begin(const draw::DrawList& list, int supersample, const draw::Rgba& paper);

@@ -6,6 +6,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(geofig_vector STATIC
   stroke_visibility.cpp
   ink_pieces.cpp
+  svg_ids.cpp
   vector_figure.cpp
 )
 add_library(geofig::vector ALIAS geofig_vector)

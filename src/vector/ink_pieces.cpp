@@ -26,16 +26,17 @@ struct ItemLook {
 
 struct Styled {
   bool drawn = false;
-  Layer layer = Layer::front;
+  int pass = 0;
   draw::Rgba color;
   std::vector<double> dash_px;
 };
 
-Styled style_for(const ItemLook& look, Seen seen, bool stroke, double px_per_pt) {
-  Styled s{true, Layer::front, look.color, look.dash_px};
-  if (look.hidden == HiddenStyle::on_top || seen == Seen::front) return s;
-  const bool hidden_style = seen == Seen::hidden || look.hidden_behind_translucent;
-  s.layer = seen == Seen::hidden ? Layer::hidden : Layer::behind_glass;
+// `layers`: the panel's translucent layers (an `on_top` item comes after them all).
+Styled style_for(const ItemLook& look, const Sight& sight, int layers, bool stroke, double px_per_pt) {
+  if (look.hidden == HiddenStyle::on_top) return {true, layers, look.color, look.dash_px};
+  Styled s{true, sight.pass, look.color, look.dash_px};
+  if (sight.seen == Seen::front) return s;
+  const bool hidden_style = sight.seen == Seen::hidden || look.hidden_behind_translucent;
   if (!hidden_style) return s;
   switch (look.hidden) {
     case HiddenStyle::hide: s.drawn = false; break;
@@ -78,15 +79,15 @@ class Builder {
     int z_count = 0;
     double arc = 0;
     std::optional<StrokeRun> run;
-    Seen run_seen = Seen::front;
+    Sight run_sight{Seen::front, 0};
     const double width_px = width_pt * px_per_pt_;
     const auto finish = [&](bool at_path_end) {
       if (!run) return;
       run->round_end = at_path_end;
-      const Styled st = style_for(look, run_seen, true, px_per_pt_);
+      const Styled st = style_for(look, run_sight, oracle_.layers(), true, px_per_pt_);
       if (st.drawn && run->points.size() >= 2) {
         run->dash_px = st.dash_px;
-        prim.pieces.push_back({st.layer, st.color, std::move(*run), {}});
+        prim.pieces.push_back({st.pass, st.color, std::move(*run), {}});
       }
       run.reset();
     };
@@ -102,10 +103,10 @@ class Builder {
       const double len = (b.xy - a.xy).norm();
       for (const Run& r : runs_along(oracle_, a, b)) {
         const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
-        if (run && run_seen != r.seen) finish(false);
+        if (run && !(run_sight == r.sight)) finish(false);
         if (!run) {
           run = StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0 && !closed, false};
-          run_seen = r.seen;
+          run_sight = r.sight;
         }
         run->points.push_back(p1);
       }
@@ -151,10 +152,10 @@ class Builder {
   std::vector<Piece> sorted() {
     std::stable_sort(primitives_.begin(), primitives_.end(), [](const Primitive& a, const Primitive& b) { return a.depth > b.depth; });
     std::vector<Piece> out;
-    for (int layer = 0; layer < 3; ++layer) {
+    for (int pass = -1; pass <= oracle_.layers(); ++pass) {
       for (const Primitive& p : primitives_) {
         for (const Piece& piece : p.pieces) {
-          if (int(piece.layer) == layer) out.push_back(piece);
+          if (piece.pass == pass) out.push_back(piece);
         }
       }
     }
@@ -166,11 +167,11 @@ class Builder {
   void stroke_screen(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double width_pt, const ItemLook& look) {
     Primitive prim;
     for (const Run& r : runs_along(oracle_, a, b)) {
-      const Styled st = style_for(look, r.seen, true, px_per_pt_);
+      const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
       if (!st.drawn) continue;
       const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
       const double len = (b.xy - a.xy).norm();
-      prim.pieces.push_back({st.layer, st.color, StrokeRun{{p0, p1}, width_pt * px_per_pt_, st.dash_px, r.t0 * len, r.t0 == 0, false}, {}});
+      prim.pieces.push_back({st.pass, st.color, StrokeRun{{p0, p1}, width_pt * px_per_pt_, st.dash_px, r.t0 * len, r.t0 == 0, false}, {}});
     }
     add(std::move(prim));
   }
@@ -182,25 +183,38 @@ class Builder {
                 const Vec2& hi, double z) {
     const int x0 = int(std::floor(lo.x())) - 1, x1 = int(std::ceil(hi.x())) + 1;
     const int y0 = int(std::floor(lo.y())) - 1, y1 = int(std::ceil(hi.y())) + 1;
-    std::vector<PixelSpan> spans[3];
+    std::vector<std::pair<Sight, std::vector<PixelSpan>>> spans;  // by way seen, in order of appearance
+    const auto add_span = [&](const Sight& sight, PixelSpan span) {
+      for (auto& [s, list] : spans) {
+        if (!(s == sight)) continue;
+        // The same columns as a span ending on the row above: one taller span.
+        for (auto it = list.rbegin(); it != list.rend() && it->y + it->rows >= span.y; ++it) {
+          if (it->y + it->rows == span.y && it->x0 == span.x0 && it->x1 == span.x1) {
+            ++it->rows;
+            return;
+          }
+        }
+        list.push_back(span);
+        return;
+      }
+      spans.push_back({sight, {span}});
+    };
     for (int y = y0; y < y1; ++y) {
       int start = x0;
-      Seen current = oracle_.classify(Vec2(x0 + 0.5, y + 0.5), z);
+      Sight current = oracle_.classify(Vec2(x0 + 0.5, y + 0.5), z);
       for (int x = x0 + 1; x < x1; ++x) {
-        const Seen s = oracle_.classify(Vec2(x + 0.5, y + 0.5), z);
+        const Sight s = oracle_.classify(Vec2(x + 0.5, y + 0.5), z);
         if (s == current) continue;
-        spans[int(current)].push_back({y, start, x});
+        add_span(current, {y, start, x, 1});
         start = x;
         current = s;
       }
-      spans[int(current)].push_back({y, start, x1});
+      add_span(current, {y, start, x1, 1});
     }
-    const int kinds = int(!spans[0].empty()) + int(!spans[1].empty()) + int(!spans[2].empty());
-    for (const Seen seen : {Seen::front, Seen::behind_translucent, Seen::hidden}) {
-      if (spans[int(seen)].empty()) continue;
-      const Styled st = style_for(look, seen, false, px_per_pt_);
+    for (auto& [sight, list] : spans) {
+      const Styled st = style_for(look, sight, oracle_.layers(), false, px_per_pt_);
       if (!st.drawn) continue;
-      prim.pieces.push_back({st.layer, st.color, shape, kinds > 1 ? spans[int(seen)] : std::vector<PixelSpan>{}});
+      prim.pieces.push_back({st.pass, st.color, shape, spans.size() > 1 ? std::move(list) : std::vector<PixelSpan>{}});
     }
   }
 

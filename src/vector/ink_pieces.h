@@ -1,9 +1,10 @@
 // A panel's line art as vector pieces on screen, each stroke cut into runs by
-// what hides it (stroke_visibility.h) and each run given the look the PNG
-// gives it: as drawn in front; in its item's hidden style behind an opaque
-// surface (dashed, faded, left out; `on_top` items are never hidden); as drawn,
-// or in the hidden style when asked, behind a translucent surface, where it
-// goes under the translucent layer and is dimmed by it as in the PNG.
+// what hides it (stroke_visibility.h) and each run given the look and the
+// place the PNG gives it: in its item's hidden style behind an opaque surface
+// (dashed, faded, left out; `on_top` items are never hidden), drawn over the
+// opaque surfaces; among the translucent layers as the PNG's passes put it,
+// so a layer in front dims it as in the PNG (in the hidden style when the
+// item asks for it behind glass); in front of them all.
 #pragma once
 
 #include <variant>
@@ -14,10 +15,6 @@
 #include "vector/stroke_visibility.h"
 
 namespace geofig::vector {
-
-// Drawing order: the hidden parts over the opaque surfaces, the parts behind
-// glass under the translucent layer, then the parts in front.
-enum class Layer { hidden = 0, behind_glass = 1, front = 2 };
 
 struct StrokeRun {
   std::vector<draw::Vec2> points;  // image pixels
@@ -37,22 +34,22 @@ struct Disc {
   double hole_px = 0;  // > 0: a ring, paper inside
 };
 
-// A row of whole pixels, [x0, x1) in row y: where a head or a point is seen
-// one way when another part of it is seen another way (the PNG decides them
-// pixel by pixel, at one depth for the whole shape).
+// Whole pixels, columns [x0, x1) of rows [y, y + rows): where a head or a
+// point is seen one way when another part of it is seen another way (the PNG
+// decides them pixel by pixel, at one depth for the whole shape).
 struct PixelSpan {
-  int y, x0, x1;
+  int y, x0, x1, rows = 1;
 };
 
 struct Piece {
-  Layer layer;
+  int pass;  // as Sight::pass: -1 hidden; k, before translucent layer k; the number of layers, in front
   draw::Rgba color;
   std::variant<StrokeRun, Triangle, Disc> shape;
   std::vector<PixelSpan> clip;  // empty: the whole shape
 };
 
-// The pieces of one panel, each layer in painter's order (whole primitives far
-// to near by their mean depth, stable, as the PNG's ink is sorted).
+// The pieces of one panel, by pass, each pass in painter's order (whole
+// primitives far to near by their mean depth, stable, as the PNG's ink is sorted).
 std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry& seen, const DepthOracle& oracle,
                               double px_per_pt);
 

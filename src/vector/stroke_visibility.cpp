@@ -20,9 +20,9 @@ float DepthOracle::at(const std::vector<float>& depth, int x, int y) const {
   return depth[size_t(y) * size_t(d_.viewport.width) + size_t(x)];
 }
 
-Seen DepthOracle::classify(const draw::Vec2& px, double z_ndc) const {
-  if (!d_.has_opaque && !d_.has_translucent) return Seen::front;
-  if (d_.viewport.width <= 0 || d_.viewport.height <= 0) return Seen::front;
+Sight DepthOracle::classify(const draw::Vec2& px, double z_ndc) const {
+  const int layers = int(d_.layers.size());
+  if ((!d_.has_opaque && layers == 0) || d_.viewport.width <= 0 || d_.viewport.height <= 0) return {Seen::front, layers};
   const double z = biased_window_depth(z_ndc);
   const int x = int(std::floor(px.x())) - d_.viewport.x, y = int(std::floor(px.y())) - d_.viewport.y;
   if (d_.has_opaque) {
@@ -30,13 +30,20 @@ Seen DepthOracle::classify(const draw::Vec2& px, double z_ndc) const {
     for (int j = -1; j <= 1; ++j) {
       for (int i = -1; i <= 1; ++i) occluder = std::max(occluder, at(d_.opaque, x + i, y + j));
     }
-    if (z >= occluder) return Seen::hidden;
+    if (z >= occluder) return {Seen::hidden, -1};
   }
-  if (d_.has_translucent) {
-    const float nearest = at(d_.nearest, x, y);
-    if (nearest < at(d_.opaque, x, y) && z > nearest) return Seen::behind_translucent;
+  // The PNG draws ink between the layers, back to front: in the first pass
+  // whose layer is in front of it. A layer without a surface at the pixel
+  // holds 0: the ink there is in front of the pixel's surfaces, and goes
+  // after every layer, not into that pass as the PNG's does, since a vector
+  // run is decided along its centre line for its whole width: the run of a
+  // rim on its own translucent surface would go under that surface's layer
+  // where the centre line leaves it, and be dimmed there on its inner half.
+  for (int k = 0; k < layers; ++k) {
+    const float layer = at(d_.layer_depths[size_t(k)], x, y);
+    if (z > layer) return layer > 0 ? Sight{Seen::behind_translucent, k} : Sight{Seen::front, layers};
   }
-  return Seen::front;
+  return {Seen::front, layers};
 }
 
 std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b) {
@@ -47,11 +54,11 @@ std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& 
   const int steps = std::max(1, int(std::ceil(length / 0.5)));
   std::vector<Run> runs;
   double t_prev = 0;
-  Seen s_prev = seen_at(0);
+  Sight s_prev = seen_at(0);
   runs.push_back({0, 1, s_prev});
   for (int k = 1; k <= steps; ++k) {
     const double t = double(k) / steps;
-    const Seen s = seen_at(t);
+    const Sight s = seen_at(t);
     if (s != s_prev) {
       // The switch lies in (t_prev, t): bisect to 1/256 px along the segment.
       double lo = t_prev, hi = t;

@@ -3,8 +3,9 @@
 // same depth (render::PanelDepth, from the GL renderer's own opaque pass),
 // the same relative bias towards the eye for ink lying on a surface, the same
 // farthest-within-a-pixel occluder so a silhouette is not hidden by its own
-// surface. Along a segment, samples every half pixel classify it, and each
-// switch is refined by bisection to 1/256 px (Cole & Finkelstein, "Two Fast
+// surface, the same translucent layers in the same order. Along a segment,
+// samples every half pixel classify it, and each switch is refined by
+// bisection to 1/256 px (Cole & Finkelstein, "Two Fast
 // Methods for High-Quality Line Visibility", IEEE TVCG 2010).
 #pragma once
 
@@ -21,17 +22,28 @@ enum class Seen {
   hidden,              // behind an opaque surface: in the item's hidden style
 };
 
+// How a point of ink is seen, and where it goes among the panel's translucent
+// layers: `pass` -1 for hidden (drawn before every layer, over the opaque
+// surfaces), k for drawn just before layer k (behind it: the PNG's ink pass
+// between layers), the number of layers for in front of them all.
+struct Sight {
+  Seen seen;
+  int pass;
+  bool operator==(const Sight&) const = default;
+};
+
 // A stretch of a segment, by its parameters along it (0 at its start, 1 at its end).
 struct Run {
   double t0, t1;
-  Seen seen;
+  Sight sight;
 };
 
 class DepthOracle {
  public:
   explicit DepthOracle(const render::PanelDepth& depth) : d_(depth) {}
   // The point at image pixel `px` with NDC depth `z_ndc`.
-  Seen classify(const draw::Vec2& px, double z_ndc) const;
+  Sight classify(const draw::Vec2& px, double z_ndc) const;
+  int layers() const { return int(d_.layers.size()); }
 
  private:
   double biased_window_depth(double z_ndc) const;

@@ -12,6 +12,7 @@
 #include "draw/view_tessellation.h"
 #include "render/label_compositor.h"
 #include "vector/ink_pieces.h"
+#include "vector/svg_ids.h"
 
 namespace geofig::vector {
 
@@ -35,8 +36,8 @@ void check(cairo_status_t status, const char* what) {
 void set_color(cairo_t* cr, const draw::Rgba& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
 // A premultiplied RGBA image (render::Image) cut to where it is not clear, as
-// a Cairo image (premultiplied ARGB in native words), painted at its place.
-void paint_image(cairo_t* cr, const render::Image& image) {
+// a Cairo image (premultiplied ARGB in native words), its corner at (at_x, at_y).
+void paint_image(cairo_t* cr, const render::Image& image, int at_x, int at_y) {
   int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -59,7 +60,7 @@ void paint_image(cairo_t* cr, const render::Image& image) {
     }
   }
   cairo_surface_mark_dirty(s.get());
-  cairo_set_source_surface(cr, s.get(), x0, y0);
+  cairo_set_source_surface(cr, s.get(), at_x + x0, at_y + y0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
   cairo_paint(cr);
 }
@@ -153,7 +154,7 @@ void stroke_run(cairo_t* cr, const StrokeRun& s, const draw::Rgba& color) {
 void draw_piece(cairo_t* cr, const Piece& piece, const draw::Rgba& paper) {
   if (!piece.clip.empty()) {
     cairo_save(cr);
-    for (const PixelSpan& span : piece.clip) cairo_rectangle(cr, span.x0, span.y, span.x1 - span.x0, 1);
+    for (const PixelSpan& span : piece.clip) cairo_rectangle(cr, span.x0, span.y, span.x1 - span.x0, span.rows);
     cairo_clip(cr);
   }
   set_color(cr, piece.color);
@@ -200,8 +201,23 @@ void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
 // there is no halo: a PDF cannot knock out what lies under it, as the PNG's
 // does, without turning the page into pixels.
 void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px_per_pt, const draw::Rgba& paper) {
-  if (l.bitmap.outline.empty()) return;
   const double x0 = std::round(origin.x()), y0 = std::round(origin.y());
+  if (l.bitmap.outline.empty()) {
+    // A label given as coverage alone (made by a program, not typeset): its
+    // pixels, as a mask in its colour.
+    const auto& b = l.bitmap;
+    if (b.width <= 0 || b.height <= 0) return;
+    SurfacePtr mask(cairo_image_surface_create(CAIRO_FORMAT_A8, b.width, b.height));
+    check(cairo_surface_status(mask.get()), "label");
+    cairo_surface_flush(mask.get());
+    unsigned char* data = cairo_image_surface_get_data(mask.get());
+    const int stride = cairo_image_surface_get_stride(mask.get());
+    for (int y = 0; y < b.height; ++y) std::copy_n(&b.coverage[size_t(y) * size_t(b.width)], b.width, data + size_t(y) * size_t(stride));
+    cairo_surface_mark_dirty(mask.get());
+    set_color(cr, l.color);
+    cairo_mask_surface(cr, mask.get(), x0, y0);
+    return;
+  }
   const double r = std::max(0.0, double(std::lround(l.halo_pt * px_per_pt)));
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   if (r > 0 && paper.a > 0) {
@@ -227,6 +243,12 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
 }
 
 
+void paint_paper(cairo_t* cr, const draw::Rgba& paper) {
+  if (paper.a <= 0) return;
+  cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, paper.a);
+  cairo_paint(cr);
+}
+
 // The figure in the image's pixels: the opaque surfaces, the ink hidden by
 // them and the ink behind glass, the translucent surfaces, the ink in front,
 // the labels; each panel's ink and labels clipped to the panel.
@@ -234,21 +256,24 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
                  const std::vector<std::vector<Piece>>& pieces, std::vector<std::string>* warnings) {
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   const draw::Rgba& paper = list.background;
-  const auto draw_layers = [&](std::initializer_list<Layer> which) {
+  // The opaque surfaces; then, pass by pass, each panel's ink of the pass and
+  // its translucent layer of that number; the ink in front comes last.
+  paint_image(cr, layers.opaque, 0, 0);
+  int passes = 0;
+  for (const auto& d : layers.panels) passes = std::max(passes, int(d.layers.size()));
+  for (int pass = -1; pass <= passes; ++pass) {
     for (size_t i = 0; i < list.panels.size(); ++i) {
       clip_to(cr, list.panels[i].viewport);
-      for (const Layer layer : which) {
-        for (const Piece& p : pieces[i]) {
-          if (p.layer == layer) draw_piece(cr, p, paper);
-        }
+      for (const Piece& p : pieces[i]) {
+        if (p.pass == pass) draw_piece(cr, p, paper);
       }
     }
     cairo_reset_clip(cr);
-  };
-  paint_image(cr, layers.opaque);
-  draw_layers({Layer::hidden, Layer::behind_glass});
-  paint_image(cr, layers.translucent);
-  draw_layers({Layer::front});
+    if (pass < 0) continue;
+    for (const auto& d : layers.panels) {
+      if (pass < int(d.layers.size())) paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y);
+    }
+  }
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     clip_to(cr, panel.viewport);
@@ -268,7 +293,8 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
 
 }  // namespace
 
-VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format) {
+VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
+                                 const render::PixelBox& page) {
   VectorResult result;
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   std::vector<std::vector<Piece>> pieces(list.panels.size());
@@ -280,57 +306,39 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
     pieces[i] = ink_pieces(panel, seen, oracle, px_per_pt);
   }
 
-  // The page: the whole image, or the ink's extent with the margin (whole
-  // pixels, as the PNG's crop), measured on a recording of the figure.
-  double x0 = 0, y0 = 0, x1 = list.width_px, y1 = list.height_px;
-  if (list.crop_margin_px) {
-    SurfacePtr recording(cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, nullptr));
-    {
-      ContextPtr rc(cairo_create(recording.get()));
-      draw_figure(rc.get(), list, layers, pieces, nullptr);
-    }
-    double ex, ey, ew, eh;
-    cairo_recording_surface_ink_extents(recording.get(), &ex, &ey, &ew, &eh);
-    if (ew > 0 && eh > 0) {
-      const double m = std::round(std::max(0.0, *list.crop_margin_px));
-      x0 = std::max(0.0, std::floor(ex) - m);
-      y0 = std::max(0.0, std::floor(ey) - m);
-      x1 = std::min(double(list.width_px), std::ceil(ex + ew) + m);
-      y1 = std::min(double(list.height_px), std::ceil(ey + eh) + m);
-    }
-  }
+  const double x0 = page.x, y0 = page.y, x1 = page.x + page.width, y1 = page.y + page.height;
+  result.width_px = page.width;
+  result.height_px = page.height;
   const double width_pt = (x1 - x0) / px_per_pt, height_pt = (y1 - y0) / px_per_pt;
-  SurfacePtr page(format == Format::pdf
+  SurfacePtr surface(format == Format::pdf
                       ? cairo_pdf_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt)
                       : cairo_svg_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt));
-  check(cairo_surface_status(page.get()), "page");
+  check(cairo_surface_status(surface.get()), "page");
   if (format == Format::pdf) {
     // Identical bytes for identical figures: a fixed creator and date.
-    cairo_pdf_surface_set_metadata(page.get(), CAIRO_PDF_METADATA_CREATOR, "geofig");
-    cairo_pdf_surface_set_metadata(page.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "geofig");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "2000-01-01T00:00:00Z");
   } else {
-    cairo_svg_surface_set_document_unit(page.get(), CAIRO_SVG_UNIT_PT);
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
   }
   {
-    ContextPtr pc(cairo_create(page.get()));
+    ContextPtr pc(cairo_create(surface.get()));
     cairo_t* c = pc.get();
-    if (list.background.a > 0) {
-      const draw::Rgba& paper = list.background;
-      cairo_set_source_rgba(c, paper.r, paper.g, paper.b, paper.a);
-      cairo_paint(c);
-    }
+    paint_paper(c, list.background);
     // Drawn in the image's pixels, at the page's scale.
     cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
     cairo_translate(c, -x0, -y0);
     draw_figure(c, list, layers, pieces, &result.warnings);
   }
-  cairo_surface_finish(page.get());
-  check(cairo_surface_status(page.get()), "writing");
+  cairo_surface_finish(surface.get());
+  check(cairo_surface_status(surface.get()), "writing");
+  if (format == Format::svg) result.bytes = renumber_svg_ids(result.bytes);
   return result;
 }
 
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
-  return write_vector_figure(list, renderer.render_surface_layers(list), format);
+  const render::PixelBox page = renderer.crop_box(list);
+  return write_vector_figure(list, renderer.render_surface_layers(list), format, page);
 }
 
 }  // namespace geofig::vector

@@ -21,12 +21,16 @@ enum class Format { pdf, svg };
 struct VectorResult {
   std::vector<uint8_t> bytes;
   std::vector<std::string> warnings;  // as the PNG's: a label clipped at the edge of its panel
+  int width_px = 0, height_px = 0;    // the page in the figure's pixels: the PNG's size
 };
 
-// Throws std::runtime_error when Cairo fails.
-VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format);
+// The page shows `page`, pixels of the image (the PNG's crop box, or the
+// whole image). Throws std::runtime_error when Cairo fails.
+VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
+                                 const render::PixelBox& page);
 
-// Renders the surfaces with `renderer`, then writes the page.
+// Renders the surfaces (and, for `crop: content`, the PNG's crop box) with
+// `renderer`, then writes the page.
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format);
 
 }  // namespace geofig::vector

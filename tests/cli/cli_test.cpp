@@ -332,4 +332,58 @@ TEST(Output, SizesInPhysicalUnits) {
   EXPECT_NE(bad.err.find(":1:20: error: unexpected 'f'"), std::string::npos) << bad.err;
 }
 
+TEST(Output, VectorFormats) {
+  const fs::path d = scratch("vector");
+  const std::string dual = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+  // --format, a comma list: one file per format, named for it.
+  const Outcome both = geofig("render " + dual + " --format pdf,svg -o " + d.string());
+  ASSERT_EQ(both.status, 0) << both.err;
+  EXPECT_EQ(bytes(d / "dual-basis.pdf").substr(0, 5), "%PDF-");
+  EXPECT_NE(bytes(d / "dual-basis.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "dual-basis.png"));
+  // -o FILE.pdf: that file, in that format.
+  ASSERT_EQ(geofig("render " + dual + " -o " + (d / "mine.PDF").string()).status, 0);
+  EXPECT_EQ(bytes(d / "mine.PDF").substr(0, 5), "%PDF-");
+  // Refusals: another format than the file's, an unknown one.
+  const Outcome clash = geofig("render " + dual + " --format svg -o " + (d / "x.pdf").string());
+  EXPECT_EQ(clash.status, 1);
+  EXPECT_NE(clash.err.find("names a pdf file, but --format asks for another"), std::string::npos) << clash.err;
+  const Outcome eps = geofig("render " + dual + " --format eps -o " + d.string());
+  EXPECT_EQ(eps.status, 1);
+  EXPECT_NE(eps.err.find("unknown format 'eps' (png, pdf or svg)"), std::string::npos) << eps.err;
+  // A scene's own formats; a bad one at its line and column, nothing written.
+  const fs::path scene = d / "both.yaml";
+  std::ofstream(scene) << "figure: {size: [200, 100], formats: [pdf, png]}\ndraw:\n  - vector: [1, 0, 0]\n";
+  ASSERT_EQ(geofig("render " + scene.string() + " -o " + d.string()).status, 0);
+  EXPECT_TRUE(fs::exists(d / "both.pdf"));
+  EXPECT_TRUE(fs::exists(d / "both.png"));
+  std::ofstream(d / "bad.yaml") << "figure: {formats: [pdf, tiff]}\ndraw:\n  - vector: [1, 0, 0]\n";
+  const Outcome bad = geofig("render " + (d / "bad.yaml").string() + " -o " + d.string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("bad.yaml:1:25: error: unknown format 'tiff' (png, pdf or svg)"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(d / "bad.pdf"));
+  std::ofstream(d / "twice.yaml") << "figure: {formats: [pdf, PDF]}\ndraw:\n  - vector: [1, 0, 0]\n";
+  EXPECT_NE(geofig("render " + (d / "twice.yaml").string() + " -o " + d.string()).err.find("format PDF is listed twice"),
+            std::string::npos);
+}
+
+TEST(Check, AVectorFormatIsJudgedAgainstThePngGolden) {
+  const fs::path d = scratch("check-vector");
+  const std::string scene = std::string(GEOFIG_SOURCE_DIR) + "/scenes/fig-6-1-axis-of-motion.yaml";
+  const std::string golden = std::string(GEOFIG_SOURCE_DIR) + "/tests/golden";
+  const Outcome ok = geofig("check " + scene + " --golden " + golden + " --report " + (d / "r").string() + " --format pdf");
+  EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion (exact)"), std::string::npos) << ok.out;
+  EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion.pdf (within the vector tier"), std::string::npos) << ok.out;
+  // Against another figure's golden the vector figure fails too, and is no candidate to accept.
+  fs::create_directories(d / "g");
+  fs::copy_file(golden + "/fig-6-2-axis-geometry.png", d / "g" / "fig-6-1-axis-of-motion.png");
+  const Outcome bad = geofig("check " + scene + " --golden " + (d / "g").string() + " --report " + (d / "r").string() +
+                             " --format pdf");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("FAIL fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("geofig accept fig-6-1-axis-of-motion --golden"), std::string::npos) << bad.out;
+  EXPECT_EQ(bad.out.find("accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
+}
+
 }  // namespace

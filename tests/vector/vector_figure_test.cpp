@@ -1,0 +1,137 @@
+// Vector output against the PNG on the same renderer (llvmpipe): hidden runs
+// switch where the PNG's ink stops, identical bytes for identical figures, a
+// page of the figure's physical size, labels as outlines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "draw/primitive_sheet.h"
+#include "draw/view_tessellation.h"
+#include "figure/label_sheet.h"
+#include "render/renderer.h"
+#include "vector/ink_pieces.h"
+#include "vector/vector_figure.h"
+
+namespace geofig::vector {
+namespace {
+
+using draw::Vec2;
+using draw::Vec3;
+
+// The primitive sheet's panel (b) with only its opaque sphere and the line
+// through it (drawn `hide` behind the sphere, so the PNG's ink stops exactly
+// where the line goes behind it).
+draw::DrawList line_through_sphere() {
+  draw::DrawList sheet = draw::primitive_sheet();
+  draw::DrawList list = sheet;
+  draw::Panel& p = list.panels[1];
+  const draw::Panel& s = sheet.panels[1];
+  p.meshes = {s.meshes[0]};
+  p.polylines = {s.polylines[0]};
+  p.polylines[0].hidden = draw::HiddenStyle::hide;
+  p.surfaces.clear();
+  p.arcs.clear();
+  p.arrows.clear();
+  p.points.clear();
+  p.labels.clear();
+  list.panels.erase(list.panels.begin());
+  return list;
+}
+
+// Along the projected line, the arc lengths (pixels from its start) where the
+// PNG's ink starts and stops: where a pixel on the line turns from paper to
+// dark ink or back, scanned from 10 px before its start to 10 px past its end.
+std::vector<double> ink_switches(const render::Image& img, const Vec2& a, const Vec2& b) {
+  std::vector<double> out;
+  const double len = (b - a).norm();
+  bool inked = false;
+  for (double s = -10; s <= len + 10; s += 0.125) {
+    const Vec2 p = a + (b - a) * (s / len);
+    const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));
+    if (x < 0 || y < 0 || x >= img.width || y >= img.height) continue;
+    const bool dark = img.pixel(x, y)[0] < 100;
+    if (dark != inked) out.push_back(s);
+    inked = dark;
+  }
+  return out;
+}
+
+TEST(VectorFigure, AHiddenLineSwitchesWithinAPixelOfWhereThePngsInkStops) {
+  const draw::DrawList list = line_through_sphere();
+  render::Renderer renderer(render::Backend::osmesa);
+  const render::Image png = renderer.render(list).image;
+  const render::SurfaceLayers layers = renderer.render_surface_layers(list);
+  const draw::Panel& panel = list.panels[0];
+  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
+  const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
+  const auto pieces = ink_pieces(panel, seen, DepthOracle(layers.panels[0]), px_per_pt);
+  // Hidden runs are left out (`hide`): the pieces are the visible runs.
+  std::vector<double> vector_switches;
+  const Vec2 a = seen.view.world_to_pixel(panel.polylines[0].points[0]).head<2>();
+  const Vec2 b = seen.view.world_to_pixel(panel.polylines[0].points[1]).head<2>();
+  for (const Piece& p : pieces) {
+    const auto* run = std::get_if<StrokeRun>(&p.shape);
+    ASSERT_NE(run, nullptr);
+    EXPECT_EQ(p.pass, 0) << "in front, and the panel has no translucent layer";
+    vector_switches.push_back((run->points.front() - a).norm());
+    vector_switches.push_back((run->points.back() - a).norm());
+  }
+  ASSERT_EQ(vector_switches.size(), 4u) << "the line is seen on both sides of the sphere";
+  // The PNG's dark pixels start half a stroke width (a round cap) before the
+  // line's own ends; the inner switches are what is compared.
+  const std::vector<double> png_switches = ink_switches(png, a, b);
+  ASSERT_EQ(png_switches.size(), 4u);
+  for (int i : {1, 2}) EXPECT_NEAR(vector_switches[size_t(i)], png_switches[size_t(i)], 1.0) << "switch " << i;
+}
+
+std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
+
+TEST(VectorFigure, IdenticalFiguresGiveIdenticalBytes) {
+  const draw::DrawList list = draw::primitive_sheet();
+  render::Renderer one(render::Backend::osmesa);
+  render::Renderer two(render::Backend::osmesa);
+  for (const Format f : {Format::pdf, Format::svg}) {
+    const auto first = render_vector_figure(list, one, f);
+    const auto again = render_vector_figure(list, one, f);
+    const auto other = render_vector_figure(list, two, f);
+    EXPECT_EQ(first.bytes, again.bytes);
+    EXPECT_EQ(first.bytes, other.bytes);
+  }
+  const std::string pdf = as_text(render_vector_figure(list, one, Format::pdf).bytes);
+  EXPECT_NE(pdf.find("/Creator (geofig)"), std::string::npos);
+  EXPECT_NE(pdf.find("/CreationDate (20000101000000Z)"), std::string::npos);
+}
+
+TEST(VectorFigure, ThePageIsTheFiguresPhysicalSize) {
+  const draw::DrawList list = draw::primitive_sheet();  // 1600 x 800 px at 200 dpi: 576 x 288 pt
+  render::Renderer renderer(render::Backend::osmesa);
+  const std::string pdf = as_text(render_vector_figure(list, renderer, Format::pdf).bytes);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(pdf, m, std::regex(R"(/MediaBox \[ 0 0 ([0-9.]+) ([0-9.]+) \])")));
+  EXPECT_DOUBLE_EQ(std::stod(m[1]), 576);
+  EXPECT_DOUBLE_EQ(std::stod(m[2]), 288);
+  const std::string svg = as_text(render_vector_figure(list, renderer, Format::svg).bytes);
+  EXPECT_NE(svg.find("width=\"576pt\" height=\"288pt\""), std::string::npos) << svg.substr(0, 300);
+}
+
+TEST(VectorFigure, LabelsAreOutlinesNotPixels) {
+  // The label sheet is all labels and no surface: its PDF holds paths, no
+  // image and no font; every glyph is filled from the font's outline.
+  const draw::DrawList list = figure::label_sheet(typeset::Typesetter());
+  render::Renderer renderer(render::Backend::osmesa);
+  const auto v = render_vector_figure(list, renderer, Format::pdf);
+  const std::string pdf = as_text(v.bytes);
+  EXPECT_EQ(pdf.find("/Image"), std::string::npos);
+  EXPECT_EQ(pdf.find("/Font"), std::string::npos);
+  size_t outlined = 0;
+  for (const auto& panel : list.panels) {
+    for (const auto& l : panel.labels) outlined += !l.bitmap.outline.empty();
+  }
+  EXPECT_GT(outlined, 10u);
+  EXPECT_LT(v.bytes.size(), 150u * 1024);
+}
+
+}  // namespace
+}  // namespace geofig::vector
