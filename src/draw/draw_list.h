@@ -24,11 +24,19 @@ struct Panel {
   std::vector<Label> labels;
 };
 
+// How a vector back end draws the flat surfaces that are all of one colour
+// (unlit, translucent planes, discs, polygons): as vector fills where that
+// looks the same as the image (nothing else translucent over them on
+// screen), as images always, or as fills always (painted back to front where
+// they overlap: intersecting ones are approximated).
+enum class VectorSurfaces { automatic, images, fills };
+
 struct DrawList {
   int width_px = 1600, height_px = 1200;
   double dpi = 300;
   Rgba background = kWhite;    // alpha < 1: a see-through paper (PNG alpha)
   std::optional<double> crop_margin_px;  // set: the image is cut to what is drawn, with this margin
+  VectorSurfaces vector_surfaces = VectorSurfaces::automatic;
   std::vector<Panel> panels;
   // What each object_id stands for, in words a report can show ("vector at
   // scenes/x.yaml:14:5", "label \\vec{b}_2"); ids not listed have no name.

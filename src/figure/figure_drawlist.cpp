@@ -255,6 +255,11 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   list.dpi = f.dpi;
   list.background = rgba(f.background);
   list.crop_margin_px = f.crop_margin_px;
+  switch (f.vector_surfaces) {
+    case scene::VectorSurfaces::automatic: list.vector_surfaces = VectorSurfaces::automatic; break;
+    case scene::VectorSurfaces::image: list.vector_surfaces = VectorSurfaces::images; break;
+    case scene::VectorSurfaces::vector: list.vector_surfaces = VectorSurfaces::fills; break;
+  }
   const int n = int(f.panels.size());
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
   Builder b(f, t, list.object_names);

@@ -145,6 +145,7 @@ struct Figure {
   Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
   std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin
   std::vector<OutputFormat> formats;     // figure: {formats: [pdf, png]}; empty: as the command says (PNG)
+  VectorSurfaces vector_surfaces = VectorSurfaces::automatic;  // figure: {surfaces: ...}
   StyleSpec style;
   std::vector<PanelSpec> panels;
   std::vector<std::pair<std::string, Record>> objects;  // named objects, in definition order (inspect)

@@ -41,7 +41,14 @@ double length_in_pixels(Reader& r, const YAML::Node& e, double dpi) {
 }
 
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"size", "dpi", "style", "columns", "background", "crop", "margin", "formats"}, "figure");
+  r.check_keys(n, {"size", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces"}, "figure");
+  if (const YAML::Node surfaces = n["surfaces"]) {
+    const std::string w = r.word(surfaces);
+    if (w == "auto") f.vector_surfaces = VectorSurfaces::automatic;
+    else if (w == "image") f.vector_surfaces = VectorSurfaces::image;
+    else if (w == "vector") f.vector_surfaces = VectorSurfaces::vector;
+    else r.fail(surfaces, "surfaces is auto, image or vector: how a PDF or SVG draws its flat surfaces");
+  }
   if (const YAML::Node formats = n["formats"]) {
     // formats: pdf, or formats: [pdf, png]: each file the figure is written as
     if (!formats.IsScalar() && !(formats.IsSequence() && formats.size() > 0)) {

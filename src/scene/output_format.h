@@ -30,4 +30,8 @@ inline std::optional<OutputFormat> format_named(std::string word) {
 
 inline constexpr const char* kFormatWords = "png, pdf or svg";
 
+// figure: {surfaces: auto | image | vector}: how a PDF or SVG draws its flat,
+// one-coloured surfaces (draw::VectorSurfaces).
+enum class VectorSurfaces { automatic, image, vector };
+
 }  // namespace geofig::scene

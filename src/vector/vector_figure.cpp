@@ -252,8 +252,31 @@ void paint_paper(cairo_t* cr, const draw::Rgba& paper) {
 // The figure in the image's pixels: the opaque surfaces, the ink hidden by
 // them and the ink behind glass, the translucent surfaces, the ink in front,
 // the labels; each panel's ink and labels clipped to the panel.
+void draw_fill(cairo_t* cr, const FlatFill& f) {
+  if (!f.clip.empty()) {
+    cairo_save(cr);
+    cairo_new_path(cr);
+    for (const PixelSpan& span : f.clip) cairo_rectangle(cr, span.x0, span.y, span.x1 - span.x0, span.rows);
+    cairo_clip(cr);
+  }
+  // Every triangle counter-clockwise in one path, filled by the non-zero
+  // rule: their union, with no seams where they meet.
+  cairo_new_path(cr);
+  for (const auto& t : f.triangles) {
+    cairo_move_to(cr, t[0].x(), t[0].y());
+    cairo_line_to(cr, t[1].x(), t[1].y());
+    cairo_line_to(cr, t[2].x(), t[2].y());
+    cairo_close_path(cr);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  set_color(cr, f.color);
+  cairo_fill(cr);
+  if (!f.clip.empty()) cairo_restore(cr);
+}
+
 void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
-                 const std::vector<std::vector<Piece>>& pieces, std::vector<std::string>* warnings) {
+                 const std::vector<std::vector<Piece>>& pieces, const std::vector<std::vector<FlatFill>>& fills,
+                 std::vector<std::string>* warnings) {
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   const draw::Rgba& paper = list.background;
   // The opaque surfaces; then, pass by pass, each panel's ink of the pass and
@@ -270,8 +293,26 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;
-    for (const auto& d : layers.panels) {
-      if (pass < int(d.layers.size())) paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y);
+    for (size_t i = 0; i < list.panels.size(); ++i) {
+      const auto& d = layers.panels[i];
+      const int count = int(d.layers.size());
+      if (pass >= count) continue;
+      paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y);
+      if (i >= fills.size()) continue;
+      clip_to(cr, d.viewport);
+      for (const FlatFill& f : fills[i]) {
+        if (f.pass == pass) draw_fill(cr, f);
+      }
+      if (pass == count - 1) {
+        // The forced fills, after the panel's last layer, back to front.
+        std::vector<const FlatFill*> late;
+        for (const FlatFill& f : fills[i]) {
+          if (f.pass == kAfterLayers) late.push_back(&f);
+        }
+        std::stable_sort(late.begin(), late.end(), [](const FlatFill* a, const FlatFill* b) { return a->depth > b->depth; });
+        for (const FlatFill* f : late) draw_fill(cr, *f);
+      }
+      cairo_reset_clip(cr);
     }
   }
   for (size_t i = 0; i < list.panels.size(); ++i) {
@@ -294,7 +335,7 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
 }  // namespace
 
 VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
-                                 const render::PixelBox& page) {
+                                 const render::PixelBox& page, const std::vector<std::vector<FlatFill>>& fills) {
   VectorResult result;
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   std::vector<std::vector<Piece>> pieces(list.panels.size());
@@ -328,7 +369,7 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
     // Drawn in the image's pixels, at the page's scale.
     cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
     cairo_translate(c, -x0, -y0);
-    draw_figure(c, list, layers, pieces, &result.warnings);
+    draw_figure(c, list, layers, pieces, fills, &result.warnings);
   }
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
@@ -338,7 +379,11 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
 
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
   const render::PixelBox page = renderer.crop_box(list);
-  return write_vector_figure(list, renderer.render_surface_layers(list), format, page);
+  auto fills = plan_flat_fills(list);
+  const bool any = std::any_of(fills.begin(), fills.end(), [](const auto& f) { return !f.empty(); });
+  const render::SurfaceLayers layers = renderer.render_surface_layers(any ? without_fill_colours(list, fills) : list);
+  place_flat_fills(fills, layers);
+  return write_vector_figure(list, layers, format, page, fills);
 }
 
 }  // namespace geofig::vector

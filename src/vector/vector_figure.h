@@ -13,6 +13,7 @@
 
 #include "draw/draw_list.h"
 #include "render/renderer.h"
+#include "vector/flat_fills.h"
 
 namespace geofig::vector {
 
@@ -25,9 +26,10 @@ struct VectorResult {
 };
 
 // The page shows `page`, pixels of the image (the PNG's crop box, or the
-// whole image). Throws std::runtime_error when Cairo fails.
+// whole image); `fills`, per panel, the flat surfaces drawn as fills
+// (flat_fills.h), placed. Throws std::runtime_error when Cairo fails.
 VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
-                                 const render::PixelBox& page);
+                                 const render::PixelBox& page, const std::vector<std::vector<FlatFill>>& fills = {});
 
 // Renders the surfaces (and, for `crop: content`, the PNG's crop box) with
 // `renderer`, then writes the page.

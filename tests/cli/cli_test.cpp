@@ -386,4 +386,29 @@ TEST(Check, AVectorFormatIsJudgedAgainstThePngGolden) {
   EXPECT_EQ(bad.out.find("accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
 }
 
+TEST(Output, FlatSurfacesAreVectorFillsWhereTheyLookTheSame) {
+  const fs::path d = scratch("vector-surfaces");
+  // Two translucent flat planes: apart on screen, each is a fill (no image in
+  // the PDF); crossing, they stay images unless the scene forces fills.
+  const auto scene = [&](const std::string& name, const std::string& surfaces, double shift) {
+    std::ofstream(d / (name + ".yaml"))
+        << "figure: {size: [400, 300], dpi: 100" << surfaces << "}\n"
+        << "camera: {target: [0, 0, 0], elevation: 25, azimuth: -60, distance: 9}\n"
+        << "draw:\n"
+        << "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    opacity: 0.4\n"
+        << "  - plane: {span: [[1, 0, 0], [0, 0, 1]]}\n    at: [" << shift << ", 0, 0]\n    opacity: 0.4\n    color: orange\n"
+        << "  - vector: [0.5, 0.5, 1]\n";
+    const Outcome r = geofig("render " + (d / (name + ".yaml")).string() + " --format pdf -o " + d.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return bytes(d / (name + ".pdf")).find("/Subtype /Image") != std::string::npos;
+  };
+  EXPECT_FALSE(scene("apart", "", -3.5)) << "planes apart on screen are fills";
+  EXPECT_TRUE(scene("crossing", "", 0)) << "crossing planes are images";
+  EXPECT_FALSE(scene("forced", ", surfaces: vector", 0)) << "surfaces: vector makes them fills";
+  EXPECT_TRUE(scene("images", ", surfaces: image", -3.5)) << "surfaces: image keeps them images";
+  std::ofstream(d / "bad.yaml") << "figure: {surfaces: mesh}\ndraw:\n  - vector: [1, 0, 0]\n";
+  const Outcome bad = geofig("render " + (d / "bad.yaml").string() + " -o " + d.string());
+  EXPECT_NE(bad.err.find("bad.yaml:1:20: error: surfaces is auto, image or vector"), std::string::npos) << bad.err;
+}
+
 }  // namespace
