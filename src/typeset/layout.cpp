@@ -192,12 +192,17 @@ Box Layout::scripts(const Node& n, Style s, bool cramped) {
   bool has_sup = false;
   if (n.has_sub) sub = node(n.kids[next++], ss, true, ignored);
   if (n.has_sup) {
-    // Leading primes are set at the base's size on its baseline: Latin Modern
-    // Math draws U+2032 already small and raised, as TeX's ^\prime looks.
-    // One, two or three primes are one glyph (′ ″ ‴), kerned by the font.
+    // Leading primes at text size are set at the base's size on its baseline:
+    // Latin Modern Math draws U+2032 already small and raised, as TeX's
+    // ^\prime looks. One, two or three primes are one glyph (′ ″ ‴), kerned by the font.
+    // In a script (x_{\beta'}) a prime is what TeX makes it, ^\prime: the
+    // script-size prime ('ssty'), which Latin Modern Math draws unraised, set
+    // as a superscript; only at text size is the raised glyph itself used.
     const auto& kids = n.kids[next].kids;
     size_t count = 0;
-    while (count < kids.size() && kids[count].kind == Node::Kind::symbol && kids[count].codepoint == U'′') ++count;
+    while (s == Style::text && count < kids.size() && kids[count].kind == Node::Kind::symbol && kids[count].codepoint == U'′') {
+      ++count;
+    }
     for (size_t done = 0; done < count;) {
       const size_t k3 = std::min<size_t>(3, count - done);
       Node p = kids[done];

@@ -133,6 +133,22 @@ TEST(Layout, PrimesAreOneGlyphOnTheBaseline) {
   EXPECT_LT(v.glyphs[3].y, 0.0);
 }
 
+TEST(Layout, APrimeInAScriptIsASuperscriptAsInTeX) {
+  // x_{\beta'}: the prime is ^\prime of beta in script style: the
+  // scriptscript-size prime ('ssty' level 2, drawn unraised), raised by the
+  // cramped superscript shift of the script style over beta's baseline.
+  const Box b = lay("x_{\\beta'}");
+  ASSERT_EQ(b.glyphs.size(), 3u);
+  const PlacedGlyph& beta = b.glyphs[1];
+  const PlacedGlyph& prime = b.glyphs[2];
+  EXPECT_EQ(prime.glyph, variant(U'′', 2));
+  EXPECT_NEAR(prime.size_px, 0.5 * kEm, 1e-9);
+  const MathConstants& k = setter().fonts().math->math()->constants();
+  EXPECT_NEAR(prime.y - beta.y, k.superscript_shift_up_cramped * 0.7 * kEm / 1000, 1e-9);
+  // At text size the prime stays the raised glyph on the baseline (P'' above).
+  EXPECT_NEAR(lay("\\beta'").glyphs[1].y, 0.0, 1e-12);
+}
+
 TEST(Layout, AlphabetsAndGreek) {
   EXPECT_EQ(lay("\\alpha").glyphs[0].glyph, glyph(U'𝛼'));  // italic lower-case Greek
   EXPECT_EQ(lay("\\Gamma").glyphs[0].glyph, glyph(U'Γ'));   // upright capitals
