@@ -16,5 +16,6 @@ int animate_command(const Args& args);
 int check_command(const Args& args);
 int accept_command(const Args& args);
 int sheet_command(const Args& args);
+int lint_command(const Args& args);
 
 }  // namespace geofig::cli

@@ -13,8 +13,9 @@ constexpr const char* kUsage =
     "usage: geofig <command> [options]\n"
     "\n"
     "commands:\n"
-    "  render FILE_OR_DIR... [-o DIR|FILE.png] [--size WxH] [--dpi N] [--backend osmesa|egl]\n"
-    "                        render scenes into DIR/<stem>.png (default figures/)\n"
+    "  render FILE_OR_DIR... [-o DIR|FILE.png|FILE.pdf|FILE.svg] [--format png|pdf|svg] [--size WxH]\n"
+    "                        [--dpi N] [--backend osmesa|egl]\n"
+    "                        render scenes into DIR/<stem>.png (default figures/), PDF or SVG\n"
     "  inspect FILE          print every named object of a scene as JSON\n"
     "  watch FILE [-o DIR]   re-render whenever the scene or a file it loads is saved\n"
     "  animate SCENE -o DIR [--frames A:B] [--shard K/N] [--jobs J] [--video FILE.mp4]\n"
@@ -23,6 +24,7 @@ constexpr const char* kUsage =
     "                        compare scenes with their golden images; a report when any fails\n"
     "  accept NAME...|--all --golden DIR --reason WHY [--report DIR]\n"
     "                        make a checked candidate the golden (the only way a golden changes)\n"
+    "  lint SCENE_OR_DIR...  report labels on strokes, cut objects and other flaws; renders nothing\n"
     "  sheet [-o FILE] [--labels] [--backend osmesa|egl]\n"
     "                        the primitive sheet, or the label sheet\n"
     "  --help, --version\n"
@@ -52,8 +54,9 @@ int main(int argc, char** argv) {
   if (args[0] == "check") return geofig::cli::check_command(rest);
   if (args[0] == "accept") return geofig::cli::accept_command(rest);
   if (args[0] == "sheet") return geofig::cli::sheet_command(rest);
+  if (args[0] == "lint") return geofig::cli::lint_command(rest);
   const std::string guess =
-      geofig::scene::closest(args[0], {"render", "inspect", "watch", "animate", "check", "accept", "sheet"});
+      geofig::scene::closest(args[0], {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"});
   std::fprintf(stderr, "geofig: error: unknown command '%s'%s (geofig --help lists them)\n", args[0].c_str(),
                guess.empty() ? "" : ("; did you mean '" + guess + "'?").c_str());
   return 1;

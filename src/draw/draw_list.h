@@ -41,6 +41,9 @@ struct DrawList {
   // What each object_id stands for, in words a report can show ("vector at
   // scenes/x.yaml:14:5", "label \\vec{b}_2"); ids not listed have no name.
   std::map<int, std::string> object_names;
+  // Where each object's item (a label's string) stands in its scene file,
+  // "file:line:col", for findings that point the author at it (geofig lint).
+  std::map<int, std::string> object_at;
 };
 
 // Points -> pixels at the list's dpi.

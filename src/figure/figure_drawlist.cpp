@@ -45,8 +45,9 @@ Anchor anchor(scene::Placement p) {
 
 class Builder {
  public:
-  Builder(const scene::Figure& f, const typeset::Typesetter& t, std::map<int, std::string>& names)
-      : f_(f), t_(t), names_(names) {}
+  Builder(const scene::Figure& f, const typeset::Typesetter& t, std::map<int, std::string>& names,
+          std::map<int, std::string>& at)
+      : f_(f), t_(t), names_(names), at_(at) {}
 
   // A fresh object id, named for reports: a key that survives edits of the
   // scene elsewhere (the item's kind and its ordinal among items of that
@@ -64,11 +65,13 @@ class Builder {
       key = m.name + (n > 1 ? " #" + std::to_string(n) : "");
     }
     names_[++id_] = key + " (" + source + ")";
+    if (const auto p = source.find(" at "); p != std::string::npos) at_[id_] = source.substr(p + 4);
     return id_;
   }
-  int label_id(const std::string& text) const {
+  int label_id(const std::string& text, const scene::Position& at) const {
     const int n = ++ordinal_["label " + text];
     names_[++id_] = "label " + text + (n > 1 ? " #" + std::to_string(n) : "");
+    if (at.line > 0) at_[id_] = at.file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column);
     return id_;
   }
 
@@ -87,7 +90,7 @@ class Builder {
     l.bitmap = std::get<LabelBitmap>(std::move(r));
     l.color = Rgba{color.r, color.g, color.b, color.a};  // a faded item's labels fade with it
     l.halo_pt = float(f_.style.halo_pt);
-    l.object_id = label_id(spec.text);
+    l.object_id = label_id(spec.text, spec.at);
     return l;
   }
 
@@ -242,6 +245,7 @@ class Builder {
   const scene::Figure& f_;
   const typeset::Typesetter& t_;
   std::map<int, std::string>& names_;
+  std::map<int, std::string>& at_;
   mutable std::map<std::string, int> ordinal_;
   mutable int id_ = 0;
 };
@@ -262,7 +266,7 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   }
   const int n = int(f.panels.size());
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
-  Builder b(f, t, list.object_names);
+  Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
   return list;
 }

@@ -411,4 +411,42 @@ TEST(Output, FlatSurfacesAreVectorFillsWhereTheyLookTheSame) {
   EXPECT_NE(bad.err.find("bad.yaml:1:20: error: surfaces is auto, image or vector"), std::string::npos) << bad.err;
 }
 
+TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
+  const fs::path d = scratch("lint");
+  const auto lint = [&](const std::string& name, const std::string& draw) {
+    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 100}\n"
+                                        << "camera: {projection: orthographic, target: [0, 0], height: 3}\n"
+                                        << "draw:\n" << draw;
+    return geofig("lint " + (d / (name + ".yaml")).string());
+  };
+  const Outcome clean = lint("clean", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    label: {text: 'x', placement: above}\n");
+  EXPECT_EQ(clean.status, 0) << clean.out << clean.err;
+  EXPECT_EQ(clean.out, "");
+  const Outcome on = lint("on", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n  - label: 'xyz'\n    at: [0, 0, 0]\n    placement: center\n");
+  EXPECT_EQ(on.status, 1);
+  EXPECT_NE(on.out.find("on.yaml:5:12: warning: label 'xyz' lies on segment #1 (segment at "), std::string::npos) << on.out;
+  const Outcome two = lint("two", "  - label: 'abc'\n    at: [0, 0, 0]\n  - label: 'abd'\n    at: [0, 0, 0]\n");
+  EXPECT_NE(two.out.find("two.yaml:6:12: warning: label 'abd' overprints label 'abc'"), std::string::npos) << two.out;
+  const Outcome clipped = lint("clipped", "  - label: 'far'\n    at: [1.95, 0, 0]\n");
+  EXPECT_NE(clipped.out.find("clipped.yaml:4:12: warning: label 'far' is clipped at the edge of its panel"), std::string::npos)
+      << clipped.out;
+  const Outcome cut = lint("cut", "  - vector: [3, 0, 0]\n");
+  EXPECT_NE(cut.out.find("cut.yaml:4:5: warning: vector #1 (vector at "), std::string::npos) << cut.out;
+  EXPECT_NE(cut.out.find("is cut at the edge of its panel"), std::string::npos) << cut.out;
+  const Outcome same = lint("same", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n  - segment: [[-0.5, 0, 0], [0.5, 0, 0]]\n");
+  EXPECT_NE(same.out.find("same.yaml:5:5: warning: segment #2 (segment at "), std::string::npos) << same.out;
+  EXPECT_NE(same.out.find("is drawn on top of segment #1"), std::string::npos) << same.out;
+  const Outcome arc = lint("arc", "  - arc: {center: [0, 0, 0], axis: [0, 0, 1], from: [1, 0, 0], angle: 0.0001, radius: 0.5}\n");
+  EXPECT_NE(arc.out.find("arc.yaml:4:5: warning: arc #1 (arc at "), std::string::npos) << arc.out;
+  EXPECT_NE(arc.out.find("is an arc of no length on the figure"), std::string::npos) << arc.out;
+  // Lint writes nothing, and bad input is an error as everywhere.
+  EXPECT_FALSE(fs::exists(d / "on.png"));
+  EXPECT_FALSE(fs::exists("figures/on.png"));
+  std::ofstream(d / "bad.yaml") << "draw:\n  - vector: [1, 0, nope]\n";
+  const Outcome bad = geofig("lint " + (d / "bad.yaml").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("bad.yaml:2:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find(": error:"), std::string::npos) << bad.err;
+}
+
 }  // namespace

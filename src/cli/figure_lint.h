@@ -1,0 +1,24 @@
+// What `geofig lint` finds in a figure without rendering it: the flaws a
+// lecturer would otherwise tune away by hand, found on the DrawList's screen
+// geometry (the same projection, line art and label places as the renderers):
+// a label on a stroke or on another label, a label or an object cut at the
+// edge of its panel, two strokes of one look drawn on top of each other, an
+// arc of no length.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "draw/draw_list.h"
+
+namespace geofig::cli {
+
+struct LintFinding {
+  int object_id;        // the object it is about (its item's place: DrawList::object_at)
+  std::string message;  // what is wrong, in words
+};
+
+// In the order of the panels and their objects.
+std::vector<LintFinding> lint_figure(const draw::DrawList& list);
+
+}  // namespace geofig::cli

@@ -1,0 +1,59 @@
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "cli/figure_lint.h"
+#include "cli/options.h"
+#include "cli/scene_render.h"
+#include "figure/figure_drawlist.h"
+#include "scene/loader.h"
+
+namespace geofig::cli {
+
+namespace {
+constexpr const char* kHelp =
+    "usage: geofig lint SCENE_OR_DIR... [--param NAME=VALUE]...\n"
+    "\n"
+    "Looks at each scene as it would be drawn, renders nothing and writes nothing, and reports as\n"
+    "file:line:col: warning: … each label that lies on a stroke or a point or overprints another\n"
+    "label, each label or object cut at the edge of its panel, each stroke drawn on top of another\n"
+    "of the same colour and width, each arc of no length on the figure. An animated scene is looked\n"
+    "at in its first frame (--param picks another). Exit 0 when it found nothing, 1 when it found\n"
+    "something or a scene has bad input (reported as file:line:col: error: …), 2 when the fonts are\n"
+    "missing.\n";
+}  // namespace
+
+int lint_command(const Args& args) {
+  Options given;
+  RenderOptions o;
+  if (auto done = start_rendering_command("lint", {{"--param", "", "NAME=VALUE"}}, args, kHelp, 1, SIZE_MAX, given, o)) {
+    return *done;
+  }
+  const auto scenes = collect_scenes(given.operands, true);
+  if (!scenes) return 1;
+  try {
+    const typeset::Typesetter typesetter;
+    int status = 0;
+    for (const auto& path : *scenes) {
+      draw::DrawList list;
+      try {
+        list = figure::figure_to_drawlist(scene::evaluate_scene(read_scene(path), o.params), typesetter);
+      } catch (const scene::SceneError& e) {
+        std::fprintf(stderr, "%s\n", e.formatted().c_str());
+        status = 1;
+        continue;
+      }
+      const std::string file = path == kStandardInput ? kStandardInputName : path.string();
+      for (const LintFinding& f : lint_figure(list)) {
+        const auto at = list.object_at.find(f.object_id);
+        std::printf("%s: warning: %s\n", at == list.object_at.end() ? file.c_str() : at->second.c_str(), f.message.c_str());
+        status = 1;
+      }
+    }
+    return status;
+  } catch (const std::exception& e) {  // missing fonts
+    report_error("lint", e.what());
+    return 2;
+  }
+}
+
+}  // namespace geofig::cli
