@@ -152,7 +152,9 @@ Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, re
       const auto t = Clock::now();
       const auto v = vector::render_vector_figure(
           list, renderer, target.format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
-      print_profile(scene, load_ms, drawlist_ms, {{"vector", ms_since(t)}});
+      auto phases = v.timings;
+      phases.push_back({"vector in all", ms_since(t)});
+      print_profile(scene, load_ms, drawlist_ms, phases);
       for (const auto& w : v.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
       render::write_file_atomically(target.file, v.bytes);
       if (target.written) target.written();

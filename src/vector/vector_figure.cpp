@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -378,12 +379,25 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
 }
 
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
+  using Clock = std::chrono::steady_clock;
+  auto t = Clock::now();
+  std::vector<std::pair<std::string, double>> timings;
+  const auto mark = [&](const char* phase) {
+    const auto now = Clock::now();
+    timings.push_back({phase, std::chrono::duration<double, std::milli>(now - t).count()});
+    t = now;
+  };
   const render::PixelBox page = renderer.crop_box(list);
   auto fills = plan_flat_fills(list);
   const bool any = std::any_of(fills.begin(), fills.end(), [](const auto& f) { return !f.empty(); });
+  mark("plan");
   const render::SurfaceLayers layers = renderer.render_surface_layers(any ? without_fill_colours(list, fills) : list);
+  mark("surfaces");
   place_flat_fills(fills, layers);
-  return write_vector_figure(list, layers, format, page, fills);
+  VectorResult result = write_vector_figure(list, layers, format, page, fills);
+  mark("page");
+  result.timings = std::move(timings);
+  return result;
 }
 
 }  // namespace geofig::vector

@@ -23,6 +23,7 @@ struct VectorResult {
   std::vector<uint8_t> bytes;
   std::vector<std::string> warnings;  // as the PNG's: a label clipped at the edge of its panel
   int width_px = 0, height_px = 0;    // the page in the figure's pixels: the PNG's size
+  std::vector<std::pair<std::string, double>> timings;  // milliseconds per phase (GEOFIG_PROFILE)
 };
 
 // The page shows `page`, pixels of the image (the PNG's crop box, or the
