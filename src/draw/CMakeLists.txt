@@ -9,6 +9,8 @@ add_library(geofig_draw STATIC
   mesh_outline.cpp
   view_tessellation.cpp
   screen_shapes.cpp
+  screen_ink.cpp
+  label_placement.cpp
   dump.cpp
   test_bitmap.cpp
   primitive_sheet.cpp

@@ -150,6 +150,9 @@ struct Label {
   Rgba color = kBlack;
   float halo_pt = 1.5f;        // white halo so the label stays legible over strokes
   int object_id = 0;
+  // `placement` is the preferred side: the label may go to another where it
+  // touches no ink (draw/label_placement.h). Not for centred labels and tags.
+  bool movable = false;
 };
 
 }  // namespace geofig::draw

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "base/limits.h"
+#include "draw/label_placement.h"
 #include "figure/mesh_file.h"
 #include "geometry/circle_arc.h"
 #include "figure/typeset_label.h"
@@ -91,6 +92,7 @@ class Builder {
     l.color = Rgba{color.r, color.g, color.b, color.a};  // a faded item's labels fade with it
     l.halo_pt = float(f_.style.halo_pt);
     l.object_id = label_id(spec.text, spec.at);
+    l.movable = spec.placement != scene::Placement::center;  // a side is a preference (draw/label_placement.h)
     return l;
   }
 
@@ -236,6 +238,7 @@ class Builder {
       Label l = label(tag, Vec3(vp.x + 12, vp.y + 10, 0), scene::Color{0, 0, 0, 1});
       l.in_pixels = true;
       l.offset_pt = 0;
+      l.movable = false;  // the panel's tag stays in its corner
       p.labels.push_back(l);
     }
     return p;
@@ -268,6 +271,7 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
   Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
+  place_labels(list);
   return list;
 }
 

@@ -4,29 +4,11 @@
 #include <cmath>
 
 #include "base/limits.h"
+#include "draw/screen_ink.h"
 
 namespace geofig::render {
 
-using draw::Anchor;
 using draw::Vec2;
-
-Vec2 label_origin(const draw::Label& l, const Vec2& a, double px_per_pt) {
-  const double w = l.bitmap.width, h = l.bitmap.height, off = l.offset_pt * px_per_pt;
-  // Offsets along the diagonals are shortened so all eight sit on one circle.
-  const double d = off * std::sqrt(0.5);
-  switch (l.placement) {
-    case Anchor::center: return {a.x() - w / 2, a.y() - h / 2};
-    case Anchor::above: return {a.x() - w / 2, a.y() - off - h};
-    case Anchor::below: return {a.x() - w / 2, a.y() + off};
-    case Anchor::left: return {a.x() - off - w, a.y() - h / 2};
-    case Anchor::right: return {a.x() + off, a.y() - h / 2};
-    case Anchor::above_left: return {a.x() - d - w, a.y() - d - h};
-    case Anchor::above_right: return {a.x() + d, a.y() - d - h};
-    case Anchor::below_left: return {a.x() - d - w, a.y() + d};
-    case Anchor::below_right: return {a.x() + d, a.y() + d};
-  }
-  return a;
-}
 
 bool label_fits(const draw::Viewport& vp, int image_width, int image_height, const draw::Label& l, const Vec2& o) {
   const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
@@ -72,7 +54,7 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
                      std::vector<uint32_t>* ids) {
   const auto& b = l.bitmap;
   if (b.width <= 0 || b.height <= 0) return;
-  const Vec2 o = label_origin(l, anchor_px, px_per_pt);
+  const Vec2 o = draw::label_origin(l, anchor_px, px_per_pt);
   const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
   const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
   const int vx1 = std::min(image.width, vp.x + vp.width), vy1 = std::min(image.height, vp.y + vp.height);

@@ -12,9 +12,6 @@
 
 namespace geofig::render {
 
-// The top-left pixel of the label's bitmap for its anchor at `anchor_px`.
-draw::Vec2 label_origin(const draw::Label& label, const draw::Vec2& anchor_px, double px_per_pt);
-
 // Whether the label's bitmap at `origin` (rounded to whole pixels, as it is
 // set) lies inside its panel and the image; and the warning when it does not.
 bool label_fits(const draw::Viewport& viewport, int image_width, int image_height, const draw::Label& label,

@@ -425,9 +425,10 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   const Outcome on = lint("on", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n  - label: 'xyz'\n    at: [0, 0, 0]\n    placement: center\n");
   EXPECT_EQ(on.status, 1);
   EXPECT_NE(on.out.find("on.yaml:5:12: warning: label 'xyz' lies on segment #1 (segment at "), std::string::npos) << on.out;
-  const Outcome two = lint("two", "  - label: 'abc'\n    at: [0, 0, 0]\n  - label: 'abd'\n    at: [0, 0, 0]\n");
-  EXPECT_NE(two.out.find("two.yaml:6:12: warning: label 'abd' overprints label 'abc'"), std::string::npos) << two.out;
-  const Outcome clipped = lint("clipped", "  - label: 'far'\n    at: [1.95, 0, 0]\n");
+  // Centred labels stay where they are put (others are placed off each other).
+  const Outcome two = lint("two", "  - label: 'abc'\n    at: [0, 0, 0]\n    placement: center\n  - label: 'abd'\n    at: [0, 0, 0]\n    placement: center\n");
+  EXPECT_NE(two.out.find("two.yaml:7:12: warning: label 'abd' overprints label 'abc'"), std::string::npos) << two.out;
+  const Outcome clipped = lint("clipped", "  - label: 'far'\n    at: [1.95, 0, 0]\n    placement: center\n");
   EXPECT_NE(clipped.out.find("clipped.yaml:4:12: warning: label 'far' is clipped at the edge of its panel"), std::string::npos)
       << clipped.out;
   const Outcome cut = lint("cut", "  - vector: [3, 0, 0]\n");

@@ -1,0 +1,123 @@
+#include "draw/label_placement.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "draw/screen_ink.h"
+#include "draw/view_tessellation.h"
+
+namespace geofig::draw {
+
+namespace {
+
+// The eight sides, clockwise from above, and their directions on screen (y down).
+constexpr std::array<Anchor, 8> kSides = {Anchor::above,      Anchor::above_right, Anchor::right, Anchor::below_right,
+                                         Anchor::below,      Anchor::below_left,  Anchor::left,  Anchor::above_left};
+
+int side_index(Anchor a) {
+  for (int i = 0; i < 8; ++i) {
+    if (kSides[size_t(i)] == a) return i;
+  }
+  return 1;  // above_right
+}
+
+// Pixels of a panel marked as taken: by ink (with a pixel's clearance) or by a label.
+class Grid {
+ public:
+  explicit Grid(const Viewport& v) : v_(v), cells_(size_t(std::max(0, v.width)) * size_t(std::max(0, v.height)), 0) {}
+  bool inside(int x, int y) const { return x >= v_.x && y >= v_.y && x < v_.x + v_.width && y < v_.y + v_.height; }
+  uint8_t& at(int x, int y) { return cells_[size_t(y - v_.y) * size_t(v_.width) + size_t(x - v_.x)]; }
+  uint8_t get(int x, int y) const { return cells_[size_t(y - v_.y) * size_t(v_.width) + size_t(x - v_.x)]; }
+
+  void mark_stroke(const InkStroke& s, double clearance) {
+    const double r = s.half_width + clearance;
+    for (const auto& [a, b] : s.segments) {
+      const int x0 = std::max(v_.x, int(std::floor(std::min(a.x(), b.x()) - r)));
+      const int x1 = std::min(v_.x + v_.width - 1, int(std::ceil(std::max(a.x(), b.x()) + r)));
+      const int y0 = std::max(v_.y, int(std::floor(std::min(a.y(), b.y()) - r)));
+      const int y1 = std::min(v_.y + v_.height - 1, int(std::ceil(std::max(a.y(), b.y()) + r)));
+      const Vec2 ab = b - a;
+      const double len2 = ab.squaredNorm();
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const Vec2 p(x + 0.5, y + 0.5);
+          const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+          if ((p - (a + t * ab)).norm() <= r) at(x, y) = 1;
+        }
+      }
+    }
+  }
+  void mark_label(const LabelInk& ink) {  // with one pixel round it, so labels keep apart
+    for (const auto& [x, y] : ink.pixels) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (inside(x + dx, y + dy)) at(x + dx, y + dy) = 1;
+        }
+      }
+    }
+  }
+  // How many of the ink's pixels are taken or outside the panel.
+  long cost(const LabelInk& ink) const {
+    long n = 0;
+    for (const auto& [x, y] : ink.pixels) n += !inside(x, y) || get(x, y);
+    return n;
+  }
+
+ private:
+  Viewport v_;
+  std::vector<uint8_t> cells_;
+};
+
+void place_panel(Panel& panel, double px_per_pt) {
+  if (panel.viewport.width <= 0 || panel.viewport.height <= 0) return;
+  const ViewGeometry seen = tessellate_for_view(panel, px_per_pt);
+  Grid grid(panel.viewport);
+  for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
+    if (s.color.a >= 0.5f) grid.mark_stroke(s, 1.0);  // a faint band under a label leaves it legible
+  }
+  for (const Label& l : panel.labels) {
+    if (!l.movable) grid.mark_label(label_ink(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)));
+  }
+  for (Label& l : panel.labels) {
+    if (!l.movable) continue;
+    const Vec2 anchor = label_anchor_px(l, seen.view);
+    const int preferred = side_index(l.placement);
+    const float offset = l.offset_pt;
+    Anchor best_side = l.placement;
+    float best_offset = offset;
+    long best = -1, preferred_cost = -1;
+    for (int ring = 1; ring <= 3 && best != 0; ++ring) {
+      // The preferred side, then the others by how far round from it (clockwise first).
+      for (int k = 0; k < 8 && best != 0; ++k) {
+        const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
+        l.placement = kSides[size_t((preferred + step + 8) % 8)];
+        l.offset_pt = offset * float(ring);
+        const long c = grid.cost(label_ink(l, label_origin(l, anchor, px_per_pt)));
+        if (preferred_cost < 0) preferred_cost = c;
+        if (best < 0 || c < best) {
+          best = c;
+          best_side = l.placement;
+          best_offset = l.offset_pt;
+        }
+      }
+    }
+    if (best > 0 && 2 * best >= preferred_cost) {
+      // Nowhere free, and nowhere much freer: the preferred side stays.
+      best_side = kSides[size_t(preferred)];
+      best_offset = offset;
+    }
+    l.placement = best_side;
+    l.offset_pt = best_offset;
+    grid.mark_label(label_ink(l, label_origin(l, anchor, px_per_pt)));
+  }
+}
+
+}  // namespace
+
+void place_labels(DrawList& list) {
+  const double px_per_pt = points_to_pixels(1.0, list.dpi);
+  for (Panel& p : list.panels) place_panel(p, px_per_pt);
+}
+
+}  // namespace geofig::draw

@@ -1,0 +1,17 @@
+// Labels placed where they touch no ink, without hand-tuning (#13): a
+// movable label (any but a centred one or a panel's tag) keeps its preferred
+// side when its glyphs there touch no stroke, head, point or other label,
+// and otherwise goes to the nearest side around its anchor where they do not
+// (the eight sides at the label's offset, then at twice it), or, when none is
+// free, where they touch the least. Labels of one anchor so end up side by
+// side. Deterministic: labels are placed in their panel's order, each against
+// the ink and the labels placed before it.
+#pragma once
+
+#include "draw/draw_list.h"
+
+namespace geofig::draw {
+
+void place_labels(DrawList& list);
+
+}  // namespace geofig::draw

@@ -1,0 +1,49 @@
+// A panel's ink as it lands on screen, for what reasons about where things
+// are drawn without drawing them (label placement, geofig lint): each stroke,
+// head and point as capsules of its width, each label's glyph ink as pixels
+// at the place it is set.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "draw/draw_list.h"
+#include "draw/view_tessellation.h"
+
+namespace geofig::draw {
+
+// A stroke on screen: its segments with their half width (a point is a
+// segment of no length as wide as the point; a head, the segments of its outline).
+struct InkStroke {
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  double half_width = 0;
+  Rgba color;
+  int object_id = 0;
+  bool point = false;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;  // bounds, with the half width
+  void add(const Vec2& a, const Vec2& b);
+  double distance(const Vec2& p) const;  // from the centre line
+};
+
+struct PanelInk {
+  std::vector<InkStroke> strokes;  // the line art, points last
+  std::vector<int> cut;            // objects with a part outside the panel's viewport
+};
+
+PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_pt);
+
+// The top-left pixel of the label's bitmap for its anchor at `anchor_px`
+// (before it is rounded to whole pixels, as it is set).
+Vec2 label_origin(const Label& label, const Vec2& anchor_px, double px_per_pt);
+
+// The pixels a label's glyphs cover by half or more, set at `origin`.
+struct LabelInk {
+  std::vector<std::pair<int, int>> pixels;
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);  // their bounds
+};
+LabelInk label_ink(const Label& label, const Vec2& origin);
+
+// Where the label's anchor lands in its panel.
+Vec2 label_anchor_px(const Label& label, const ViewTransform& view);
+
+}  // namespace geofig::draw
