@@ -22,33 +22,30 @@ int side_index(Anchor a) {
   return 1;  // above_right
 }
 
-// Pixels of a panel marked as taken: by ink (with a pixel's clearance) or by a label.
+// Pixels of a panel marked as taken: by ink (with a pixel's clearance) or by
+// a label. Only a rectangle is kept, where the movable labels may go.
 class Grid {
  public:
-  explicit Grid(const Viewport& v) : v_(v), cells_(size_t(std::max(0, v.width)) * size_t(std::max(0, v.height)), 0) {}
-  // Only ink within this rectangle is marked: where labels may go.
-  void limit_to(int x0, int y0, int x1, int y1) {
-    rx0_ = std::max(v_.x, x0); ry0_ = std::max(v_.y, y0);
-    rx1_ = std::min(v_.x + v_.width - 1, x1); ry1_ = std::min(v_.y + v_.height - 1, y1);
-  }
+  Grid(const Viewport& v, int x0, int y0, int x1, int y1)
+      : v_(v), rx0_(std::max(v.x, x0)), ry0_(std::max(v.y, y0)), rx1_(std::min(v.x + v.width - 1, x1)),
+        ry1_(std::min(v.y + v.height - 1, y1)), w_(std::max(0, rx1_ - rx0_ + 1)), h_(std::max(0, ry1_ - ry0_ + 1)),
+        cells_(size_t(w_) * size_t(h_), 0) {}
   bool inside(int x, int y) const { return x >= v_.x && y >= v_.y && x < v_.x + v_.width && y < v_.y + v_.height; }
-  uint8_t& at(int x, int y) { return cells_[size_t(y - v_.y) * size_t(v_.width) + size_t(x - v_.x)]; }
-  uint8_t get(int x, int y) const { return cells_[size_t(y - v_.y) * size_t(v_.width) + size_t(x - v_.x)]; }
 
   void mark_stroke(const InkStroke& s, double clearance) {
     const double r = s.half_width + clearance;
     for (const auto& [a, b] : s.segments) {
-      const int x0 = std::max(rx0_, int(std::floor(std::min(a.x(), b.x()) - r)));
-      const int x1 = std::min(rx1_, int(std::ceil(std::max(a.x(), b.x()) + r)));
-      const int y0 = std::max(ry0_, int(std::floor(std::min(a.y(), b.y()) - r)));
-      const int y1 = std::min(ry1_, int(std::ceil(std::max(a.y(), b.y()) + r)));
+      const int x0 = std::max(rx0_, int(std::floor(std::max(-1e8, std::min(a.x(), b.x()) - r))));
+      const int x1 = std::min(rx1_, int(std::ceil(std::min(1e8, std::max(a.x(), b.x()) + r))));
+      const int y0 = std::max(ry0_, int(std::floor(std::max(-1e8, std::min(a.y(), b.y()) - r))));
+      const int y1 = std::min(ry1_, int(std::ceil(std::min(1e8, std::max(a.y(), b.y()) + r))));
       const Vec2 ab = b - a;
       const double len2 = ab.squaredNorm();
       for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
           const Vec2 p(x + 0.5, y + 0.5);
           const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-          if ((p - (a + t * ab)).norm() <= r) at(x, y) = 1;
+          if ((p - (a + t * ab)).norm() <= r) set(x, y);
         }
       }
     }
@@ -56,9 +53,7 @@ class Grid {
   void mark_label(const LabelInk& ink) {  // with one pixel round it, so labels keep apart
     for (const auto& [x, y] : ink.pixels) {
       for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (inside(x + dx, y + dy)) at(x + dx, y + dy) = 1;
-        }
+        for (int dx = -1; dx <= 1; ++dx) set(x + dx, y + dy);
       }
     }
   }
@@ -70,16 +65,21 @@ class Grid {
   }
 
  private:
+  bool kept(int x, int y) const { return x >= rx0_ && y >= ry0_ && x <= rx1_ && y <= ry1_; }
+  void set(int x, int y) {
+    if (kept(x, y)) cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] = 1;
+  }
+  uint8_t get(int x, int y) const { return kept(x, y) ? cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] : 0; }
+
   Viewport v_;
+  int rx0_, ry0_, rx1_, ry1_, w_, h_;
   std::vector<uint8_t> cells_;
-  int rx0_ = -(1 << 30), ry0_ = -(1 << 30), rx1_ = 1 << 30, ry1_ = 1 << 30;
 };
 
 void place_panel(Panel& panel, double px_per_pt) {
   if (panel.viewport.width <= 0 || panel.viewport.height <= 0) return;
   if (std::none_of(panel.labels.begin(), panel.labels.end(), [](const Label& l) { return l.movable; })) return;
   const ViewGeometry seen = tessellate_for_view(panel, px_per_pt);
-  Grid grid(panel.viewport);
   // Where any movable label may go: its anchor, its size and three offsets round it.
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
   for (const Label& l : panel.labels) {
@@ -87,12 +87,12 @@ void place_panel(Panel& panel, double px_per_pt) {
     const Vec2 a = label_anchor_px(l, seen.view);
     const double reach = 3 * l.offset_pt * px_per_pt + std::max(l.bitmap.width, l.bitmap.height) + 2;
     if (!std::isfinite(a.x()) || !std::isfinite(a.y())) continue;
-    x0 = std::min(x0, int(std::floor(std::max(-1e8, a.x() - reach))));
-    y0 = std::min(y0, int(std::floor(std::max(-1e8, a.y() - reach))));
-    x1 = std::max(x1, int(std::ceil(std::min(1e8, a.x() + reach))));
-    y1 = std::max(y1, int(std::ceil(std::min(1e8, a.y() + reach))));
+    x0 = std::min(x0, int(std::floor(std::clamp(a.x() - reach, -1e8, 1e8))));
+    y0 = std::min(y0, int(std::floor(std::clamp(a.y() - reach, -1e8, 1e8))));
+    x1 = std::max(x1, int(std::ceil(std::clamp(a.x() + reach, -1e8, 1e8))));
+    y1 = std::max(y1, int(std::ceil(std::clamp(a.y() + reach, -1e8, 1e8))));
   }
-  grid.limit_to(x0, y0, x1, y1);
+  Grid grid(panel.viewport, x0, y0, x1, y1);
   for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
     if (s.color.a >= 0.5f) grid.mark_stroke(s, 1.0);  // a faint band under a label leaves it legible
   }
