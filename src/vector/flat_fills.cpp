@@ -182,26 +182,13 @@ void place_flat_fills(std::vector<std::vector<FlatFill>>& fills, const render::S
           if (x < x1 && !shown) hidden_somewhere = true;
           if (shown && start < 0) start = x;
           if (!shown && start >= 0) {
-            spans.push_back({y, start, x, 1});
+            add_pixel_span(spans, {y, start, x, 1});
             start = -1;
           }
         }
       }
       if (hidden_somewhere) {
-        // Rows alike one under the other as one rectangle.
-        std::vector<PixelSpan> merged;
-        for (const PixelSpan& s : spans) {
-          bool joined = false;
-          for (auto it = merged.rbegin(); it != merged.rend() && it->y + it->rows >= s.y; ++it) {
-            if (it->y + it->rows == s.y && it->x0 == s.x0 && it->x1 == s.x1) {
-              ++it->rows;
-              joined = true;
-              break;
-            }
-          }
-          if (!joined) merged.push_back(s);
-        }
-        f.clip = merged.empty() ? std::vector<PixelSpan>{{y0, x0, x0, 1}} : merged;  // wholly hidden: an empty clip
+        f.clip = spans.empty() ? std::vector<PixelSpan>{{y0, x0, x0, 1}} : spans;  // wholly hidden: an empty clip
       }
       if (f.pass == kAfterLayers) continue;
       // Alone on screen: its colour goes in the layer its depth was peeled into.

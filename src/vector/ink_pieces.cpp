@@ -187,14 +187,7 @@ class Builder {
     const auto add_span = [&](const Sight& sight, PixelSpan span) {
       for (auto& [s, list] : spans) {
         if (!(s == sight)) continue;
-        // The same columns as a span ending on the row above: one taller span.
-        for (auto it = list.rbegin(); it != list.rend() && it->y + it->rows >= span.y; ++it) {
-          if (it->y + it->rows == span.y && it->x0 == span.x0 && it->x1 == span.x1) {
-            ++it->rows;
-            return;
-          }
-        }
-        list.push_back(span);
+        add_pixel_span(list, span);
         return;
       }
       spans.push_back({sight, {span}});
@@ -229,6 +222,16 @@ class Builder {
 };
 
 }  // namespace
+
+void add_pixel_span(std::vector<PixelSpan>& spans, const PixelSpan& row) {
+  for (auto it = spans.rbegin(); it != spans.rend() && it->y + it->rows >= row.y; ++it) {
+    if (it->y + it->rows == row.y && it->x0 == row.x0 && it->x1 == row.x1) {
+      ++it->rows;
+      return;
+    }
+  }
+  spans.push_back(row);
+}
 
 std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry& seen, const DepthOracle& oracle,
                               double px_per_pt) {

@@ -41,6 +41,10 @@ struct PixelSpan {
   int y, x0, x1, rows = 1;
 };
 
+// Appends a span of one row to spans added row by row, top down: where the
+// row above has a span of the same columns, that span grows a row instead.
+void add_pixel_span(std::vector<PixelSpan>& spans, const PixelSpan& row);
+
 struct Piece {
   int pass;  // as Sight::pass: -1 hidden; k, before translucent layer k; the number of layers, in front
   draw::Rgba color;
