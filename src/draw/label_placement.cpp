@@ -42,7 +42,19 @@ class Grid {
       const Vec2 ab = b - a;
       const double len2 = ab.squaredNorm();
       for (int y = y0; y <= y1; ++y) {
-        for (int x = x0; x <= x1; ++x) {
+        // Only pixels near the part of the segment within r of this row can
+        // be within r of it: a long slanted stroke tests a band, not its box.
+        double lo = std::min(a.x(), b.x()), hi = std::max(a.x(), b.x());
+        if (std::abs(ab.y()) > 1e-9) {
+          const double ta = std::clamp((y + 0.5 - r - a.y()) / ab.y(), 0.0, 1.0);
+          const double tb = std::clamp((y + 0.5 + r - a.y()) / ab.y(), 0.0, 1.0);
+          lo = a.x() + std::min(ta, tb) * ab.x();
+          hi = a.x() + std::max(ta, tb) * ab.x();
+          if (lo > hi) std::swap(lo, hi);
+        }
+        const int row_x0 = std::max(x0, int(std::floor(std::max(-1e8, lo - r - 1))));
+        const int row_x1 = std::min(x1, int(std::ceil(std::min(1e8, hi + r + 1))));
+        for (int x = row_x0; x <= row_x1; ++x) {
           const Vec2 p(x + 0.5, y + 0.5);
           const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
           if ((p - (a + t * ab)).norm() <= r) set(x, y);
@@ -57,10 +69,10 @@ class Grid {
       }
     }
   }
-  // How many of the ink's pixels are taken or outside the panel.
-  long cost(const LabelInk& ink) const {
+  // How many of the ink's pixels, moved by (dx, dy), are taken or outside the panel.
+  long cost(const LabelInk& ink, int dx, int dy) const {
     long n = 0;
-    for (const auto& [x, y] : ink.pixels) n += !inside(x, y) || get(x, y);
+    for (const auto& [x, y] : ink.pixels) n += !inside(x + dx, y + dy) || get(x + dx, y + dy);
     return n;
   }
 
@@ -107,13 +119,15 @@ void place_panel(Panel& panel, double px_per_pt) {
     Anchor best_side = l.placement;
     float best_offset = offset;
     long best = -1, preferred_cost = -1;
+    const LabelInk glyphs = label_ink(l, Vec2::Zero());  // the same pixels at every candidate, moved
     for (int ring = 1; ring <= 3 && best != 0; ++ring) {
       // The preferred side, then the others by how far round from it (clockwise first).
       for (int k = 0; k < 8 && best != 0; ++k) {
         const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
         l.placement = kSides[size_t((preferred + step + 8) % 8)];
         l.offset_pt = offset * float(ring);
-        const long c = grid.cost(label_ink(l, label_origin(l, anchor, px_per_pt)));
+        const Vec2 origin = label_origin(l, anchor, px_per_pt);
+        const long c = grid.cost(glyphs, int(std::lround(origin.x())), int(std::lround(origin.y())));
         if (preferred_cost < 0) preferred_cost = c;
         if (best < 0 || c < best) {
           best = c;
