@@ -3,6 +3,7 @@
 add_library(geofig_draw STATIC
   color.cpp
   camera.cpp
+  camera_fit.cpp
   panel_view.cpp
   draw_list.cpp
   tessellate.cpp

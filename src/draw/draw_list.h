@@ -56,7 +56,10 @@ Panel full_image_panel(const DrawList& list, const Camera& camera);
 std::vector<Viewport> side_by_side(int width_px, int height_px, int n);
 
 // n panels in rows of `columns` (the last row may be shorter), left to right
-// and top to bottom, in cells of equal size; columns >= n is side_by_side.
-std::vector<Viewport> panel_grid(int width_px, int height_px, int n, int columns);
+// and top to bottom, rows of equal height; columns >= n is side_by_side. Each
+// panel's width is its share of its row: its weight over the row's (empty
+// cells of a short last row weigh 1); no weights, or all 1, is equal cells.
+std::vector<Viewport> panel_grid(int width_px, int height_px, int n, int columns,
+                                 const std::vector<double>& weights = {});
 
 }  // namespace geofig::draw

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "base/limits.h"
+#include "draw/camera_fit.h"
 #include "draw/label_placement.h"
 #include "figure/mesh_file.h"
 #include "geometry/circle_arc.h"
@@ -241,6 +242,9 @@ class Builder {
       l.movable = false;  // the panel's tag stays in its corner
       p.labels.push_back(l);
     }
+    // Framed by what it draws, labels at their preferred sides; where that
+    // cannot be done (nothing drawn, or all at one point) the view stays as given.
+    if (c.fit_margin_px) fit_panel_to_content(p, points_to_pixels(1.0, f_.dpi), *c.fit_margin_px);
     return p;
   }
 
@@ -268,7 +272,9 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
     case scene::VectorSurfaces::vector: list.vector_surfaces = VectorSurfaces::fills; break;
   }
   const int n = int(f.panels.size());
-  const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n);
+  std::vector<double> widths;
+  for (const auto& p : f.panels) widths.push_back(p.width);
+  const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n, widths);
   Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
   place_labels(list);

@@ -116,11 +116,15 @@ struct CameraSpec {
   Vec3 eye{4.5, -6, 3.2}, target{0, 0, 0}, up{0, 0, 1};
   double fov_deg = 28;
   double height = 4;  // orthographic view height
+  // Set: the camera is fitted to what its panel draws (camera: {fit: content}),
+  // keeping this much free at the panel's edges; eye and target then give only the direction.
+  std::optional<double> fit_margin_px;
 };
 
 struct PanelSpec {
   CameraSpec camera;
   std::string tag;  // "(a)"…; empty: none
+  double width = 1;  // its share of its row, relative to the other panels' (draw::panel_grid)
   std::vector<ArrowMark> arrows;
   std::vector<PointMark> points;
   std::vector<LineMark> lines;

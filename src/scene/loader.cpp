@@ -119,9 +119,24 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   }
 }
 
-CameraSpec read_camera(Reader& r, const YAML::Node& n) {
-  r.check_keys(n, {"eye", "target", "up", "fov", "elevation", "azimuth", "distance", "projection", "height"}, "camera");
+CameraSpec read_camera(Reader& r, const YAML::Node& n, double dpi, bool animated) {
+  r.check_keys(n, {"eye", "target", "up", "fov", "elevation", "azimuth", "distance", "projection", "height", "fit", "margin"},
+               "camera");
   CameraSpec c;
+  if (const YAML::Node fit = n["fit"]) {
+    if (r.word(fit) != "content") r.fail(fit, "fit is 'content': the view fitted to what the panel draws");
+    if (animated) r.fail(fit, "fit: content would move the camera from frame to frame of the animation; give the view by hand");
+    // What fit chooses cannot be given too: the old value would be silently overridden.
+    for (const char* key : {"distance", "height"}) {
+      if (n[key]) r.fail(n[key], std::string("fit: content chooses the camera's ") + key + "; leave it out");
+    }
+    c.fit_margin_px = n["margin"] ? length_in_pixels(r, n["margin"], dpi) : 2.0 / 25.4 * dpi;
+    if (!(*c.fit_margin_px >= 0 && *c.fit_margin_px <= base::kMaxImageSide)) {
+      r.fail(n["margin"], "the margin is a length from 0 to the image's size");
+    }
+  } else if (n["margin"]) {
+    r.fail(n["margin"], "margin is the space kept free at the panel's edges when the camera has fit: content");
+  }
   if (n["projection"]) {
     const std::string p = r.word(n["projection"]);
     if (p == "orthographic") {
@@ -273,7 +288,8 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
     }
     return std::vector<Vec3>(pts.begin(), pts.begin() + frame + 1);
   };
-  const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"]) : CameraSpec{};
+  const bool animated = bool(doc["animate"]);
+  const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"], f.dpi, animated) : CameraSpec{};
   if (doc["panels"]) {
     if (doc["draw"]) r.fail(doc["draw"], "a scene has either draw (one panel) or panels, not both");
     const YAML::Node panels = doc["panels"];
@@ -282,9 +298,15 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
       r.fail(panels, "a figure has at most " + std::to_string(base::kMaxPanels) + " panels");
     }
     for (const auto& p : panels) {
-      r.check_keys(p, {"camera", "draw", "tag"}, "a panel");
+      r.check_keys(p, {"camera", "draw", "tag", "width"}, "a panel");
       PanelSpec spec;
-      spec.camera = p["camera"] ? read_camera(r, p["camera"]) : camera;
+      if (p["width"]) {
+        spec.width = r.number(p["width"]);
+        if (!(spec.width >= 0.01 && spec.width <= 100)) {
+          r.fail(p["width"], "a panel's width is its share of its row, relative to the others' (1 each by default), from 0.01 to 100");
+        }
+      }
+      spec.camera = p["camera"] ? read_camera(r, p["camera"], f.dpi, animated) : camera;
       if (p["tag"]) spec.tag = r.word(p["tag"]);
       if (!p["draw"]) r.fail(p, "the panel has no draw: the items it shows");
       read_draw(r, p["draw"], f.style, spec, f);

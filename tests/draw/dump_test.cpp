@@ -95,5 +95,23 @@ TEST(PanelGrid, RowsOfColumnsTileTheImage) {
   EXPECT_EQ(panel_grid(900, 300, 3, 9).size(), 3u) << "more columns than panels is one row";
 }
 
+TEST(PanelGrid, WidthsAreSharesOfTheirRow) {
+  const auto v = panel_grid(900, 300, 2, 2, {2, 1});
+  EXPECT_EQ(v[0].width, 600);
+  EXPECT_EQ(v[1].x, 600);
+  EXPECT_EQ(v[1].width, 300);
+  const auto g = panel_grid(1000, 600, 5, 3, {1, 3, 1, 2, 2});  // a short last row: its empty cell weighs 1
+  EXPECT_EQ(g[1].x, 200);
+  EXPECT_EQ(g[2].x + g[2].width, 1000);
+  EXPECT_EQ(g[3].width, 400);
+  EXPECT_EQ(g[4].x + g[4].width, 800);
+  const auto equal = panel_grid(1001, 601, 7, 4, {1, 1, 1, 1, 1, 1, 1});
+  const auto plain = panel_grid(1001, 601, 7, 4);
+  for (size_t i = 0; i < 7; ++i) {
+    EXPECT_EQ(equal[i].x, plain[i].x);
+    EXPECT_EQ(equal[i].width, plain[i].width);
+  }
+}
+
 }  // namespace
 }  // namespace geofig::draw

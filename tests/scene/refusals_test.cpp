@@ -105,6 +105,19 @@ TEST(Refusal, UnsupportedLabelCommand) {
             kFile + ":3:17: error: label '\\vec{x': unbalanced '{': no '}' closes it");
 }
 
+TEST(Refusal, CameraFitIsContentAndChoosesWhatItFits) {
+  const std::string draw = "draw:\n  - vector: [1, 0, 0]\n";
+  EXPECT_EQ(refusal("camera: {fit: all}\n" + draw), kFile + ":1:15: error: fit is 'content': the view fitted to what the panel draws");
+  EXPECT_EQ(refusal("camera: {fit: content, distance: 7}\n" + draw),
+            kFile + ":1:34: error: fit: content chooses the camera's distance; leave it out");
+  EXPECT_EQ(refusal("camera: {projection: orthographic, fit: content, height: 3}\n" + draw),
+            kFile + ":1:58: error: fit: content chooses the camera's height; leave it out");
+  EXPECT_EQ(refusal("camera: {margin: 3mm}\n" + draw),
+            kFile + ":1:18: error: margin is the space kept free at the panel's edges when the camera has fit: content");
+  EXPECT_EQ(refusal("camera: {fit: content}\nanimate: {frames: 4, params: {t: {from: 0, to: 1}}}\n" + draw),
+            kFile + ":1:15: error: fit: content would move the camera from frame to frame of the animation; give the view by hand");
+}
+
 TEST(Refusal, NotYaml) {
   const std::string e = refusal("draw: [1, 2\n");
   EXPECT_NE(e.find("error: not valid YAML"), std::string::npos) << e;
