@@ -3,7 +3,7 @@
 # and b*_i . b_i = 1. The right-angle marks show b*_3 perpendicular to b_1
 # and b_2, which span the translucent plane.
 figure: {size: [1600, 1200], dpi: 300}
-camera: {target: [0.75, 0.45, 0.05], elevation: 16, azimuth: 132, distance: 7.0, fov: 28}
+camera: {elevation: 16, azimuth: 132, fit: content, fov: 28}
 let:
   beta: {basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}
   beta_star: {dual_of: beta}

@@ -4,7 +4,7 @@
 # the free vectors of L drawn bound at a point o: the free sum u [+] v = w of
 # Fig. 3.9 realised by the bound sum (o, u) (+) (o, v) (eq. 3.12).
 figure: {size: [2400, 1100], dpi: 300}
-camera: {projection: orthographic, target: [1.15, 0.05], height: 2.35}
+camera: {projection: orthographic, fit: content}
 let:
   x: {point: [-0.45, -0.4]}
   y: {point: [0.25, -0.2]}

@@ -4,11 +4,11 @@
 # coordinates x_beta = A x'_beta' + o'_beta (eq. 3.19), computed here by the
 # core and printed by `geofig inspect`.
 figure: {size: [1600, 1100], dpi: 300}
-camera: {projection: orthographic, target: [1.9, 1.35], height: 3.6}
+camera: {projection: orthographic, fit: content}
 let:
   F: {frame: {origin: [0, 0], basis: [[1, 0], [0.3, 0.9]]}}
   G: {frame: {origin: [2.6, 0.5], basis: [[0.8, 0.5], [-0.4, 0.8]]}}
-  x: {point: [1.8, 2.4]}
+  x: {point: [2.6, 2.2]}
   x_in_F: {coordinates: {of: x, in: F}}
   x_in_G: {coordinates: {of: x, in: G}}
   o_prime_in_F: {coordinates: {of: G.origin, in: F}}

@@ -4,7 +4,7 @@
 # the line V through the origin parallel to p (eq. 3.21). With o as origin
 # and u = x - o as basis of V, the point x has coordinate 1.
 figure: {size: [1500, 1200], dpi: 300}
-camera: {projection: orthographic, target: [0.85, 0.95], height: 3.55}
+camera: {projection: orthographic, fit: content}
 let:
   s: {solution_space: {matrix: [[1, 1], [-1, -1]], rhs: [2, -2]}}
   o: {point: s.particular}

@@ -26,7 +26,7 @@ let:
   side: {vector: '0.16 * [-f.y, f.x]'}
 panels:
   - tag: '(a)'
-    camera: {projection: orthographic, target: [0, 0.15], height: 2.0}
+    camera: {projection: orthographic, fit: content}
     draw:
       - ruler: {from: b_home, to: b_home + b_len * ex}
         color: grey
@@ -63,7 +63,7 @@ panels:
         color: grey
         width: 0.5
   - tag: '(b)'
-    camera: {projection: orthographic, target: [0.35, 0.5], height: 2.75}
+    camera: {projection: orthographic, fit: content}
     draw:
       - line: {through: origin, direction: ex, extent: [-1.3, 2.0]}
         color: grey

@@ -3,7 +3,7 @@
 # (Fig. 3.2(b)) is laid along the line of x from o, and its end is the point
 # y of y = a (.) x.
 figure: {size: [1700, 1000], dpi: 300}
-camera: {projection: orthographic, target: [0.85, 0.5], height: 1.75}
+camera: {projection: orthographic, fit: content}
 let:
   a_len: 1.6
   o: {point: [0, 0]}

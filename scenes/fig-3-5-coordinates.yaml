@@ -3,7 +3,7 @@
 # (eq. 3.11). The core solves for x1, x2 (`geofig inspect` prints them);
 # the dashed parallelogram with sides x1 b1 and x2 b2 has x as its diagonal.
 figure: {size: [1400, 1100], dpi: 300}
-camera: {projection: orthographic, target: [1.15, 0.95], height: 2.45}
+camera: {projection: orthographic, fit: content}
 let:
   F: {frame: {origin: [0, 0], basis: [[1, 0.15], [0.35, 0.8]]}}
   x: {point: [2.3, 1.9]}

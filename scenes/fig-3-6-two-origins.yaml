@@ -3,9 +3,9 @@
 # x in [b1, b2] equal those of x' in [b1', b2'] (computed by the core, both
 # printed by `geofig inspect`): the two dashed parallelograms are congruent.
 figure: {size: [1800, 1100], dpi: 300}
-camera: {projection: orthographic, target: [1.45, 0.42], height: 2.4}
+camera: {projection: orthographic, fit: content}
 let:
-  t: {vector: [2.0, -0.45]}
+  t: {vector: [2.0, -0.75]}
   F: {frame: {origin: [0, 0], basis: [[0.75, 0.05], [0.3, 0.65]]}}
   G: {frame: {origin: t, basis: [F.b1, F.b2]}}
   x: {vector: [1.05, 1.35]}

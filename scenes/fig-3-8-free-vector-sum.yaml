@@ -3,7 +3,7 @@
 # (q,z) = (q,x') + (q,y') (the parallelogram of their sum), and taking
 # A(o,x) [+] A(p,y) = A(q,z).
 figure: {size: [1700, 1150], dpi: 300}
-camera: {projection: orthographic, target: [1.05, 0.98], height: 2.35}
+camera: {projection: orthographic, fit: content}
 let:
   o: {point: [-0.1, 1.55]}
   x: {point: [0.75, 1.85]}

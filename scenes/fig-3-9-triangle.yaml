@@ -3,7 +3,7 @@
 # represented by (x, t), a translate of (y, z); (x, y) + (x, t) = (x, z),
 # so u [+] v = w, the triangle identity (axiom A1, eq. 3.12).
 figure: {size: [1600, 1150], dpi: 300}
-camera: {projection: orthographic, target: [0.85, 0.8], height: 2.1}
+camera: {projection: orthographic, fit: content}
 let:
   x: {point: [0, 0]}
   y: {point: [1.55, 0.35]}

@@ -3,8 +3,8 @@
 # vector x from O and x' from O' (alias: x_beta = R x'_beta' + o'_beta,
 # eq. 4.4); moving X with the body gives Y (alibi: y_beta = R x_beta + o'_beta,
 # eq. 4.7). The body is the mesh scenes/meshes/bracket.obj.
-figure: {size: [1600, 1200], dpi: 300}
-camera: {target: [1.7, 0.9, 0.55], elevation: 26, azimuth: -64, distance: 7.2, fov: 30}
+figure: {size: [1600, 1200], dpi: 300, crop: content}  # the wide view fitted, the band above and below cut
+camera: {elevation: 26, azimuth: -64, fit: content, fov: 30}
 let:
   m: {motion: {rotation: {axis: [0.15, 0.2, 1], angle: 55 deg}, translation: [2.4, 1.0, 0.35]}}
   X: {point: [0.9, 0.25, 0.55]}

@@ -31,11 +31,15 @@ panels:
         closed: true
         color: brown
         width: 0.9
-      - parallelogram: {span: [a1.x * F.b1, a1.y * F.b2]}
+      # The rectangles' sides along the positive b1 and b2 lie under the
+      # axes (and on each other), so only the sides that show are drawn.
+      - polyline: [a1.x * F.b1, b1p, a1.y * F.b2]
         color: grey
+        dashed: true
         width: 0.6
-      - parallelogram: {span: [a2.x * F.b1, a2.y * F.b2]}
+      - polyline: [origin, a2.x * F.b1, b2p, a2.y * F.b2]
         color: grey
+        dashed: true
         width: 0.6
       - label: 'a_{11}'
         at: 0.5 * a1.x * F.b1

@@ -3,7 +3,7 @@
 # the core (x_beta, eq. 3.15); the faces of the box are rectangles, so
 # |x|^2 = x^2 + y^2 + z^2, Pythagoras in three dimensions.
 figure: {size: [1500, 1150], dpi: 300}
-camera: {target: [0.75, 0.6, 0.55], elevation: 22, azimuth: -35, distance: 7.5, fov: 21}
+camera: {elevation: 22, azimuth: -35, fit: content, fov: 21}
 let:
   F: {frame: {origin: [0, 0, 0], basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}
   x: {point: [1.6, 1.3, 1.1]}

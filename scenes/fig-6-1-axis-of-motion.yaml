@@ -4,7 +4,7 @@
 # copy), followed by a translation along a (to the red copy, m of the body).
 # (b) A point x on a, y = m(x) and z = m(y) stay on a, with z - y = y - x
 # (eq. 6.1).
-figure: {size: [2400, 1300], dpi: 300}
+figure: {size: [1700, 1300], dpi: 300}
 let:
   m: {motion: {rotation: {axis: [0, 0, 1], angle: 80 deg}, translation: [1.6, 0.4, 1.2]}}
   a: {axis_of_motion: m}
@@ -23,7 +23,7 @@ let:
   z: {moved: {point: y, by: m, as: alibi}}
 panels:
   - tag: '(a)'
-    camera: {target: [0.45, 1.45, 0.55], elevation: 32, azimuth: -50, distance: 9, fov: 25}
+    camera: {elevation: 32, azimuth: -50, fit: content, fov: 25}
     draw:
       - line: {through: a.P, direction: a.direction, extent: [-0.7, 2.1]}
         color: black
@@ -63,7 +63,8 @@ panels:
         color: red
         placement: above_right
   - tag: '(b)'
-    camera: {target: [0.56, 1.15, 0.3], elevation: 16, azimuth: -25, distance: 9, fov: 23}
+    width: 0.5  # a line and three points: a narrow panel
+    camera: {elevation: 16, azimuth: -25, fit: content, fov: 23}
     draw:
       - segment: [x - 0.45 * a.direction, x]
         color: black

@@ -3,7 +3,7 @@
 # perpendicular to r at P. P is rotated in sigma to P' and translated by o'
 # to P'' on a; o' = o'_r + o'_sigma, along r and in sigma.
 figure: {size: [1600, 1300], dpi: 300}
-camera: {target: [0.6, 0.2, 0.7], elevation: 20, azimuth: -35, distance: 10, fov: 30}
+camera: {elevation: 20, azimuth: -35, fit: content, fov: 30}
 let:
   m: {motion: {rotation: {axis: [0, 0, 1], angle: 80 deg}, translation: [1.6, 0.4, 1.2]}}
   a: {axis_of_motion: m}

@@ -2,7 +2,7 @@
 # The orthogonal basis [x_perp, v x x, x_par] of the construction, and the arc
 # of theta in the plane perpendicular to v through the tip of x_par.
 figure: {size: [1600, 1300], dpi: 300}
-camera: {target: [0.3, 0.35, 0.85], elevation: 30, azimuth: -62, distance: 6.3, fov: 25}
+camera: {elevation: 30, azimuth: -62, fit: content, fov: 25}
 let:
   theta: 70 deg
   rod: {rodrigues: {axis: [0, 0, 1], angle: theta, vector: [1.3, 0.2, 1.6]}}

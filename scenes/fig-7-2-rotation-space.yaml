@@ -10,14 +10,15 @@
 figure: {size: [2400, 1000], dpi: 300, style: {label: 10}}
 panels:
   - tag: '(a)'
-    camera: {target: [0, 0, 0], elevation: 16, azimuth: -60, distance: 13.5, fov: 36}
+    width: 0.6  # a tall cylinder: a narrower panel
+    camera: {elevation: 16, azimuth: -60, fit: content, fov: 36}
     draw:
       - rotation_space: {diagram: cylinder, samples: 8}
   - tag: '(b)'
-    camera: {target: [0, 0, 0], elevation: 22, azimuth: -60, distance: 16, fov: 38}
+    camera: {elevation: 22, azimuth: -60, fit: content, fov: 38}
     draw:
       - rotation_space: {diagram: disc, samples: 8}
   - tag: '(c)'
-    camera: {target: [0, 0, 0], elevation: 22, azimuth: -60, distance: 5.4, fov: 34}
+    camera: {elevation: 22, azimuth: -60, fit: content, fov: 34}
     draw:
       - rotation_space: {diagram: sphere, samples: 8}

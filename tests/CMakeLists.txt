@@ -120,3 +120,10 @@ set_tests_properties(install.consumer install.deb install.completion PROPERTIES 
 add_test(NAME docs.examples COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_examples.sh $<TARGET_FILE:geofig>
          ${PROJECT_SOURCE_DIR}/docs/scene-language.md ${PROJECT_BINARY_DIR}/test-output/docs)
 set_tests_properties(docs.examples PROPERTIES LABELS "gl;lint")
+
+# Every figure of the repository lints clean (geofig lint: no label on the ink,
+# nothing cut at a panel's edge, no stroke on its twin), so a change to the
+# placement or the framing that leaves a flaw in a figure fails here.
+file(GLOB GEOFIG_LINTED_SCENES ${PROJECT_SOURCE_DIR}/scenes/*.yaml ${PROJECT_SOURCE_DIR}/scenes/examples/*.yaml)
+add_test(NAME lint.scenes COMMAND $<TARGET_FILE:geofig> lint ${GEOFIG_LINTED_SCENES})
+set_tests_properties(lint.scenes PROPERTIES LABELS "lint")

@@ -3,7 +3,7 @@
 # the boundary sphere theta = pi, and reappears at the opposite point -- the
 # same rotation -- to walk on: the path is broken there, not joined across.
 figure: {size: ["9 cm", "8 cm"], dpi: 200, crop: content, margin: 2 mm}
-camera: {target: [0, 0, 0], elevation: 22, azimuth: -58, distance: 15, fov: 28}
+camera: {elevation: 22, azimuth: -58, fit: content, fov: 28}
 params: {tilt: 0.5}
 draw:
   - sphere: {radius: pi}

@@ -1,7 +1,7 @@
 # Coordinates of a point in a basis, printed by the core: x = x1 b1 + x2 b2
 # (eq. 3.11), the numbers in the labels computed, never typed.
 figure: {size: ["9 cm", "7 cm"], dpi: 200}
-camera: {projection: orthographic, target: [1.1, 1.05], height: 2.7}
+camera: {projection: orthographic, fit: content}
 let:
   F: {frame: {origin: [0, 0], basis: [[1, 0.2], [0.4, 0.9]]}}
   x: {point: [2.1, 1.7]}

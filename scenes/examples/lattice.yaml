@@ -1,7 +1,7 @@
 # Nested loops: the lattice of integer combinations i b1 + j b2 of a basis,
 # each point labelled with its coordinates.
 figure: {size: ["10 cm", "8 cm"], dpi: 200}
-camera: {projection: orthographic, target: [1.4, 1.1], height: 3.6}
+camera: {projection: orthographic, fit: content}
 let:
   B: {basis: [[1, 0.25], [0.35, 0.9]]}
 draw:

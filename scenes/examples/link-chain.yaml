@@ -3,7 +3,7 @@
 # reaches a along it, L = Rot_z(theta) Trans_z(d) Rot_x(alpha) Trans_x(a).
 # Frame k is L^k: the motions compose (n * m is n after m).
 figure: {size: ["12 cm", "9 cm"], dpi: 200, crop: content, margin: 2 mm}
-camera: {target: [0.3, 1.5, 0.8], elevation: 38, azimuth: -80, distance: 11, fov: 28}
+camera: {elevation: 38, azimuth: -80, fit: content, fov: 28}
 params: {theta: 50 deg, alpha: 20 deg, a: 1.2, d: 0.25}
 let:
   L: {motion: 'motion(rotation(ez, theta), [0, 0, d]) * motion(rotation(ex, alpha), [a, 0, 0])'}

@@ -1,7 +1,7 @@
 # The plane through three points a, b, c and its normal n = (b - a) x (c - a),
 # drawn at the centroid, with the normal's coordinates printed.
 figure: {size: ["10 cm", "8 cm"], dpi: 200, crop: content, margin: 2 mm}
-camera: {target: [0.7, 0.6, 0.7], elevation: 12, azimuth: -25, distance: 7, fov: 28}
+camera: {elevation: 12, azimuth: -25, fit: content, fov: 28}
 let:
   a: {point: [1.5, 0, 0.2]}
   b: {point: [0, 1.4, 0.5]}
@@ -24,4 +24,4 @@ draw:
   - vector: n
     at: g
     color: red
-    label: {text: '\vec{n} = {= n : .2f}', placement: above}
+    label: {text: '\vec{n} = {= n : .2f}', placement: right}

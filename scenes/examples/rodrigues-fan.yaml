@@ -2,7 +2,7 @@
 # k * 30 degrees, k = 0..6, each tip on the circle the Rodrigues formula
 # sweeps; the angles printed from the loop variable.
 figure: {size: ["10 cm", "8 cm"], dpi: 200, crop: content, margin: 2 mm}
-camera: {target: [0, 0, 0.6], elevation: 22, azimuth: -55, distance: 6.5, fov: 28}
+camera: {elevation: 22, azimuth: -55, fit: content, fov: 28}
 let:
   v: {vector: 'normalize([0.2, 0.1, 1])'}
   x: {vector: [1.2, 0, 0.5]}

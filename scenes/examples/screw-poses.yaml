@@ -2,7 +2,7 @@
 # traces: m^k is m applied k times, m^t for real t the screw along m's axis
 # of motion (notes § 29-31), so the helix is t -> m^t p.
 figure: {size: ["12 cm", "9 cm"], dpi: 200, crop: content, margin: 2 mm}
-camera: {target: [0, 0, 1.8], elevation: 16, azimuth: -80, distance: 13, fov: 28}
+camera: {elevation: 16, azimuth: -80, fit: content, fov: 28}
 let:
   m: {motion: {rotation: {axis: ez, angle: 72 deg}, translation: [0, 0, 0.9]}}
   p: {point: [1.6, 0, 0]}

@@ -71,9 +71,7 @@ class PanelLint {
     for (size_t i = 0; i < labels_.size(); ++i) {
       const PlacedLabel& l = labels_[i];
       for (const draw::InkStroke& s : ink_.strokes) {
-        // A faint band (a ruler's) under a label leaves it legible: only
-        // ink of half opacity or more counts.
-        if (s.color.a < 0.5f) continue;
+        if (s.band) continue;  // legible over it
         if (s.x1 < l.ink.x0 || s.x0 > l.ink.x1 + 1 || s.y1 < l.ink.y0 || s.y0 > l.ink.y1 + 1) continue;
         for (const auto& [x, y] : l.ink.pixels) {
           if (s.distance(Vec2(x + 0.5, y + 0.5)) <= s.half_width) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "draw/screen_ink.h"
 #include "draw/view_tessellation.h"
@@ -22,8 +23,41 @@ int side_index(Anchor a) {
   return 1;  // above_right
 }
 
-// Pixels of a panel marked as taken: by ink (with a pixel's clearance) or by
-// a label. Only a rectangle is kept, where the movable labels may go.
+// The places a label may take round its anchor: a side `step`s round from the
+// preferred one (clockwise first) at `ring` times its offset, tried nearest
+// first, where a step round counts 1 and a ring out 1.5: a neighbouring side,
+// or the preferred side a little farther out, before the side opposite.
+struct Candidate {
+  int step, ring;
+};
+constexpr std::array<Candidate, 24> candidates_nearest_first() {
+  std::array<Candidate, 24> c{};
+  size_t n = 0;
+  for (int twice = 0; n < c.size(); ++twice) {  // twice the distance, in half steps
+    for (int ring = 1; ring <= 3; ++ring) {
+      for (int k = 0; k < 8; ++k) {
+        const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
+        if (2 * (step < 0 ? -step : step) + 3 * (ring - 1) == twice) c[n++] = {step, ring};
+      }
+    }
+  }
+  return c;
+}
+constexpr std::array<Candidate, 24> kCandidates = candidates_nearest_first();
+
+// Pixels of a panel marked as taken (kOn: by ink with a pixel's clearance, or
+// by a label) or as near ink (kNear: within the halo's width of a stroke).
+// Only a rectangle is kept, where the movable labels may go.
+constexpr uint8_t kOn = 1, kNear = 2;
+
+// What a candidate place costs: its glyph pixels on taken pixels (or outside
+// the panel), and then those near ink.
+struct Cost {
+  long on = 0, near = 0;
+  bool free() const { return on == 0 && near == 0; }
+  bool operator<(const Cost& o) const { return on != o.on ? on < o.on : near < o.near; }
+};
+
 class Grid {
  public:
   Grid(const Viewport& v, int x0, int y0, int x1, int y1)
@@ -32,8 +66,9 @@ class Grid {
         cells_(size_t(w_) * size_t(h_), 0) {}
   bool inside(int x, int y) const { return x >= v_.x && y >= v_.y && x < v_.x + v_.width && y < v_.y + v_.height; }
 
-  void mark_stroke(const InkStroke& s, double clearance) {
-    const double r = s.half_width + clearance;
+  // Pixels within `on` of the stroke's edge are on it; within `near`, near it.
+  void mark_stroke(const InkStroke& s, double on, double near) {
+    const double r = s.half_width + std::max(on, near), r_on = s.half_width + on;
     for (const auto& [a, b] : s.segments) {
       const int x0 = std::max(rx0_, int(std::floor(std::max(-1e8, std::min(a.x(), b.x()) - r))));
       const int x1 = std::min(rx1_, int(std::ceil(std::min(1e8, std::max(a.x(), b.x()) + r))));
@@ -57,7 +92,8 @@ class Grid {
         for (int x = row_x0; x <= row_x1; ++x) {
           const Vec2 p(x + 0.5, y + 0.5);
           const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-          if ((p - (a + t * ab)).norm() <= r) set(x, y);
+          const double d = (p - (a + t * ab)).norm();
+          if (d <= r) set(x, y, d <= r_on ? kOn | kNear : kNear);
         }
       }
     }
@@ -65,21 +101,25 @@ class Grid {
   void mark_label(const LabelInk& ink) {  // with one pixel round it, so labels keep apart
     for (const auto& [x, y] : ink.pixels) {
       for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) set(x + dx, y + dy);
+        for (int dx = -1; dx <= 1; ++dx) set(x + dx, y + dy, kOn | kNear);
       }
     }
   }
-  // How many of the ink's pixels, moved by (dx, dy), are taken or outside the panel.
-  long cost(const LabelInk& ink, int dx, int dy) const {
-    long n = 0;
-    for (const auto& [x, y] : ink.pixels) n += !inside(x + dx, y + dy) || get(x + dx, y + dy);
-    return n;
+  // The ink's pixels, moved by (dx, dy), that are taken or outside the panel, and near ink.
+  Cost cost(const LabelInk& ink, int dx, int dy) const {
+    Cost c;
+    for (const auto& [x, y] : ink.pixels) {
+      const uint8_t m = inside(x + dx, y + dy) ? get(x + dx, y + dy) : kOn;
+      c.on += (m & kOn) != 0;
+      c.near += (m & kNear) != 0;
+    }
+    return c;
   }
 
  private:
   bool kept(int x, int y) const { return x >= rx0_ && y >= ry0_ && x <= rx1_ && y <= ry1_; }
-  void set(int x, int y) {
-    if (kept(x, y)) cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] = 1;
+  void set(int x, int y, uint8_t marks) {
+    if (kept(x, y)) cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] |= marks;
   }
   uint8_t get(int x, int y) const { return kept(x, y) ? cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] : 0; }
 
@@ -105,8 +145,13 @@ void place_panel(Panel& panel, double px_per_pt) {
     y1 = std::max(y1, int(std::ceil(std::clamp(a.y() + reach, -1e8, 1e8))));
   }
   Grid grid(panel.viewport, x0, y0, x1, y1);
+  // Glyphs keep off every stroke (a pixel beyond it, for the antialiasing)
+  // and, where they can, their halo's width from it, so the halo does not
+  // cut into a line beside the label.
+  float halo_pt = 0;
+  for (const Label& l : panel.labels) halo_pt = std::max(halo_pt, l.movable ? l.halo_pt : 0.0f);
   for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
-    if (s.color.a >= 0.5f) grid.mark_stroke(s, 1.0);  // a faint band under a label leaves it legible
+    if (!s.band) grid.mark_stroke(s, 1.0, halo_pt * px_per_pt);
   }
   for (const Label& l : panel.labels) {
     if (!l.movable) grid.mark_label(label_ink(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)));
@@ -118,26 +163,23 @@ void place_panel(Panel& panel, double px_per_pt) {
     const float offset = l.offset_pt;
     Anchor best_side = l.placement;
     float best_offset = offset;
-    long best = -1, preferred_cost = -1;
+    std::optional<Cost> best, preferred_cost;
     const LabelInk glyphs = label_ink(l, Vec2::Zero());  // the same pixels at every candidate, moved
-    for (int ring = 1; ring <= 3 && best != 0; ++ring) {
-      // The preferred side, then the others by how far round from it (clockwise first).
-      for (int k = 0; k < 8 && best != 0; ++k) {
-        const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
-        l.placement = kSides[size_t((preferred + step + 8) % 8)];
-        l.offset_pt = offset * float(ring);
-        const Vec2 origin = label_origin(l, anchor, px_per_pt);
-        const long c = grid.cost(glyphs, int(std::lround(origin.x())), int(std::lround(origin.y())));
-        if (preferred_cost < 0) preferred_cost = c;
-        if (best < 0 || c < best) {
-          best = c;
-          best_side = l.placement;
-          best_offset = l.offset_pt;
-        }
+    for (const Candidate& k : kCandidates) {
+      if (best && best->free()) break;
+      l.placement = kSides[size_t((preferred + k.step + 8) % 8)];
+      l.offset_pt = offset * float(k.ring);
+      const Vec2 origin = label_origin(l, anchor, px_per_pt);
+      const Cost c = grid.cost(glyphs, int(std::lround(origin.x())), int(std::lround(origin.y())));
+      if (!preferred_cost) preferred_cost = c;
+      if (!best || c < *best) {
+        best = c;
+        best_side = l.placement;
+        best_offset = l.offset_pt;
       }
     }
-    if (best > 0 && 2 * best >= preferred_cost) {
-      // Nowhere free, and nowhere much freer: the preferred side stays.
+    if (best->on > 0 && 2 * best->on >= preferred_cost->on) {
+      // Nowhere off the ink, and nowhere much less on it: the preferred side stays.
       best_side = kSides[size_t(preferred)];
       best_offset = offset;
     }

@@ -41,6 +41,7 @@ PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_p
     s.half_width = 0.5 * l->width_pt * px_per_pt;
     s.color = l->color;
     s.object_id = l->object_id;
+    s.band = l->color.a < 0.5f && l->width_pt > 2.5f;
     const size_t n = l->closed ? l->points.size() : l->points.size() - (l->points.empty() ? 0 : 1);
     for (size_t i = 0; i < n; ++i) {
       ScreenPoint a, b;
@@ -50,7 +51,23 @@ PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_p
     }
     if (!s.segments.empty()) ink.strokes.push_back(std::move(s));
   }
-  for (const Arrow* a : art.arrows) {
+  // A cone arrow's silhouette is, near enough, the flat arrow of its sizes.
+  std::vector<Arrow> cones;
+  for (const Arrow& a : panel.arrows) {
+    if (a.head != ArrowHead::cone) continue;
+    Arrow flat = a;
+    flat.head = ArrowHead::flat;
+    if (a.world_units) {  // sizes in the world: in points where the tip is
+      const double pt_per_unit = pixels_per_unit(panel.camera, v, a.to) / px_per_pt;
+      flat.shaft_width_pt = float(a.shaft_width_pt * pt_per_unit);
+      flat.head_length_pt = float(a.head_length_pt * pt_per_unit);
+      flat.head_width_pt = float(a.head_width_pt * pt_per_unit);
+    }
+    cones.push_back(flat);
+  }
+  std::vector<const Arrow*> arrows = art.arrows;
+  for (const Arrow& a : cones) arrows.push_back(&a);
+  for (const Arrow* a : arrows) {
     const auto shape = flat_arrow_shape(*a, seen.view, px_per_pt);
     if (!shape) continue;
     InkStroke s;

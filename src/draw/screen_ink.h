@@ -20,6 +20,10 @@ struct InkStroke {
   Rgba color;
   int object_id = 0;
   bool point = false;
+  // A wide faint stroke (a ruler's bar): a label over it stays legible, so it
+  // is not ink a label must keep off. A thin faint line (a translucent frame's,
+  // a glass plane's outline) still is.
+  bool band = false;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;  // bounds, with the half width
   void add(const Vec2& a, const Vec2& b);
   double distance(const Vec2& p) const;  // from the centre line

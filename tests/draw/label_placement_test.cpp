@@ -48,8 +48,10 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
                            label_at(Vec3(0, 0.8, 0), Anchor::above_left, 4), label_at(Vec3(1, 0, 0), Anchor::center, 5)};
   place_labels(list);
   const auto& ls = list.panels[0].labels;
-  EXPECT_EQ(ls[0].placement, Anchor::below_right) << "right of the anchor is on the line; clockwise next is free";
-  EXPECT_EQ(ls[1].placement, Anchor::above_right) << "below right is taken by the first label";
+  // Right of the anchor is on the line; the diagonals next to it bring the
+  // glyphs within their halo's width of it (2.1 px down, 1 + 1.5 needed).
+  EXPECT_EQ(ls[0].placement, Anchor::below) << "clockwise, the next side clear of the line";
+  EXPECT_EQ(ls[1].placement, Anchor::above) << "below is taken by the first label";
   EXPECT_EQ(ls[2].placement, Anchor::above_left) << "free where it prefers to be";
   EXPECT_EQ(ls[3].placement, Anchor::center) << "a centred label stays";
   // None of the moved ones touches the line or another.
