@@ -5,7 +5,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 #include "figure/label_sheet.h"
-#include "draw/primitive_sheet.h"
+#include "figure/primitive_sheet_labels.h"
 #include "render/png.h"
 #include "render/renderer.h"
 #include "scene/output_format.h"
@@ -44,7 +44,8 @@ int sheet_command(const Args& args) {
   try {
     render::Renderer renderer(backend);
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
-    const auto list = labels ? figure::label_sheet(typeset::Typesetter()) : draw::primitive_sheet();
+    const typeset::Typesetter typesetter;
+    const auto list = labels ? figure::label_sheet(typesetter) : figure::typeset_primitive_sheet(typesetter);
     const auto format = scene::format_named(std::filesystem::path(out).extension().string().substr(std::min<size_t>(1, out.size())));
     std::vector<std::string> warnings;
     if (format && *format != scene::OutputFormat::png) {

@@ -21,7 +21,7 @@ Label tag(const char* text, int x, int y, double dpi) {
   l.in_pixels = true;
   l.placement = Anchor::below_right;
   l.offset_pt = 0;
-  l.bitmap = test_label_bitmap(text, int(points_to_pixels(9, dpi)));
+  l.bitmap = test_label_bitmap(text, int(points_to_pixels(kPrimitiveSheetLabelPt, dpi)));
   return l;
 }
 
@@ -102,7 +102,7 @@ Panel line_art(const Viewport& vp, double dpi) {
   l.text = "x";
   l.anchor = o + Vec3(2.2, 1.4, 0);
   l.placement = Anchor::above_right;
-  l.bitmap = test_label_bitmap("x", int(points_to_pixels(9, dpi)));
+  l.bitmap = test_label_bitmap("x", int(points_to_pixels(kPrimitiveSheetLabelPt, dpi)));
   l.object_id = id++;
   p.labels.push_back(l);
   p.labels.push_back(tag("(a)", vp.x + 8, vp.y + 8, dpi));

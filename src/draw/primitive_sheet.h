@@ -7,6 +7,9 @@
 
 namespace geofig::draw {
 
+// Its labels are stand-in bitmaps of this size, for tests that need no
+// typesetter; figure::typeset_primitive_sheet sets them as a figure's are.
+constexpr double kPrimitiveSheetLabelPt = 9;
 DrawList primitive_sheet();
 
 }  // namespace geofig::draw

@@ -7,6 +7,7 @@ find_package(assimp REQUIRED)
 add_library(geofig_figure STATIC
   typeset_label.cpp
   label_sheet.cpp
+  primitive_sheet_labels.cpp
   mesh_file.cpp
   figure_drawlist.cpp
 )

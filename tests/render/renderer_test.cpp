@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "figure/label_sheet.h"
+#include "figure/primitive_sheet_labels.h"
 #include "draw/primitive_sheet.h"
 #include "draw/tessellate.h"
 #include "figure/typeset_label.h"
@@ -21,13 +22,13 @@ using draw::Vec3;
 
 TEST(Renderer, PrimitiveSheetOsmesa) {
   Renderer r(Backend::osmesa);
-  const auto list = draw::primitive_sheet();
+  const auto list = figure::typeset_primitive_sheet(typeset::Typesetter());
   test::expect_matches_golden(r.render(list).image, list.dpi, "primitive-sheet");
 }
 
 TEST(Renderer, PrimitiveSheetEgl) {
   Renderer r(Backend::egl);
-  const auto list = draw::primitive_sheet();
+  const auto list = figure::typeset_primitive_sheet(typeset::Typesetter());
   test::expect_matches_golden(r.render(list).image, list.dpi, "primitive-sheet");
 }
 
