@@ -4,6 +4,7 @@ add_library(geofig_typeset STATIC
   math_table.cpp
   script_variants.cpp
   font.cpp
+  glyph_profile.cpp
   symbols.cpp
   parse.cpp
   layout.cpp

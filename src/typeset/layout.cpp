@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "typeset/glyph_profile.h"
+#include "typeset/symbols.h"
+
 namespace geofig::typeset {
 
 void Box::append(const Box& b, double dx, double dy) {
@@ -180,10 +183,27 @@ Box Layout::list(const std::vector<Node>& kids, Style s, bool cramped, AtomClass
   return out;
 }
 
+namespace {
+
+// The one character a nucleus is, through braces (\mathcal{F}, \mathbf{R}
+// and {F} are groups of one symbol here), or null. Such a nucleus takes its
+// scripts as the character does: the subscript at its advance, the
+// superscript after its italic correction, as unicode-math sets \mathcal{F}
+// and \mathbf{R}, which are one math character there. (Plain TeX would also
+// put the subscript of a literal {F} after the italic correction.)
+const Node* sole_symbol(const Node& n) {
+  if (n.kind == Node::Kind::symbol) return &n;
+  if (n.kind == Node::Kind::group && n.kids.size() == 1 && n.klass == AtomClass::ord) return sole_symbol(n.kids[0]);
+  return nullptr;
+}
+
+}  // namespace
+
 Box Layout::scripts(const Node& n, Style s, bool cramped) {
   const MathConstants& k = fonts_.math->math()->constants();
-  const Node& base_node = n.kids[0];
-  const bool char_base = base_node.kind == Node::Kind::symbol;
+  const Node* sole = sole_symbol(n.kids[0]);
+  const Node& base_node = sole ? *sole : n.kids[0];
+  const bool char_base = sole != nullptr;
   AtomClass ignored;
   Box base = char_base ? symbol(base_node, s) : node(base_node, s, cramped, ignored);
   const Style ss = smaller(s);
@@ -239,7 +259,18 @@ Box Layout::scripts(const Node& n, Style s, bool cramped) {
   Box out;
   out.append(base, 0, 0);
   out.append(primes, base.width + base.italic, 0);
-  const double x_sup = base.width + base.italic + primes.width, x_sub = base.width;
+  const double x_sup = base.width + base.italic + primes.width;
+  double x_sub = base.width;
+  if (n.has_sub && char_base && is_calligraphic(base_node.codepoint) && !base.glyphs.empty()) {
+    // A calligraphic letter's advance holds its overhang (it has no italic
+    // correction to take off), so the subscript goes where the letter's ink
+    // ends at the subscript's own heights, a script space after it.
+    const PlacedGlyph& g = base.glyphs.front();
+    const double unit = em(s) / g.font->units_per_em();
+    if (const auto r = ink_right_in_band(*g.font, g.glyph, (-v - sub.depth) / unit, (-v + sub.height) / unit)) {
+      x_sub = std::min(x_sub, *r * unit + fu(k.space_after_script));
+    }
+  }
   double right = base.width + (has_sup || n.has_sub ? 0 : base.italic) + primes.width;
   if (has_sup) {
     out.append(sup, x_sup, u);

@@ -145,6 +145,13 @@ char32_t styled_letter(char32_t c, Alphabet a) {
   return c;
 }
 
+bool is_calligraphic(char32_t c) {
+  for (const char32_t l : {U'ℬ', U'ℰ', U'ℱ', U'ℋ', U'ℐ', U'ℒ', U'ℳ', U'ℛ'}) {
+    if (c == l) return true;
+  }
+  return c >= U'𝒜' && c <= U'𝒵';
+}
+
 std::optional<char32_t> accent_codepoint(std::string_view name) {
   if (name == "vec") return U'\u20D7';  // combining right arrow above, the notes' vector arrow
   if (name == "hat") return U'\u0302';

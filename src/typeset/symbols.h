@@ -25,6 +25,9 @@ std::optional<Symbol> math_character(char32_t c);
 // A Latin letter or Greek code point in the given alphabet.
 char32_t styled_letter(char32_t c, Alphabet a);
 
+// A letter of the calligraphic (script) alphabet styled_letter gives.
+bool is_calligraphic(char32_t c);
+
 // Accent commands: \vec, \hat, \bar, \tilde, \dot, \ddot, \check.
 std::optional<char32_t> accent_codepoint(std::string_view name);
 

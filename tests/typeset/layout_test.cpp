@@ -2,6 +2,7 @@
 // glyphs of labels against the MATH table's constants and TeX's rules.
 #include <gtest/gtest.h>
 
+#include "typeset/glyph_profile.h"
 #include "typeset/typesetter.h"
 
 namespace geofig::typeset {
@@ -63,6 +64,35 @@ TEST(Layout, SuperscriptIsShiftedUpAfterTheItalicCorrection) {
       (setter().fonts().math->metrics(f).advance + setter().fonts().math->math()->italic_correction(f)) * kEm / 1000;
   EXPECT_GT(setter().fonts().math->math()->italic_correction(f), 0);
   EXPECT_NEAR(b.glyphs[1].x, expected_x, 1e-12);
+}
+
+TEST(Layout, ALoneCharacterInBracesTakesItsScriptsAsTheCharacterDoes) {
+  // As unicode-math sets \mathbf{F}_0 (one math character): the subscript
+  // at the letter's advance, not after the italic correction a group adds.
+  const Box plain = lay("F_0"), braced = lay("{F}_0");
+  ASSERT_EQ(braced.glyphs.size(), 2u);
+  EXPECT_DOUBLE_EQ(braced.glyphs[1].x, plain.glyphs[1].x);
+  EXPECT_DOUBLE_EQ(braced.width, plain.width);
+}
+
+TEST(Layout, ASubscriptTucksUnderACalligraphicLettersOverhang) {
+  // Latin Modern Math's calligraphic F holds its arm's overhang in its
+  // advance (no italic correction, no MathKernInfo): the subscript goes
+  // where the ink ends at the subscript's heights, a script space after it.
+  const Font& f = *setter().fonts().math;
+  const Box b = lay("\\mathcal{F}_0");
+  ASSERT_EQ(b.glyphs.size(), 2u);
+  const double advance = f.metrics(glyph(U'ℱ')).advance * kEm / 1000;
+  EXPECT_LT(b.glyphs[1].x, advance - 0.1 * kEm) << "no gap of a fifth of an em before the 0";
+  // ... and no closer than a script space to the foot's ink at the 0's heights.
+  const GlyphMetrics& zero = f.metrics(variant(U'0', 1));
+  const double units = 1000 / kEm, bottom = b.glyphs[1].y * units;  // the 0's baseline, in font units
+  const auto foot = ink_right_in_band(f, glyph(U'ℱ'), bottom + 0.7 * zero.y_min, bottom + 0.7 * zero.y_max);
+  ASSERT_TRUE(foot);
+  EXPECT_GT(b.glyphs[1].x, *foot * kEm / 1000);
+  // A letter whose foot reaches its advance keeps the subscript there.
+  const Box a = lay("\\mathcal{A}_1");
+  EXPECT_NEAR(a.glyphs[1].x, f.metrics(glyph(U'𝒜')).advance * kEm / 1000, 0.02 * kEm);
 }
 
 TEST(Layout, ScriptsUseTheFontsScriptSizeVariants) {
