@@ -98,10 +98,17 @@ class Grid {
       }
     }
   }
-  void mark_label(const LabelInk& ink) {  // with one pixel round it, so labels keep apart
+  // A label's glyphs with a pixel round them are taken, so labels keep apart;
+  // within `near` of them, near, so two labels do not read as one (z z' set
+  // side by side at one anchor reads zz').
+  void mark_label(const LabelInk& ink, double near) {
+    const int r = int(std::ceil(near));
     for (const auto& [x, y] : ink.pixels) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) set(x + dx, y + dy, kOn | kNear);
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          const bool on = std::abs(dx) <= 1 && std::abs(dy) <= 1;
+          if (on || dx * dx + dy * dy <= near * near) set(x + dx, y + dy, on ? kOn | kNear : kNear);
+        }
       }
     }
   }
@@ -153,8 +160,10 @@ void place_panel(Panel& panel, double px_per_pt) {
   for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
     if (!s.band) grid.mark_stroke(s, 1.0, halo_pt * px_per_pt);
   }
+  // Two labels keep two halos apart where they can: a clear gap between words.
+  const double apart_px = 2 * halo_pt * px_per_pt;
   for (const Label& l : panel.labels) {
-    if (!l.movable) grid.mark_label(label_ink(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)));
+    if (!l.movable) grid.mark_label(label_ink(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)), apart_px);
   }
   for (Label& l : panel.labels) {
     if (!l.movable) continue;
@@ -185,7 +194,7 @@ void place_panel(Panel& panel, double px_per_pt) {
     }
     l.placement = best_side;
     l.offset_pt = best_offset;
-    grid.mark_label(label_ink(l, label_origin(l, anchor, px_per_pt)));
+    grid.mark_label(label_ink(l, label_origin(l, anchor, px_per_pt)), apart_px);
   }
 }
 
