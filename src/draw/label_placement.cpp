@@ -158,7 +158,12 @@ void place_panel(Panel& panel, double px_per_pt) {
   float halo_pt = 0;
   for (const Label& l : panel.labels) halo_pt = std::max(halo_pt, l.movable ? l.halo_pt : 0.0f);
   for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
-    if (!s.band) grid.mark_stroke(s, 1.0, halo_pt * px_per_pt);
+    // A faint band (a ruler's bar) leaves a label on it legible: near, never on.
+    if (s.band) {
+      grid.mark_stroke(s, -s.half_width - 1, 0.0);
+    } else {
+      grid.mark_stroke(s, 1.0, halo_pt * px_per_pt);
+    }
   }
   // Two labels keep two halos apart where they can: a clear gap between words.
   const double apart_px = 2 * halo_pt * px_per_pt;

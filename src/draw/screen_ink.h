@@ -20,9 +20,9 @@ struct InkStroke {
   Rgba color;
   int object_id = 0;
   bool point = false;
-  // A wide faint stroke (a ruler's bar): a label over it stays legible, so it
-  // is not ink a label must keep off. A thin faint line (a translucent frame's,
-  // a glass plane's outline) still is.
+  // A wide faint stroke (a ruler's bar): a label over it stays legible, so
+  // placement only prefers a place beside it and lint does not report it. A
+  // thin faint line (a translucent frame's, a glass plane's outline) is ink.
   bool band = false;
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;  // bounds, with the half width
   void add(const Vec2& a, const Vec2& b);
