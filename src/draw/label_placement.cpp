@@ -90,9 +90,12 @@ class Grid {
         const int row_x0 = std::max(x0, int(std::floor(std::max(-1e8, lo - r - 1))));
         const int row_x1 = std::min(x1, int(std::ceil(std::min(1e8, hi + r + 1))));
         for (int x = row_x0; x <= row_x1; ++x) {
-          const Vec2 p(x + 0.5, y + 0.5);
-          const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-          const double d = (p - (a + t * ab)).norm();
+          // The distance from the pixel's centre to the segment, in plain
+          // arithmetic: the fuzz build instruments Eigen's expression templates heavily.
+          const double px = x + 0.5 - a.x(), py = y + 0.5 - a.y();
+          const double t = len2 > 0 ? std::clamp((px * ab.x() + py * ab.y()) / len2, 0.0, 1.0) : 0.0;
+          const double ex = px - t * ab.x(), ey = py - t * ab.y();
+          const double d = std::sqrt(ex * ex + ey * ey);
           if (d <= r) set(x, y, d <= r_on ? kOn | kNear : kNear);
         }
       }
@@ -102,15 +105,17 @@ class Grid {
   // within `near` of them, near, so two labels do not read as one (z z' set
   // side by side at one anchor reads zz').
   void mark_label(const LabelInk& ink, double near) {
-    const int r = int(std::ceil(near));
-    for (const auto& [x, y] : ink.pixels) {
-      for (int dy = -r; dy <= r; ++dy) {
-        for (int dx = -r; dx <= r; ++dx) {
-          const bool on = std::abs(dx) <= 1 && std::abs(dy) <= 1;
-          if (on || dx * dx + dy * dy <= near * near) set(x + dx, y + dy, on ? kOn | kNear : kNear);
-        }
-      }
+    // The disc of radius `near` round each glyph pixel, as the half width of
+    // each of its rows; then the 3 x 3 square round each, which is on.
+    const int r = std::max(0, int(std::ceil(near)));
+    std::vector<int> disc(size_t(2 * r + 1));
+    for (int dy = -r; dy <= r; ++dy) {
+      int w = -1;
+      while (w + 1 <= r && double((w + 1) * (w + 1) + dy * dy) <= near * near) ++w;
+      disc[size_t(dy + r)] = w;
     }
+    dilate(ink, disc, kNear);
+    dilate(ink, {1, 1, 1}, kOn | kNear);
   }
   // The ink's pixels, moved by (dx, dy), that are taken or outside the panel, and near ink.
   Cost cost(const LabelInk& ink, int dx, int dy) const {
@@ -125,6 +130,27 @@ class Grid {
 
  private:
   bool kept(int x, int y) const { return x >= rx0_ && y >= ry0_ && x <= rx1_ && y <= ry1_; }
+  // Marks every pixel within `half[dy + r]` across of a glyph pixel dy rows
+  // away (r = half.size() / 2; a half width below 0 marks nothing on that
+  // row), a run of the glyph's row at a time.
+  void dilate(const LabelInk& ink, const std::vector<int>& half, uint8_t marks) {
+    if (w_ <= 0 || h_ <= 0) return;
+    const int r = int(half.size() / 2);
+    const auto& px = ink.pixels;  // row by row, left to right (label_ink's order)
+    for (size_t i = 0; i < px.size();) {
+      const int y = px[i].second, a = px[i].first;
+      size_t j = i + 1;
+      while (j < px.size() && px[j].second == y && px[j].first == px[j - 1].first + 1) ++j;
+      const int b = px[j - 1].first;
+      for (int dy = -r; dy <= r; ++dy) {
+        const int w = half[size_t(dy + r)], row = y + dy;
+        if (w < 0 || row < ry0_ || row > ry1_) continue;
+        uint8_t* cells = &cells_[size_t(row - ry0_) * size_t(w_)];
+        for (int x = std::max(rx0_, a - w), x1 = std::min(rx1_, b + w); x <= x1; ++x) cells[x - rx0_] |= marks;
+      }
+      i = j;
+    }
+  }
   void set(int x, int y, uint8_t marks) {
     if (kept(x, y)) cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] |= marks;
   }
