@@ -96,11 +96,11 @@ std::vector<ContentMark> panel_content(const Panel& panel, double px_per_pt) {
 bool fit_camera(Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks,
                 const FitMargins& margins) {
   if (marks.empty() || viewport.width <= 0 || viewport.height <= 0) return false;
-  // The eye frame of view_matrix: right, up, and back (from the target to the eye).
-  const Vec3 forward = (camera.target - camera.eye).normalized();
-  const Vec3 right = forward.cross(camera.up).normalized();
-  const Vec3 up = right.cross(forward);
-  const Vec3 back = -forward;
+  // The eye frame, as view_matrix's rows: right, up, and back (from the target to the eye).
+  const Mat4 eye_frame = view_matrix(camera);
+  const Vec3 right = eye_frame.block<1, 3>(0, 0).transpose();
+  const Vec3 up = eye_frame.block<1, 3>(1, 0).transpose();
+  const Vec3 back = eye_frame.block<1, 3>(2, 0).transpose();
 
   Axis x{{}, double(viewport.width), margins.left, margins.right};
   Axis y{{}, double(viewport.height), margins.bottom, margins.top};  // y up: minus is down

@@ -75,7 +75,6 @@ class Grid {
       const int y0 = std::max(ry0_, int(std::floor(std::max(-1e8, std::min(a.y(), b.y()) - r))));
       const int y1 = std::min(ry1_, int(std::ceil(std::min(1e8, std::max(a.y(), b.y()) + r))));
       const Vec2 ab = b - a;
-      const double len2 = ab.squaredNorm();
       for (int y = y0; y <= y1; ++y) {
         // Only pixels near the part of the segment within r of this row can
         // be within r of it: a long slanted stroke tests a band, not its box.
@@ -90,12 +89,7 @@ class Grid {
         const int row_x0 = std::max(x0, int(std::floor(std::max(-1e8, lo - r - 1))));
         const int row_x1 = std::min(x1, int(std::ceil(std::min(1e8, hi + r + 1))));
         for (int x = row_x0; x <= row_x1; ++x) {
-          // The distance from the pixel's centre to the segment, in plain
-          // arithmetic: the fuzz build instruments Eigen's expression templates heavily.
-          const double px = x + 0.5 - a.x(), py = y + 0.5 - a.y();
-          const double t = len2 > 0 ? std::clamp((px * ab.x() + py * ab.y()) / len2, 0.0, 1.0) : 0.0;
-          const double ex = px - t * ab.x(), ey = py - t * ab.y();
-          const double d = std::sqrt(ex * ex + ey * ey);
+          const double d = distance_to_segment(x + 0.5, y + 0.5, a, b);
           if (d <= r) set(x, y, d <= r_on ? kOn | kNear : kNear);
         }
       }

@@ -17,12 +17,7 @@ void InkStroke::add(const Vec2& a, const Vec2& b) {
 
 double InkStroke::distance(const Vec2& p) const {
   double d = 1e300;
-  for (const auto& [a, b] : segments) {
-    const Vec2 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    d = std::min(d, (p - (a + t * ab)).norm());
-  }
+  for (const auto& [a, b] : segments) d = std::min(d, distance_to_segment(p.x(), p.y(), a, b));
   return d;
 }
 

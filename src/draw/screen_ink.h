@@ -4,6 +4,8 @@
 // at the place it is set.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -28,6 +30,17 @@ struct InkStroke {
   void add(const Vec2& a, const Vec2& b);
   double distance(const Vec2& p) const;  // from the centre line
 };
+
+// The distance from (x, y) to the segment a-b, in plain arithmetic: label
+// placement calls it for every pixel near a stroke, and the fuzz build
+// instruments Eigen's expression templates heavily.
+inline double distance_to_segment(double x, double y, const Vec2& a, const Vec2& b) {
+  const double abx = b.x() - a.x(), aby = b.y() - a.y(), len2 = abx * abx + aby * aby;
+  const double px = x - a.x(), py = y - a.y();
+  const double t = len2 > 0 ? std::clamp((px * abx + py * aby) / len2, 0.0, 1.0) : 0.0;
+  const double ex = px - t * abx, ey = py - t * aby;
+  return std::sqrt(ex * ex + ey * ey);
+}
 
 struct PanelInk {
   std::vector<InkStroke> strokes;  // the line art, points last

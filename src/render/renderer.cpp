@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "draw/screen_ink.h"
 #include "render/canvas.h"
 #include "render/gpu_resources.h"
 #include "render/label_compositor.h"
@@ -223,8 +224,7 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
     const draw::Panel& panel = list.panels[i];
     const draw::ViewTransform& vt = label_views[i];
     for (const auto& l : panel.labels) {
-      const draw::Vec2 a = l.in_pixels ? draw::Vec2(l.anchor.head<2>()) : draw::Vec2(vt.world_to_pixel(l.anchor).head<2>());
-      composite_label(result.image, panel.viewport, l, a, px_per_pt_1x, list.background, result.warnings,
+      composite_label(result.image, panel.viewport, l, draw::label_anchor_px(l, vt), px_per_pt_1x, list.background, result.warnings,
                       settings_.object_ids ? &result.object_ids : nullptr);
     }
   }

@@ -322,7 +322,7 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
     clip_to(cr, panel.viewport);
     const draw::ViewTransform& view = layers.panels.at(i).view;
     for (const draw::Label& l : panel.labels) {
-      const Vec2 a = l.in_pixels ? Vec2(l.anchor.head<2>()) : Vec2(view.world_to_pixel(l.anchor).head<2>());
+      const Vec2 a = draw::label_anchor_px(l, view);
       const Vec2 o = draw::label_origin(l, a, px_per_pt);
       if (warnings && !render::label_fits(panel.viewport, list.width_px, list.height_px, l, o)) {
         warnings->push_back(render::clipped_label_warning(l));
