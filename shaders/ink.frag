@@ -99,10 +99,13 @@ void main() {
 
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec4 color = v_color;
+  // A stroke's own dash; where it is drawn in the dashed hidden style the
+  // hidden dash replaces it (draw/look.h), the phase running on along the path.
+  vec4 dash = v_dash;
   if (u_pass == INK_PASS_HIDDEN) {
     // Only the parts behind an opaque surface, in their hidden style.
     if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
-    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
+    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
@@ -115,11 +118,11 @@ void main() {
     // there is in front of every surface of the pixel, drawn as it is.
     if (u_pass == INK_PASS_BETWEEN_LAYERS && behind_translucent_too && texelFetch(u_layer_depth, px, 0).r > 0.0) {
       if (hidden == HIDDEN_HIDE) discard;
-      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) coverage *= dash_coverage(along, u_hidden_dash);
+      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
       else color.a *= u_hidden_fade;
     }
   }
-  if (kind == KIND_STROKE) coverage *= dash_coverage(along, v_dash);
+  if (kind == KIND_STROKE) coverage *= dash_coverage(along, dash);
   vec3 rgb = color.rgb;
   if (kind == KIND_POINT && v_geom0.w > 0.0) {
     // hollow: paper inside the ring

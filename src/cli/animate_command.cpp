@@ -235,7 +235,7 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
       }
       const FrameTarget target{o.out_dir / frame_name(stem, k), scene::OutputFormat::png, {{"geofig-frame", key + " frame=" + std::to_string(k)}},
                                [&progress] { progress.frame_done(); }, " (frame " + std::to_string(k) + ")"};
-      const Outcome outcome = render_figure(*f, target, renderer, typesetter, writer);
+      const Outcome outcome = render_figure(*f, {target}, renderer, typesetter, writer);
       if (outcome != Outcome::written) {
         writer.finish();
         return outcome == Outcome::bad_input ? 1 : 2;

@@ -38,7 +38,8 @@ struct Rendered {
   golden::Pixels pixels;
   std::vector<uint32_t> ids;
   std::map<int, std::string> names;
-  draw::DrawList list;
+  draw::SeenFigure figure;
+  render::PixelBox crop;                     // of the PNG: a vector page shows the same pixels
   std::vector<scene::OutputFormat> formats;  // the scene's own
 };
 
@@ -47,15 +48,15 @@ std::optional<Rendered> render_for_check(const std::filesystem::path& path, rend
   try {
     const scene::SceneDocument doc = scene::parse_scene(path.string());
     const scene::Figure figure = scene::evaluate_scene(doc, {}, 0);
-    draw::DrawList list = figure::figure_to_drawlist(figure, t);
-    if (auto why = render::check_limits(list, renderer.settings())) {
+    draw::SeenFigure seen = figure::see_scene_figure(figure, t);
+    if (auto why = render::check_limits(seen.list, renderer.settings())) {
       error = path.string() + ": error: " + *why;
       return std::nullopt;
     }
-    auto r = renderer.render(list);
-    std::map<int, std::string> names = list.object_names;
+    auto r = renderer.render(seen);
+    std::map<int, std::string> names = seen.list.object_names;
     return Rendered{golden::Pixels{r.image.width, r.image.height, std::move(r.image.rgba)}, std::move(r.object_ids),
-                    std::move(names), std::move(list), figure.formats};
+                    std::move(names), std::move(seen), r.crop, figure.formats};
   } catch (const scene::SceneError& e) {
     error = e.formatted();
     return std::nullopt;
@@ -186,7 +187,14 @@ int check_command(const Args& args) {
       for (const auto f : o.formats.empty() ? actual->formats : o.formats) {
         if (f != scene::OutputFormat::png) formats.push_back(f);
       }
-      for (const scene::OutputFormat format : formats) {
+      // Every vector format from one set of surface passes, on the PNG's crop box.
+      std::vector<vector::Format> vector_formats;
+      for (const auto f : formats) {
+        if (f != scene::OutputFormat::png) vector_formats.push_back(vector_format_of(f));
+      }
+      const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
+      for (size_t k = 0; k < formats.size(); ++k) {
+        const scene::OutputFormat format = formats[k];
         golden::SceneResult r = scene_result;
         const bool vector_format = format != scene::OutputFormat::png;
         golden::Pixels pixels;
@@ -194,8 +202,7 @@ int check_command(const Args& args) {
           // Named for its file (`fig.pdf`); no digest can be approved for it:
           // another program's raster, it is held to the vector tier alone.
           r.name += std::string(".") + scene::format_name(format);
-          const auto bytes = vector::render_vector_figure(actual->list, renderer,
-                                                          format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
+          const vector::VectorResult& bytes = vector_pages.at(k - 1);  // formats[0] is the PNG
           auto raster = rasterize_vector(bytes.bytes, format, bytes.width_px, bytes.height_px, error);
           if (!raster) {
             std::fprintf(stderr, "geofig check: error: %s\n", error.c_str());

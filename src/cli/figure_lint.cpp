@@ -6,7 +6,6 @@
 
 #include "base/limits.h"
 #include "draw/screen_ink.h"
-#include "draw/view_tessellation.h"
 #include "render/label_compositor.h"
 
 namespace geofig::cli {
@@ -23,9 +22,10 @@ bool same_look(const draw::InkStroke& a, const draw::InkStroke& b) {
 
 class PanelLint {
  public:
-  PanelLint(const draw::DrawList& list, const draw::Panel& panel, std::vector<LintFinding>& out)
-      : list_(list), panel_(panel), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)),
-        seen_(draw::tessellate_for_view(panel, px_per_pt_)), ink_(draw::panel_ink(panel, seen_, px_per_pt_)) {}
+  PanelLint(const draw::DrawList& list, const draw::Panel& panel, const draw::ViewGeometry& seen,
+            std::vector<LintFinding>& out)
+      : list_(list), panel_(panel), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)), seen_(seen),
+        ink_(draw::panel_ink(panel, seen_, px_per_pt_)) {}
 
   void run() {
     for (int id : ink_.cut) report(id, name(id) + " is cut at the edge of its panel");
@@ -131,7 +131,7 @@ class PanelLint {
   const draw::Panel& panel_;
   std::vector<LintFinding>& out_;
   double px_per_pt_;
-  draw::ViewGeometry seen_;
+  const draw::ViewGeometry& seen_;
   draw::PanelInk ink_;
   std::vector<PlacedLabel> labels_;
   std::set<std::pair<int, std::string>> reported_;
@@ -139,11 +139,12 @@ class PanelLint {
 
 }  // namespace
 
-std::vector<LintFinding> lint_figure(const draw::DrawList& list) {
+std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure) {
   std::vector<LintFinding> out;
-  for (const draw::Panel& panel : list.panels) {
+  for (size_t i = 0; i < figure.list.panels.size(); ++i) {
+    const draw::Panel& panel = figure.list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    PanelLint(list, panel, out).run();
+    PanelLint(figure.list, panel, figure.views[i], out).run();
   }
   return out;
 }

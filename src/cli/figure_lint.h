@@ -1,6 +1,6 @@
 // What `geofig lint` finds in a figure without rendering it: the flaws a
 // lecturer would otherwise tune away by hand, found on the DrawList's screen
-// geometry (the same projection, line art and label places as the renderers):
+// geometry (the very views the renderers draw: draw/seen_figure.h):
 // a label on a stroke or on another label, a label or an object cut at the
 // edge of its panel, two strokes of one look drawn on top of each other, an
 // arc of no length.
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "draw/draw_list.h"
+#include "draw/seen_figure.h"
 
 namespace geofig::cli {
 
@@ -19,6 +19,6 @@ struct LintFinding {
 };
 
 // In the order of the panels and their objects.
-std::vector<LintFinding> lint_figure(const draw::DrawList& list);
+std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure);
 
 }  // namespace geofig::cli

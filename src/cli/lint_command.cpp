@@ -34,16 +34,17 @@ int lint_command(const Args& args) {
     const typeset::Typesetter typesetter;
     int status = 0;
     for (const auto& path : *scenes) {
-      draw::DrawList list;
+      draw::SeenFigure seen;
       try {
-        list = figure::figure_to_drawlist(scene::evaluate_scene(read_scene(path), o.params), typesetter);
+        seen = figure::see_scene_figure(scene::evaluate_scene(read_scene(path), o.params), typesetter);
       } catch (const scene::SceneError& e) {
         std::fprintf(stderr, "%s\n", e.formatted().c_str());
         status = 1;
         continue;
       }
       const std::string file = path == kStandardInput ? kStandardInputName : path.string();
-      for (const LintFinding& f : lint_figure(list)) {
+      const draw::DrawList& list = seen.list;
+      for (const LintFinding& f : lint_figure(seen)) {
         const auto at = list.object_at.find(f.object_id);
         std::printf("%s: warning: %s\n", at == list.object_at.end() ? file.c_str() : at->second.c_str(), f.message.c_str());
         status = 1;

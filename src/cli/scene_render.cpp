@@ -121,55 +121,95 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 
 // GEOFIG_PROFILE=1: where one scene's time went, on stderr, so that a slow
 // figure can be understood without a profiler.
+// How often one figure was seen and passed through GL: counts, not times, so
+// the line means the same on every machine (a test pins them).
+struct FigureCounts {
+  long views, fits, raster, surfaces;
+};
+
 void print_profile(const std::string& scene, double load_ms, double drawlist_ms,
-                   const std::vector<std::pair<std::string, double>>& phases) {
+                   const std::vector<std::pair<std::string, double>>& phases, const FigureCounts& n) {
   if (!std::getenv("GEOFIG_PROFILE")) return;
   std::fprintf(stderr, "%s: profile: load %.1f ms, drawlist %.1f ms", scene.c_str(), load_ms, drawlist_ms);
   for (const auto& [phase, ms] : phases) std::fprintf(stderr, ", %s %.1f ms", phase.c_str(), ms);
-  std::fputc('\n', stderr);
+  std::fprintf(stderr, "; counts: %ld views, %ld fit views, %ld raster passes, %ld surface passes\n", n.views, n.fits,
+               n.raster, n.surfaces);
 }
 }  // namespace
 
-Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
+vector::Format vector_format_of(scene::OutputFormat format) {
+  return format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg;
+}
+
+Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget>& targets, render::Renderer& renderer,
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms) {
   const std::string& scene = figure.file;
-  draw::DrawList list;
+  const std::string context = targets.empty() ? std::string() : targets.front().context;
+  const auto views_before = draw::view_counts();
+  const auto passes_before = render::pass_counts();
+  draw::SeenFigure seen;
   double drawlist_ms = 0;
   try {
     const auto t = Clock::now();
-    list = figure::figure_to_drawlist(figure, typesetter);
+    seen = figure::see_scene_figure(figure, typesetter);
     drawlist_ms = ms_since(t);
   } catch (const scene::SceneError& e) {  // a label or a mesh
-    std::fprintf(stderr, "%s%s\n", e.formatted().c_str(), target.context.c_str());
+    std::fprintf(stderr, "%s%s\n", e.formatted().c_str(), context.c_str());
     return Outcome::bad_input;
   }
-  if (auto why = render::check_limits(list, renderer.settings())) {
-    std::fprintf(stderr, "%s: error: %s%s\n", scene.c_str(), why->c_str(), target.context.c_str());
+  if (auto why = render::check_limits(seen.list, renderer.settings())) {
+    std::fprintf(stderr, "%s: error: %s%s\n", scene.c_str(), why->c_str(), context.c_str());
     return Outcome::bad_input;
   }
-  try {
-    if (target.format != scene::OutputFormat::png) {
-      const auto t = Clock::now();
-      const auto v = vector::render_vector_figure(
-          list, renderer, target.format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg);
-      auto phases = v.timings;
-      phases.push_back({"vector in all", ms_since(t)});
-      print_profile(scene, load_ms, drawlist_ms, phases);
-      for (const auto& w : v.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
-      render::write_file_atomically(target.file, v.bytes);
-      if (target.written) target.written();
-      return Outcome::written;
+  const FrameTarget* png = nullptr;
+  std::vector<const FrameTarget*> vector_targets;
+  std::vector<vector::Format> vector_formats;
+  for (const FrameTarget& t : targets) {
+    if (t.format == scene::OutputFormat::png) {
+      png = &t;
+    } else {
+      vector_targets.push_back(&t);
+      vector_formats.push_back(vector_format_of(t.format));
     }
-    auto result = renderer.render(list);
-    print_profile(scene, load_ms, drawlist_ms, result.timings);
-    for (const auto& w : result.warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
-    // Announced (by `written`) once the file is in place: a write that fails
-    // (a full disk) reports its error instead, never a success line.
-    writer.submit(target.file, std::move(result.image), list.dpi, target.text, target.written);
+  }
+  const auto warn = [&](const std::vector<std::string>& warnings) {
+    for (const auto& w : warnings) std::fprintf(stderr, "%s: warning: %s\n", scene.c_str(), w.c_str());
+  };
+  std::vector<std::pair<std::string, double>> phases;
+  try {
+    std::optional<render::PixelBox> crop;
+    if (png) {
+      auto result = renderer.render(seen);
+      phases = result.timings;
+      warn(result.warnings);
+      crop = result.crop;
+      // Announced (by `written`) once the file is in place: a write that fails
+      // (a full disk) reports its error instead, never a success line.
+      writer.submit(png->file, std::move(result.image), seen.list.dpi, png->text, png->written);
+    }
+    if (!vector_targets.empty()) {
+      const auto t = Clock::now();
+      auto pages = vector::render_vector_figures(seen, renderer, vector_formats, crop);
+      for (size_t k = 0; k < pages.size(); ++k) {
+        if (k == 0) {  // the labels' warnings are the PNG's own
+          if (!png) warn(pages[k].warnings);
+          phases.insert(phases.end(), pages[k].timings.begin(), pages[k].timings.end() - 1);
+        }
+        phases.push_back({std::string(scene::format_name(vector_targets[k]->format)) + " page", pages[k].timings.back().second});
+        render::write_file_atomically(vector_targets[k]->file, pages[k].bytes);
+        if (vector_targets[k]->written) vector_targets[k]->written();
+      }
+      phases.push_back({"vector in all", ms_since(t)});
+    }
   } catch (const std::runtime_error& e) {  // the renderer, Cairo, a file that cannot be written
     std::fprintf(stderr, "%s: error: %s\n", scene.c_str(), e.what());
     return Outcome::environment;
   }
+  const auto views = draw::view_counts();
+  const auto passes = render::pass_counts();
+  print_profile(scene, load_ms, drawlist_ms, phases,
+                {views.views - views_before.views, views.fits - views_before.fits,
+                 passes.raster - passes_before.raster, passes.surfaces - passes_before.surfaces});
   return Outcome::written;
 }
 
@@ -189,17 +229,14 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   if (files) *files = figure.loaded_files;
   apply_overrides(figure, o);
   const std::string shown = from_stdin ? kStandardInputName : path.string();
-  Outcome worst = Outcome::written;
+  std::vector<FrameTarget> targets;
   for (const scene::OutputFormat format : formats_for(figure, o)) {
     const auto out = o.out_file ? *o.out_file
                                 : o.out_dir / ((from_stdin ? "stdin" : path.stem().string()) + "." + scene::format_name(format));
     const std::string line = shown + " -> " + out.string();
-    const Outcome r = render_figure(figure, {out, format, {}, [line] { std::printf("%s\n", line.c_str()); }, ""}, renderer,
-                                    typesetter, writer, load_ms);
-    if (r != Outcome::written) worst = r;
-    if (r == Outcome::bad_input) break;  // the same in every format
+    targets.push_back({out, format, {}, [line] { std::printf("%s\n", line.c_str()); }, ""});
   }
-  return worst;
+  return render_figure(figure, targets, renderer, typesetter, writer, load_ms);
 }
 
 }  // namespace geofig::cli

@@ -14,6 +14,7 @@
 #include "scene/figure.h"
 #include "scene/loader.h"
 #include "typeset/typesetter.h"
+#include "vector/vector_figure.h"
 
 namespace geofig::cli {
 
@@ -85,12 +86,17 @@ struct FrameTarget {
   std::string context;
 };
 
-// The one path from an evaluated figure to a file, for render, watch and every
-// frame of animate: its DrawList (labels typeset, meshes loaded), the limits,
-// the render, its warnings, and the file queued on `writer`. Prints
-// diagnostics; nothing is written for a figure that fails. `load_ms`: the
-// scene's evaluation time, for GEOFIG_PROFILE.
-Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
+// The vector back end's name for a vector output format (pdf or svg).
+vector::Format vector_format_of(scene::OutputFormat format);
+
+// The one path from an evaluated figure to its files, for render, watch and
+// every frame of animate: the figure seen once (labels typeset, meshes loaded,
+// one view per panel), the limits, at most one raster pass (for the PNG, or
+// for the crop box a vector page shares with it) and one set of surface passes
+// for all vector formats, their warnings, PNGs queued on `writer` and vector
+// files written. Prints diagnostics; nothing is written for a figure that
+// fails. `load_ms`: the scene's evaluation time, for GEOFIG_PROFILE.
+Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget>& targets, render::Renderer& renderer,
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms = 0);
 
 // Loads, checks and renders one scene in each of its formats (PNGs queued on

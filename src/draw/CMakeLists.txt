@@ -9,6 +9,7 @@ add_library(geofig_draw STATIC
   tessellate.cpp
   mesh_outline.cpp
   view_tessellation.cpp
+  seen_figure.cpp
   screen_shapes.cpp
   screen_ink.cpp
   label_placement.cpp

@@ -67,7 +67,7 @@ struct Axis {
 
 std::vector<ContentMark> panel_content(const Panel& panel, double px_per_pt) {
   std::vector<ContentMark> out;
-  const ViewGeometry seen = tessellate_for_view(panel, px_per_pt);
+  const ViewGeometry seen = tessellate_for_fit(panel, px_per_pt);
   for (const Mesh& m : seen.surfaces) add_mesh(m, out);
   for (const Mesh& m : panel.meshes) add_mesh(m, out);
   for (const Mesh& m : seen.arrow_meshes) add_mesh(m, out);

@@ -155,10 +155,9 @@ class Grid {
   std::vector<uint8_t> cells_;
 };
 
-void place_panel(Panel& panel, double px_per_pt) {
+void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   if (panel.viewport.width <= 0 || panel.viewport.height <= 0) return;
   if (std::none_of(panel.labels.begin(), panel.labels.end(), [](const Label& l) { return l.movable; })) return;
-  const ViewGeometry seen = tessellate_for_view(panel, px_per_pt);
   // Where any movable label may go: its anchor, its size and three offsets round it.
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
   for (const Label& l : panel.labels) {
@@ -225,9 +224,10 @@ void place_panel(Panel& panel, double px_per_pt) {
 
 }  // namespace
 
-void place_labels(DrawList& list) {
-  const double px_per_pt = points_to_pixels(1.0, list.dpi);
-  for (Panel& p : list.panels) place_panel(p, px_per_pt);
+void place_labels(SeenFigure& figure) {
+  for (size_t i = 0; i < figure.list.panels.size(); ++i) {
+    place_panel(figure.list.panels[i], figure.views[i], figure.px_per_pt());
+  }
 }
 
 }  // namespace geofig::draw

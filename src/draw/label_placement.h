@@ -1,4 +1,4 @@
-// Labels placed where they touch no ink, without hand-tuning (#13): a
+// Labels placed where they touch no ink, without hand-tuning: a
 // movable label (any but a centred one or a panel's tag) keeps its preferred
 // side when its glyphs there touch no stroke, head, point or other label,
 // and otherwise goes to the nearest side around its anchor where they do not
@@ -8,10 +8,12 @@
 // the ink and the labels placed before it.
 #pragma once
 
-#include "draw/draw_list.h"
+#include "draw/seen_figure.h"
 
 namespace geofig::draw {
 
-void place_labels(DrawList& list);
+// Labels do not change what a panel's view geometry is, so the figure's
+// views, seen before placement, stay its views after it.
+void place_labels(SeenFigure& figure);
 
 }  // namespace geofig::draw

@@ -1,6 +1,7 @@
 #include "draw/view_tessellation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -127,7 +128,10 @@ void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, s
   curve.points = std::move(kept);
 }
 
-ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
+namespace {
+std::atomic<long> views_made{0}, fits_made{0};
+
+ViewGeometry tessellate(const Panel& panel, double px_per_pt) {
   ViewGeometry g;
   for (const auto& s : panel.surfaces) g.surfaces.push_back(surface_mesh(s, panel.camera, panel.viewport));
   for (const auto& a : panel.arcs) g.arcs.push_back(arc_polyline(a, panel.camera, panel.viewport));
@@ -158,6 +162,19 @@ ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
   for (const auto& m : panel.meshes) outline(m);
   return g;
 }
+}  // namespace
+
+ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt) {
+  ++views_made;
+  return tessellate(panel, px_per_pt);
+}
+
+ViewGeometry tessellate_for_fit(const Panel& panel, double px_per_pt) {
+  ++fits_made;
+  return tessellate(panel, px_per_pt);
+}
+
+ViewCounts view_counts() { return {views_made.load(), fits_made.load()}; }
 
 LineArt line_art(const Panel& panel, const ViewGeometry& seen) {
   LineArt art;

@@ -42,8 +42,23 @@ LineArt line_art(const Panel& panel, const ViewGeometry& seen);
 // the head along its whole length.
 void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads);
 
-// px_per_pt: pixels per point in the panel's own (1x) viewport.
+// px_per_pt: pixels per point in the panel's own (1x) viewport. Done once per
+// panel of a figure, by see_figure (draw/seen_figure.h).
 ViewGeometry tessellate_for_view(const Panel& panel, double px_per_pt);
+
+// The same, for framing a camera before its view is known (draw/camera_fit):
+// counted apart.
+ViewGeometry tessellate_for_fit(const Panel& panel, double px_per_pt);
+
+// How often this process has turned a panel into view geometry, for
+// GEOFIG_PROFILE and for the test that pins one view per panel: `views` for
+// drawing (tessellate_for_view), `fits` for framing (tessellate_for_fit).
+// Counted on every thread.
+struct ViewCounts {
+  long views = 0;
+  long fits = 0;
+};
+ViewCounts view_counts();
 
 // An analytic surface as a mesh with as many segments as its size on screen needs.
 Mesh surface_mesh(const Surface& s, const Camera& camera, const Viewport& viewport);

@@ -259,7 +259,7 @@ class Builder {
 
 }  // namespace
 
-DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t) {
+draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typesetter& t) {
   DrawList list;
   list.width_px = f.width_px;
   list.height_px = f.height_px;
@@ -277,8 +277,13 @@ DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n, widths);
   Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
-  place_labels(list);
-  return list;
+  draw::SeenFigure seen = draw::see_figure(std::move(list));
+  place_labels(seen);
+  return seen;
+}
+
+DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t) {
+  return see_scene_figure(f, t).list;
 }
 
 }  // namespace geofig::figure

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draw/look.h"
+
 namespace geofig::render {
 
 using draw::Vec2;
@@ -39,6 +41,11 @@ void set3(float* d, double a, double b, double c) {
   d[2] = float(c);
 }
 void set_color(float* d, const draw::Rgba& c) { set4(d, c.r, c.g, c.b, c.a); }
+// The vertex's four dash lengths in pixels, read as every back end reads them (draw/look.h).
+void set_dash(float* d, const draw::DashPattern& pattern, double px_per_pt) {
+  const std::vector<double> px = draw::look::dash_px(pattern, px_per_pt);
+  for (size_t i = 0; i < px.size(); ++i) d[i] = float(px[i]);
+}
 }  // namespace
 
 void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex& proto) {
@@ -84,8 +91,7 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
   const double hw = 0.5 * width_pt * px_per_pt_;
   set4(style, double(InkKind::stroke), hw, hidden, object_id);
   set_color(col, color);
-  for (size_t i = 0; i < std::min<size_t>(4, dash.size()); ++i) dsh[i] = float(dash[i] * px_per_pt_);
-  if (dash.size() == 1) dsh[1] = dsh[0];  // one number: equal on and off
+  set_dash(dsh, dash, px_per_pt_);
   double arc = 0;
   const size_t n = closed ? pts.size() : pts.size() - 1;
   for (size_t i = 0; i < n; ++i) {
@@ -126,8 +132,7 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   float style[4], col[4], dsh[4] = {0, 0, 0, 0};
   set4(style, double(InkKind::stroke), 0.5 * a.shaft_width_pt * px_per_pt_, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(col, a.color);
-  for (size_t i = 0; i < std::min<size_t>(4, a.dash.size()); ++i) dsh[i] = float(a.dash[i] * px_per_pt_);
-  if (a.dash.size() == 1) dsh[1] = dsh[0];
+  set_dash(dsh, a.dash, px_per_pt_);
   if (shape->has_shaft) segment_quad(shape->from, shape->shaft_end, style[1], 0, style, col, dsh);
   // Head: a triangle, tip exactly at `to`.
   const Vec2 p0 = shape->tip.xy, p1 = shape->base_left, p2 = shape->base_right;

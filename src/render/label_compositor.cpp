@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "base/limits.h"
+#include "draw/look.h"
 #include "draw/screen_ink.h"
 
 namespace geofig::render {
@@ -68,7 +69,7 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
       if (ix < vx0 || iy < vy0 || ix >= vx1 || iy >= vy1) continue;
       uint8_t* px = image.pixel(ix, iy);
       const double h = halo[size_t(y) * size_t(W) + size_t(x)] / 255.0;
-      if (h > 0) blend(px, paper, h * 0.85);  // an almost opaque halo; lines fade out under it
+      if (h > 0) blend(px, paper, h * draw::look::kHaloOpacity);
       const int bx = x - r, by = y - r;
       if (bx < 0 || by < 0 || bx >= b.width || by >= b.height) continue;
       const double c = b.coverage[size_t(by) * size_t(b.width) + size_t(bx)] / 255.0 * l.color.a;

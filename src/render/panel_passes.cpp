@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "draw/look.h"
+
 namespace geofig::render {
 
 using draw::Vec3;
@@ -80,9 +82,9 @@ void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, 
   p.set("u_near", float(work_.near));
   p.set("u_far", float(work_.far));
   p.set("u_ortho", cam_.projection == draw::Projection::orthographic ? 1 : 0);
-  const float dash_on = float(2.4 * px_per_pt_ * factor_), dash_off = float(1.8 * px_per_pt_ * factor_);
-  p.set("u_hidden_dash", dash_on, dash_off, 0.0f, 0.0f);
-  p.set("u_hidden_fade", 0.3f);
+  const std::vector<double> dash = draw::look::hidden_dash_px(px_per_pt_ * factor_);
+  p.set("u_hidden_dash", float(dash[0]), float(dash[1]), 0.0f, 0.0f);
+  p.set("u_hidden_fade", draw::look::kHiddenFade);
   p.set("u_paper", paper_.r, paper_.g, paper_.b);
   p.set("u_opaque_depth", 0);
   p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);

@@ -73,12 +73,10 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
 
 }  // namespace
 
-PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt) {
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
-  // What only the view can tessellate comes from draw, as for any back end.
-  const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
   work.near = seen.depth.near;
   work.far = seen.depth.far;
   work.view = draw::panel_view(panel.camera, seen.depth, vp_hi);

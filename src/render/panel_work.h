@@ -11,6 +11,7 @@
 #include "draw/draw_list.h"
 #include "draw/camera.h"
 #include "draw/panel_view.h"
+#include "draw/view_tessellation.h"
 #include "render/gl_api.h"
 #include "render/ink_builder.h"
 #include "render/shader_contract.h"
@@ -56,8 +57,9 @@ struct PanelWork {
   draw::ViewTransform view_1x;  // into the panel's own viewport (the labels)
 };
 
-// The panel, prepared for a target supersampled by `factor` (its viewport
-// there is the panel's scaled by factor); px_per_pt is at 1x.
-PanelWork prepare_panel(const draw::Panel& panel, int factor, double px_per_pt);
+// The panel as `seen` (its view geometry, draw/seen_figure.h), prepared for a
+// target supersampled by `factor` (its viewport there is the panel's scaled by
+// factor); px_per_pt is at 1x.
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt);
 
 }  // namespace geofig::render

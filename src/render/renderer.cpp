@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 
 #include "draw/screen_ink.h"
@@ -40,6 +41,12 @@ std::optional<std::string> check_limits(const draw::DrawList& list, const Render
   }
   return std::nullopt;
 }
+
+namespace {
+std::atomic<long> raster_passes{0}, surface_passes{0};
+}  // namespace
+
+PassCounts pass_counts() { return {raster_passes.load(), surface_passes.load()}; }
 
 Renderer::Renderer(Backend backend, RenderSettings settings, bool allow_gpu)
     : context_(create_context(backend, allow_gpu)), settings_(settings) {
@@ -116,36 +123,29 @@ std::vector<uint32_t> read_object_ids(const GlApi& gl, const RenderTargets& t) {
 
 }  // namespace
 
-RenderResult Renderer::render(const draw::DrawList& list) {
-  RenderResult result = render_uncropped(list);
+RenderResult Renderer::render(const draw::DrawList& list) { return render(draw::see_figure(list)); }
+
+RenderResult Renderer::render(const draw::SeenFigure& figure) {
+  const draw::DrawList& list = figure.list;
+  RenderResult result = render_uncropped(figure);
+  result.crop = PixelBox{0, 0, list.width_px, list.height_px};
   if (list.crop_margin_px) {
-    const PixelBox box = content_box(result.image, list.background, *list.crop_margin_px);
-    result.object_ids = cropped(result.object_ids, result.image.width, box);
-    result.image = cropped(result.image, box);
+    result.crop = content_box(result.image, list.background, *list.crop_margin_px);
+    result.object_ids = cropped(result.object_ids, result.image.width, result.crop);
+    result.image = cropped(result.image, result.crop);
   }
   return result;
 }
 
-PixelBox Renderer::crop_box(const draw::DrawList& list) {
-  if (!list.crop_margin_px) return PixelBox{0, 0, list.width_px, list.height_px};
-  return content_box(render_uncropped(list).image, list.background, *list.crop_margin_px);
-}
-
-RenderResult Renderer::render_uncropped(const draw::DrawList& list) {
+RenderResult Renderer::render_uncropped(const draw::SeenFigure& figure) {
+  const draw::DrawList& list = figure.list;
   if (auto why = check_limits(list, settings_)) throw RenderError(*why);
-  RenderResult result;
-  if (list.background.a >= 1) {
-    result = render_on_paper(list);
-  } else {
-    // A see-through paper: the figure on white and on black paper gives its
-    // coverage and colour (render/canvas.h), composited over the paper asked for.
-    draw::DrawList on = list;
-    on.background = draw::kWhite;
-    result = render_on_paper(on);
-    on.background = draw::Rgba{0, 0, 0, 1};
-    const RenderResult on_black = render_on_paper(on);
-    result.image = composite_over(result.image, on_black.image, list.background);
-  }
+  if (list.background.a >= 1) return render_on_paper(figure, list.background);
+  // A see-through paper: the figure on white and on black paper gives its
+  // coverage and colour (render/canvas.h), composited over the paper asked for.
+  RenderResult result = render_on_paper(figure, draw::kWhite);
+  const RenderResult on_black = render_on_paper(figure, draw::Rgba{0, 0, 0, 1});
+  result.image = composite_over(result.image, on_black.image, list.background);
   return result;
 }
 
@@ -172,13 +172,16 @@ void Renderer::begin(const draw::DrawList& list, int S, const draw::Rgba& paper)
   gl.Clear(GL_COLOR_BUFFER_BIT);
 }
 
-RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
+RenderResult Renderer::render_on_paper(const draw::SeenFigure& figure, const draw::Rgba& paper_colour) {
+  ++raster_passes;
+  const draw::DrawList& list = figure.list;
+  const draw::Rgba paper{paper_colour.r, paper_colour.g, paper_colour.b, 1.0f};
   GpuResources& r = *resources_;
   const GlApi& gl = r.gl;
   const int S = settings_.supersample;
   RenderResult result;
   PhaseTimer timer(gl, result.timings);
-  begin(list, S, draw::Rgba{list.background.r, list.background.g, list.background.b, 1.0f});
+  begin(list, S, paper);
   RenderTargets& t = r.targets;
   const int H = t.height * S;
   timer.mark("clear");
@@ -188,9 +191,9 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    const PanelWork work = prepare_panel(panel, S, px_per_pt_1x);
+    const PanelWork work = prepare_panel(panel, figure.views[i], S, px_per_pt_1x);
     label_views[i] = work.view_1x;
-    PanelPasses passes(r, work, panel, H, S, px_per_pt_1x, list.background);
+    PanelPasses passes(r, work, panel, H, S, px_per_pt_1x, paper);
     passes.upload();
     timer.mark("prepare");
     passes.opaque(settings_.msaa);
@@ -224,7 +227,7 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
     const draw::Panel& panel = list.panels[i];
     const draw::ViewTransform& vt = label_views[i];
     for (const auto& l : panel.labels) {
-      composite_label(result.image, panel.viewport, l, draw::label_anchor_px(l, vt), px_per_pt_1x, list.background, result.warnings,
+      composite_label(result.image, panel.viewport, l, draw::label_anchor_px(l, vt), px_per_pt_1x, paper, result.warnings,
                       settings_.object_ids ? &result.object_ids : nullptr);
     }
   }
@@ -232,8 +235,10 @@ RenderResult Renderer::render_on_paper(const draw::DrawList& list) {
   return result;
 }
 
-SurfaceLayers Renderer::render_surface_layers(const draw::DrawList& list) {
+SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure) {
+  const draw::DrawList& list = figure.list;
   if (auto why = check_limits(list, settings_)) throw RenderError(*why);
+  ++surface_passes;
   GpuResources& r = *resources_;
   const GlApi& gl = r.gl;
   const draw::Rgba clear{0, 0, 0, 0};
@@ -249,7 +254,7 @@ SurfaceLayers Renderer::render_surface_layers(const draw::DrawList& list) {
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    works[i] = prepare_panel(panel, 1, px_per_pt);
+    works[i] = prepare_panel(panel, figure.views[i], 1, px_per_pt);
     works[i].ink.clear();  // the surfaces alone
     PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
     passes.upload();

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "draw/draw_list.h"
+#include "draw/seen_figure.h"
 #include "base/limits.h"
 #include "render/canvas.h"
 #include "render/context.h"
@@ -53,7 +54,20 @@ struct RenderResult {
   std::vector<uint32_t> object_ids;
   // With GEOFIG_PROFILE set: milliseconds per phase (each ended by glFinish).
   std::vector<std::pair<std::string, double>> timings;
+  // The pixels of the uncropped image that `image` shows: the box
+  // `crop: content` cut it to, or the whole image. A vector page of the same
+  // figure takes it from here, so it needs no raster pass of its own.
+  PixelBox crop;
 };
+
+// How many sets of GL passes this process has run, for GEOFIG_PROFILE and for
+// the test that pins them: `raster` for the PNG (a see-through paper takes
+// two: on white and on black), `surfaces` for vector output's surface layers.
+struct PassCounts {
+  long raster = 0;
+  long surfaces = 0;
+};
+PassCounts pass_counts();
 
 // What the vector back end (vector/) asks of the GL renderer for one panel:
 // its surfaces as images and the depth that decides which ink they hide and
@@ -93,23 +107,20 @@ class Renderer {
 
   // Throws RenderError on an environment failure, and for a list that
   // check_limits refuses.
+  RenderResult render(const draw::SeenFigure& figure);
+  // The list seen first (for sheets and tests, which build DrawLists by hand).
   RenderResult render(const draw::DrawList& list);
-
-  // The box `crop: content` cuts the PNG to: where the figure is not paper,
-  // with its margin (the whole image when the list asks for no crop), so a
-  // vector page can be cut to the same pixels. Renders the figure.
-  PixelBox crop_box(const draw::DrawList& list);
 
   // For vector output: the surfaces and the depth of every panel, rendered
   // with these settings at 1x (supersampling does not apply). Throws as render.
-  SurfaceLayers render_surface_layers(const draw::DrawList& list);
+  SurfaceLayers render_surface_layers(const draw::SeenFigure& figure);
 
   const ContextInfo& info() const { return context_->info(); }
   const RenderSettings& settings() const { return settings_; }
 
  private:
-  RenderResult render_uncropped(const draw::DrawList& list);
-  RenderResult render_on_paper(const draw::DrawList& list);  // an opaque paper
+  RenderResult render_uncropped(const draw::SeenFigure& figure);
+  RenderResult render_on_paper(const draw::SeenFigure& figure, const draw::Rgba& paper);  // an opaque paper
   // The targets made to fit and cleared to `paper`, with the fixed GL state every render starts from.
   void begin(const draw::DrawList& list, int supersample, const draw::Rgba& paper);
 

@@ -107,14 +107,14 @@ struct PlaneDepth {
 
 }  // namespace
 
-std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::DrawList& list) {
+std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::SeenFigure& figure) {
+  const draw::DrawList& list = figure.list;
   std::vector<std::vector<FlatFill>> out(list.panels.size());
   if (list.vector_surfaces == draw::VectorSurfaces::images) return out;
-  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
+    const draw::ViewGeometry& seen = figure.views[i];
     struct Candidate {
       const draw::Mesh* mesh;
       bool surface;
@@ -148,11 +148,17 @@ std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::DrawList& list) {
   return out;
 }
 
-draw::DrawList without_fill_colours(const draw::DrawList& list, const std::vector<std::vector<FlatFill>>& fills) {
-  draw::DrawList out = list;
+draw::SeenFigure without_fill_colours(const draw::SeenFigure& figure, const std::vector<std::vector<FlatFill>>& fills) {
+  draw::SeenFigure out = figure;
   for (size_t i = 0; i < fills.size(); ++i) {
+    draw::Panel& panel = out.list.panels[i];
     for (const FlatFill& f : fills[i]) {
-      (f.surface ? out.panels[i].surfaces[f.index].color : out.panels[i].meshes[f.index].color).a = 0;
+      if (f.surface) {
+        panel.surfaces[f.index].color.a = 0;
+        out.views[i].surfaces[f.index].color.a = 0;  // the mesh the renderer draws
+      } else {
+        panel.meshes[f.index].color.a = 0;
+      }
     }
   }
   return out;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "draw/draw_list.h"
+#include "draw/seen_figure.h"
 #include "render/renderer.h"
 #include "vector/ink_pieces.h"
 
@@ -37,11 +38,11 @@ inline constexpr int kAfterLayers = 1 << 20;
 // The flat surfaces of each panel that are to be fills (by the list's
 // vector_surfaces), before the surfaces are rendered: `pass` and `clip` are
 // not known yet.
-std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::DrawList& list);
+std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::SeenFigure& figure);
 
-// The list with those surfaces rendered without colour (alpha 0: they stay in
-// the depth of the translucent layers, and out of their images).
-draw::DrawList without_fill_colours(const draw::DrawList& list, const std::vector<std::vector<FlatFill>>& fills);
+// The figure with those surfaces rendered without colour (alpha 0: they stay
+// in the depth of the translucent layers, and out of their images).
+draw::SeenFigure without_fill_colours(const draw::SeenFigure& figure, const std::vector<std::vector<FlatFill>>& fills);
 
 // Completes each fill from its panel's rendered depth: its pass (the layer
 // its depth is found in, for a fill alone on screen) and the pixels where an

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draw/look.h"
 #include "draw/screen_shapes.h"
 
 namespace geofig::vector {
@@ -11,10 +12,6 @@ using draw::HiddenStyle;
 using draw::Vec2;
 
 namespace {
-
-// The PNG's hidden style (render/panel_passes.cpp, shaders/ink.frag): dashes
-// of 2.4 pt with gaps of 1.8 pt for strokes; 30 % opacity for the rest.
-constexpr double kHiddenDashOnPt = 2.4, kHiddenDashOffPt = 1.8, kHiddenFade = 0.3;
 
 // How an item's primitives look where they are seen a given way.
 struct ItemLook {
@@ -42,21 +39,14 @@ Styled style_for(const ItemLook& look, const Sight& sight, int layers, bool stro
     case HiddenStyle::hide: s.drawn = false; break;
     case HiddenStyle::dashed:
       if (stroke) {
-        s.dash_px = {kHiddenDashOnPt * px_per_pt, kHiddenDashOffPt * px_per_pt};
+        s.dash_px = draw::look::dash_where_hidden(look.dash_px, px_per_pt);
         break;
       }
       [[fallthrough]];  // a point or a head has no dashes: faded
-    case HiddenStyle::faded: s.color.a *= float(kHiddenFade); break;
+    case HiddenStyle::faded: s.color.a *= draw::look::kHiddenFade; break;
     case HiddenStyle::on_top: break;
   }
   return s;
-}
-
-std::vector<double> dashes_px(const draw::DashPattern& d, double px_per_pt) {
-  std::vector<double> out;
-  for (float v : d) out.push_back(v * px_per_pt);
-  if (out.size() == 1) out.push_back(out[0]);  // one number: equal on and off
-  return out;
 }
 
 // One primitive's pieces, with the key it is sorted by.
@@ -120,7 +110,7 @@ class Builder {
   void arrow(const draw::Arrow& a) {
     const auto shape = draw::flat_arrow_shape(a, view_, px_per_pt_);
     if (!shape) return;
-    const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, dashes_px(a.dash, px_per_pt_)};
+    const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, draw::look::dash_px(a.dash, px_per_pt_)};
     Primitive prim;
     if (shape->has_shaft) {
       Builder shaft(view_, oracle_, px_per_pt_);
@@ -238,7 +228,7 @@ std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry
   Builder b(seen.view, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) {
-    b.stroke(l->points, l->closed, l->width_pt, {l->hidden, l->hidden_behind_translucent, l->color, dashes_px(l->dash, px_per_pt)});
+    b.stroke(l->points, l->closed, l->width_pt, {l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt)});
   }
   for (const draw::Arrow* a : art.arrows) b.arrow(*a);
   for (const draw::Point* p : art.points) b.point(*p);

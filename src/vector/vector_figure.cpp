@@ -10,8 +10,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "draw/look.h"
 #include "draw/screen_ink.h"
-#include "draw/view_tessellation.h"
 #include "render/label_compositor.h"
 #include "vector/ink_pieces.h"
 #include "vector/svg_ids.h"
@@ -198,7 +198,7 @@ void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
 }
 
 // A label as render/label_compositor.h sets it in the PNG: at the same
-// whole-pixel origin, over a halo of the paper (at 85 %, the halo width all
+// whole-pixel origin, over a halo of the paper (draw/look.h: the halo width all
 // round the glyphs), its glyphs filled in its colour. On a see-through paper
 // there is no halo: a PDF cannot knock out what lies under it, as the PNG's
 // does, without turning the page into pixels.
@@ -227,7 +227,7 @@ void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px
     // strokes (never wider than 2r) and the paper around them; no group, so
     // every renderer lays it down alike.
     outline_path(cr, l.bitmap.outline, x0, y0);
-    cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, 0.85 * paper.a);
+    cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, double(draw::look::kHaloOpacity) * paper.a);
     cairo_set_line_width(cr, 2 * r);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -336,19 +336,43 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
 
 }  // namespace
 
-VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
-                                 const render::PixelBox& page, const std::vector<std::vector<FlatFill>>& fills) {
-  VectorResult result;
-  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
-  std::vector<std::vector<Piece>> pieces(list.panels.size());
+VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer,
+                              std::optional<render::PixelBox> page) {
+  using Clock = std::chrono::steady_clock;
+  auto t = Clock::now();
+  VectorPlan plan;
+  const auto mark = [&](const char* phase) {
+    const auto now = Clock::now();
+    plan.timings.push_back({phase, std::chrono::duration<double, std::milli>(now - t).count()});
+    t = now;
+  };
+  const draw::DrawList& list = figure.list;
+  // The crop box is the PNG's, found where the figure is not paper: from the
+  // raster pass when the caller ran one, else from one run here.
+  if (!page) page = list.crop_margin_px ? renderer.render(figure).crop : render::PixelBox{0, 0, list.width_px, list.height_px};
+  plan.page = *page;
+  plan.fills = plan_flat_fills(figure);
+  const bool any = std::any_of(plan.fills.begin(), plan.fills.end(), [](const auto& f) { return !f.empty(); });
+  mark("plan");
+  plan.layers = renderer.render_surface_layers(any ? without_fill_colours(figure, plan.fills) : figure);
+  mark("surfaces");
+  place_flat_fills(plan.fills, plan.layers);
+  const double px_per_pt = figure.px_per_pt();
+  plan.pieces.resize(list.panels.size());
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
-    const DepthOracle oracle(layers.panels.at(i));
-    pieces[i] = ink_pieces(panel, seen, oracle, px_per_pt);
+    plan.pieces[i] = ink_pieces(panel, figure.views[i], DepthOracle(plan.layers.panels.at(i)), px_per_pt);
   }
+  mark("ink runs");
+  return plan;
+}
 
+VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format) {
+  const draw::DrawList& list = figure.list;
+  VectorResult result;
+  const double px_per_pt = figure.px_per_pt();
+  const render::PixelBox& page = plan.page;
   const double x0 = page.x, y0 = page.y, x1 = page.x + page.width, y1 = page.y + page.height;
   result.width_px = page.width;
   result.height_px = page.height;
@@ -371,7 +395,7 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
     // Drawn in the image's pixels, at the page's scale.
     cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
     cairo_translate(c, -x0, -y0);
-    draw_figure(c, list, layers, pieces, fills, &result.warnings);
+    draw_figure(c, list, plan.layers, plan.pieces, plan.fills, &result.warnings);
   }
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
@@ -379,26 +403,28 @@ VectorResult write_vector_figure(const draw::DrawList& list, const render::Surfa
   return result;
 }
 
+std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, render::Renderer& renderer,
+                                                const std::vector<Format>& formats,
+                                                std::optional<render::PixelBox> page) {
+  std::vector<VectorResult> out;
+  if (formats.empty()) return out;
+  const VectorPlan plan = plan_vector_figure(figure, renderer, page);
+  for (const Format f : formats) {
+    const auto t = std::chrono::steady_clock::now();
+    out.push_back(write_vector_figure(figure, plan, f));
+    out.back().timings = plan.timings;
+    out.back().timings.push_back(
+        {"page", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count()});
+  }
+  return out;
+}
+
+VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format) {
+  return std::move(render_vector_figures(figure, renderer, {format}).front());
+}
+
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
-  using Clock = std::chrono::steady_clock;
-  auto t = Clock::now();
-  std::vector<std::pair<std::string, double>> timings;
-  const auto mark = [&](const char* phase) {
-    const auto now = Clock::now();
-    timings.push_back({phase, std::chrono::duration<double, std::milli>(now - t).count()});
-    t = now;
-  };
-  const render::PixelBox page = renderer.crop_box(list);
-  auto fills = plan_flat_fills(list);
-  const bool any = std::any_of(fills.begin(), fills.end(), [](const auto& f) { return !f.empty(); });
-  mark("plan");
-  const render::SurfaceLayers layers = renderer.render_surface_layers(any ? without_fill_colours(list, fills) : list);
-  mark("surfaces");
-  place_flat_fills(fills, layers);
-  VectorResult result = write_vector_figure(list, layers, format, page, fills);
-  mark("page");
-  result.timings = std::move(timings);
-  return result;
+  return render_vector_figure(draw::see_figure(list), renderer, format);
 }
 
 }  // namespace geofig::vector

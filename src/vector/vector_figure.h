@@ -8,12 +8,15 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "draw/draw_list.h"
+#include "draw/seen_figure.h"
 #include "render/renderer.h"
 #include "vector/flat_fills.h"
+#include "vector/ink_pieces.h"
 
 namespace geofig::vector {
 
@@ -26,14 +29,34 @@ struct VectorResult {
   std::vector<std::pair<std::string, double>> timings;  // milliseconds per phase (GEOFIG_PROFILE)
 };
 
-// The page shows `page`, pixels of the image (the PNG's crop box, or the
-// whole image); `fills`, per panel, the flat surfaces drawn as fills
-// (flat_fills.h), placed. Throws std::runtime_error when Cairo fails.
-VectorResult write_vector_figure(const draw::DrawList& list, const render::SurfaceLayers& layers, Format format,
-                                 const render::PixelBox& page, const std::vector<std::vector<FlatFill>>& fills = {});
+// What every vector format of one figure draws, computed once for all of
+// them: the page (pixels of the image: the PNG's crop box, or the whole
+// image), the surfaces and depth from one set of GL passes
+// (render::SurfaceLayers), the flat fills (flat_fills.h) placed, and each
+// panel's ink cut into the runs its surfaces hide (ink_pieces.h).
+struct VectorPlan {
+  render::PixelBox page;
+  render::SurfaceLayers layers;
+  std::vector<std::vector<FlatFill>> fills;
+  std::vector<std::vector<Piece>> pieces;
+  std::vector<std::pair<std::string, double>> timings;
+};
 
-// Renders the surfaces (and, for `crop: content`, the PNG's crop box) with
-// `renderer`, then writes the page.
+// `page`: the PNG's crop box when the figure was rasterised already
+// (RenderResult::crop); without it, a figure with `crop: content` is
+// rasterised once here to find it. Throws as the renderer does.
+VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer,
+                              std::optional<render::PixelBox> page = std::nullopt);
+
+// The page in one format. Throws std::runtime_error when Cairo fails.
+VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format);
+
+// The figure in each of `formats`, from one plan.
+std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, render::Renderer& renderer,
+                                                const std::vector<Format>& formats,
+                                                std::optional<render::PixelBox> page = std::nullopt);
+VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format);
+// The list seen first (sheets, tests).
 VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format);
 
 }  // namespace geofig::vector

@@ -46,8 +46,9 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   DrawList list = one_line();
   list.panels[0].labels = {label_at(Vec3(0, 0, 0), Anchor::right, 2), label_at(Vec3(0, 0, 0), Anchor::right, 3),
                            label_at(Vec3(0, 0.8, 0), Anchor::above_left, 4), label_at(Vec3(1, 0, 0), Anchor::center, 5)};
-  place_labels(list);
-  const auto& ls = list.panels[0].labels;
+  SeenFigure figure = see_figure(list);
+  place_labels(figure);
+  const auto& ls = figure.list.panels[0].labels;
   // Right of the anchor is on the line; the diagonals next to it bring the
   // glyphs within their halo's width of it (2.1 px down, 1 + 1.5 needed).
   EXPECT_EQ(ls[0].placement, Anchor::below) << "clockwise, the next side clear of the line";
@@ -55,8 +56,8 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   EXPECT_EQ(ls[2].placement, Anchor::above_left) << "free where it prefers to be";
   EXPECT_EQ(ls[3].placement, Anchor::center) << "a centred label stays";
   // None of the moved ones touches the line or another.
-  const ViewGeometry seen = tessellate_for_view(list.panels[0], 1.0);
-  const PanelInk ink = panel_ink(list.panels[0], seen, 1.0);
+  const ViewGeometry& seen = figure.views[0];
+  const PanelInk ink = panel_ink(figure.list.panels[0], seen, 1.0);
   for (int i = 0; i < 3; ++i) {
     const LabelInk li = label_ink(ls[size_t(i)], label_origin(ls[size_t(i)], label_anchor_px(ls[size_t(i)], seen.view), 1.0));
     for (const auto& [x, y] : li.pixels) EXPECT_GT(ink.strokes[0].distance(Vec2(x + 0.5, y + 0.5)), ink.strokes[0].half_width);
@@ -65,8 +66,9 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   DrawList again = one_line();
   again.panels[0].labels = {label_at(Vec3(0, 0, 0), Anchor::right, 2), label_at(Vec3(0, 0, 0), Anchor::right, 3),
                             label_at(Vec3(0, 0.8, 0), Anchor::above_left, 4), label_at(Vec3(1, 0, 0), Anchor::center, 5)};
-  place_labels(again);
-  for (size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(again.panels[0].labels[i].placement, ls[i].placement);
+  SeenFigure placed_again = see_figure(again);
+  place_labels(placed_again);
+  for (size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(placed_again.list.panels[0].labels[i].placement, ls[i].placement);
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(PanelWork, MeshesAreSplitIntoOpaqueAndTranslucentWithTheirRectangles) {
   panel.viewport = kViewport;
   panel.camera = front_camera();
   panel.meshes = {triangle(1.0f), triangle(0.4f), triangle(1.0f)};
-  const PanelWork w = prepare_panel(panel, 1, 1.0);
+  const PanelWork w = prepare_panel(panel, draw::tessellate_for_view(panel, 1.0), 1, 1.0);
   EXPECT_EQ(w.opaque.size(), 2u);
   EXPECT_EQ(w.translucent.size(), 1u);
   EXPECT_EQ(w.translucent_rects.size(), 1u);
@@ -186,7 +186,7 @@ TEST(PanelWork, ConeArrowsBecomeMeshesAndFlatArrowsInk) {
   cone.to = Vec3(1, 0, 0);
   flat.to = Vec3(0, 1, 0);
   panel.arrows = {cone, flat};
-  const PanelWork w = prepare_panel(panel, 1, 1.0);
+  const PanelWork w = prepare_panel(panel, draw::tessellate_for_view(panel, 1.0), 1, 1.0);
   EXPECT_EQ(w.opaque.size(), 1u) << "the cone arrow is a shaded mesh";
   EXPECT_EQ(w.ink.size(), 12u) << "the flat arrow is a shaft quad and a head quad";
 }
@@ -196,7 +196,7 @@ TEST(PanelWork, TheViewIsThePanelsScaledByTheSupersampling) {
   panel.viewport = draw::Viewport{10, 20, 300, 200};
   panel.camera = front_camera();
   panel.points.resize(1);
-  const PanelWork w = prepare_panel(panel, 3, 1.0);
+  const PanelWork w = prepare_panel(panel, draw::tessellate_for_view(panel, 1.0), 3, 1.0);
   EXPECT_EQ(w.view.viewport.x, 30);
   EXPECT_EQ(w.view.viewport.width, 900);
   const draw::DepthRange d = draw::fit_depth_range(panel, {}, {});

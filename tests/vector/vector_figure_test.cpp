@@ -62,10 +62,11 @@ TEST(VectorFigure, AHiddenLineSwitchesWithinAPixelOfWhereThePngsInkStops) {
   const draw::DrawList list = line_through_sphere();
   render::Renderer renderer(render::Backend::osmesa);
   const render::Image png = renderer.render(list).image;
-  const render::SurfaceLayers layers = renderer.render_surface_layers(list);
+  const draw::SeenFigure figure = draw::see_figure(list);
+  const render::SurfaceLayers layers = renderer.render_surface_layers(figure);
   const draw::Panel& panel = list.panels[0];
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
-  const draw::ViewGeometry seen = draw::tessellate_for_view(panel, px_per_pt);
+  const draw::ViewGeometry& seen = figure.views[0];
   const auto pieces = ink_pieces(panel, seen, DepthOracle(layers.panels[0]), px_per_pt);
   // Hidden runs are left out (`hide`): the pieces are the visible runs.
   std::vector<double> vector_switches;

@@ -1,0 +1,56 @@
+// The look every back end draws with, defined once: how hidden parts are
+// drawn, how dashes are read, how a label's halo covers what lies under it.
+// The GL renderer (render/panel_passes.cpp, shaders/ink.frag,
+// render/label_compositor.cpp) and the vector back end (vector/ink_pieces.cpp,
+// vector/vector_figure.cpp) both read these, and tests hold the PNG against
+// the rasterised PDF where they meet (a dashed line behind an opaque sphere,
+// one behind glass with hidden_behind: all).
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "draw/primitives.h"
+
+namespace geofig::draw::look {
+
+// A hidden stroke in the `dashed` style: dashes of 2.4 pt with gaps of 1.8 pt.
+inline constexpr double kHiddenDashOnPt = 2.4;
+inline constexpr double kHiddenDashOffPt = 1.8;
+// Parts hidden in the `faded` style, and the heads and points of a `dashed`
+// item (which have no length to dash), keep this share of their opacity.
+inline constexpr float kHiddenFade = 0.3f;
+
+// A label's halo: the paper at this opacity, as wide as the label's halo_pt
+// all round its glyphs. Almost opaque: lines fade out under a label rather
+// than stop at a hard edge.
+inline constexpr float kHaloOpacity = 0.85f;
+
+// The most dash lengths a pattern keeps (on, off, on, off): the GL ink reads
+// four numbers per vertex, and every back end reads the same four.
+inline constexpr size_t kMaxDashes = 4;
+
+// A dash pattern in points as pixels: at most kMaxDashes numbers, and one
+// number alone is equal on and off. Empty: solid.
+inline std::vector<double> dash_px(const DashPattern& pattern, double px_per_pt) {
+  std::vector<double> out;
+  for (size_t i = 0; i < std::min(kMaxDashes, pattern.size()); ++i) out.push_back(double(pattern[i]) * px_per_pt);
+  if (out.size() == 1) out.push_back(out[0]);
+  return out;
+}
+
+// The hidden dash in pixels.
+inline std::vector<double> hidden_dash_px(double px_per_pt) {
+  return {kHiddenDashOnPt * px_per_pt, kHiddenDashOffPt * px_per_pt};
+}
+
+// Where a stroke is drawn in the `dashed` hidden style, the hidden dash
+// REPLACES the stroke's own dash (docs/decisions.md, "Hidden dashes replace a
+// stroke's own"): the part behind a surface reads as hidden whatever the
+// stroke's own pattern, and two patterns multiplied would leave fragments
+// shorter than either. The dash phase runs on along the whole path in both.
+inline std::vector<double> dash_where_hidden(const std::vector<double>& /*own*/, double px_per_pt) {
+  return hidden_dash_px(px_per_pt);
+}
+
+}  // namespace geofig::draw::look
