@@ -144,6 +144,7 @@ int check_command(const Args& args) {
       scene_result.name = path.stem().string();
       scene_result.scene = path.string();
       std::string error;
+      const FigureCounts counts;
       const auto actual = render_for_check(path, renderer, typesetter, error);
       if (!actual) {
         scene_result.status = golden::Status::error;
@@ -193,6 +194,7 @@ int check_command(const Args& args) {
         if (f != scene::OutputFormat::png) vector_formats.push_back(vector_format_of(f));
       }
       const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
+      if (profiling()) std::fprintf(stderr, "%s: profile: counts: %s\n", path.string().c_str(), counts.summary().c_str());
       for (size_t k = 0; k < formats.size(); ++k) {
         const scene::OutputFormat format = formats[k];
         golden::SceneResult r = scene_result;

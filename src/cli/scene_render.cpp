@@ -115,25 +115,30 @@ bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o)
   return true;
 }
 
+bool profiling() { return std::getenv("GEOFIG_PROFILE") != nullptr; }
+
+FigureCounts::FigureCounts() : views_(draw::view_counts()), passes_(render::pass_counts()) {}
+
+std::string FigureCounts::summary() const {
+  const draw::ViewCounts v = draw::view_counts();
+  const render::PassCounts p = render::pass_counts();
+  return std::to_string(v.views - views_.views) + " views, " + std::to_string(v.fits - views_.fits) + " fit views, " +
+         std::to_string(p.raster - passes_.raster) + " raster passes, " + std::to_string(p.surfaces - passes_.surfaces) +
+         " surface passes";
+}
+
 namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 // GEOFIG_PROFILE=1: where one scene's time went, on stderr, so that a slow
 // figure can be understood without a profiler.
-// How often one figure was seen and passed through GL: counts, not times, so
-// the line means the same on every machine (a test pins them).
-struct FigureCounts {
-  long views, fits, raster, surfaces;
-};
-
 void print_profile(const std::string& scene, double load_ms, double drawlist_ms,
-                   const std::vector<std::pair<std::string, double>>& phases, const FigureCounts& n) {
-  if (!std::getenv("GEOFIG_PROFILE")) return;
+                   const std::vector<std::pair<std::string, double>>& phases, const FigureCounts& counts) {
+  if (!profiling()) return;
   std::fprintf(stderr, "%s: profile: load %.1f ms, drawlist %.1f ms", scene.c_str(), load_ms, drawlist_ms);
   for (const auto& [phase, ms] : phases) std::fprintf(stderr, ", %s %.1f ms", phase.c_str(), ms);
-  std::fprintf(stderr, "; counts: %ld views, %ld fit views, %ld raster passes, %ld surface passes\n", n.views, n.fits,
-               n.raster, n.surfaces);
+  std::fprintf(stderr, "; counts: %s\n", counts.summary().c_str());
 }
 }  // namespace
 
@@ -145,8 +150,7 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms) {
   const std::string& scene = figure.file;
   const std::string context = targets.empty() ? std::string() : targets.front().context;
-  const auto views_before = draw::view_counts();
-  const auto passes_before = render::pass_counts();
+  const FigureCounts counts;
   draw::SeenFigure seen;
   double drawlist_ms = 0;
   try {
@@ -205,11 +209,7 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
     std::fprintf(stderr, "%s: error: %s\n", scene.c_str(), e.what());
     return Outcome::environment;
   }
-  const auto views = draw::view_counts();
-  const auto passes = render::pass_counts();
-  print_profile(scene, load_ms, drawlist_ms, phases,
-                {views.views - views_before.views, views.fits - views_before.fits,
-                 passes.raster - passes_before.raster, passes.surfaces - passes_before.surfaces});
+  print_profile(scene, load_ms, drawlist_ms, phases, counts);
   return Outcome::written;
 }
 

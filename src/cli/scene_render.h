@@ -86,6 +86,23 @@ struct FrameTarget {
   std::string context;
 };
 
+// GEOFIG_PROFILE is set: commands print where a figure's time went.
+bool profiling();
+
+// How often a figure was seen and passed through GL since this was made:
+// counts, not times, so GEOFIG_PROFILE's line means the same on every machine
+// (a test pins one view per panel and one set of passes per kind).
+class FigureCounts {
+ public:
+  FigureCounts();
+  // "2 views, 1 fit views, 1 raster passes, 1 surface passes"
+  std::string summary() const;
+
+ private:
+  draw::ViewCounts views_;
+  render::PassCounts passes_;
+};
+
 // The vector back end's name for a vector output format (pdf or svg).
 vector::Format vector_format_of(scene::OutputFormat format);
 
