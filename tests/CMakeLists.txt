@@ -55,7 +55,7 @@ target_link_libraries(vector_cpu_tests PRIVATE geofig::vector GTest::gtest_main)
 geofig_warnings(vector_cpu_tests)
 gtest_discover_tests(vector_cpu_tests PROPERTIES LABELS "vector")
 add_executable(vector_tests vector/vector_figure_test.cpp)
-target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure GTest::gtest_main)
+target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure geofig::golden GTest::gtest_main)
 geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
 

@@ -7,8 +7,16 @@
 #include <regex>
 #include <string>
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
 #include "draw/primitive_sheet.h"
+#include "draw/tessellate.h"
 #include "draw/view_tessellation.h"
+#include "golden/compare.h"
+#include "golden/image.h"
 #include "figure/label_sheet.h"
 #include "render/renderer.h"
 #include "vector/ink_pieces.h"
@@ -85,6 +93,57 @@ TEST(VectorFigure, AHiddenLineSwitchesWithinAPixelOfWhereThePngsInkStops) {
   const std::vector<double> png_switches = ink_switches(png, a, b);
   ASSERT_EQ(png_switches.size(), 4u);
   for (int i : {1, 2}) EXPECT_NEAR(vector_switches[size_t(i)], png_switches[size_t(i)], 1.0) << "switch " << i;
+}
+
+// The figure's PDF rasterised by pdftocairo (as `geofig check` does) at its
+// dpi; nullopt where pdftocairo is missing.
+std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("geofig-vector-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto v = render_vector_figure(list, renderer, Format::pdf);
+  std::ofstream(dir / "page.pdf", std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
+  const std::string cmd = "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " +
+                          std::to_string(v.width_px) + " -scale-to-y " + std::to_string(v.height_px) + " " +
+                          (dir / "page.pdf").string() + " " + (dir / "page").string() + " 2>/dev/null";
+  std::optional<golden::Pixels> out;
+  if (std::system(cmd.c_str()) == 0) out = golden::read_png(dir / "page.png");
+  fs::remove_all(dir);
+  return out;
+}
+
+// A dash-dot line (6 pt on, 2 off, 1 on, 2 off) whose middle is hidden,
+// dashed: behind an opaque sphere, or (with hidden_behind: all) behind glass.
+draw::DrawList dash_dot_hidden(bool behind_glass) {
+  draw::DrawList list = line_through_sphere();
+  draw::Panel& p = list.panels[0];
+  draw::Polyline& line = p.polylines[0];
+  line.hidden = draw::HiddenStyle::dashed;
+  line.dash = {6, 2, 1, 2};
+  line.width_pt = 1.2f;
+  if (behind_glass) {
+    p.meshes[0].color.a = 0.35f;  // the sphere as glass
+    line.hidden_behind_translucent = true;
+  }
+  return list;
+}
+
+// PNG and PDF agree on how a dashed line looks where it is hidden: the hidden
+// dash replaces the line's own (draw/look.h) in both. Were the PNG to multiply
+// the two patterns, hundreds of pixels along the hidden run would differ.
+TEST(VectorFigure, ADashedLineLooksTheSameInPngAndPdfWhereItIsHidden) {
+  for (const bool glass : {false, true}) {
+    const draw::DrawList list = dash_dot_hidden(glass);
+    render::Renderer renderer(render::Backend::osmesa);
+    const render::Image png = renderer.render(list).image;
+    const auto pdf = pdf_raster(list, renderer);
+    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+    const golden::Comparison c =
+        golden::compare(*pdf, golden::Pixels{png.width, png.height, png.rgba}, golden::vector_thresholds({}));
+    ASSERT_TRUE(c.size_matches);
+    // 1 real pixel each; the patterns multiplied gave 97 and 81.
+    EXPECT_LE(c.real, 16) << (glass ? "behind glass" : "behind the opaque sphere");
+  }
 }
 
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
