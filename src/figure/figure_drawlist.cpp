@@ -19,12 +19,12 @@ namespace {
 
 Rgba rgba(const scene::Color& c) { return Rgba{c.r, c.g, c.b, c.a}; }
 
-HiddenStyle hidden(scene::Hidden h) {
+HiddenStyle hidden(scene::HiddenStyle h) {
   switch (h) {
-    case scene::Hidden::hide: return HiddenStyle::hide;
-    case scene::Hidden::dashed: return HiddenStyle::dashed;
-    case scene::Hidden::faded: return HiddenStyle::faded;
-    case scene::Hidden::on_top: return HiddenStyle::on_top;
+    case scene::HiddenStyle::hide: return HiddenStyle::hide;
+    case scene::HiddenStyle::dashed: return HiddenStyle::dashed;
+    case scene::HiddenStyle::faded: return HiddenStyle::faded;
+    case scene::HiddenStyle::on_top: return HiddenStyle::on_top;
   }
   return HiddenStyle::dashed;
 }
@@ -111,12 +111,11 @@ class Builder {
       Surface surface;
       switch (m.shape) {
         case scene::Shape::parallelogram: surface.shape = SurfaceShape::parallelogram; break;
-        case scene::Shape::sphere:
-          surface.shape = m.axis.norm() > 0.5 ? SurfaceShape::hemisphere : SurfaceShape::sphere;
-          break;
+        case scene::Shape::sphere: surface.shape = SurfaceShape::sphere; break;
+        case scene::Shape::hemisphere: surface.shape = SurfaceShape::hemisphere; break;  // on the axis's side
         case scene::Shape::disc: surface.shape = SurfaceShape::disc; break;
         case scene::Shape::cylinder_band: surface.shape = SurfaceShape::cylinder_band; break;
-        case scene::Shape::cone_surface: surface.shape = SurfaceShape::cone; break;  // apex at the centre
+        case scene::Shape::cone: surface.shape = SurfaceShape::cone; break;  // apex at the centre
       }
       surface.origin = m.origin;
       surface.u = m.u;
@@ -268,8 +267,8 @@ draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typeset
   list.crop_margin_px = f.crop_margin_px;
   switch (f.vector_surfaces) {
     case scene::VectorSurfaces::automatic: list.vector_surfaces = VectorSurfaces::automatic; break;
-    case scene::VectorSurfaces::image: list.vector_surfaces = VectorSurfaces::images; break;
-    case scene::VectorSurfaces::vector: list.vector_surfaces = VectorSurfaces::fills; break;
+    case scene::VectorSurfaces::images: list.vector_surfaces = VectorSurfaces::images; break;
+    case scene::VectorSurfaces::fills: list.vector_surfaces = VectorSurfaces::fills; break;
   }
   const int n = int(f.panels.size());
   std::vector<double> widths;

@@ -16,6 +16,7 @@ add_library(geofig_render STATIC
   osmesa_context.cpp
   egl_context.cpp
   program.cpp
+  program_uniforms.cpp
   shader_contract.cpp
   ink_builder.cpp
   label_compositor.cpp

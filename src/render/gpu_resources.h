@@ -5,6 +5,7 @@
 
 #include "render/gl_object.h"
 #include "render/program.h"
+#include "render/program_uniforms.h"
 #include "render/render_targets.h"
 
 namespace geofig::render {
@@ -12,6 +13,9 @@ namespace geofig::render {
 struct GpuResources {
   const GlApi& gl;
   Program mesh, ink, downsample;
+  MeshUniforms mesh_u;  // each program's uniforms, resolved as it is made
+  InkUniforms ink_u;
+  DownsampleUniforms downsample_u;
   GlObject mesh_vao, mesh_vbo, mesh_ibo, ink_vao, ink_vbo, empty_vao, query;
   RenderTargets targets;
 

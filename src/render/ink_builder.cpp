@@ -12,18 +12,8 @@ using draw::Vec2;
 using draw::Vec3;
 using draw::Vec4;
 
-HiddenCode hidden_code(draw::HiddenStyle h) {
-  switch (h) {
-    case draw::HiddenStyle::hide: return HiddenCode::hide;
-    case draw::HiddenStyle::dashed: return HiddenCode::dashed;
-    case draw::HiddenStyle::faded: return HiddenCode::faded;
-    case draw::HiddenStyle::on_top: return HiddenCode::on_top;
-  }
-  return HiddenCode::hide;
-}
-
 double hidden_style(draw::HiddenStyle h, bool behind_translucent) {
-  return double(int(hidden_code(h)) + (behind_translucent ? kHiddenBehindTranslucent : 0));
+  return double(int(h) + (behind_translucent ? kHiddenBehindTranslucent : 0));
 }
 
 namespace {

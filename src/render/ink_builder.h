@@ -62,7 +62,6 @@ class InkBuilder {
   std::vector<Range> ranges_;
 };
 
-HiddenCode hidden_code(draw::HiddenStyle h);
 // The style value the shader reads: the code, plus kHiddenBehindTranslucent when asked.
 double hidden_style(draw::HiddenStyle h, bool behind_translucent);
 

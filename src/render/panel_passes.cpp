@@ -38,21 +38,20 @@ void PanelPasses::upload() {
 }
 
 void PanelPasses::use_mesh_program(const MeshPassState& state) {
-  const Eigen::Matrix4f clip = work_.view.world_to_clip.cast<float>();
-  Program& p = r_.mesh;
-  p.use();
-  p.set_matrix("u_world_to_clip", clip.data());
-  p.set("u_eye", float(cam_.eye.x()), float(cam_.eye.y()), float(cam_.eye.z()));
-  p.set("u_key_dir", float(key_.x()), float(key_.y()), float(key_.z()));
-  p.set("u_fill_dir", float(fill_.x()), float(fill_.y()), float(fill_.z()));
-  p.set("u_peel", state.pass);
-  p.set("u_first_layer", state.first_layer ? 1 : 0);
-  p.set("u_depth_only", state.depth_only ? 1 : 0);
-  p.set("u_face", state.faces);
-  p.set("u_id_mode", IdMode::color);
-  p.set("u_opaque_depth", 0);
-  p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);
-  p.set("u_prev_depth", 1);
+  const MeshUniforms& u = r_.mesh_u;
+  r_.mesh.use();
+  u.world_to_clip.set(work_.view.world_to_clip.cast<float>());
+  u.eye.set(cam_.eye.cast<float>());
+  u.key_dir.set(key_.cast<float>());
+  u.fill_dir.set(fill_.cast<float>());
+  u.peel.set(state.pass);
+  u.first_layer.set(state.first_layer ? 1 : 0);
+  u.depth_only.set(state.depth_only ? 1 : 0);
+  u.face.set(state.faces);
+  u.id_mode.set(IdMode::color);
+  u.opaque_depth.set(0);
+  u.has_opaque.set(work_.opaque.empty() ? 0 : 1);
+  u.prev_depth.set(1);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE1);
@@ -63,10 +62,10 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
   gl_.BindVertexArray(r_.mesh_vao.id());
   for (const MeshDraw& d : draws) {
     const uint32_t id = uint32_t(d.object_id);
-    r_.mesh.set("u_id", float(id & 255u) / 255.0f, float((id >> 8) & 255u) / 255.0f, float((id >> 16) & 255u) / 255.0f,
-                1.0f);
-    r_.mesh.set("u_color", d.color.r, d.color.g, d.color.b, d.color.a);
-    r_.mesh.set("u_shading", d.shading);
+    r_.mesh_u.id.set(Eigen::Vector4f(float(id & 255u) / 255.0f, float((id >> 8) & 255u) / 255.0f,
+                                     float((id >> 16) & 255u) / 255.0f, 1.0f));
+    r_.mesh_u.color.set(Eigen::Vector4f(d.color.r, d.color.g, d.color.b, d.color.a));
+    r_.mesh_u.shading.set(d.shading);
     gl_.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
   }
@@ -74,23 +73,23 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
 
 void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode) {
   if (work_.ink.empty()) return;
-  Program& p = r_.ink;
-  p.use();
-  p.set("u_id_mode", id_mode);
-  p.set("u_viewport", float(vp_.x), float(vp_.y), float(vp_.width), float(vp_.height));
-  p.set("u_pass", pass);
-  p.set("u_near", float(work_.near));
-  p.set("u_far", float(work_.far));
-  p.set("u_ortho", cam_.projection == draw::Projection::orthographic ? 1 : 0);
+  const InkUniforms& u = r_.ink_u;
+  r_.ink.use();
+  u.id_mode.set(id_mode);
+  u.viewport.set(Eigen::Vector4f(float(vp_.x), float(vp_.y), float(vp_.width), float(vp_.height)));
+  u.pass.set(pass);
+  u.near.set(float(work_.near));
+  u.far.set(float(work_.far));
+  u.ortho.set(cam_.projection == draw::Projection::orthographic ? 1 : 0);
   const std::vector<double> dash = draw::look::hidden_dash_px(px_per_pt_ * factor_);
-  p.set("u_hidden_dash", float(dash[0]), float(dash[1]), 0.0f, 0.0f);
-  p.set("u_hidden_fade", draw::look::kHiddenFade);
-  p.set("u_paper", paper_.r, paper_.g, paper_.b);
-  p.set("u_opaque_depth", 0);
-  p.set("u_has_opaque", work_.opaque.empty() ? 0 : 1);
-  p.set("u_prev_depth", 1);
-  p.set("u_prev_is_opaque", prev_depth == t_.opaque_depth.id() ? 1 : 0);
-  p.set("u_layer_depth", 2);
+  u.hidden_dash.set(Eigen::Vector4f(float(dash[0]), float(dash[1]), 0.0f, 0.0f));
+  u.hidden_fade.set(draw::look::kHiddenFade);
+  u.paper.set(Eigen::Vector3f(paper_.r, paper_.g, paper_.b));
+  u.opaque_depth.set(0);
+  u.has_opaque.set(work_.opaque.empty() ? 0 : 1);
+  u.prev_depth.set(1);
+  u.prev_is_opaque.set(prev_depth == t_.opaque_depth.id() ? 1 : 0);
+  u.layer_depth.set(2);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE1);
@@ -237,7 +236,7 @@ void PanelPasses::object_ids() {
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
   use_mesh_program({});  // as the opaque pass, writing ids
-  r_.mesh.set("u_id_mode", IdMode::object_id);
+  r_.mesh_u.id_mode.set(IdMode::object_id);
   draw_meshes(work_.opaque);
   draw_meshes(work_.translucent);
   gl_.Disable(GL_DEPTH_TEST);

@@ -52,8 +52,8 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
   d.base_vertex = GLint(w.mesh_vertices.size());
   d.color = m.color;
   const bool has_normals = m.normals.size() == m.positions.size();
-  d.shading = m.shading == draw::Shading::unlit ? MeshShading::unlit
-              : (m.shading == draw::Shading::flat || !has_normals ? MeshShading::flat : MeshShading::lit);
+  // A lit mesh without normals is shaded flat.
+  d.shading = m.shading == draw::Shading::lit && !has_normals ? draw::Shading::flat : m.shading;
   for (size_t i = 0; i < m.positions.size(); ++i) {
     const Vec3& p = m.positions[i];
     const Vec3 n = has_normals ? m.normals[i] : Vec3::UnitZ();

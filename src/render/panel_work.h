@@ -29,7 +29,7 @@ struct MeshDraw {
   size_t index_offset;  // in indices
   GLint base_vertex;
   draw::Rgba color;
-  MeshShading shading;
+  draw::Shading shading;
   bool convex;
   int object_id;
 };

@@ -51,14 +51,9 @@ Program::Program(const GlApi& gl, const char* name, const char* vertex, const ch
   }
 }
 
-GLint Program::uniform(const char* name) {
-  auto it = locations_.find(name);
-  if (it != locations_.end()) return it->second;
+GLint Program::require_uniform(const char* name) const {
   const GLint loc = gl_->GetUniformLocation(program_.id(), name);
-#ifndef NDEBUG
   if (loc < 0) throw RenderError("program " + name_ + " has no uniform " + name + " (a typo, or unused and removed)");
-#endif
-  locations_.emplace(name, loc);
   return loc;
 }
 

@@ -71,8 +71,8 @@ void downsample(GpuResources& r, int factor) {
   gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_final.id());
   gl.Viewport(0, 0, t.width, t.height);
   r.downsample.use();
-  r.downsample.set("u_source", 0);
-  r.downsample.set("u_factor", factor);
+  r.downsample_u.source.set(0);
+  r.downsample_u.factor.set(factor);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_2D, t.color.id());
   gl.BindVertexArray(r.empty_vao.id());

@@ -10,21 +10,24 @@ struct Constant {
 };
 
 // One row per value of the enums (and flags) in shader_contract.h.
+// Every style is below the behind-translucent flag that is added to it.
+static_assert(int(draw::HiddenStyle::on_top) < kHiddenBehindTranslucent);
+
 constexpr Constant kConstants[] = {
     {"KIND_STROKE", int(InkKind::stroke)},
     {"KIND_POINT", int(InkKind::point)},
     {"KIND_TRIANGLE", int(InkKind::triangle)},
-    {"HIDDEN_HIDE", int(HiddenCode::hide)},
-    {"HIDDEN_DASHED", int(HiddenCode::dashed)},
-    {"HIDDEN_FADED", int(HiddenCode::faded)},
-    {"HIDDEN_ON_TOP", int(HiddenCode::on_top)},
+    {"HIDDEN_HIDE", int(draw::HiddenStyle::hide)},
+    {"HIDDEN_DASHED", int(draw::HiddenStyle::dashed)},
+    {"HIDDEN_FADED", int(draw::HiddenStyle::faded)},
+    {"HIDDEN_ON_TOP", int(draw::HiddenStyle::on_top)},
     {"HIDDEN_BEHIND_TRANSLUCENT", kHiddenBehindTranslucent},
     {"INK_PASS_HIDDEN", int(InkPass::hidden)},
     {"INK_PASS_BETWEEN_LAYERS", int(InkPass::between_layers)},
     {"INK_PASS_FRONT", int(InkPass::front)},
-    {"SHADING_UNLIT", int(MeshShading::unlit)},
-    {"SHADING_FLAT", int(MeshShading::flat)},
-    {"SHADING_LIT", int(MeshShading::lit)},
+    {"SHADING_UNLIT", int(draw::Shading::unlit)},
+    {"SHADING_FLAT", int(draw::Shading::flat)},
+    {"SHADING_LIT", int(draw::Shading::lit)},
     {"MESH_PASS_OPAQUE", int(MeshPass::opaque)},
     {"MESH_PASS_PEEL", int(MeshPass::peel)},
     {"FACES_ALL", int(Faces::all)},

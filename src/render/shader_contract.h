@@ -8,19 +8,21 @@
 
 #include <string>
 
+#include "draw/primitives.h"
+
 namespace geofig::render {
 
 // ink.frag: what a primitive is (InkVertex::style[0]).
 enum class InkKind : int { stroke = 0, point = 1, triangle = 2 };
-// ink.frag: how its parts hidden behind an opaque surface are drawn (style[2]).
-enum class HiddenCode : int { hide = 0, dashed = 1, faded = 2, on_top = 3 };
-// Added to a HiddenCode: the parts behind translucent surfaces are drawn in
+// ink.frag: how its parts hidden behind an opaque surface are drawn (style[2])
+// is draw::HiddenStyle's value, and mesh.frag's u_shading draw::Shading's:
+// the shaders compare with the constants made from those enums (HIDDEN_*,
+// SHADING_*), so there is one vocabulary from the DrawList to the GPU.
+// Added to a HiddenStyle: the parts behind translucent surfaces are drawn in
 // the hidden style too (draw::StrokeStyle::hidden_behind_translucent).
 inline constexpr int kHiddenBehindTranslucent = 4;
 // ink.frag u_pass: which ink pass draws.
 enum class InkPass : int { hidden = 0, between_layers = 1, front = 2 };
-// mesh.frag u_shading.
-enum class MeshShading : int { unlit = 0, flat = 1, lit = 2 };
 // mesh.frag u_peel: the opaque pass, or a pass of depth peeling.
 enum class MeshPass : int { opaque = 0, peel = 1 };
 // mesh.frag u_face: which fragments a pass keeps.

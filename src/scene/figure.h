@@ -18,7 +18,7 @@ struct Color {
   float r = 0, g = 0, b = 0, a = 1;
 };
 
-enum class Hidden { hide, dashed, faded, on_top };
+enum class HiddenStyle { hide, dashed, faded, on_top };
 // `automatic`: beyond the end of the arrow (or above-right of a point), chosen on screen.
 enum class Placement { automatic, center, above, below, left, right, above_left, above_right, below_left, below_right };
 
@@ -34,7 +34,7 @@ struct ArrowMark {
   bool cone = false;          // shaded 3D head instead of flat line art
   float width_pt = 1.0f;
   std::vector<float> dash;    // flat only: a dashed (construction) shaft
-  Hidden hidden = Hidden::dashed;
+  HiddenStyle hidden = HiddenStyle::dashed;
   bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;  // at the tip, or at the middle
   bool label_at_middle = false;
@@ -47,7 +47,7 @@ struct PointMark {
   Color color;
   float radius_pt = 2.2f;
   bool hollow = false;
-  Hidden hidden = Hidden::faded;
+  HiddenStyle hidden = HiddenStyle::faded;
   bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
@@ -68,23 +68,24 @@ struct LineMark {
   Color color;
   float width_pt = 0.8f;
   std::vector<float> dash;  // points; empty = solid
-  Hidden hidden = Hidden::dashed;
+  HiddenStyle hidden = HiddenStyle::dashed;
   bool hidden_behind_translucent = false;  // `hidden_behind: all`
   std::optional<LabelSpec> label;  // at the middle point
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
 
-enum class Shape { parallelogram, sphere, disc, cylinder_band, cone_surface };
+// The surfaces draw knows (draw::SurfaceShape), by the same names.
+enum class Shape { parallelogram, sphere, hemisphere, disc, cylinder_band, cone };
 
 struct SurfaceMark {
   Shape shape = Shape::parallelogram;
   Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY();  // parallelogram: corner and sides
-  Vec3 center = Vec3::Zero(), axis = Vec3::UnitZ();  // centre; disc normal, band axis, hemisphere side (0: whole)
+  Vec3 center = Vec3::Zero(), axis = Vec3::UnitZ();  // centre; disc normal, band or cone axis, hemisphere side
   double radius = 1, z0 = 0, z1 = 1;
   Color color;
   bool lit = true, outline = false;
-  Hidden outline_hidden = Hidden::hide;
+  HiddenStyle outline_hidden = HiddenStyle::hide;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };

@@ -80,7 +80,7 @@ void build_csv_points(ItemContext& x) {
     p.at = Vec3(v[size_t(px)], v[size_t(py)], v[size_t(pz)]);
     p.color = cr >= 0 ? Color{float(v[size_t(cr)]), float(v[size_t(cg)]), float(v[size_t(cb)]), 1} : c.color;
     p.radius_pt = c.radius_pt.value_or(1.2f);
-    p.hidden = Hidden::faded;
+    p.hidden = HiddenStyle::faded;
     panel.points.push_back(p);
     if (k < antipodes) {
       PointMark q = p;

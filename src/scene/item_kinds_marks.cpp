@@ -38,7 +38,7 @@ void build_point(ItemContext& x) {
   p.color = c.color;
   p.hollow = c.hollow;
   p.radius_pt = c.radius_pt.value_or(2.2f);
-  p.hidden = c.hidden.value_or(Hidden::faded);
+  p.hidden = c.hidden.value_or(HiddenStyle::faded);
   p.label = c.label;
   panel.points.push_back(p);
 }

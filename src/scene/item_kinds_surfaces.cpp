@@ -64,7 +64,6 @@ void build_sphere(ItemContext& x) {
   m.center = spec["center"] ? r.vector(spec["center"]) : Vec3(Vec3::Zero());
   m.radius = spec["radius"] ? r.number(spec["radius"]) : 1.0;
   if (m.radius <= 0) r.fail(spec["radius"], "the radius is not positive");
-  m.axis = Vec3::Zero();  // the whole sphere
   m.color = with_alpha(c.has_color ? c.color : Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(1.0));
   m.outline = item["outline"] ? c.outline : false;
   panel.surfaces.push_back(m);

@@ -19,7 +19,7 @@ ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSp
   a.cone = c.cone;
   a.width_pt = c.width.value_or(float(s.arrow_pt));
   a.dash = dash_of(c);
-  a.hidden = c.hidden.value_or(Hidden::dashed);
+  a.hidden = c.hidden.value_or(HiddenStyle::dashed);
   a.label = std::move(label);
   a.label_at_middle = c.label_at_middle;
   return a;
@@ -31,7 +31,7 @@ LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s) {
   l.color = c.color;
   l.width_pt = c.width.value_or(float(s.stroke_pt));
   l.dash = dash_of(c);
-  l.hidden = c.hidden.value_or(Hidden::dashed);
+  l.hidden = c.hidden.value_or(HiddenStyle::dashed);
   l.label = c.label;
   return l;
 }

@@ -22,7 +22,7 @@ struct Common {
   std::optional<LabelSpec> label;
   std::vector<LabelSpec> labels;
   Placement placement = Placement::automatic;
-  std::optional<Hidden> hidden;
+  std::optional<HiddenStyle> hidden;
   bool hidden_behind_all = false;  // hidden style behind translucent surfaces too
   std::optional<float> width;
   bool dashed = false;

@@ -45,8 +45,8 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   if (const YAML::Node surfaces = n["surfaces"]) {
     const std::string w = r.word(surfaces);
     if (w == "auto") f.vector_surfaces = VectorSurfaces::automatic;
-    else if (w == "image") f.vector_surfaces = VectorSurfaces::image;
-    else if (w == "vector") f.vector_surfaces = VectorSurfaces::vector;
+    else if (w == "image") f.vector_surfaces = VectorSurfaces::images;
+    else if (w == "vector") f.vector_surfaces = VectorSurfaces::fills;
     else r.fail(surfaces, "surfaces is auto, image or vector: how a PDF or SVG draws its flat surfaces");
   }
   if (const YAML::Node formats = n["formats"]) {

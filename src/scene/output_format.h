@@ -32,6 +32,6 @@ inline constexpr const char* kFormatWords = "png, pdf or svg";
 
 // figure: {surfaces: auto | image | vector}: how a PDF or SVG draws its flat,
 // one-coloured surfaces (draw::VectorSurfaces).
-enum class VectorSurfaces { automatic, image, vector };
+enum class VectorSurfaces { automatic, images, fills };  // the words auto, image, vector
 
 }  // namespace geofig::scene

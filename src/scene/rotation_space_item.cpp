@@ -51,7 +51,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     m.at = p;
     m.color = col;
     m.radius_pt = c.radius_pt.value_or(2.4f);
-    m.hidden = Hidden::faded;
+    m.hidden = HiddenStyle::faded;
     panel.points.push_back(m);
   };
   auto circle = [&](double radius, double z, Color col, float width, std::vector<float> dash) {
@@ -60,7 +60,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     l.color = col;
     l.width_pt = width;
     l.dash = std::move(dash);
-    l.hidden = Hidden::dashed;
+    l.hidden = HiddenStyle::dashed;
     panel.lines.push_back(l);
   };
   // Every surface of these diagrams is centred on the identity, the origin of the parameter space.
@@ -82,7 +82,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     band.z1 = kPi;
     band.lit = true;
     band.outline = true;
-    band.outline_hidden = Hidden::dashed;
+    band.outline_hidden = HiddenStyle::dashed;
     panel.surfaces.push_back(band);
     circle(1, 0, blue, 1.4f, {});  // theta = 0: every point is the identity
     for (int k = 0; k < n_axes; ++k) {
@@ -104,7 +104,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     a.color = Color{0, 0, 0, 1};
     panel.arrows.push_back(a);
     LineMark z = line({Vec3(0, 0, -kPi - 0.4), Vec3(0, 0, kPi + 0.6)}, thin, s);
-    z.hidden = Hidden::dashed;
+    z.hidden = HiddenStyle::dashed;
     panel.lines.push_back(z);
     panel.texts.push_back(text_mark(Vec3(0, 0, kPi + 0.6), default_label("\\theta", Placement::above), Color{0, 0, 0, 1}));
     panel.texts.push_back(text_mark(Vec3(-1, 0, kPi), default_label("\\pi", Placement::left), Color{0, 0, 0, 1}));
@@ -117,12 +117,12 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     panel.surfaces.push_back(disc);
     circle(kPi, 0, red, 1.4f, {});
     for (double sign : {1.0, -1.0}) {  // the two halves of the cone [theta, theta v]
-      SurfaceMark cone = centered_surface(Shape::cone_surface, Vec3(0, 0, sign), kPi,
+      SurfaceMark cone = centered_surface(Shape::cone, Vec3(0, 0, sign), kPi,
                                           with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.16));
       cone.z0 = 0;
       cone.z1 = kPi;
       cone.outline = true;
-      cone.outline_hidden = Hidden::dashed;
+      cone.outline_hidden = HiddenStyle::dashed;
       panel.surfaces.push_back(cone);
     }
     for (int k = 0; k < n_axes; ++k) {
@@ -169,7 +169,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     const bool whole = d == "sphere";
     for (double sign : whole ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0}) {
       // a hemisphere on this side
-      SurfaceMark h = centered_surface(Shape::sphere, Vec3(0, 0, sign), 1,
+      SurfaceMark h = centered_surface(Shape::hemisphere, Vec3(0, 0, sign), 1,
                                        with_alpha(sign > 0 ? blue : green, c.opacity.value_or(0.2)));
       h.outline = false;
       panel.surfaces.push_back(h);

@@ -119,12 +119,12 @@ Placement Reader::placement(const YAML::Node& n) const {
   fail(n, "unknown placement '" + w + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
 }
 
-Hidden Reader::hidden(const YAML::Node& n) const {
+HiddenStyle Reader::hidden(const YAML::Node& n) const {
   const std::string w = word(n);
-  if (w == "hide") return Hidden::hide;
-  if (w == "dashed") return Hidden::dashed;
-  if (w == "faded") return Hidden::faded;
-  if (w == "on_top") return Hidden::on_top;
+  if (w == "hide") return HiddenStyle::hide;
+  if (w == "dashed") return HiddenStyle::dashed;
+  if (w == "faded") return HiddenStyle::faded;
+  if (w == "on_top") return HiddenStyle::on_top;
   fail(n, "hidden must be hide, dashed, faded or on_top, not '" + w + "'");
 }
 

@@ -32,7 +32,7 @@ class Reader {
   Color color(const YAML::Node& n) const;  // "#rrggbb[aa]" or a palette name
   LabelSpec label(const YAML::Node& n, Placement placement) const;  // checks the TeX now
   Placement placement(const YAML::Node& n) const;
-  Hidden hidden(const YAML::Node& n) const;
+  HiddenStyle hidden(const YAML::Node& n) const;
 
   // The named object `n` refers to; "not defined, did you mean" when there is none.
   const Record& object(const YAML::Node& n) const;

@@ -58,7 +58,7 @@ TEST(InkBuilder, AStrokeIsOneQuadAroundItsSegmentWithItsStyle) {
   EXPECT_NEAR(hi.y(), 200 + 3.0, 1e-4);
   EXPECT_EQ(v[0].style[0], float(InkKind::stroke));
   EXPECT_FLOAT_EQ(v[0].style[1], 1.5f);
-  EXPECT_EQ(v[0].style[2], float(HiddenCode::faded));
+  EXPECT_EQ(v[0].style[2], float(draw::HiddenStyle::faded));
   EXPECT_EQ(v[0].style[3], 7.0f);
   EXPECT_FLOAT_EQ(v[0].geom0[0], 100.0f);  // the exact segment, for the shader's coverage
   EXPECT_FLOAT_EQ(v[0].geom0[2], 300.0f);

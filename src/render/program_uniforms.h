@@ -1,0 +1,48 @@
+// The uniforms of the renderer's three programs (shaders/mesh.*, ink.*,
+// downsample.*), one typed handle each, resolved when the programs are made
+// (GpuResources): the names are written here once, beside the shaders'
+// declarations, and a missing one stops the renderer at start-up.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "render/program.h"
+#include "render/shader_contract.h"
+
+namespace geofig::render {
+
+struct MeshUniforms {
+  explicit MeshUniforms(const Program& p);
+  Uniform<Eigen::Matrix4f> world_to_clip;
+  Uniform<Eigen::Vector3f> eye, key_dir, fill_dir;
+  Uniform<MeshPass> peel;
+  Uniform<int> first_layer, depth_only;
+  Uniform<Faces> face;
+  Uniform<IdMode> id_mode;
+  Uniform<int> opaque_depth, prev_depth;  // texture units
+  Uniform<int> has_opaque;
+  Uniform<Eigen::Vector4f> id, color;
+  Uniform<draw::Shading> shading;
+};
+
+struct InkUniforms {
+  explicit InkUniforms(const Program& p);
+  Uniform<IdMode> id_mode;
+  Uniform<Eigen::Vector4f> viewport;
+  Uniform<InkPass> pass;
+  Uniform<float> near, far;
+  Uniform<int> ortho;
+  Uniform<Eigen::Vector4f> hidden_dash;
+  Uniform<float> hidden_fade;
+  Uniform<Eigen::Vector3f> paper;
+  Uniform<int> opaque_depth, prev_depth, layer_depth;  // texture units
+  Uniform<int> has_opaque, prev_is_opaque;
+};
+
+struct DownsampleUniforms {
+  explicit DownsampleUniforms(const Program& p);
+  Uniform<int> source;  // a texture unit
+  Uniform<int> factor;
+};
+
+}  // namespace geofig::render
