@@ -13,10 +13,12 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/output_files.h"
 #include "cli/scene_render.h"
 #include "cli/subprocess.h"
 #include "cli/whole_numbers.h"
 #include "base/limits.h"
+#include "render/atomic_file.h"
 #include "render/png.h"
 #include "scene/loader.h"
 
@@ -34,7 +36,8 @@ constexpr const char* kHelp =
     "  --shard K/N    only the frames k with k mod N = K (0 <= K < N): N machines split a batch\n"
     "                 with no coordination (a Slurm array task, a Kubernetes indexed Job...)\n"
     "  --jobs J       J processes on this machine, each a shard\n"
-    "  --video FILE   then joins all the frames into a video with ffmpeg (when it is installed)\n"
+    "  --video FILE   then joins all the frames into a video with ffmpeg (when it is installed),\n"
+    "                 written beside FILE and renamed over it once whole: a failed one leaves none\n"
     "A frame already in DIR is kept only if it is a whole PNG (every CRC, IEND) made from the same\n"
     "scene text and loaded files, --param values, size, dpi, back end, geofig version and GL\n"
     "renderer; so a batch that was interrupted, even by kill -9, resumes where it stopped, and a\n"
@@ -181,12 +184,26 @@ int write_video(const AnimateOptions& a, const RenderOptions& o, const std::stri
   }
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.17g", fps);
-  const ChildOutcome r = run_program({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-start_number",
-                                      std::to_string(a.first), "-i", frame_pattern(o.out_dir, stem), "-frames:v",
-                                      std::to_string(last - a.first + 1), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v",
-                                      "libx264", "-pix_fmt", "yuv420p", "file:" + a.video});
+  // ffmpeg writes a temporary file beside the video (with the video's
+  // extension, by which ffmpeg picks the format), renamed over it once ffmpeg
+  // succeeded: a failed or killed encoding leaves no partial video, and the
+  // temporary file of a killed run is swept by the next.
+  const std::filesystem::path video(a.video);
+  render::remove_stale_temporary_files(folder_of(video));
+  const std::filesystem::path tmp = render::temporary_path_keeping_extension(video);
+  ChildOutcome r = run_program({"ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-framerate", rate, "-start_number",
+                                std::to_string(a.first), "-i", frame_pattern(o.out_dir, stem), "-frames:v",
+                                std::to_string(last - a.first + 1), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v",
+                                "libx264", "-pix_fmt", "yuv420p", "file:" + tmp.string()});
   if (!r.ok) {
+    std::remove(tmp.c_str());
     std::fprintf(stderr, "geofig animate: error: ffmpeg %s; %s was not written\n", r.how.c_str(), a.video.c_str());
+    return 2;
+  }
+  if (std::rename(tmp.c_str(), video.c_str()) != 0) {
+    const int why = errno;
+    std::remove(tmp.c_str());
+    std::fprintf(stderr, "geofig animate: error: cannot write %s: %s\n", a.video.c_str(), std::strerror(why));
     return 2;
   }
   std::printf("wrote %s\n", a.video.c_str());
@@ -201,7 +218,6 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
   const std::string stem = path.stem().string();
   const int start = first_of_shard(a.first, a.shard, a.shards);
   const long total = start > last ? 0 : (last - start) / a.shards + 1;
-  render::remove_stale_temporary_files(o.out_dir);
   auto evaluate = [&](int k) {
     scene::Figure f = scene::evaluate_scene(doc, o.params, k);
     apply_overrides(f, o);
@@ -311,12 +327,7 @@ int animate_command(const Args& args) {
     std::fprintf(stderr, "geofig animate: error: --video needs ffmpeg, which is not installed (apt-get install ffmpeg)\n");
     return 2;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "%s: error: cannot create the output directory: %s\n", o.out_dir.string().c_str(), ec.message().c_str());
-    return 2;
-  }
+  if (!prepare_output_directory("animate", o.out_dir)) return 2;
   const std::string stem = path.stem().string();
   const int status = a.jobs > 1 ? run_jobs(given, a) : render_frames(doc, a, o, path, last);
   if (status == 0 && !a.video.empty()) return write_video(a, o, stem, doc.animation->fps, last);

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
+#include "cli/output_files.h"
 #include "cli/scene_render.h"
 #include "figure/figure_drawlist.h"
 #include "golden/manifest.h"
@@ -129,6 +130,7 @@ int check_command(const Args& args) {
     render::Renderer renderer(o.backend, settings);
     const std::string env = environment(renderer);
     std::vector<golden::SceneResult> results;
+    bool report_ready = false;  // the report directory made (on the first failure: a pass writes none)
     std::optional<Rendered> reference;
     if (against) {
       std::string error;
@@ -242,6 +244,8 @@ int check_command(const Args& args) {
           golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
         } else {
           std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
+          if (!report_ready && !prepare_output_directory("check", at.report_dir)) return 2;
+          report_ready = true;
           golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
                                      expected && !r.exact ? &c : nullptr);
         }

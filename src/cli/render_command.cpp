@@ -6,6 +6,7 @@
 #include "base/limits.h"
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/output_files.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
 
@@ -16,9 +17,10 @@ constexpr const char* kHelp =
     "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png|FILE.pdf|FILE.svg] [--format png|pdf|svg]\n"
     "                     [--size WxH] [--dpi N] [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "\n"
-    "Renders each scene into DIR/<scene stem>.png (default figures/), or one scene into FILE.png;\n"
-    "a directory renders every *.yaml in it, in one process; - reads a scene from standard input\n"
-    "(into DIR/stdin.png, or FILE.png). --format pdf or svg (or -o FILE.pdf, FILE.svg) writes a vector\n"
+    "Renders each scene into DIR/<scene stem>.png (default figures/), or one scene into FILE.png\n"
+    "(another extension, as x.jpg, is refused; a directory's name has none, or ends in /); a\n"
+    "directory renders every *.yaml and *.yml in it, in one process; - reads a scene from standard\n"
+    "input (into DIR/stdin.png, or FILE.png). --format pdf or svg (or -o FILE.pdf, FILE.svg) writes a vector\n"
     "figure instead: line art as paths with the PNG's hidden lines, labels as outlines, shaded surfaces\n"
     "as an image at the dpi; a comma list (--format pdf,png) writes each, as does a scene's\n"
     "figure: {formats: [pdf, png]}. A scene with bad input is reported as file:line:col: error: …\n"
@@ -102,13 +104,7 @@ int render_command(const Args& args) {
     std::printf("geofig render: no scenes found\n");
     return 0;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (ec) {
-    std::fprintf(stderr, "%s: error: cannot create the output directory: %s\n", o.out_dir.string().c_str(),
-                 ec.message().c_str());
-    return 2;
-  }
+  if (!prepare_output_directory("render", o.out_dir)) return 2;
   try {
     const typeset::Typesetter typesetter;
     render::Renderer renderer(o.backend);

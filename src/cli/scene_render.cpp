@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/output_files.h"
 #include "figure/figure_drawlist.h"
 #include "render/atomic_file.h"
 #include "scene/loader.h"
@@ -59,15 +60,6 @@ scene::SceneDocument read_scene(const std::filesystem::path& path) {
   return scene::parse_scene_text(text.str(), kStandardInputName);
 }
 
-namespace {
-// The format a file name's extension names (any case), or nullopt.
-std::optional<scene::OutputFormat> format_of_file(const std::filesystem::path& p) {
-  const std::string ext = p.extension().string();
-  if (ext.size() < 2) return std::nullopt;
-  return scene::format_named(ext.substr(1));
-}
-}  // namespace
-
 OptionSpec format_option_spec() { return {"--format", "", "png|pdf|svg"}; }
 
 bool read_format_option(const std::string& command, const Options& given, RenderOptions& o) {
@@ -98,7 +90,12 @@ std::vector<scene::OutputFormat> formats_for(const scene::Figure& figure, const 
 
 bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o) {
   const auto format = format_of_file(o.out_dir);
-  if (!format) return true;
+  if (!format) {
+    // A directory: one with no extension, or one that is there already.
+    std::error_code ec;
+    return std::filesystem::is_directory(o.out_dir, ec) ||
+           !refuse_unknown_format(command, o.out_dir, "; a directory whose name has a dot: end it with /");
+  }
   if (!o.formats.empty() && (o.formats.size() != 1 || o.formats[0] != *format)) {
     report_error(command, "-o " + o.out_dir.string() + " names a " + scene::format_name(*format) +
                               " file, but --format asks for another; give a directory for several formats");
@@ -111,7 +108,7 @@ bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o)
     return false;
   }
   o.out_file = o.out_dir;
-  o.out_dir = o.out_file->parent_path().empty() ? std::filesystem::path(".") : o.out_file->parent_path();
+  o.out_dir = folder_of(*o.out_file);
   return true;
 }
 
@@ -166,7 +163,12 @@ Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, re
     // Announced (by `written`) once the file is in place: a write that fails
     // (a full disk) reports its error instead, never a success line.
     writer.submit(target.file, std::move(result.image), list.dpi, target.text, target.written);
-  } catch (const std::runtime_error& e) {  // the renderer, Cairo, a file that cannot be written
+  } catch (const render::WriteError&) {
+    // A file that cannot be written — this one, or an earlier PNG that the
+    // writer's queue rethrows — is the command's error, reported by it in the
+    // same words for every format (`geofig render: error: cannot write …`).
+    throw;
+  } catch (const std::runtime_error& e) {  // the renderer, Cairo
     std::fprintf(stderr, "%s: error: %s\n", scene.c_str(), e.what());
     return Outcome::environment;
   }

@@ -69,7 +69,9 @@ scene::SceneDocument read_scene(const std::filesystem::path& path);
 
 // -o FILE.png, FILE.pdf or FILE.svg (any case) names the file of the one
 // scene rendered, in that format; refused (printed, false) when `scenes` is
-// not one, or when --format asks for another. A directory is left as it is.
+// not one, or when --format asks for another. A directory (a name with no
+// extension, or a directory that exists) is left as it is; any other
+// extension (x.jpg) is refused, as no file of that format is written.
 bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o);
 
 enum class Outcome { written, bad_input, environment };
@@ -88,8 +90,10 @@ struct FrameTarget {
 // The one path from an evaluated figure to a file, for render, watch and every
 // frame of animate: its DrawList (labels typeset, meshes loaded), the limits,
 // the render, its warnings, and the file queued on `writer`. Prints
-// diagnostics; nothing is written for a figure that fails. `load_ms`: the
-// scene's evaluation time, for GEOFIG_PROFILE.
+// diagnostics; nothing is written for a figure that fails. Throws
+// render::WriteError when a file cannot be written (this one, or an earlier
+// one of `writer`'s queue), for the command to report. `load_ms`: the scene's
+// evaluation time, for GEOFIG_PROFILE.
 Outcome render_figure(const scene::Figure& figure, const FrameTarget& target, render::Renderer& renderer,
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms = 0);
 

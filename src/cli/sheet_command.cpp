@@ -1,9 +1,9 @@
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/output_files.h"
 #include "figure/label_sheet.h"
 #include "figure/primitive_sheet_labels.h"
 #include "render/png.h"
@@ -19,7 +19,8 @@ constexpr const char* kHelp =
     "\n"
     "Renders the primitive sheet (strokes, dashes, arrows, points, hidden lines, translucent\n"
     "surfaces, silhouettes) or, with --labels, the label sheet, into FILE\n"
-    "(default figures/primitive-sheet.png); FILE.pdf or FILE.svg writes it as a vector figure.\n";
+    "(default figures/primitive-sheet.png); FILE.pdf or FILE.svg writes it as a vector figure,\n"
+    "a name with no extension a PNG; any other extension is refused.\n";
 }  // namespace
 
 int sheet_command(const Args& args) {
@@ -41,12 +42,14 @@ int sheet_command(const Args& args) {
       return 1;
     }
   }
+  if (refuse_unknown_format("sheet", out)) return 1;
+  if (!prepare_output_directory("sheet", folder_of(out))) return 2;
   try {
     render::Renderer renderer(backend);
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig sheet: warning: %s\n", w.c_str());
     const typeset::Typesetter typesetter;
     const auto list = labels ? figure::label_sheet(typesetter) : figure::typeset_primitive_sheet(typesetter);
-    const auto format = scene::format_named(std::filesystem::path(out).extension().string().substr(std::min<size_t>(1, out.size())));
+    const auto format = format_of_file(out);
     std::vector<std::string> warnings;
     if (format && *format != scene::OutputFormat::png) {
       auto v = vector::render_vector_figure(list, renderer,

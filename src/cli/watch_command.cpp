@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/options.h"
+#include "cli/output_files.h"
 #include "cli/scene_render.h"
 
 namespace geofig::cli {
@@ -15,13 +16,17 @@ namespace geofig::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: geofig watch FILE [-o|--output DIR] [--size WxH] [--dpi N] [--backend osmesa|egl] [--param NAME=VALUE]...\n"
+    "usage: geofig watch FILE [-o|--output DIR|FILE.png|FILE.pdf|FILE.svg] [--size WxH] [--dpi N]\n"
+    "                    [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "\n"
     "Renders the scene, then again whenever it or a file it loads (a mesh, a CSV) is saved, printing\n"
     "diagnostics without exiting; a change of permissions (chmod) counts as a save. Every file a\n"
-    "render loaded stays watched after a failed one. Stop it with Ctrl-C.\n";
+    "render loaded stays watched after a failed one. Stop it with Ctrl-C: exit 128+signal (130 for\n"
+    "SIGINT, 143 for SIGTERM), as for every geofig command a signal stops.\n";
 
-volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM: the only way to leave the loop
+// The signal (SIGINT, SIGTERM) that asked watch to stop: the only way to
+// leave the loop, and, as 128 + it, the exit status (the shell's convention).
+volatile std::sig_atomic_t g_stop = 0;
 
 }  // namespace
 
@@ -34,10 +39,11 @@ int watch_command(const Args& args) {
     std::fprintf(stderr, "%s: error: no such scene file\n", scene.string().c_str());
     return 1;
   }
-  std::signal(SIGINT, [](int) { g_stop = 1; });
-  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  if (!resolve_output("watch", 1, o)) return 1;
+  if (!prepare_output_directory("watch", o.out_dir)) return 2;
+  std::signal(SIGINT, [](int signal) { g_stop = signal; });
+  std::signal(SIGTERM, [](int signal) { g_stop = signal; });
   try {
-    std::filesystem::create_directories(o.out_dir);
     const typeset::Typesetter typesetter;
     render::Renderer renderer(o.backend);
     const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
@@ -96,7 +102,7 @@ int watch_command(const Args& args) {
       saved();         // then render the files as they are now
     }
     close(fd);
-    return 0;
+    return 128 + g_stop;
   } catch (const std::exception& e) {
     report_error("watch", e.what());
     return 2;

@@ -8,8 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
-
-#include "render/context.h"
+#include <string_view>
 
 namespace geofig::render {
 
@@ -36,15 +35,19 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
   return path.string() + kMarker + host_name() + "-" + std::to_string(::getpid());
 }
 
+std::filesystem::path temporary_path_keeping_extension(const std::filesystem::path& path) {
+  return temporary_path_for(path).string() + path.extension().string();
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
                            const std::function<void()>& before_rename) {
   const std::filesystem::path tmp = temporary_path_for(path);
   auto fail = [&](const std::string& what, int err) {
     std::remove(tmp.c_str());
-    throw RenderError("cannot write " + what + ": " + std::strerror(err));
+    throw WriteError("cannot write " + what + ": " + std::strerror(err));
   };
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw RenderError("cannot write " + path.string() + ": " + std::strerror(errno));
+  if (!f) throw WriteError("cannot write " + path.string() + ": " + std::strerror(errno));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const int write_error = errno;
   // fclose flushes the last buffer: on a full disk it is often here that the write fails.
@@ -66,7 +69,9 @@ int remove_stale_temporary_files(const std::filesystem::path& dir) {
     const char* end = name.c_str() + name.size();
     long pid = 0;
     const auto [stop, err] = std::from_chars(digits, end, pid);
-    if (err != std::errc() || stop != end || pid <= 0) continue;
+    // The pid ends the name, or an extension kept after it does (temporary_path_keeping_extension).
+    const bool extension_only = stop != end && *stop == '.' && std::string_view(stop + 1, end).find('.') == std::string_view::npos;
+    if (err != std::errc() || (stop != end && !extension_only) || pid <= 0) continue;
     // kill(pid, 0) fails with ESRCH only when no such process exists.
     if (pid == ::getpid() || kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;
     std::error_code rm;

@@ -11,20 +11,33 @@
 #include <functional>
 #include <vector>
 
+#include "render/context.h"
+
 namespace geofig::render {
+
+// A file that could not be written (a full disk, a read-only folder): the
+// command's environment failure, not the scene's.
+class WriteError : public RenderError {
+ public:
+  using RenderError::RenderError;
+};
 
 // "<path>.tmp-<host>-<pid>": this process's temporary file for `path`.
 std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+// The same with the extension of `path` again at the end ("v.mp4.tmp-<host>-<pid>.mp4"),
+// for a program that picks the format by the extension (ffmpeg).
+std::filesystem::path temporary_path_keeping_extension(const std::filesystem::path& path);
 
-// Writes bytes to path atomically; throws RenderError when it cannot.
+// Writes bytes to path atomically; throws WriteError when it cannot.
 // `before_rename` runs when the temporary file is complete (a test's fault
 // injection point: GEOFIG_FAULT, see frame_writer.h).
 void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
                            const std::function<void()>& before_rename = {});
 
-// Removes the temporary files in `dir` left by processes of this host that no
-// longer run (killed with SIGKILL, say); returns how many it removed. Those of
-// live processes, and of other hosts sharing the folder, are left alone.
+// Removes the temporary files in `dir` (of either kind above) left by
+// processes of this host that no longer run (killed with SIGKILL, say);
+// returns how many it removed. Those of live processes, and of other hosts
+// sharing the folder, are left alone.
 int remove_stale_temporary_files(const std::filesystem::path& dir);
 
 }  // namespace geofig::render

@@ -69,7 +69,6 @@ TEST(Cli, UnwritableOutputIsAnEnvironmentFailure) {
   const Outcome r = geofig("render " + std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml -o /proc/nope");
   EXPECT_EQ(r.status, 2) << r.err;
 }
-
 }  // namespace
 
 namespace {
@@ -125,7 +124,6 @@ TEST(Animate, RefusesAStillSceneAndBadOptions) {
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --shard 3/3").status, 1);
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --frames 5:2").status, 1);
 }
-
 }  // namespace
 
 namespace {
@@ -230,7 +228,6 @@ TEST(Check, ReportPageInHeadlessChromium) {
     EXPECT_NE(p.find(std::string("class=\"view ") + view + " active\""), std::string::npos) << view;
   }
 }
-
 }  // namespace
 
 namespace {
@@ -448,6 +445,79 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("bad.yaml:2:"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find(": error:"), std::string::npos) << bad.err;
+}
+}  // namespace
+
+// What -o names, and what a command says when it cannot write there: no file
+// that is not what its name says, and every message naming the path at fault.
+namespace {
+
+using namespace geofig_cli_test;
+
+const std::string kDualBasis = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+
+// Everything in a folder, by name.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Output, AnExtensionThatIsNoFormatIsRefused) {
+  const fs::path d = scratch("unknown-extension");
+  for (const std::string ext : {".jpg", ".webp", ".eps", ".JPEG"}) {
+    const fs::path out = d / ("x" + ext);
+    const Outcome r = geofig("render " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(r.status, 1) << ext << ": " << r.err;
+    EXPECT_NE(r.err.find("geofig render: error: -o " + out.string() + ": unknown output format '" + ext + "' (png, pdf or svg"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << ext;
+    const Outcome sheet = geofig("sheet -o " + out.string());
+    EXPECT_EQ(sheet.status, 1) << ext << ": " << sheet.err;
+    EXPECT_NE(sheet.err.find("geofig sheet: error: -o " + out.string() + ": unknown output format"), std::string::npos) << sheet.err;
+    const Outcome watch = geofig("watch " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(watch.status, 1) << ext << ": " << watch.err;
+  }
+  EXPECT_TRUE(entries(d).empty()) << "nothing is created for a refused -o";
+  // A name with no extension, one ending in /, and a directory already there are directories.
+  fs::create_directories(d / "made.v2");
+  for (const std::string dir : {"plain", "dotted.d/", "made.v2"}) {
+    const Outcome r = geofig("render " + kDualBasis + " -o " + (d / dir).string());
+    EXPECT_EQ(r.status, 0) << dir << ": " << r.err;
+    EXPECT_TRUE(fs::is_regular_file(d / dir / "dual-basis.png")) << dir;
+  }
+}
+
+TEST(Output, AnOutputDirectoryThatCannotBeMadeIsNamed) {
+  const fs::path d = scratch("not-a-directory");
+  std::ofstream(d / "d.yaml") << "draw: []\n";
+  const Outcome r = geofig("render " + kDualBasis + " -o " + (d / "d.yaml" / "x.png").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("geofig render: error: cannot create the output directory " + (d / "d.yaml").string() +
+                       ": Not a directory"),
+            std::string::npos) << r.err;
+  const Outcome frames = geofig("animate " + kAnim + " --frames 0:0 -o " + (d / "d.yaml" / "frames").string());
+  EXPECT_EQ(frames.status, 2) << frames.err;
+  EXPECT_NE(frames.err.find("geofig animate: error: cannot create the output directory " + (d / "d.yaml" / "frames").string() +
+                            ": Not a directory"),
+            std::string::npos) << frames.err;
+  EXPECT_EQ(entries(d), std::vector<std::string>{"d.yaml"});
+}
+
+// A write that fails reads the same for a PNG (written by the encoding thread)
+// and a PDF or SVG (written at once): the command's error, naming the file.
+TEST(Output, AWriteErrorReadsTheSameInEveryFormat) {
+  const fs::path d = scratch("write-error");
+  for (const std::string ext : {"png", "pdf", "svg"}) {
+    const fs::path out = d / ("fig." + ext);
+    fs::create_directories(out);  // a directory where the file goes: the rename over it fails, even for root
+    const Outcome r = geofig("render " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
+    EXPECT_EQ(r.err, "geofig render: error: cannot write " + out.string() + ": Is a directory\n") << ext;
+    EXPECT_EQ(r.out, "") << "a success line for a file not written";
+    EXPECT_TRUE(temporary_files(d).empty()) << ext;
+  }
 }
 
 }  // namespace

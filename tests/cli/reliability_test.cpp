@@ -6,7 +6,9 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mount.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <cstring>
@@ -273,4 +275,102 @@ TEST(Reliability, WatchKeepsWatchingAfterAFailedLoad) {
   kill(pid, SIGTERM);
 }
 
+
+// A render killed (SIGKILL) while its first file's temporary is complete:
+// `dir` holds that temporary file, as a kill -9 mid-write leaves it.
+void leave_a_stale_temporary(const fs::path& dir) {
+  const Outcome killed = geofig("render " + kDual + " -o " + dir.string(), "env -u CI GEOFIG_FAULT=kill-after-files:0");
+  ASSERT_EQ(killed.status, 128 + SIGKILL) << "the render was not killed: " << killed.err;
+  ASSERT_EQ(temporary_files(dir).size(), 1u);
+}
+
+// watch started with its output to `log`, without a shell (whose background
+// jobs ignore SIGINT); the pid, once its first render is announced.
+pid_t start_watch(const fs::path& scene, const fs::path& out, const fs::path& log) {
+  std::vector<std::string> args{GEOFIG_EXE, "watch", scene.string(), "-o", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, 1, 2);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, GEOFIG_EXE, &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  EXPECT_EQ(spawned, 0);
+  EXPECT_TRUE(eventually([&] { return bytes(log).find(" -> ") != std::string::npos; })) << bytes(log);
+  return pid;
+}
+
+// Every command that writes sweeps the folder it writes into of the
+// temporary files of dead processes: not animate alone.
+TEST(Reliability, EveryWritingCommandSweepsStaleTemporaries) {
+  const fs::path dir = scratch("sweep");
+  const std::string anim = "animate " + kAnim + " --frames 0:0 -o ";
+  const std::vector<std::pair<std::string, std::string>> commands{
+      {"render", "render " + kAnim + " -o "},
+      {"render -o FILE.pdf", "render " + kAnim + " -o FILE/fig.pdf"},
+      {"animate", anim},
+      {"sheet", "sheet -o FILE/sheet.svg"}};
+  for (size_t i = 0; i < commands.size(); ++i) {
+    const auto& [what, command] = commands[i];
+    const fs::path d = dir / std::to_string(i);
+    leave_a_stale_temporary(d);
+    std::string args = command;
+    if (const auto at = args.find("FILE"); at != std::string::npos) args.replace(at, 4, d.string());
+    else args += d.string();
+    const Outcome o = geofig(args);
+    EXPECT_EQ(o.status, 0) << what << ": " << o.err;
+    EXPECT_TRUE(temporary_files(d).empty()) << what << " left a dead process's temporary file";
+  }
+  // watch, on its first render.
+  const fs::path d = dir / "watch";
+  leave_a_stale_temporary(d);
+  const pid_t pid = start_watch(kDual, d, dir / "watch.log");
+  EXPECT_TRUE(temporary_files(d).empty()) << "watch left a dead process's temporary file";
+  kill(pid, SIGTERM);
+  waitpid(pid, nullptr, 0);
+  // A live process's temporary file is its own: never swept.
+  const fs::path live = dir / "live";
+  fs::create_directories(live);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  const fs::path mine = live / ("fig.png.tmp-" + std::string(host) + "-" + std::to_string(getpid()));
+  std::ofstream(mine) << "being written";
+  ASSERT_EQ(geofig("render " + kDual + " -o " + live.string()).status, 0);
+  EXPECT_TRUE(fs::exists(mine)) << "a live writer's temporary file was removed";
+}
+
+// watch, stopped by a signal, exits 128 + its number, as the shell counts it.
+TEST(Reliability, WatchExitsWithTheSignalThatStoppedIt) {
+  const fs::path dir = scratch("watch-signal");
+  for (const int signal : {SIGINT, SIGTERM}) {
+    const pid_t pid = start_watch(kDual, dir / "out", dir / ("log-" + std::to_string(signal)));
+    ASSERT_EQ(kill(pid, signal), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status)) << "killed by the signal, not stopped by it: " << status;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal) << "signal " << signal;
+  }
+}
+
+// A failed or killed ffmpeg leaves no video, not even an empty one, nor its
+// temporary file. A stand-in ffmpeg writes part of its output, then fails.
+TEST(Reliability, AFailedVideoLeavesNoFile) {
+  const fs::path dir = scratch("video-partial");
+  fs::create_directories(dir / "bin");
+  for (const std::string how : {"exit 1", "kill -9 $$"}) {
+    const fs::path fake = dir / "bin" / "ffmpeg";
+    std::ofstream(fake) << "#!/bin/sh\nfor last; do :; done\nprintf 'half a video' >\"${last#file:}\"\n" << how << "\n";
+    fs::permissions(fake, fs::perms::owner_all);
+    const fs::path video = dir / "v.mp4";
+    const Outcome o = geofig("animate " + kAnim + " -o " + (dir / "frames").string() + " --frames 0:1 --video " + video.string(),
+                             "env -u CI PATH=" + (dir / "bin").string() + ":/usr/bin:/bin");
+    EXPECT_EQ(o.status, 2) << how << ": " << o.err;
+    EXPECT_NE(o.err.find("error: ffmpeg "), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(video)) << how << ": a partial video was left";
+    EXPECT_TRUE(temporary_files(dir).empty()) << how;
+  }
+}
 }  // namespace
