@@ -87,17 +87,31 @@ class Progress {
     std::lock_guard lock(mutex_);
     ++done_;
     rendered_ += rendered ? 1 : 0;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double fps = double(rendered_) / std::max(s, 1e-9);
-    const double left = double(total_ - done_) / std::max(fps, 1e-9);
     if (tty_) {
       const long width = 30, filled = total_ ? width * done_ / total_ : width;
-      std::fprintf(stderr, "\r[%s%s] %ld/%ld frames, %.1f frames/s, %.1f s left ", std::string(size_t(filled), '#').c_str(),
-                   std::string(size_t(width - filled), ' ').c_str(), done_, total_, fps, left);
+      std::fprintf(stderr, "\r[%s%s] %s ", std::string(size_t(filled), '#').c_str(),
+                   std::string(size_t(width - filled), ' ').c_str(), state().c_str());
       if (done_ == total_) std::fputc('\n', stderr);
     } else if (done_ == total_ || done_ % std::max(1L, total_ / 10) == 0) {
-      std::fprintf(stderr, "%ld/%ld frames, %.1f frames/s, %.1f s left\n", done_, total_, fps, left);
+      std::fprintf(stderr, "%s\n", state().c_str());
     }
+  }
+  // "5/12 frames (3 present), 40.0 frames/s, 0.2 s left". A rate is measured
+  // only on frames rendered: frames kept from an earlier run take no time, and
+  // a run that kept every frame has no rate to report.
+  std::string state() const {
+    const long present = done_ - rendered_;
+    if (done_ == total_ && rendered_ == 0) {
+      return "all " + std::to_string(total_) + " frames present, nothing to render";
+    }
+    std::string line = std::to_string(done_) + "/" + std::to_string(total_) + " frames";
+    if (present > 0) line += " (" + std::to_string(present) + " present)";
+    if (rendered_ == 0) return line;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fps = double(rendered_) / std::max(s, 1e-9);
+    char rate[64];
+    std::snprintf(rate, sizeof rate, ", %.1f frames/s, %.1f s left", fps, double(total_ - done_) / fps);
+    return line + rate;
   }
   std::mutex mutex_;
   long total_, done_ = 0, rendered_ = 0;

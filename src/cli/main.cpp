@@ -1,4 +1,4 @@
-// geofig — figures of robotics geometry, headless, into PNG files.
+// geofig — figures of robotics geometry, headless, into PNG, PDF and SVG files.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -17,7 +17,8 @@ constexpr const char* kUsage =
     "                        [--dpi N] [--backend osmesa|egl]\n"
     "                        render scenes into DIR/<stem>.png (default figures/), PDF or SVG\n"
     "  inspect FILE          print every named object of a scene as JSON\n"
-    "  watch FILE [-o DIR]   re-render whenever the scene or a file it loads is saved\n"
+    "  watch FILE [-o DIR|FILE.png|FILE.pdf|FILE.svg]\n"
+    "                        re-render whenever the scene or a file it loads is saved\n"
     "  animate SCENE -o DIR [--frames A:B] [--shard K/N] [--jobs J] [--video FILE.mp4]\n"
     "                        render the frames of an animated scene\n"
     "  check SCENE... --golden DIR [--report DIR] [--against SCENE]\n"
@@ -27,37 +28,58 @@ constexpr const char* kUsage =
     "  lint SCENE_OR_DIR...  report labels on strokes, cut objects and other flaws; renders nothing\n"
     "  sheet [-o FILE] [--labels] [--backend osmesa|egl]\n"
     "                        the primitive sheet, or the label sheet\n"
-    "  --help, --version\n"
+    "  --help, -V, --version, help [COMMAND]\n"
     "\n"
-    "`geofig COMMAND --help` says more. Options take `--name value` or `--name=value`; `--` ends\n"
-    "them. Exit status: 0 success, 1 bad input, 2 environment failure (no GL context, unwritable\n"
-    "output, missing fonts), 128+N stopped by signal N.\n";
+    "`geofig COMMAND --help` (or `geofig help COMMAND`) says more. Options take `--name value` or\n"
+    "`--name=value`; `--` ends them. Exit status: 0 success, 1 bad input, 2 environment failure (no\n"
+    "GL context, unwritable output, missing fonts), 128+N stopped by signal N.\n";
+
+// The commands, by name: what main dispatches on, and what a misspelt one is matched against.
+struct Command {
+  const char* name;
+  int (*run)(const geofig::cli::Args&);
+};
+constexpr Command kCommands[] = {
+    {"render", geofig::cli::render_command}, {"inspect", geofig::cli::inspect_command},
+    {"watch", geofig::cli::watch_command},   {"animate", geofig::cli::animate_command},
+    {"check", geofig::cli::check_command},   {"accept", geofig::cli::accept_command},
+    {"sheet", geofig::cli::sheet_command},   {"lint", geofig::cli::lint_command},
+};
+
+// Runs the command `name` with `args`, or reports it unknown (with a did-you-mean).
+int run_command(const std::string& name, const geofig::cli::Args& args) {
+  std::vector<std::string> names;
+  for (const Command& c : kCommands) {
+    if (name == c.name) return c.run(args);
+    names.emplace_back(c.name);
+  }
+  const std::string guess = geofig::scene::closest(name, names);
+  std::fprintf(stderr, "geofig: error: unknown command '%s'%s (geofig --help lists them)\n", name.c_str(),
+               guess.empty() ? "" : ("; did you mean '" + guess + "'?").c_str());
+  return 1;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   geofig::render::relaunch_with_huge_pages(argv);
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+  // `geofig help` is the overview, `geofig help CMD` is `geofig CMD --help`, as git's.
+  const bool help = !args.empty() && args[0] == "help";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || (help && args.size() == 1)) {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 1 : 0;
   }
-  if (args[0] == "--version") {
+  if (args[0] == "--version" || args[0] == "-V") {
     std::puts("geofig " GEOFIG_VERSION);
     return 0;
   }
-  const geofig::cli::Args rest(args.begin() + 1, args.end());
-  if (args[0] == "render") return geofig::cli::render_command(rest);
-  if (args[0] == "inspect") return geofig::cli::inspect_command(rest);
-  if (args[0] == "watch") return geofig::cli::watch_command(rest);
-  if (args[0] == "animate") return geofig::cli::animate_command(rest);
-  if (args[0] == "check") return geofig::cli::check_command(rest);
-  if (args[0] == "accept") return geofig::cli::accept_command(rest);
-  if (args[0] == "sheet") return geofig::cli::sheet_command(rest);
-  if (args[0] == "lint") return geofig::cli::lint_command(rest);
-  const std::string guess =
-      geofig::scene::closest(args[0], {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"});
-  std::fprintf(stderr, "geofig: error: unknown command '%s'%s (geofig --help lists them)\n", args[0].c_str(),
-               guess.empty() ? "" : ("; did you mean '" + guess + "'?").c_str());
-  return 1;
+  if (help) {
+    if (args.size() > 2) {
+      std::fprintf(stderr, "geofig help: error: takes one command (geofig help COMMAND)\n");
+      return 1;
+    }
+    return run_command(args[1], {"--help"});
+  }
+  return run_command(args[0], geofig::cli::Args(args.begin() + 1, args.end()));
 }

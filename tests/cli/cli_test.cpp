@@ -520,4 +520,42 @@ TEST(Output, AWriteErrorReadsTheSameInEveryFormat) {
   }
 }
 
+// `geofig help CMD` is `geofig CMD --help`, `geofig help` the overview, -V --version.
+TEST(Conventions, HelpAndVersionSpelledEveryWay) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"}) {
+    const Outcome help = geofig(std::string("help ") + c);
+    EXPECT_EQ(help.status, 0) << c << ": " << help.err;
+    EXPECT_EQ(help.out, geofig(std::string(c) + " --help").out) << c;
+  }
+  const Outcome overview = geofig("help");
+  EXPECT_EQ(overview.status, 0);
+  EXPECT_EQ(overview.out, geofig("--help").out);
+  EXPECT_NE(overview.out.find("help [COMMAND]"), std::string::npos) << overview.out;
+  const Outcome v = geofig("-V");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("geofig ", 0), 0u) << v.out;
+  EXPECT_EQ(v.out, geofig("--version").out);
+  const Outcome misspelt = geofig("help rendr");
+  EXPECT_EQ(misspelt.status, 1);
+  EXPECT_NE(misspelt.err.find("unknown command 'rendr'; did you mean 'render'?"), std::string::npos) << misspelt.err;
+  EXPECT_EQ(geofig("help render watch").status, 1);
+}
+
+// A resumed batch that finds every frame made says so, not a rate of nothing.
+TEST(Animate, AResumedBatchWithEveryFrameSaysSo) {
+  const fs::path d = scratch("all-present");
+  const Outcome first = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("4/4 frames, "), std::string::npos) << first.err;
+  EXPECT_NE(first.err.find(" frames/s, "), std::string::npos) << first.err;
+  const Outcome again = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("\nall 4 frames present, nothing to render\n"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("frames/s"), std::string::npos) << "a rate of frames that took no time: " << again.err;
+  fs::remove(d / "anim-euler-disc-0002.png");
+  const Outcome one = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.err.find("4/4 frames (3 present), "), std::string::npos) << one.err;
+}
+
 }  // namespace
