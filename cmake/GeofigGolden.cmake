@@ -1,8 +1,11 @@
 # geofig_add_golden_tests(DIR <scenes> GOLDEN <goldens> [REPORT <dir>] [GEOFIG <exe>] [LABEL <label>]
-#                         [FORMATS png pdf svg])
+#                         [FORMATS png pdf svg] [OTHER_GOLDENS <name>...])
 #
-# Registers one ctest per scene file (*.yaml) in DIR: `geofig check SCENE --golden GOLDEN`,
-# which passes when the scene renders to an approved golden (see `geofig check --help`).
+# Registers one ctest per scene file (*.yaml or *.yml) in DIR: `geofig check SCENE --golden
+# GOLDEN`, which passes when the scene renders to an approved golden (see `geofig check --help`).
+# A golden GOLDEN/<name>.png whose scene is gone (deleted, renamed) is reported by a warning at
+# configure time, which names its files: nothing tests it any more. OTHER_GOLDENS names the
+# goldens in GOLDEN that other tests own (not orphans).
 # FORMATS pdf svg checks the vector figures too, rasterized, against the same PNG golden
 # (`--format`; they need poppler-utils and librsvg2-bin).
 # A failing test leaves its report (images, differences, per-object findings, index.html)
@@ -17,7 +20,7 @@
 # The geofig that runs is GEOFIG if given, else geofig's own build (inside geofig's
 # tree), else the installed geofig::geofig of find_package, else geofig on PATH.
 function(geofig_add_golden_tests)
-  cmake_parse_arguments(G "" "DIR;GOLDEN;REPORT;GEOFIG;LABEL" "FORMATS" ${ARGN})
+  cmake_parse_arguments(G "" "DIR;GOLDEN;REPORT;GEOFIG;LABEL" "FORMATS;OTHER_GOLDENS" ${ARGN})
   if(NOT G_DIR OR NOT G_GOLDEN)
     message(FATAL_ERROR "geofig_add_golden_tests needs DIR and GOLDEN")
   endif()
@@ -41,11 +44,35 @@ function(geofig_add_golden_tests)
     string(REPLACE ";" "," formats "${G_FORMATS}")
     set(format_args --format ${formats})
   endif()
-  file(GLOB scenes CONFIGURE_DEPENDS ${G_DIR}/*.yaml)
+  # geofig renders both extensions; a scene's name is its file name less the
+  # last extension (NAME_WLE), as geofig names its golden (`a.b.yaml`: a.b.png).
+  file(GLOB scenes CONFIGURE_DEPENDS ${G_DIR}/*.yaml ${G_DIR}/*.yml)
+  set(stems "")
   foreach(scene IN LISTS scenes)
-    get_filename_component(stem ${scene} NAME_WE)
+    get_filename_component(stem ${scene} NAME_WLE)
+    if(stem IN_LIST stems)
+      message(FATAL_ERROR "geofig_add_golden_tests: two scenes in ${G_DIR} are named ${stem} (.yaml and .yml); "
+                          "they would share the golden ${G_GOLDEN}/${stem}.png")
+    endif()
+    list(APPEND stems ${stem})
     add_test(NAME golden.${stem}
              COMMAND ${G_GEOFIG} check ${scene} --golden ${G_GOLDEN} --report ${G_REPORT}/${stem} ${format_args})
     set_tests_properties(golden.${stem} PROPERTIES LABELS "${G_LABEL}")
+  endforeach()
+  # A golden with no scene: its figure was deleted or renamed, and no test
+  # looks at it. Reported here, where every scene and every golden of the set
+  # is known (a `geofig check` sees only the scenes it is given). The glob is
+  # a configure dependency, so a golden added or removed re-runs this.
+  file(GLOB goldens CONFIGURE_DEPENDS ${G_GOLDEN}/*.png)
+  foreach(golden IN LISTS goldens)
+    get_filename_component(name ${golden} NAME_WLE)
+    if(name MATCHES "\\.ids$")
+      continue()  # the object map of ${name}'s golden
+    endif()
+    if(NOT name IN_LIST stems AND NOT name IN_LIST G_OTHER_GOLDENS)
+      message(WARNING "geofig_add_golden_tests: the golden ${golden} has no scene ${G_DIR}/${name}.yaml (or .yml): "
+                      "nothing tests it. Remove ${name}.png, ${name}.ids.png, ${name}.names.txt and ${name}.digests "
+                      "from ${G_GOLDEN} if the figure is gone, or restore its scene.")
+    endif()
   endforeach()
 endfunction()

@@ -82,8 +82,10 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 # geofig's own figures through its own harness: one `geofig check` per scene.
 include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
 # Each also as PDF and SVG, rasterized, against the same golden (the vector tier).
+# The sheets' goldens and two animation frames' are other tests' (render/, scene/).
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden"
-                        FORMATS png pdf svg)
+                        FORMATS png pdf svg
+                        OTHER_GOLDENS primitive-sheet label-sheet anim-euler-disc-0000 anim-euler-disc-0036)
 # The examples beyond the notes, each showing one construct of the language.
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes/examples GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden/examples
                         LABEL "gl;golden" FORMATS png pdf svg)
@@ -115,6 +117,11 @@ add_test(NAME install.consumer COMMAND ${PROJECT_SOURCE_DIR}/tests/install/consu
 add_test(NAME install.deb COMMAND ${PROJECT_SOURCE_DIR}/tests/install/deb.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 add_test(NAME install.completion COMMAND ${PROJECT_SOURCE_DIR}/tests/install/completion.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.consumer install.deb install.completion PROPERTIES LABELS install SKIP_RETURN_CODE 77)
+
+# geofig_add_golden_tests itself: .yaml and .yml registered, an orphan golden reported.
+add_test(NAME golden_function COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden_function.sh ${PROJECT_SOURCE_DIR}
+         ${PROJECT_BINARY_DIR}/test-output/golden-function)
+set_tests_properties(golden_function PROPERTIES LABELS "lint")
 
 # The scene reference's examples render (tests/docs_examples.sh).
 add_test(NAME docs.examples COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_examples.sh $<TARGET_FILE:geofig>
