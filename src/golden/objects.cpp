@@ -32,6 +32,14 @@ std::string ObjectFinding::sentence() const {
   return who;
 }
 
+long ObjectFinding::size() const {
+  switch (verdict) {
+    case Verdict::missing: return expected_pixels;
+    case Verdict::added: return actual_pixels;
+    default: return shifted + real;
+  }
+}
+
 namespace {
 std::string key_of(const std::string& name) { return name.substr(0, name.find(" (")); }
 }  // namespace
@@ -82,8 +90,14 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
     else if (double(f.shifted) > budget.max_shift_fraction * cover) f.verdict = Verdict::moved;
     out.push_back(f);
   }
-  std::stable_sort(out.begin(), out.end(), [](const ObjectFinding& x, const ObjectFinding& y) {
-    return (x.verdict != Verdict::unchanged) > (y.verdict != Verdict::unchanged);
+  // A small edit that re-frames the view moves every object a little: the
+  // object the edit was about is the one with the most changed pixels, so it
+  // comes first, not wherever its id happens to fall.
+  std::sort(out.begin(), out.end(), [](const ObjectFinding& x, const ObjectFinding& y) {
+    const bool x_fails = x.verdict != Verdict::unchanged, y_fails = y.verdict != Verdict::unchanged;
+    if (x_fails != y_fails) return x_fails;
+    if (x.size() != y.size()) return x.size() > y.size();
+    return x.name < y.name;
   });
   return out;
 }

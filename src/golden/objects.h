@@ -25,6 +25,9 @@ struct ObjectFinding {
   long shifted = 0, real = 0;
   Verdict verdict = Verdict::unchanged;
   std::string sentence() const;  // "beta.b2 moved (38 of the 52 pixels it covers in either image shifted)"
+  // How large the finding is, in the pixels its sentence counts: a missing
+  // object's in the golden, a new one's in the render, else those that shifted or differ.
+  long size() const;
 };
 
 // Budgets relative to each object's own coverage, in one place.
@@ -37,6 +40,8 @@ struct ObjectBudget {
 // part before " (at …)": an item's kind and ordinal, or a label's text), so
 // ids renumbered by an edit elsewhere still match. `expected_ids` may be
 // empty (a golden without an id image): then only the actual objects are known.
+// The findings come in the order a reader needs them: those that fail first,
+// the largest first (by size()), then by name; the unchanged after them.
 std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<uint32_t>& actual_ids,
                                         const std::map<int, std::string>& actual_names,
                                         const std::vector<uint32_t>& expected_ids,
