@@ -32,6 +32,7 @@ struct Common {
   bool hollow = false;
   std::optional<float> radius_pt;
   bool label_at_middle = false;
+  std::string name;  // `name:`, what reports and lint call the item's marks (empty: by kind and number)
 };
 
 Color with_alpha(Color c, double a);

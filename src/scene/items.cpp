@@ -1,6 +1,7 @@
 #include "scene/items.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "scene/item_kind.h"
 #include "scene/item_marks.h"
@@ -40,7 +41,7 @@ namespace {
 
 const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
                                                          "dashed", "style", "opacity", "outline", "hollow", "radius",
-                                                         "label_at", "hidden_behind"};
+                                                         "label_at", "hidden_behind", "name"};
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -81,6 +82,17 @@ Common read_common(Reader& r, const YAML::Node& item) {
     const std::string w = r.word(item["label_at"]);
     if (w != "tip" && w != "middle") r.fail(item["label_at"], "label_at is tip or middle");
     c.label_at_middle = w == "middle";
+  }
+  if (item["name"]) {
+    // A key in check's findings (matched between golden and render up to
+    // " (") and in lint's warnings: one word, so it reads as a name there.
+    c.name = r.word(item["name"]);
+    const auto letter = [](char ch) { return std::isalpha(static_cast<unsigned char>(ch)) || ch == '_'; };
+    const bool word = !c.name.empty() && letter(c.name[0]) &&
+                      std::all_of(c.name.begin(), c.name.end(), [&](char ch) {
+                        return letter(ch) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '-' || ch == '\'';
+                      });
+    if (!word) r.fail(item["name"], "name is one word: a letter or _, then letters, digits, _, - or '");
   }
   return c;
 }
@@ -135,14 +147,16 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
   };
   const size_t made = panel.arrows.size() - arrows + panel.points.size() - points + panel.lines.size() - lines +
                       panel.surfaces.size() - surfaces + panel.meshes.size() - meshes + panel.texts.size() - texts;
+  // `name:` names them so instead, the object's fields still naming its parts.
+  const std::string& named = c.name.empty() ? object_name : c.name;
   auto tag = [&](auto& marks, size_t from, const char* what, auto shown) {
     for (size_t i = from; i < marks.size(); ++i) {
       marks[i].source = source;
-      if (!object) continue;
-      const std::string field = shown(marks[i]);
-      marks[i].name = !field.empty() ? object_name + "." + field
-                      : made == 1    ? object_name
-                                     : object_name + "[" + what + " " + std::to_string(i - from + 1) + "]";
+      if (!object && c.name.empty()) continue;
+      const std::string field = object ? shown(marks[i]) : "";
+      marks[i].name = !field.empty() ? named + "." + field
+                      : made == 1    ? named
+                                     : named + "[" + what + " " + std::to_string(i - from + 1) + "]";
     }
   };
   const auto none = [](const auto&) { return std::string(); };

@@ -558,4 +558,43 @@ TEST(Animate, AResumedBatchWithEveryFrameSaysSo) {
   EXPECT_NE(one.err.find("4/4 frames (3 present), "), std::string::npos) << one.err;
 }
 
+// `name:` on an item: what check's findings and lint call it.
+TEST(Names, AnItemsNameIsWhatFindingsAndLintCallIt) {
+  const fs::path d = scratch("item-name");
+  auto scene = [&](const std::string& file, const std::string& draw) {
+    std::ofstream(d / file) << "figure: {size: [400, 300], dpi: 100}\n"
+                            << "camera: {projection: orthographic, target: [0, 0], height: 3}\n"
+                            << "draw:\n" << draw;
+    return (d / file).string();
+  };
+  const std::string base = scene("base.yaml", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n  - point: [0, 1, 0]\n");
+  const std::string moved = scene("moved.yaml", "  - segment: [[-1, 0.2, 0], [1, 0.2, 0]]\n    name: rod\n  - point: [0, 1, 0]\n");
+  const Outcome check = geofig("check " + moved + " --against " + base + " --report " + (d / "report").string());
+  EXPECT_EQ(check.status, 1) << check.err;
+  EXPECT_NE(check.out.find("; rod (segment at " + moved + ":4:5) "), std::string::npos) << check.out;
+  EXPECT_EQ(check.out.find("segment #1"), std::string::npos) << check.out;
+  const Outcome lint = geofig("lint " + scene("on.yaml", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n"
+                                                         "  - label: 'xyz'\n    at: [0, 0, 0]\n    placement: center\n"));
+  EXPECT_EQ(lint.status, 1);
+  EXPECT_NE(lint.out.find("warning: label 'xyz' lies on rod (segment at "), std::string::npos) << lint.out;
+  // The parts of a named item that draws several marks: by kind and number,
+  // or, drawing a named object, by its fields under the item's name.
+  const Outcome parts = geofig("lint " + scene("parts.yaml", "  - basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n    name: E\n"
+                                                             "  - label: 'xyz'\n    at: [0, 0.5, 0]\n    placement: center\n"));
+  EXPECT_NE(parts.out.find("lies on E[arrow 2] (basis at "), std::string::npos) << parts.out;
+  std::ofstream(d / "fields.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
+                                      "let:\n  B: {basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
+                                      "draw:\n  - basis: B\n    name: F\n  - label: 'xyz'\n    at: [0, 0.5, 0]\n"
+                                      "    placement: center\n";
+  const Outcome fields = geofig("lint " + (d / "fields.yaml").string());
+  EXPECT_NE(fields.out.find("lies on F.b2 (basis at "), std::string::npos) << fields.out;
+  for (const std::string bad : {"'two words'", "'1st'", "'a.b'", "[rod]"}) {
+    const Outcome o = geofig("render " + scene("bad.yaml", "  - point: [0, 0, 0]\n    name: " + bad + "\n") + " -o " +
+                             (d / "out").string());
+    EXPECT_EQ(o.status, 1) << bad;
+    EXPECT_NE(o.err.find("bad.yaml:5:11: error: "), std::string::npos) << bad << ": " << o.err;
+  }
+  EXPECT_FALSE(fs::exists(d / "out" / "bad.png"));
+}
+
 }  // namespace
