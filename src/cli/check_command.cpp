@@ -130,7 +130,6 @@ int check_command(const Args& args) {
     render::Renderer renderer(o.backend, settings);
     const std::string env = environment(renderer);
     std::vector<golden::SceneResult> results;
-    bool report_ready = false;  // the report directory made (on the first failure: a pass writes none)
     std::optional<Rendered> reference;
     if (against) {
       std::string error;
@@ -244,8 +243,10 @@ int check_command(const Args& args) {
           golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
         } else {
           std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
-          if (!report_ready && !prepare_output_directory("check", at.report_dir)) return 2;
-          report_ready = true;
+          // The folders the report is written into: the run's and the scene's.
+          if (!prepare_output_directory("check", at.report_dir) || !prepare_output_directory("check", at.report_dir / r.name)) {
+            return 2;
+          }
           golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
                                      expected && !r.exact ? &c : nullptr);
         }

@@ -324,6 +324,14 @@ TEST(Reliability, EveryWritingCommandSweepsStaleTemporaries) {
     EXPECT_EQ(o.status, 0) << what << ": " << o.err;
     EXPECT_TRUE(temporary_files(d).empty()) << what << " left a dead process's temporary file";
   }
+  // check, in the folder of a failed scene's report (its candidate's).
+  const fs::path report = dir / "check-report";
+  leave_a_stale_temporary(report / "base");
+  const Outcome check = geofig("check " + std::string(GEOFIG_SOURCE_DIR) + "/tests/check/base.yaml --golden " +
+                               (dir / "no-goldens").string() + " --report " + report.string());
+  EXPECT_EQ(check.status, 1) << "a missing golden fails: " << check.err;
+  EXPECT_TRUE(fs::exists(report / "base" / "actual.png")) << check.out;
+  EXPECT_TRUE(temporary_files(report / "base").empty()) << "check left a dead process's temporary file";
   // watch, on its first render.
   const fs::path d = dir / "watch";
   leave_a_stale_temporary(d);
