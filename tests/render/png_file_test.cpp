@@ -101,7 +101,16 @@ TEST(AtomicFile, StaleTemporaryFilesOfDeadProcessesAreRemoved) {
   put(d / mine, {1});                                                   // this process: alive
   put(d / ("y.png.tmp-some-other-host-" + std::to_string(child)), {1});  // another host's: unknown
   put(d / "z.png", {1});
-  EXPECT_EQ(remove_stale_temporary_files(d), 1);
+  // ffmpeg's, the video's extension kept after the pid: as stale; a name that only looks alike is not one.
+  const std::string video = temporary_path_keeping_extension(d / "v.mp4").filename().string();
+  const std::string video_part = video.substr(0, video.rfind('-') + 1);  // "v.mp4.tmp-HOST-"
+  put(d / (video_part + std::to_string(child) + ".mp4"), {1});
+  put(d / (video_part + std::to_string(child) + ".mp4.bak"), {1});
+  put(d / (video_part + std::to_string(child) + "x"), {1});
+  EXPECT_EQ(remove_stale_temporary_files(d), 2);
+  EXPECT_FALSE(fs::exists(d / (video_part + std::to_string(child) + ".mp4")));
+  EXPECT_TRUE(fs::exists(d / (video_part + std::to_string(child) + ".mp4.bak")));
+  EXPECT_TRUE(fs::exists(d / (video_part + std::to_string(child) + "x")));
   EXPECT_FALSE(fs::exists(d / (host_part + std::to_string(child))));
   EXPECT_TRUE(fs::exists(d / mine));
   EXPECT_TRUE(fs::exists(d / ("y.png.tmp-some-other-host-" + std::to_string(child))));
