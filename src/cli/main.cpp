@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   // `geofig help` is the overview, `geofig help CMD` is `geofig CMD --help`, as git's.
   const bool help = !args.empty() && args[0] == "help";
-  if (args.empty() || args[0] == "--help" || args[0] == "-h" || (help && args.size() == 1)) {
+  const bool overview = help && (args.size() == 1 || args[1] == "--help" || args[1] == "-h");
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || overview) {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 1 : 0;
   }

@@ -530,6 +530,7 @@ TEST(Conventions, HelpAndVersionSpelledEveryWay) {
   const Outcome overview = geofig("help");
   EXPECT_EQ(overview.status, 0);
   EXPECT_EQ(overview.out, geofig("--help").out);
+  EXPECT_EQ(geofig("help --help").out, overview.out);
   EXPECT_NE(overview.out.find("help [COMMAND]"), std::string::npos) << overview.out;
   const Outcome v = geofig("-V");
   EXPECT_EQ(v.status, 0);
