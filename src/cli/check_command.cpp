@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
+#include "cli/output_files.h"
 #include "cli/scene_render.h"
 #include "figure/figure_drawlist.h"
 #include "golden/manifest.h"
@@ -251,6 +252,10 @@ int check_command(const Args& args) {
           golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
         } else {
           std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
+          // The folders the report is written into: the run's and the scene's.
+          if (!prepare_output_directory("check", at.report_dir) || !prepare_output_directory("check", at.report_dir / r.name)) {
+            return 2;
+          }
           golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
                                      expected && !r.exact ? &c : nullptr);
         }

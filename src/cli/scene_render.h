@@ -70,7 +70,9 @@ scene::SceneDocument read_scene(const std::filesystem::path& path);
 
 // -o FILE.png, FILE.pdf or FILE.svg (any case) names the file of the one
 // scene rendered, in that format; refused (printed, false) when `scenes` is
-// not one, or when --format asks for another. A directory is left as it is.
+// not one, or when --format asks for another. A directory (a name with no
+// extension, or a directory that exists) is left as it is; any other
+// extension (x.jpg) is refused, as no file of that format is written.
 bool resolve_output(const std::string& command, size_t scenes, RenderOptions& o);
 
 enum class Outcome { written, bad_input, environment };
@@ -112,7 +114,9 @@ vector::Format vector_format_of(scene::OutputFormat format);
 // for the crop box a vector page shares with it) and one set of surface passes
 // for all vector formats, their warnings, PNGs queued on `writer` and vector
 // files written. Prints diagnostics; nothing is written for a figure that
-// fails. `load_ms`: the scene's evaluation time, for GEOFIG_PROFILE.
+// fails. Throws render::WriteError when a file cannot be written (one of
+// these, or an earlier one of `writer`'s queue), for the command to report.
+// `load_ms`: the scene's evaluation time, for GEOFIG_PROFILE.
 Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget>& targets, render::Renderer& renderer,
                       const typeset::Typesetter& typesetter, render::FrameWriter& writer, double load_ms = 0);
 

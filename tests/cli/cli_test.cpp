@@ -69,7 +69,6 @@ TEST(Cli, UnwritableOutputIsAnEnvironmentFailure) {
   const Outcome r = geofig("render " + std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml -o /proc/nope");
   EXPECT_EQ(r.status, 2) << r.err;
 }
-
 }  // namespace
 
 namespace {
@@ -125,7 +124,6 @@ TEST(Animate, RefusesAStillSceneAndBadOptions) {
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --shard 3/3").status, 1);
   EXPECT_EQ(geofig("animate " + kAnim + " -o /tmp --frames 5:2").status, 1);
 }
-
 }  // namespace
 
 namespace {
@@ -230,7 +228,6 @@ TEST(Check, ReportPageInHeadlessChromium) {
     EXPECT_NE(p.find(std::string("class=\"view ") + view + " active\""), std::string::npos) << view;
   }
 }
-
 }  // namespace
 
 namespace {
@@ -448,6 +445,157 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("bad.yaml:2:"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find(": error:"), std::string::npos) << bad.err;
+}
+}  // namespace
+
+// What -o names, and what a command says when it cannot write there: no file
+// that is not what its name says, and every message naming the path at fault.
+namespace {
+
+using namespace geofig_cli_test;
+
+const std::string kDualBasis = std::string(GEOFIG_SOURCE_DIR) + "/scenes/dual-basis.yaml";
+
+// Everything in a folder, by name.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Output, AnExtensionThatIsNoFormatIsRefused) {
+  const fs::path d = scratch("unknown-extension");
+  for (const std::string ext : {".jpg", ".webp", ".eps", ".JPEG"}) {
+    const fs::path out = d / ("x" + ext);
+    const Outcome r = geofig("render " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(r.status, 1) << ext << ": " << r.err;
+    EXPECT_NE(r.err.find("geofig render: error: -o " + out.string() + ": unknown output format '" + ext + "' (png, pdf or svg"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << ext;
+    const Outcome sheet = geofig("sheet -o " + out.string());
+    EXPECT_EQ(sheet.status, 1) << ext << ": " << sheet.err;
+    EXPECT_NE(sheet.err.find("geofig sheet: error: -o " + out.string() + ": unknown output format"), std::string::npos) << sheet.err;
+    const Outcome watch = geofig("watch " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(watch.status, 1) << ext << ": " << watch.err;
+  }
+  EXPECT_TRUE(entries(d).empty()) << "nothing is created for a refused -o";
+  // A name with no extension, one ending in /, and a directory already there are directories.
+  fs::create_directories(d / "made.v2");
+  for (const std::string dir : {"plain", "dotted.d/", "made.v2"}) {
+    const Outcome r = geofig("render " + kDualBasis + " -o " + (d / dir).string());
+    EXPECT_EQ(r.status, 0) << dir << ": " << r.err;
+    EXPECT_TRUE(fs::is_regular_file(d / dir / "dual-basis.png")) << dir;
+  }
+}
+
+TEST(Output, AnOutputDirectoryThatCannotBeMadeIsNamed) {
+  const fs::path d = scratch("not-a-directory");
+  std::ofstream(d / "d.yaml") << "draw: []\n";
+  const Outcome r = geofig("render " + kDualBasis + " -o " + (d / "d.yaml" / "x.png").string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("geofig render: error: cannot create the output directory " + (d / "d.yaml").string() +
+                       ": Not a directory"),
+            std::string::npos) << r.err;
+  const Outcome frames = geofig("animate " + kAnim + " --frames 0:0 -o " + (d / "d.yaml" / "frames").string());
+  EXPECT_EQ(frames.status, 2) << frames.err;
+  EXPECT_NE(frames.err.find("geofig animate: error: cannot create the output directory " + (d / "d.yaml" / "frames").string() +
+                            ": Not a directory"),
+            std::string::npos) << frames.err;
+  EXPECT_EQ(entries(d), std::vector<std::string>{"d.yaml"});
+}
+
+// A write that fails reads the same for a PNG (written by the encoding thread)
+// and a PDF or SVG (written at once): the command's error, naming the file.
+TEST(Output, AWriteErrorReadsTheSameInEveryFormat) {
+  const fs::path d = scratch("write-error");
+  for (const std::string ext : {"png", "pdf", "svg"}) {
+    const fs::path out = d / ("fig." + ext);
+    fs::create_directories(out);  // a directory where the file goes: the rename over it fails, even for root
+    const Outcome r = geofig("render " + kDualBasis + " -o " + out.string());
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
+    EXPECT_EQ(r.err, "geofig render: error: cannot write " + out.string() + ": Is a directory\n") << ext;
+    EXPECT_EQ(r.out, "") << "a success line for a file not written";
+    EXPECT_TRUE(temporary_files(d).empty()) << ext;
+  }
+}
+
+// `geofig help CMD` is `geofig CMD --help`, `geofig help` the overview, -V --version.
+TEST(Conventions, HelpAndVersionSpelledEveryWay) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"}) {
+    const Outcome help = geofig(std::string("help ") + c);
+    EXPECT_EQ(help.status, 0) << c << ": " << help.err;
+    EXPECT_EQ(help.out, geofig(std::string(c) + " --help").out) << c;
+  }
+  const Outcome overview = geofig("help");
+  EXPECT_EQ(overview.status, 0);
+  EXPECT_EQ(overview.out, geofig("--help").out);
+  EXPECT_EQ(geofig("help --help").out, overview.out);
+  EXPECT_NE(overview.out.find("help [COMMAND]"), std::string::npos) << overview.out;
+  const Outcome v = geofig("-V");
+  EXPECT_EQ(v.status, 0);
+  EXPECT_EQ(v.out.rfind("geofig ", 0), 0u) << v.out;
+  EXPECT_EQ(v.out, geofig("--version").out);
+  const Outcome misspelt = geofig("help rendr");
+  EXPECT_EQ(misspelt.status, 1);
+  EXPECT_NE(misspelt.err.find("unknown command 'rendr'; did you mean 'render'?"), std::string::npos) << misspelt.err;
+  EXPECT_EQ(geofig("help render watch").status, 1);
+}
+
+// A resumed batch that finds every frame made says so, not a rate of nothing.
+TEST(Animate, AResumedBatchWithEveryFrameSaysSo) {
+  const fs::path d = scratch("all-present");
+  const Outcome first = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_NE(first.err.find("4/4 frames, "), std::string::npos) << first.err;
+  EXPECT_NE(first.err.find(" frames/s, "), std::string::npos) << first.err;
+  const Outcome again = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("\nall 4 frames present, nothing to render\n"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("frames/s"), std::string::npos) << "a rate of frames that took no time: " << again.err;
+  fs::remove(d / "anim-euler-disc-0002.png");
+  const Outcome one = geofig("animate " + kAnim + " --frames 0:3 -o " + d.string());
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.err.find("4/4 frames (3 present), "), std::string::npos) << one.err;
+}
+
+// `name:` on an item: what check's findings and lint call it.
+TEST(Names, AnItemsNameIsWhatFindingsAndLintCallIt) {
+  const fs::path d = scratch("item-name");
+  auto scene = [&](const std::string& file, const std::string& draw) {
+    std::ofstream(d / file) << "figure: {size: [400, 300], dpi: 100}\n"
+                            << "camera: {projection: orthographic, target: [0, 0], height: 3}\n"
+                            << "draw:\n" << draw;
+    return (d / file).string();
+  };
+  const std::string base = scene("base.yaml", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n  - point: [0, 1, 0]\n");
+  const std::string moved = scene("moved.yaml", "  - segment: [[-1, 0.2, 0], [1, 0.2, 0]]\n    name: rod\n  - point: [0, 1, 0]\n");
+  const Outcome check = geofig("check " + moved + " --against " + base + " --report " + (d / "report").string());
+  EXPECT_EQ(check.status, 1) << check.err;
+  EXPECT_NE(check.out.find("; rod (segment at " + moved + ":4:5) "), std::string::npos) << check.out;
+  EXPECT_EQ(check.out.find("segment #1"), std::string::npos) << check.out;
+  const Outcome lint = geofig("lint " + scene("on.yaml", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n"
+                                                         "  - label: 'xyz'\n    at: [0, 0, 0]\n    placement: center\n"));
+  EXPECT_EQ(lint.status, 1);
+  EXPECT_NE(lint.out.find("warning: label 'xyz' lies on rod (segment at "), std::string::npos) << lint.out;
+  // The parts of a named item that draws several marks: by kind and number,
+  // or, drawing a named object, by its fields under the item's name.
+  const Outcome parts = geofig("lint " + scene("parts.yaml", "  - basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n    name: E\n"
+                                                             "  - label: 'xyz'\n    at: [0, 0.5, 0]\n    placement: center\n"));
+  EXPECT_NE(parts.out.find("lies on E[arrow 2] (basis at "), std::string::npos) << parts.out;
+  std::ofstream(d / "fields.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
+                                      "let:\n  B: {basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
+                                      "draw:\n  - basis: B\n    name: F\n  - label: 'xyz'\n    at: [0, 0.5, 0]\n"
+                                      "    placement: center\n";
+  const Outcome fields = geofig("lint " + (d / "fields.yaml").string());
+  EXPECT_NE(fields.out.find("lies on F.b2 (basis at "), std::string::npos) << fields.out;
+  for (const std::string bad : {"'two words'", "'1st'", "'a.b'", "[rod]"}) {
+    const Outcome o = geofig("render " + scene("bad.yaml", "  - point: [0, 0, 0]\n    name: " + bad + "\n") + " -o " +
+                             (d / "out").string());
+    EXPECT_EQ(o.status, 1) << bad;
+    EXPECT_NE(o.err.find("bad.yaml:5:11: error: "), std::string::npos) << bad << ": " << o.err;
+  }
+  EXPECT_FALSE(fs::exists(d / "out" / "bad.png"));
 }
 
 }  // namespace
