@@ -5,6 +5,7 @@
 
 #include "geometry/angle_axis.h"
 #include "scene/item_marks.h"
+#include "scene/style.h"
 
 namespace geofig::scene::item_marks {
 
@@ -25,7 +26,7 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   panel.lines.push_back(r_line);
   panel.texts.push_back(text_mark(up * d, default_label("r", Placement::above), r_line.color));
   LineMark a_line = line({P - down * d, P + up * d}, axis, s);
-  a_line.color = Color{0.84f, 0.25f, 0.17f, 1};
+  a_line.color = palette_color("red");
   a_line.label.reset();
   panel.lines.push_back(a_line);
   panel.texts.push_back(text_mark(P + up * d, default_label("a", Placement::above), a_line.color));
@@ -36,7 +37,7 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   sigma.center = Vec3::Zero();
   sigma.axis = d;
   sigma.radius = extent;
-  sigma.color = with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.25);
+  sigma.color = with_alpha(palette_color("sky"), 0.25);
   sigma.lit = false;
   sigma.outline = true;
   panel.surfaces.push_back(sigma);
@@ -66,7 +67,7 @@ void axis_of_motion(Reader& r, const YAML::Node& n, const Common& c, const Style
   Common ac = c;
   ac.color = blue;
   panel.arrows.push_back(arrow(Vec3::Zero(), v("o_prime"), ac, s, default_label("\\vec{o}'", Placement::above)));
-  ac.color = Color{0.16f, 0.6f, 0.24f, 1};
+  ac.color = palette_color("green");
   ac.width = 0.8f;
   panel.arrows.push_back(arrow(Vec3::Zero(), v("o_prime_r"), ac, s, default_label("\\vec{o}'_r", Placement::left)));
   panel.arrows.push_back(arrow(Vec3::Zero(), v("o_prime_sigma"), ac, s, default_label("\\vec{o}'_\\sigma", Placement::below)));

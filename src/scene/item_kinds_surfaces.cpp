@@ -1,6 +1,7 @@
 // Surfaces: planes and parallelograms, parallelepipeds, spheres, discs, and meshes read
 // from files.
 #include "scene/item_kind.h"
+#include "scene/style.h"
 
 #include <filesystem>
 
@@ -25,7 +26,7 @@ void build_plane(ItemContext& x) {
     m.origin = o;
     m.u = uv[0];
     m.v = uv[1];
-    m.color = with_alpha(c.has_color ? c.color : Color{0.43f, 0.66f, 0.86f, 1}, c.opacity.value_or(0.3));
+    m.color = with_alpha(c.has_color ? c.color : palette_color("lightblue"), c.opacity.value_or(0.3));
     m.lit = false;
     m.outline = c.outline;
     panel.surfaces.push_back(m);
@@ -64,7 +65,7 @@ void build_sphere(ItemContext& x) {
   m.center = spec["center"] ? r.vector(spec["center"]) : Vec3(Vec3::Zero());
   m.radius = spec["radius"] ? r.number(spec["radius"]) : 1.0;
   if (m.radius <= 0) r.fail(spec["radius"], "the radius is not positive");
-  m.color = with_alpha(c.has_color ? c.color : Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(1.0));
+  m.color = with_alpha(c.has_color ? c.color : palette_color("sky"), c.opacity.value_or(1.0));
   m.outline = item["outline"] ? c.outline : false;
   panel.surfaces.push_back(m);
 }
@@ -78,7 +79,7 @@ void build_disc(ItemContext& x) {
   m.axis = spec["normal"] ? r.vector(spec["normal"]) : Vec3(Vec3::UnitZ());
   if (m.axis.norm() < g::kZeroLength) r.fail(spec["normal"], "the normal is the zero vector");
   m.radius = spec["radius"] ? r.number(spec["radius"]) : 1.0;
-  m.color = with_alpha(c.has_color ? c.color : Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(0.3));
+  m.color = with_alpha(c.has_color ? c.color : palette_color("sky"), c.opacity.value_or(0.3));
   m.lit = false;
   m.outline = c.outline;
   panel.surfaces.push_back(m);

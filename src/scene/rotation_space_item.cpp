@@ -8,6 +8,7 @@
 #include "geometry/quaternion.h"
 #include "geometry/rotation_space.h"
 #include "scene/item_marks.h"
+#include "scene/style.h"
 
 namespace geofig::scene::item_marks {
 
@@ -73,11 +74,11 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     m.color = col;
     return m;
   };
-  const Color blue{0.12f, 0.37f, 0.75f, 1}, red{0.84f, 0.25f, 0.17f, 1}, green{0.16f, 0.6f, 0.24f, 1};
+  const Color blue = palette_color("blue"), red = palette_color("red"), green = palette_color("green");
   if (d == "cylinder") {
     const auto D = g::RotationDiagram::cylinder;
     SurfaceMark band = centered_surface(Shape::cylinder_band, Vec3::UnitZ(), 1,
-                                        with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, c.opacity.value_or(0.22)));
+                                        with_alpha(palette_color("sky"), c.opacity.value_or(0.22)));
     band.z0 = -kPi;
     band.z1 = kPi;
     band.lit = true;
@@ -118,7 +119,7 @@ void rotation_space(Reader& r, const YAML::Node& spec, const Common& c, const St
     circle(kPi, 0, red, 1.4f, {});
     for (double sign : {1.0, -1.0}) {  // the two halves of the cone [theta, theta v]
       SurfaceMark cone = centered_surface(Shape::cone, Vec3(0, 0, sign), kPi,
-                                          with_alpha(Color{0.62f, 0.79f, 0.88f, 1}, 0.16));
+                                          with_alpha(palette_color("sky"), 0.16));
       cone.z0 = 0;
       cone.z1 = kPi;
       cone.outline = true;

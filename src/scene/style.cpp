@@ -4,14 +4,16 @@
 
 #include <stdexcept>
 
+#include "base/hex_color.h"
+
 namespace geofig::scene {
 
 namespace {
 
 Color hex(const std::string& s) {
-  if (s.size() != 7 || s[0] != '#') throw std::logic_error("styles/lecture.yaml: bad colour " + s);
-  const unsigned v = unsigned(std::stoul(s.substr(1), nullptr, 16));
-  return Color{float((v >> 16) & 255) / 255.0f, float((v >> 8) & 255) / 255.0f, float(v & 255) / 255.0f, 1.0f};
+  const auto c = base::parse_hex_color(s);
+  if (!c) throw std::logic_error("styles/lecture.yaml: bad colour " + s);
+  return Color{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
 }
 
 LectureStyle parse() {
@@ -33,6 +35,13 @@ LectureStyle parse() {
 const LectureStyle& lecture_style() {
   static const LectureStyle s = parse();
   return s;
+}
+
+Color palette_color(std::string_view name) {
+  for (const auto& [k, c] : lecture_style().palette) {
+    if (k == name) return c;
+  }
+  throw std::logic_error("styles/lecture.yaml has no colour " + std::string(name));
 }
 
 }  // namespace geofig::scene

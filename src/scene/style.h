@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,10 @@ struct LectureStyle {
 };
 
 const LectureStyle& lecture_style();
+
+// A colour of the palette by its name, for the colours items default to: a
+// name the palette lacks is a bug (std::logic_error), not bad input.
+Color palette_color(std::string_view name);
 
 // The embedded text of styles/lecture.yaml.
 extern const char* const kLectureStyleYaml;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/hex_color.h"
 #include "base/limits.h"
 #include "scene/label_numbers.h"
 #include "scene/style.h"
@@ -83,16 +84,10 @@ bool Reader::boolean(const YAML::Node& n) const {
 
 Color Reader::color(const YAML::Node& n) const {
   const std::string w = word(n);
-  if (!w.empty() && w[0] == '#' && (w.size() == 7 || w.size() == 9)) {
-    unsigned v = 0;
-    for (size_t i = 1; i < w.size(); ++i) {
-      const char c = char(std::tolower(static_cast<unsigned char>(w[i])));
-      if (!std::isxdigit(static_cast<unsigned char>(c))) fail(n, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
-    }
-    v = unsigned(std::stoul(w.substr(1, 6), nullptr, 16));
-    Color c{float((v >> 16) & 255) / 255.0f, float((v >> 8) & 255) / 255.0f, float(v & 255) / 255.0f, 1.0f};
-    if (w.size() == 9) c.a = float(std::stoul(w.substr(7, 2), nullptr, 16)) / 255.0f;
-    return c;
+  if (!w.empty() && w[0] == '#') {
+    const auto c = base::parse_hex_color(w);
+    if (!c) fail(n, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
+    return Color{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
   }
   std::vector<std::string> names;
   for (const auto& [k, c] : palette()) {
