@@ -50,15 +50,21 @@ double angle_about(int i, const Mat3& M) {
   return std::atan2(M(i2, i1), M(i1, i1));
 }
 
+// Which of the outer angles gimbal lock sets to 0.
+enum class ZeroAtLock { first, last };
+
 // Intrinsic angles about (i, j, k) of R = R_i(a) R_j(b) R_k(c).
-EulerAngles intrinsic_angles(int i, int j, int k, const Mat3& R) {
+EulerAngles intrinsic_angles(int i, int j, int k, const Mat3& R, ZeroAtLock zero) {
   EulerAngles e{};
   constexpr double kLock = 1e-12;
   if (i != k) {  // Tait-Bryan: R(i, k) = eps sin b with eps the parity of (i, j, k)
     const double eps = parity(i, j);
-    const double sb = std::clamp(eps * R(i, k), -1.0, 1.0);
-    const double b = std::asin(sb);
+    const double sb = eps * R(i, k);
     const double cb = std::hypot(R(i, i), R(i, j));
+    // b from its sine and cosine, not asin(sb): near b = pi/2 the arcsine
+    // loses half the digits (d asin / ds grows like 1 / cos b); atan2 keeps b
+    // to rounding, 1.5707963167948966 read back as itself, not as pi/2.
+    const double b = std::atan2(sb, cb);
     if (cb > kLock) {
       e.angles = {std::atan2(-eps * R(j, k), R(k, k)), b, std::atan2(-eps * R(i, j), R(i, i))};
       e.gimbal_lock = false;
@@ -76,20 +82,30 @@ EulerAngles intrinsic_angles(int i, int j, int k, const Mat3& R) {
     }
     e.angles[1] = R(i, i) > 0 ? 0.0 : std::numbers::pi;
   }
-  // Gimbal lock: the first and last axes are aligned; c = 0, and a is the turn
-  // left about axis i once the middle turn is undone: R R_j(b)^T = R_i(a).
+  // Gimbal lock: the first and last axes are aligned and only one turn about
+  // them is determined. With c = 0 it is a, the turn left about axis i once
+  // the middle turn is undone: R R_j(b)^T = R_i(a); with a = 0 it is c, from
+  // R_j(b)^T R = R_k(c).
   e.gimbal_lock = true;
-  e.angles[2] = 0;
-  e.angles[0] = angle_about(i, R * axis_rotation(j, e.angles[1]).transpose());
+  const Mat3 middle = axis_rotation(j, e.angles[1]);
+  if (zero == ZeroAtLock::last) {
+    e.angles[2] = 0;
+    e.angles[0] = angle_about(i, R * middle.transpose());
+  } else {
+    e.angles[0] = 0;
+    e.angles[2] = angle_about(k, middle.transpose() * R);
+  }
   return e;
 }
 
 }  // namespace
 
 EulerAngles euler_from_rotation(const EulerSequence& s, const Mat3& R) {
-  if (s.intrinsic) return intrinsic_angles(s.axes[0], s.axes[1], s.axes[2], R);
-  // Extrinsic (a, b, c) about (i, j, k) is intrinsic (c, b, a) about (k, j, i).
-  EulerAngles e = intrinsic_angles(s.axes[2], s.axes[1], s.axes[0], R);
+  if (s.intrinsic) return intrinsic_angles(s.axes[0], s.axes[1], s.axes[2], R, ZeroAtLock::last);
+  // Extrinsic (a, b, c) about (i, j, k) is intrinsic (c, b, a) about (k, j, i);
+  // at lock the extrinsic sequence's last angle, c, is the one set to 0, as
+  // for intrinsic sequences (and SciPy's Rotation.as_euler, both ways).
+  EulerAngles e = intrinsic_angles(s.axes[2], s.axes[1], s.axes[0], R, ZeroAtLock::first);
   std::swap(e.angles[0], e.angles[2]);
   return e;
 }

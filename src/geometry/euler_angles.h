@@ -42,8 +42,8 @@ struct EulerAngles {
 // The angles of R in a sequence: the middle angle in [-pi/2, pi/2]
 // (Tait-Bryan) or [0, pi] (proper Euler), the others in (-pi, pi]. At gimbal
 // lock (the first and last axes aligned) only their sum or difference is
-// determined: the intrinsic form's last angle (an extrinsic sequence's first)
-// is set to 0. Precondition: R in SO(3).
+// determined: the last angle of the sequence, c, is set to 0, whether the
+// sequence is intrinsic or extrinsic. Precondition: R in SO(3).
 EulerAngles euler_from_rotation(const EulerSequence& s, const Mat3& R);
 
 }  // namespace geofig::geometry

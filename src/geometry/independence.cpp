@@ -1,6 +1,9 @@
 #include "geometry/independence.h"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cmath>
+#include <limits>
 #include <iomanip>
 #include <sstream>
 
@@ -35,6 +38,36 @@ Result<bool> check_basis(const BasisMatrix& basis, const char* what) {
     return make_error(ErrorKind::singular_basis, m.str());
   }
   return true;
+}
+
+double condition_number(const MatX& M) {
+  const Eigen::JacobiSVD<MatX> svd(M);
+  const auto& s = svd.singularValues();
+  return s(s.size() - 1) > 0.0 ? s(0) / s(s.size() - 1) : std::numeric_limits<double>::infinity();
+}
+
+Result<MatX> checked_inverse(const MatX& M, const char* what) {
+  if (M.rows() != M.cols() || M.rows() == 0) {
+    return make_error(ErrorKind::dimension_mismatch, std::string(what) + " is not square: it has no inverse");
+  }
+  if (!M.allFinite()) return make_error(ErrorKind::singular_basis, std::string(what) + " has a NaN or infinite entry");
+  // Scaled to largest entry 1 first: the cofactors of 1e200 I (1e400) would
+  // overflow though its inverse, 1e-200 I, does not.
+  const double scale = M.cwiseAbs().maxCoeff();
+  if (scale == 0.0) return make_error(ErrorKind::singular_basis, std::string(what) + " is zero: it has no inverse");
+  const MatX unit = M / scale;
+  const double kappa = condition_number(unit);
+  if (!(kappa * kIndependenceTolerance <= 1.0)) {
+    std::ostringstream m;
+    m << what << " is singular";
+    if (std::isfinite(kappa)) {
+      m << " to working precision: its condition number is " << std::setprecision(3) << kappa << ", above "
+        << 1.0 / kIndependenceTolerance;
+    }
+    m << "; it has no inverse";
+    return make_error(ErrorKind::singular_basis, m.str());
+  }
+  return MatX(unit.fullPivLu().inverse() / scale);
 }
 
 }  // namespace geofig::geometry

@@ -1,7 +1,5 @@
 #include "geometry/quaternion.h"
 
-#include <algorithm>
-
 #include <cmath>
 
 #include "geometry/tolerance.h"
@@ -64,20 +62,22 @@ Quaternion quaternion_product(const Quaternion& q, const Quaternion& p) {
   return Q * p;
 }
 
-Quaternion slerp(const Quaternion& q0, const Quaternion& q1_in, double t) {
-  Quaternion q1 = q1_in;
-  double c = q0.dot(q1);
-  if (c < 0) {  // -q1 is the same rotation, on the shorter arc
-    q1 = -q1;
-    c = -c;
-  }
-  c = std::min(c, 1.0);
-  const double w = std::acos(c);
-  if (w < 1e-6) {  // nearly equal: the chord, normalised, agrees to O(w^3)
-    return Quaternion(((1 - t) * q0 + t * q1).normalized());
-  }
-  const double s = std::sin(w);
-  return Quaternion((std::sin((1 - t) * w) / s) * q0 + (std::sin(t * w) / s) * q1);
+Quaternion slerp(const Quaternion& q0, const Quaternion& q1, double t) {
+  // The product form q0 d^t with d = q0^-1 q1 (eq. 7.114): d = [cos w, sin w u]
+  // is the turn from q0 to q1, and d^t = [cos tw, sin tw u]. Its angle w is
+  // atan2 of the vector part's norm and the scalar part, accurate to rounding
+  // for every w (acos of <q0, q1> loses half the digits near 0), so t w is
+  // right even for t far outside [0, 1]; the product is normalised, so the
+  // result is a rotation to rounding however large t is (1e10 included).
+  Quaternion d = quaternion_product(quaternion_conjugate(q0), q1);
+  if (d(0) < 0) d = -d;  // -q1 is the same rotation, on the shorter arc
+  const double s = d.tail<3>().norm();
+  if (s == 0.0) return Quaternion(q0.normalized());
+  const double w = std::atan2(s, d(0));
+  const Vec3 u = d.tail<3>() / s;
+  const Vec3 v = std::sin(t * w) * u;
+  const Quaternion dt(std::cos(t * w), v(0), v(1), v(2));
+  return Quaternion(quaternion_product(q0, dt).normalized());
 }
 
 Quaternion quaternion_conjugate(const Quaternion& q) { return Quaternion(q(0), -q(1), -q(2), -q(3)); }

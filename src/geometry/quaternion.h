@@ -35,7 +35,7 @@ Quaternion quaternion_conjugate(const Quaternion& q);
 // shorter great arc of the unit sphere (q1 is replaced by -q1, the same
 // rotation, when <q0, q1> < 0): the rotation turns at a constant angular
 // speed about a fixed axis. The product form q0 (q0^-1 q1)^t of eq. 7.114,
-// computed as sin((1-t) w)/sin w q0 + sin(t w)/sin w q1 with cos w = <q0, q1>.
+// normalised: a unit quaternion for every t, extrapolation included.
 Quaternion slerp(const Quaternion& q0, const Quaternion& q1, double t);
 
 // R(q) x computed as q p(x) q^-1 with p(x) = [0, x] (eq. 7.115-7.117).

@@ -40,21 +40,18 @@ Result<Mat3> check_rotation(const Mat3& R, double tolerance) {
   return R;
 }
 
-namespace {
-Vec3 antisymmetric_part_vector(const Mat3& R) {
-  // The vector of eq. 5.55; equals 2 sin(theta) v (eq. 7.34).
-  return Vec3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+Vec3 rotation_axis_vector(const Mat3& R) {
+  return Vec3(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // eq. 5.55
 }
-}  // namespace
 
 double rotation_angle(const Mat3& R) {
   const double cos_theta = 0.5 * (R.trace() - 1.0);                  // eq. 5.66
-  const double sin_theta = 0.5 * antisymmetric_part_vector(R).norm();  // eq. 7.35
+  const double sin_theta = 0.5 * rotation_axis_vector(R).norm();  // eq. 7.35
   return std::atan2(sin_theta, cos_theta);
 }
 
 Result<Vec3> rotation_axis(const Mat3& R) {
-  const Vec3 w = antisymmetric_part_vector(R);
+  const Vec3 w = rotation_axis_vector(R);
   const double theta = rotation_angle(R);
   if (theta < kZeroLength) return make_error(ErrorKind::zero_vector, "the identity has no unique rotation axis");
   // For theta <= pi/2 the vector of eq. 5.55 is accurate. Beyond, it vanishes

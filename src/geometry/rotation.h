@@ -27,6 +27,10 @@ OrthonormalityReport measure_orthonormality(const Mat3& R);
 // not_orthonormal or reflection whose message gives the measured numbers.
 Result<Mat3> check_rotation(const Mat3& R, double tolerance = kRotationTolerance);
 
+// [r32-r23, r13-r31, r21-r12] (eq. 5.55), which equals 2 sin(theta) v
+// (eq. 7.34): the axis's direction for 0 < theta < pi, however small theta.
+Vec3 rotation_axis_vector(const Mat3& R);
+
 // A unit vector of the rotation axis, the eigenvector for eigenvalue 1
 // (§ 5.1.4): from [r32-r23, r13-r31, r21-r12] when R is not symmetric
 // (eq. 5.55), else from the largest column of R + I (eq. 5.56). Fails for the

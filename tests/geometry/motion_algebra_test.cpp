@@ -2,6 +2,8 @@
 // computation: 4x4 homogeneous matrices built here with Eigen's Isometry3d.
 #include <gtest/gtest.h>
 
+#include <iomanip>
+
 #include <Eigen/Geometry>
 
 #include "geometry/axis_of_motion.h"
@@ -82,6 +84,35 @@ TEST(MotionAlgebra, ScrewPowersInterpolateAlongTheAxisOfMotion) {
     };
     for (double t : {0.1, 0.37, 1.5, 2.9}) EXPECT_NEAR(distance(alibi(screw_power(m, t), x)), distance(x), 1e-9);
   }
+}
+
+// The hard points of m^t: a small angle with a large t, and an angle below
+// rotation_axis's 1e-12. References: the 4x4 homogeneous matrix H of the same
+// doubles (cos and sin of the angle as the core rounds them), m^t =
+// expm(t logm(H)) in mpmath at 50 digits:
+//   import mpmath as mp; mp.mp.dps = 50; c, s = math.cos(a), math.sin(a)
+//   H = mp.matrix([[c, -s, 0, 1], [s, c, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]])
+//   mp.expm(t * mp.logm(H))[0:3, 3]
+::testing::AssertionResult relatively_near(const Vec3& got, const Vec3& want, double tol) {
+  if ((got - want).norm() <= tol * want.norm()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << std::setprecision(17) << "got " << got.transpose() << ", want " << want.transpose();
+}
+
+TEST(MotionAlgebra, ScrewPowersOfSmallTurnsAtLargeT) {
+  const Motion m{rotation_from_angle_axis({1.9e-4, Vec3::UnitZ()}), Vec3(1, 0, 0.5)};
+  // a = 1.9e-4, t = 1000.5: t a / 2 = 0.095, where the series in the half
+  // angle alone is off by 7e-7.
+  EXPECT_TRUE(relatively_near(screw_power(m, 1000.5).o_prime,
+                              Vec3(994.4941855819813118158639, 94.71452840683361153025751, 500.25), 1e-12));
+  EXPECT_TRUE(relatively_near(screw_power(m, 3.0).o_prime,
+                              Vec3(2.999999909750000942751441, 0.000569999989711500084972545, 1.5), 1e-14));
+  EXPECT_TRUE(relatively_near(screw_power(m, 0.5).o_prime,
+                              Vec3(0.4999999999999999991814847, -0.00002375000001786197962691658, 0.25), 1e-14));
+  // a = 1e-13 (cos a rounds to 1): not a pure translation; o' keeps its 5e-8 across.
+  const Motion tiny{rotation_from_angle_axis({1e-13, Vec3::UnitZ()}), Vec3(1, 0, 0.5)};
+  const Vec3 o = screw_power(tiny, 1000.5).o_prime;
+  EXPECT_TRUE(relatively_near(o, Vec3(1000.499999999999999998336, 4.99999875000000015186454e-8, 500.25), 1e-14));
+  EXPECT_NEAR(o.y(), 4.99999875000000015186454e-8, 1e-12 * 5e-8) << "the small component, to 1e-12 of itself";
 }
 
 }  // namespace

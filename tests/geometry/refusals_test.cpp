@@ -2,6 +2,7 @@
 #include "geometry/angle_axis.h"
 #include "geometry/change_of_basis.h"
 #include "geometry/dual_basis.h"
+#include "geometry/independence.h"
 #include "geometry/motion.h"
 #include "geometry/quaternion.h"
 #include "geometry/rotation.h"
@@ -57,6 +58,34 @@ TEST(Refusals, NonFiniteMatrices) {
   MatX B = MatX::Identity(2, 2);
   B(0, 1) = std::nan("");
   EXPECT_FALSE(dual_basis(B).ok());
+}
+
+// Invertibility is a question of condition, not of scale: the determinant of
+// 1e-4 I is 1e-12 and that of 1e200 I overflows, yet both invert exactly.
+TEST(Refusals, InverseByConditionNumberNotDeterminant) {
+  const auto small = checked_inverse(MatX(1e-4 * MatX::Identity(3, 3)));
+  ASSERT_TRUE(small.ok()) << small.error().message;
+  EXPECT_TRUE(test::near(*small, MatX(1e4 * MatX::Identity(3, 3)), 1e-8));
+  const auto huge = checked_inverse(MatX(1e200 * MatX::Identity(3, 3)));
+  ASSERT_TRUE(huge.ok()) << huge.error().message;
+  EXPECT_EQ((*huge)(0, 0), 1e-200);
+  EXPECT_EQ((*huge)(1, 0), 0.0);
+  MatX A(3, 3);
+  A << 1, 2, 3,
+       4, 5, 6,
+       7, 8, 9.000000001;  // condition about 2e11 beyond it, 1e10 at the limit
+  EXPECT_GT(condition_number(A), 1e10);
+  MatX C = MatX::Identity(3, 3);
+  C(2, 2) = 1e-17;  // condition 1e17
+  EXPECT_DOUBLE_EQ(condition_number(C), 1e17);
+  const auto refused = checked_inverse(C);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind, ErrorKind::singular_basis);
+  EXPECT_NE(refused.error().message.find("condition number is 1e+17"), std::string::npos) << refused.error().message;
+  EXPECT_FALSE(checked_inverse(MatX::Zero(3, 3)).ok());
+  MatX rank2(3, 3);
+  rank2 << 1, 0, 1, 0, 1, 1, 0, 0, 0;
+  EXPECT_FALSE(checked_inverse(rank2).ok());
 }
 
 }  // namespace
