@@ -51,7 +51,7 @@ int inspect_command(const Args& args) {
   constexpr const char* kHelp =
       "usage: geofig inspect FILE\n\nPrints every named object of the scene (FILE, or - for standard input) as\n"
       "JSON: bases, dual bases, rotations (matrix, axis and angle, Euler vector, quaternion), motions,\n"
-      "axes of motion…\n";
+      "axes of motion…; the scene need not draw anything, so inspect can be used to compute\n";
   Options given;
   if (const auto r = parse_options("inspect", {}, args, kHelp, given); r != ParseResult::ok) return exit_status(r);
   if (given.operands.size() != 1) {
@@ -60,7 +60,7 @@ int inspect_command(const Args& args) {
   }
   const std::string file = given.operands[0] == kStandardInput ? kStandardInputName : given.operands[0];
   try {
-    const scene::Figure f = scene::evaluate_scene(read_scene(given.operands[0]));
+    const scene::Figure f = scene::evaluate_scene_objects(read_scene(given.operands[0]));
     std::string out = "{\n  \"file\": " + json_string(file) + ",\n  \"objects\": {";
     bool first = true;
     for (const auto& [name, rec] : f.objects) {

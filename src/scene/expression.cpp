@@ -1,14 +1,17 @@
 #include "scene/expression.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "base/limits.h"
 #include "geometry/angle_axis.h"
 #include "geometry/motion_algebra.h"
 #include "geometry/euler_vector.h"
+#include "geometry/independence.h"
 #include "geometry/quaternion.h"
 #include "geometry/rotation.h"
 #include "geometry/rotation_space.h"
@@ -73,7 +76,79 @@ class Evaluator {
     return v;
   }
 
+  // M^-1 by a test of M's condition, not of its determinant, which depends
+  // on M's scale: 1e-4 I is invertible, a matrix of condition 1e17 is not.
+  Mat3 inverse_of(const Mat3& M, const char* what, size_t at) const {
+    const auto inv = geometry::checked_inverse(M);
+    if (!inv) fail(std::string(what) + ": " + inv.error().message, at);
+    return Mat3(*inv);
+  }
+
+  // A comparison, < <= > >= == != of two numbers: 1 when it holds, 0 when
+  // not, for if(c, a, b). Exact, as the numbers are: range's values are
+  // whole, so k == 3 holds for k = 3. One comparison: a < b < c would read
+  // as (a < b) < c, which is not what it says.
   Value expression() {
+    Value v = sum();
+    const size_t at = (skip(), i_);
+    const auto op = comparison_operator();
+    if (op.empty()) return v;
+    const double a = number_of(v, at);
+    const size_t b_at = (skip(), i_);
+    const double b = number_of(sum(), b_at);
+    if (!comparison_operator().empty()) fail("comparisons do not chain; a < b < c is if(a < b, b < c, 0)");
+    const bool holds = op == "<" ? a < b : op == "<=" ? a <= b : op == ">" ? a > b : op == ">=" ? a >= b : op == "==" ? a == b : a != b;
+    return holds ? 1.0 : 0.0;
+  }
+
+  // The comparison operator at the cursor, consumed; empty when there is none.
+  std::string comparison_operator() {
+    skip();
+    for (const char* op : {"<=", ">=", "==", "!=", "<", ">"}) {
+      const size_t n = std::char_traits<char>::length(op);
+      if (s_.compare(i_, n, op) == 0) {
+        i_ += n;
+        return op;
+      }
+    }
+    return "";
+  }
+
+  // if(c, a, b): a where c is not 0, else b. Only the branch taken is
+  // evaluated, so if(k == 0, 0, 1 / k) holds for k = 0; the other is passed
+  // over to its comma or closing parenthesis.
+  Value conditional(size_t at) {
+    const size_t c_at = (skip(), i_);
+    const bool take_first = number_of(expression(), c_at) != 0.0;
+    const auto next = [&](char c) {
+      if (!eat(c)) fail("if takes 3 arguments: if(condition, value where it holds, value where not)", at);
+    };
+    next(',');
+    Value v;
+    if (take_first) {
+      v = expression();
+      next(',');
+      pass_over_argument(at);
+    } else {
+      pass_over_argument(at);
+      next(',');
+      v = expression();
+    }
+    next(')');
+    return v;
+  }
+
+  void pass_over_argument(size_t at) {
+    int depth = 0;
+    for (; i_ < s_.size(); ++i_) {
+      const char c = s_[i_];
+      if (depth == 0 && (c == ',' || c == ')')) return;
+      depth += (c == '(' || c == '[') - (c == ')' || c == ']');
+    }
+    fail("if takes 3 arguments: if(condition, value where it holds, value where not)", at);
+  }
+
+  Value sum() {
     Value v = term();
     for (;;) {
       const size_t at = (skip(), i_);
@@ -97,6 +172,10 @@ class Evaluator {
     for (;;) {
       const size_t at = (skip(), i_);
       if (eat('*')) v = finite(multiply(v, unary(), at), at);
+      else if (eat('%')) {
+        const double a = number_of(v, at);
+        v = remainder_of(a, number_of(unary(), at), at);
+      }
       else if (eat('/')) {
         const Value d = unary();
         const double den = number_of(d, at);
@@ -110,6 +189,14 @@ class Evaluator {
         return v;
       }
     }
+  }
+
+  // a % b and mod(a, b): a - b floor(a / b), the sign of b, so that k % 3
+  // cycles 0, 1, 2 for negative k too (C's fmod keeps the sign of a).
+  double remainder_of(double a, double b, size_t at) const {
+    if (b == 0.0) fail("remainder of a division by zero", at);
+    const double r = a - b * std::floor(a / b);
+    return r == b ? 0.0 : r;  // a tiny negative a rounds up to b
   }
 
   Value multiply(const Value& a, const Value& b, size_t at) const {
@@ -171,12 +258,7 @@ class Evaluator {
       if (auto* R = std::get_if<Mat3>(&base)) {
         if (e != std::floor(e) || std::abs(e) > 1e6) fail("a matrix takes whole powers (up to a million)", eat_at);
         Mat3 b = *R;
-        if (e < 0) {
-          if (std::abs(b.determinant()) < geometry::kIndependenceTolerance * std::max(1.0, b.norm())) {
-            fail("the matrix is singular: no negative powers", at);
-          }
-          b = b.inverse().eval();
-        }
+        if (e < 0) b = inverse_of(b, "a negative power", at);
         Mat3 p = Mat3::Identity();
         for (long n = long(std::abs(e)); n > 0; n >>= 1) {
           if (n & 1) p = p * b;
@@ -254,6 +336,7 @@ class Evaluator {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       const std::string name = identifier();
+      if (name == "if" && eat('(')) return conditional(at);
       if (eat('(')) return finite(call(name, at), at);
       return path(name, at);
     }
@@ -269,9 +352,12 @@ class Evaluator {
     if (auto p = env_.params.find(name); p != env_.params.end()) return p->second;
     auto o = env_.objects.find(name);
     if (o == env_.objects.end()) {
-      std::vector<std::string> known{"pi", "origin", "ex", "ey", "ez"};
+      // The scene's own names first: of two as close, `ph` is rather the
+      // parameter phi than pi, and `j` the loop variable k.
+      std::vector<std::string> known;
       for (const auto& [k, v] : env_.params) known.push_back(k);
       for (const auto& [k, v] : env_.objects) known.push_back(k);
+      for (const char* builtin : {"pi", "origin", "ex", "ey", "ez"}) known.emplace_back(builtin);
       const std::string guess = closest(name, known);
       fail("'" + name + "' is not defined" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
     }
@@ -339,6 +425,9 @@ class Evaluator {
         {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }},
         {"sqrt", [](double x) { return std::sqrt(x); }}, {"abs", [](double x) { return std::abs(x); }},
         {"exp", [](double x) { return std::exp(x); }},   {"log", [](double x) { return std::log(x); }},
+        {"floor", [](double x) { return std::floor(x); }}, {"ceil", [](double x) { return std::ceil(x); }},
+        {"round", [](double x) { return std::round(x); }},  // halves away from zero: round(2.5) = 3, round(-2.5) = -3
+        {"sign", [](double x) { return double((x > 0) - (x < 0)); }},
     };
     if (auto u = unary.find(f); u != unary.end()) {
       arity(1);
@@ -349,6 +438,12 @@ class Evaluator {
     if (f == "atan2") { arity(2); return std::atan2(num(0), num(1)); }
     if (f == "min") { arity(2); return std::min(num(0), num(1)); }
     if (f == "max") { arity(2); return std::max(num(0), num(1)); }
+    if (f == "mod") { arity(2); return remainder_of(num(0), num(1), at); }
+    if (f == "clamp") {  // clamp(x, lo, hi): x kept within [lo, hi]
+      arity(3);
+      if (!(num(1) <= num(2))) fail("clamp(x, lo, hi) needs lo <= hi", at);
+      return std::clamp(num(0), num(1), num(2));
+    }
     if (f == "dot") { arity(2); return vec(0).dot(vec(1)); }
     if (f == "cross") { arity(2); return Vec3(vec(0).cross(vec(1))); }
     // stableNorm: [1e200, 0, 0] has norm 1e200, not an overflowed square root.
@@ -374,14 +469,11 @@ class Evaluator {
       if (!m) fail(m.error().message, at);
       return *m;
     }
+    if (f == "translation") { arity(1); return Motion{Mat3::Identity(), vec(0)}; }  // x -> x + v: R = I in eq. 4.7
     if (f == "inverse") {
       arity(1);
       if (auto* m = std::get_if<Motion>(&args[0])) return geometry::inverse(*m);  // eq. 4.5, 4.12
-      const Mat3 M = mat(0);
-      if (std::abs(M.determinant()) < geometry::kIndependenceTolerance * std::max(1.0, M.norm())) {
-        fail("the matrix is singular: it has no inverse", at);
-      }
-      return Mat3(M.inverse());
+      return inverse_of(mat(0), "inverse", at);
     }
     // A rotation's parameters and its point in the diagrams of the rotation space (Fig. 7.2).
     auto rotation_arg = [&](size_t k) -> Mat3 {
@@ -425,7 +517,7 @@ class Evaluator {
     if (f == "transpose") { arity(1); return Mat3(mat(0).transpose()); }
     if (f == "det") { arity(1); return mat(0).determinant(); }
     std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
-                                   "min", "max", "dot", "cross", "norm", "normalize", "rotation", "motion", "inverse",
+                                   "floor", "ceil", "round", "sign", "mod", "clamp", "min", "max", "if", "dot", "cross", "norm", "normalize", "rotation", "motion", "translation", "inverse",
                                    "transpose", "det", "euler_vector", "angle", "axis", "cylinder_point",
                                    "cone_point", "disc_point", "sphere_point", "slerp", "rotation2d"};
     const std::string guess = closest(f, known);

@@ -192,11 +192,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
       const std::string key = kv.first.Scalar();
       bool ok = false;
       for (const char* a : all) ok |= key == a;
-      if (!ok) {
-        std::vector<std::string> names(all.begin(), all.end());
-        const std::string guess = closest(key, names);
-        r.fail(kv.first, "unknown field '" + key + "' in " + kind + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
-      }
+      if (!ok) r.fail_unknown_field(kv.first, kind, std::vector<std::string>(all.begin(), all.end()));
     }
   };
   const Vec3 at = item["at"] ? r.vector(item["at"]) : Vec3(Vec3::Zero());

@@ -8,12 +8,20 @@ namespace geofig::scene {
 
 namespace {
 
+// printf of one double with `digits`, every character of it: %.0f of 1e70
+// is 71 characters and %.17f of 1e308 326, so no fixed buffer holds them all.
+std::string printed(const char* spec, int digits, double v) {
+  const int n = std::snprintf(nullptr, 0, spec, digits, v);
+  std::string s(size_t(std::max(n, 0)) + 1, '\0');
+  std::snprintf(s.data(), s.size(), spec, digits, v);
+  s.pop_back();
+  return s;
+}
+
 // FORMAT: `.Nf`, `.Ng`, `.Ne` or `d`; empty: at most three decimals, trimmed.
 std::string formatted(double v, const std::string& format, const Position& at) {
-  char buf[64];
   if (format.empty()) {
-    std::snprintf(buf, sizeof buf, "%.3f", v);
-    std::string s = buf;
+    std::string s = printed("%.*f", 3, v);
     if (s.find('.') != std::string::npos) {
       s.erase(s.find_last_not_of('0') + 1);
       if (s.back() == '.') s.pop_back();
@@ -21,8 +29,8 @@ std::string formatted(double v, const std::string& format, const Position& at) {
     return s == "-0" ? "0" : s;
   }
   if (format == "d") {
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return std::string(buf) == "-0" ? "0" : buf;
+    const std::string s = printed("%.*f", 0, v);
+    return s == "-0" ? "0" : s;
   }
   const char kind = format.back();
   int digits = -1;
@@ -34,8 +42,7 @@ std::string formatted(double v, const std::string& format, const Position& at) {
     throw SceneError(at, "unknown number format '" + format + "' (.2f, .3g, .1e or d)");
   }
   const char spec[] = {'%', '.', '*', kind, '\0'};
-  std::snprintf(buf, sizeof buf, spec, digits, v);
-  std::string s = buf;
+  std::string s = printed(spec, digits, v);
   // 1.5e-05 -> 1.5 \times 10^{-5}: TeX, as a textbook writes it.
   if (const size_t e = s.find('e'); e != std::string::npos) {
     const int exponent = std::stoi(s.substr(e + 1));

@@ -1,6 +1,7 @@
 #include "scene/loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -37,7 +38,20 @@ double length_in_pixels(Reader& r, const YAML::Node& e, double dpi) {
     const double v = std::get<double>(len);
     return u.per_inch > 0 ? v / u.per_inch * dpi : v;
   }
-  return r.number(e);
+  try {
+    return r.number(e);
+  } catch (const SceneError& error) {
+    // "5 furlongs": a value and a word that is no unit of length.
+    const size_t space = w.find_last_of(' ');
+    const std::string unit = space == std::string::npos ? "" : w.substr(space + 1);
+    if (unit.empty() || !std::all_of(unit.begin(), unit.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; })) throw;
+    try {
+      (void)evaluate(w.substr(0, space), r.env(), r.at(e));  // a value before the word: the word stands for a unit
+    } catch (const SceneError&) {
+      throw error;
+    }
+    r.fail(e, "unknown unit '" + unit + "': a length is a number of pixels or a number with cm, mm, in, pt or px");
+  }
 }
 
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
@@ -204,7 +218,17 @@ void define_objects(Reader& r, const YAML::Node& let, std::vector<std::pair<std:
     for (const auto& kv : map) {
       const std::string name = with_numbers(kv.first.Scalar(), env, r.at(kv.first));
       define_object(r, name, kv.second);
-      if (auto it = env.objects.find(name); objects && it != env.objects.end()) objects->emplace_back(name, it->second);
+      if (!objects) continue;
+      if (auto it = env.objects.find(name); it != env.objects.end()) {
+        objects->emplace_back(name, it->second);
+      } else if (auto p = env.params.find(name); p != env.params.end()) {
+        // A number the scene computes (`d: 'det(A)'`): listed with the objects, so inspect shows it.
+        Record number;
+        number.kind = "number";
+        number.main = "value";
+        number.set("value", p->second);
+        objects->emplace_back(name, number);
+      }
     }
   };
   if (let.IsMap()) return define(let);
@@ -252,7 +276,7 @@ void check_overrides(const SceneDocument& scene, const std::map<std::string, dou
   }
 }
 
-Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame) {
+Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame, bool draw_required) {
   const YAML::Node& doc = scene.doc;
   const std::string& path = scene.path;
   Environment env;
@@ -312,7 +336,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
       read_draw(r, p["draw"], f.style, spec, f);
       f.panels.push_back(std::move(spec));
     }
-  } else {
+  } else if (doc["draw"] || draw_required) {
     PanelSpec spec;
     spec.camera = camera;
     if (!doc["draw"]) throw SceneError(Position{path, 1, 1}, "the scene has no draw: the items the figure shows");
@@ -380,6 +404,34 @@ Animation read_animation(Reader& r, const YAML::Node& n) {
 }
 
 
+// yaml-cpp's message for a scene it cannot parse, with what is wrong where
+// the usual causes are known: a tab in the indentation (YAML indents with
+// spaces only; yaml-cpp says "illegal map value" a line later, or "illegal
+// tab") and an entry indented out of line with its neighbours ("end of map
+// not found").
+SceneError yaml_error(const std::string& text, const std::string& path, const YAML::Exception& e) {
+  const int error_line = e.mark.line + 1;
+  int line = 1;
+  for (size_t start = 0; start < text.size() && line <= error_line; ++line) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    const size_t indent_end = std::min(text.find_first_not_of(" \t", start), end);
+    if (const size_t tab = text.find('\t', start); tab < indent_end) {
+      return SceneError(Position{path, line, int(tab - start) + 1},
+                        "a tab in the indentation: YAML indents with spaces only");
+    }
+    start = end + 1;
+  }
+  const Position at{path, error_line, e.mark.column + 1};
+  for (const char* misaligned : {"end of map not found", "end of sequence not found", "illegal block entry"}) {
+    if (e.msg == misaligned) {
+      return SceneError(at, "not valid YAML (" + e.msg + "): line " + std::to_string(error_line) +
+                                " is indented out of line with the entries above it; the entries of one map or list "
+                                "start at the same column");
+    }
+  }
+  return SceneError(at, "not valid YAML: " + e.msg);
+}
+
 }  // namespace
 
 
@@ -397,7 +449,7 @@ SceneDocument parse_scene_text(const std::string& text, const std::string& path)
     throw SceneError(Position{path, e.mark.line + 1, e.mark.column + 1},
                      "not valid YAML: nested deeper than yaml-cpp's limit of " + std::to_string(e.depth() - 1) + " levels");
   } catch (const YAML::Exception& e) {
-    throw SceneError(Position{path, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
+    throw yaml_error(text, path, e);
   }
   if (s.doc.IsMap() && s.doc["animate"]) {
     Environment env;
@@ -422,8 +474,10 @@ SceneDocument parse_scene(const std::string& path) {
 }
 
 Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params, int frame) {
-  return load(scene, params, frame);
+  return load(scene, params, frame, true);
 }
+
+Figure evaluate_scene_objects(const SceneDocument& scene) { return load(scene, {}, 0, false); }
 
 Figure load_scene_text(const std::string& text, const std::string& path, const std::map<std::string, double>& params) {
   return evaluate_scene(parse_scene_text(text, path), params);

@@ -45,6 +45,10 @@ SceneDocument parse_scene_text(const std::string& text, const std::string& path)
 // the animation frame (for trails, which draw the frames up to it).
 Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params = {}, int frame = 0);
 
+// The same for a scene that may have no draw: one that only computes, for
+// `geofig inspect` (a draw or panels it has are evaluated, and checked, too).
+Figure evaluate_scene_objects(const SceneDocument& scene);
+
 // parse_scene then evaluate_scene.
 Figure load_scene(const std::string& path, const std::map<std::string, double>& params = {});
 

@@ -1,5 +1,6 @@
 #include "scene/loops.h"
 
+#include <charconv>
 #include <cmath>
 
 #include "base/limits.h"
@@ -32,6 +33,26 @@ std::optional<std::vector<std::pair<std::string, size_t>>> call_arguments(const 
   }
   args.emplace_back(text.substr(from, close - from), from);
   return args;
+}
+
+// The message of an error in one iteration, with the values it had: "division
+// by zero (for k = 3)"; an error in a nested loop lists the outer values
+// first, "(for k = 3, j = 1)".
+std::string with_loop_values(const std::string& message, const std::vector<std::pair<std::string, std::vector<double>>>& axes,
+                             const std::vector<size_t>& index) {
+  std::string values;
+  for (size_t i = 0; i < axes.size(); ++i) {
+    char shortest[32];
+    const auto end = std::to_chars(shortest, shortest + sizeof shortest, axes[i].second[index[i]]).ptr;
+    values += (i ? ", " : "") + axes[i].first + " = " + std::string(shortest, end);
+  }
+  static const std::string kMarker = " (for ";
+  if (message.size() > 1 && message.back() == ')') {
+    if (const size_t inner = message.rfind(kMarker); inner != std::string::npos) {
+      return message.substr(0, inner + kMarker.size()) + values + ", " + message.substr(inner + kMarker.size());
+    }
+  }
+  return message + kMarker + values + ")";
 }
 
 }  // namespace
@@ -74,7 +95,7 @@ std::vector<double> loop_values(const Reader& r, const YAML::Node& range) {
     for (int i = 0; i < int(n); ++i) values.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
     return values;
   }
-  r.fail(range, "a loop's values are a list, range(n), range(a, b[, step]) or linspace(a, b, n)");
+  r.fail(range, "a loop's values are a list, range(n), range(a, b[, step]) or linspace(a, b, n)" + cut_at_comma_hint(range));
 }
 
 void for_each_iteration(Reader& r, const YAML::Node& loop, int depth, const char* body_key,
@@ -113,7 +134,11 @@ void for_each_iteration(Reader& r, const YAML::Node& loop, int depth, const char
   for (const auto& a : axes) if (a.second.empty()) return;
   for (;;) {
     for (size_t i = 0; i < axes.size(); ++i) env.params[axes[i].first] = axes[i].second[index[i]];
-    body(draw);
+    try {
+      body(draw);
+    } catch (const SceneError& e) {
+      throw SceneError(e.at(), with_loop_values(e.message(), axes, index));
+    }
     size_t i = axes.size();
     while (i > 0 && ++index[i - 1] == axes[i - 1].second.size()) index[--i] = 0;
     if (i == 0) break;

@@ -1,6 +1,9 @@
 #include "scene/objects.h"
 
 #include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
 
 #include "geometry/affine_space.h"
 #include "geometry/angle_axis.h"
@@ -38,6 +41,20 @@ const Record& object_of(const Reader& r, const YAML::Node& n, const char* kind) 
   return rec;
 }
 
+// The determinant of a basis, for its record: refused with the reason where
+// it is beyond a double although the basis is fine (vectors of length 1e160
+// give 1e480; 1e-160 gives 1e-480, which would read as a dependent 0). Its
+// size comes from the logarithms of the LU factors, which do not overflow.
+double determinant_of(const Reader& r, const YAML::Node& n, const g::MatX& m, const char* what) {
+  const double det = m.determinant();
+  if (std::isfinite(det) && det != 0.0 && std::abs(det) >= std::numeric_limits<double>::min()) return det;
+  const Eigen::PartialPivLU<g::MatX> lu(m);
+  double log10_det = 0;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) log10_det += std::log10(std::abs(lu.matrixLU()(i, i)));
+  r.fail(n, std::string("the determinant of ") + what + ", about 1e" + std::to_string(long(std::floor(log10_det))) +
+                ", is beyond the range of a number (1e-308 to 1e308); scale its vectors");
+}
+
 g::BasisMatrix basis_matrix(const Record& b) {
   const int n = b.field("b3") ? 3 : 2;
   g::MatX m(3, n);
@@ -60,7 +77,7 @@ Record make_basis(const Reader& r, const YAML::Node& n) {
   }
   if (auto ok = g::check_basis(m, "the basis"); !ok) r.fail(n, ok.error().message);
   b.set("dimension", double(dim));
-  b.set("determinant", m.determinant());
+  b.set("determinant", determinant_of(r, n, m, "the basis"));
   return b;
 }
 
@@ -92,6 +109,16 @@ g::EulerSequence euler_sequence(const Reader& r, const YAML::Node& n) {
   return *s;
 }
 
+// How far a typed matrix may be from SO(3): up to 0.1, for numbers typed
+// with two digits; beyond that even the zero matrix (||R^T R - I|| = 1.7,
+// det R = 0) would pass, and it is no rotation at any tolerance.
+double rotation_tolerance(const Reader& r, const YAML::Node& n) {
+  constexpr double kLoosest = 0.1;
+  const double tol = r.number(n);
+  if (!(tol > 0 && tol <= kLoosest)) r.fail(n, "a rotation's tolerance is a number above 0 and at most 0.1");
+  return tol;
+}
+
 Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
   if (n.IsScalar()) {  // a rotation's name, or an expression of rotations: 'R2 * R1', 'rotation(ez, 1)^3'
     const Value v = r.value(n);
@@ -102,7 +129,7 @@ Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
   }
   r.check_keys(n, {"matrix", "axis", "angle", "euler_vector", "quaternion", "tolerance", "euler", "order", "extrinsic"},
                "rotation");
-  const double tol = n["tolerance"] ? r.number(n["tolerance"]) : g::kRotationTolerance;
+  const double tol = n["tolerance"] ? rotation_tolerance(r, n["tolerance"]) : g::kRotationTolerance;
   if (n["euler"]) {  // Euler angles [a, b, c] about the axes of `order`
     const YAML::Node e = n["euler"];
     if (!e.IsSequence() || e.size() != 3) r.fail(e, "euler is three angles, [a, b, c], about the axes of order");
@@ -171,7 +198,11 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     env.objects[name] = rec;
     return;
   }
-  if (spec.size() != 1) r.fail(spec, "an object is one kind with its arguments, e.g. {basis: [...]}");
+  if (spec.size() != 1) {
+    std::string cut;
+    for (const auto& kv : spec) cut = cut.empty() ? cut_at_comma_hint(kv.first) : cut;
+    r.fail(spec, "an object is one kind with its arguments, e.g. {basis: [...]}" + cut);
+  }
   const std::string kind = spec.begin()->first.Scalar();
   const YAML::Node a = spec.begin()->second;
   Record rec;
@@ -198,7 +229,7 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
       rec.set("b" + std::to_string(i + 1), v);
     }
     rec.set("dimension", double(dim));
-    rec.set("determinant", dual->determinant());
+    rec.set("determinant", determinant_of(r, a, *dual, "the dual basis"));
   } else if (kind == "frame") {
     r.check_keys(a, {"origin", "basis"}, "frame");
     if (!a["origin"] || !a["basis"]) r.fail(a, "a frame needs its origin and its basis");
@@ -272,8 +303,10 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
     const int dim = int(std::get<double>(*f.field("dimension")));
     g::MatX B = basis_matrix(f).topRows(dim);
     const g::AffineFrame frame{std::get<Vec3>(*f.field("origin")).head(dim), B};
+    const Vec3 x = r.vector(a["of"]);
+    if (dim == 2 && x.z() != 0.0) r.fail(a["of"], "the point is off the plane z = 0 of the two-vector frame: it has no coordinates in it");
     Vec3 c = Vec3::Zero();
-    c.head(dim) = g::coordinates_in(frame, r.vector(a["of"]).head(dim));  // eq. 3.15
+    c.head(dim) = g::coordinates_in(frame, x.head(dim));  // eq. 3.15
     rec.kind = "coordinates";
     rec.main = "value";
     rec.set("value", c);
@@ -392,6 +425,16 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
       rec.set("direction", d);
     }
   } else {
+    // The ways of writing a rotation are not objects of their own: say how they are written.
+    static const std::vector<std::pair<std::string, std::string>> kRotationSpellings = {
+        {"quaternion", "{rotation: {quaternion: [q1, q2, q3, q4]}}"}, {"euler", "{rotation: {euler: [a, b, c], order: zyx}}"},
+        {"euler_vector", "{rotation: {euler_vector: [x, y, z]}}"}, {"matrix", "{rotation: {matrix: [[...], [...], [...]]}}"},
+        {"axis", "{rotation: {axis: ez, angle: 30 deg}}"}, {"angle_axis", "{rotation: {axis: ez, angle: 30 deg}}"}};
+    for (const auto& [spelling, example] : kRotationSpellings) {
+      if (kind == spelling) {
+        r.fail(spec.begin()->first, "unknown object '" + kind + "'; a " + kind + " is a way to write a rotation: " + example);
+      }
+    }
     const std::string guess = closest(kind, object_kinds());
     r.fail(spec.begin()->first, "unknown object '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
   }

@@ -18,6 +18,15 @@ Position Reader::at(const YAML::Node& n) const {
 
 void Reader::fail(const YAML::Node& n, const std::string& message) const { throw SceneError(at(n), message); }
 
+std::string cut_at_comma_hint(const YAML::Node& n) {
+  if (!n.IsScalar() || n.Tag() != "?") return "";  // "?" is yaml-cpp's tag of a plain scalar
+  int open = 0;
+  for (const char c : n.Scalar()) open += (c == '(' || c == '[') - (c == ')' || c == ']');
+  if (open == 0) return "";
+  return "; YAML cut an expression at a comma here, as it does in an unquoted flow map {...} or list [...]: quote the "
+         "whole expression, 'f(a, b)'";
+}
+
 Value Reader::value(const YAML::Node& n) const {
   if (n.IsSequence()) {
     std::vector<double> xs;
@@ -30,7 +39,13 @@ Value Reader::value(const YAML::Node& n) const {
   Position p = at(n);
   const std::string text = n.Scalar();
   if (n.Tag() == "!") p.column += 1;  // a quoted scalar starts after its quote
-  return evaluate(text, env_, p);
+  try {
+    return evaluate(text, env_, p);
+  } catch (const SceneError& e) {
+    const std::string hint = cut_at_comma_hint(n);
+    if (hint.empty()) throw;
+    throw SceneError(e.at(), e.message() + hint);
+  }
 }
 
 double Reader::number(const YAML::Node& n) const {
@@ -116,7 +131,9 @@ Placement Reader::placement(const YAML::Node& n) const {
     all.push_back(k);
   }
   const std::string guess = closest(w, all);
-  fail(n, "unknown placement '" + w + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+  std::string listed;
+  for (const auto& k : all) listed += (listed.empty() ? "" : ", ") + k;
+  fail(n, "unknown placement '" + w + "'" + (guess.empty() ? " (" + listed + ")" : "; did you mean '" + guess + "'?"));
 }
 
 Hidden Reader::hidden(const YAML::Node& n) const {
@@ -173,11 +190,14 @@ void Reader::check_keys(const YAML::Node& map, std::initializer_list<const char*
     const std::string key = kv.first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok |= key == a;
-    if (!ok) {
-      const std::string guess = closest(key, allowed);
-      fail(kv.first, "unknown field '" + key + "' in " + what + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
-    }
+    if (!ok) fail_unknown_field(kv.first, what, std::vector<std::string>(allowed.begin(), allowed.end()));
   }
+}
+
+void Reader::fail_unknown_field(const YAML::Node& key, const std::string& what, const std::vector<std::string>& allowed) const {
+  const std::string cut = cut_at_comma_hint(key);  // '7)' of {k: range(1, 7)} is no misspelt field
+  const std::string guess = cut.empty() ? closest(key.Scalar(), allowed) : "";
+  fail(key, "unknown field '" + key.Scalar() + "' in " + what + (!cut.empty() ? cut : guess.empty() ? "" : "; did you mean '" + guess + "'?"));
 }
 
 }  // namespace geofig::scene

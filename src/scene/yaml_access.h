@@ -39,6 +39,8 @@ class Reader {
 
   // The keys of a map must be among `allowed`; otherwise "unknown field, did you mean".
   void check_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const char* what) const;
+  // "unknown field 'KEY' in WHAT", with a did-you-mean from `allowed` or the hint that YAML cut an expression.
+  [[noreturn]] void fail_unknown_field(const YAML::Node& key, const std::string& what, const std::vector<std::string>& allowed) const;
 
   const std::string& file() const { return file_; }
 
@@ -52,6 +54,12 @@ class Reader {
   std::string file_;
   Environment& env_;
 };
+
+// "; ... quote it" when `n` is a plain scalar whose brackets do not match:
+// in a flow map or list, {k: range(1, 7)}, YAML ends an unquoted scalar at
+// the first comma, so the expression arrives cut in two ('range(1' and the
+// key '7)'). Empty otherwise.
+std::string cut_at_comma_hint(const YAML::Node& n);
 
 // The lecture palette: one set of colours for the whole set of figures.
 const std::vector<std::pair<std::string, Color>>& palette();

@@ -82,5 +82,88 @@ TEST(Expression, ErrorsNameTheColumnAndSuggest) {
   EXPECT_NE(error("(x).w").message().find("only a vector has components x, y and z"), std::string::npos);
 }
 
+TEST(Expression, RoundingAndRemainders) {
+  EXPECT_DOUBLE_EQ(num("7 % 3"), 1);
+  EXPECT_DOUBLE_EQ(num("-1 % 3"), 2) << "the sign of the divisor, so that k % n cycles for negative k";
+  EXPECT_DOUBLE_EQ(num("mod(-7, 3)"), 2);
+  EXPECT_DOUBLE_EQ(num("mod(7.5, -2)"), -0.5);
+  EXPECT_DOUBLE_EQ(num("2 * 7 % 4"), 2) << "% binds as * and / do, left to right";
+  EXPECT_DOUBLE_EQ(num("1 + 7 % 4"), 4);
+  EXPECT_DOUBLE_EQ(num("floor(-2.5)"), -3);
+  EXPECT_DOUBLE_EQ(num("ceil(-2.5)"), -2);
+  EXPECT_DOUBLE_EQ(num("round(2.5)"), 3);
+  EXPECT_DOUBLE_EQ(num("round(-2.5)"), -3);
+  EXPECT_DOUBLE_EQ(num("sign(-0.2) + 10 * sign(0) + 100 * sign(t)"), 99);
+  EXPECT_DOUBLE_EQ(num("clamp(t, 0, 0.25)"), 0.25);
+  EXPECT_DOUBLE_EQ(num("clamp(-4, -1, 1)"), -1);
+  EXPECT_NE(error("5 % 0").message().find("remainder of a division by zero"), std::string::npos);
+  EXPECT_NE(error("clamp(1, 2, 0)").message().find("needs lo <= hi"), std::string::npos);
+  EXPECT_NE(error("ex % 2").message().find("expected a number, found a vector"), std::string::npos);
+  EXPECT_NE(error("flor(1.5)").message().find("did you mean 'floor'?"), std::string::npos);
+}
+
+// Invertibility by condition, not determinant (which scales as s^3).
+TEST(Expression, InverseIsScaleFree) {
+  const Mat3 small = std::get<Mat3>(eval("inverse([[1e-4, 0, 0], [0, 1e-4, 0], [0, 0, 1e-4]])"));
+  EXPECT_DOUBLE_EQ(small(0, 0), 1e4);
+  const Mat3 huge = std::get<Mat3>(eval("inverse([[1e200, 0, 0], [0, 1e200, 0], [0, 0, 1e200]])"));
+  EXPECT_DOUBLE_EQ(huge(2, 2), 1e-200);
+  EXPECT_DOUBLE_EQ(std::get<Mat3>(eval("[[1e-4, 0, 0], [0, 2e-4, 0], [0, 0, 1e-4]]^-2"))(1, 1), 2.5e7);
+  const SceneError e = error("inverse([[1, 0, 0], [0, 1, 0], [0, 0, 1e-17]])");
+  EXPECT_NE(e.message().find("inverse: the matrix is singular to working precision: its condition number is 1e+17, above 1e+10"),
+            std::string::npos) << e.message();
+  EXPECT_NE(error("[[1, 0, 0], [0, 1, 0], [0, 0, 0]]^-1").message().find("a negative power: the matrix is singular"),
+            std::string::npos);
+}
+
+TEST(Expression, DidYouMeanPrefersTheScenesOwnNames) {
+  Environment e = env();
+  e.params["phi"] = 1;
+  e.params["k"] = 2;  // as a loop variable is
+  Record h;
+  h.kind = "point";
+  h.main = "value";
+  h.set("value", Vec3(0, 0, 0));
+  e.objects["h"] = h;
+  auto message = [&](const std::string& s) {
+    try {
+      evaluate(s, e, Position{"f.yaml", 1, 1});
+    } catch (const SceneError& err) {
+      return err.message();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("2 * ph").find("did you mean 'phi'?"), std::string::npos) << message("2 * ph");
+  EXPECT_NE(message("j + 1").find("did you mean 'k'?"), std::string::npos) << message("j + 1");
+}
+
+TEST(Expression, ComparisonsAndConditions) {
+  EXPECT_DOUBLE_EQ(num("t < 1"), 1);
+  EXPECT_DOUBLE_EQ(num("t >= 1"), 0);
+  EXPECT_DOUBLE_EQ(num("1 + 1 == 2"), 1) << "+ binds tighter than ==";
+  EXPECT_DOUBLE_EQ(num("7 % 2 != 0"), 1);
+  EXPECT_DOUBLE_EQ(num("2 <= 2") + num("3 > 2") + num("2 > 3"), 2);
+  EXPECT_DOUBLE_EQ(num("if(t > 0.25, 10, 20)"), 10);
+  EXPECT_DOUBLE_EQ(num("if(t > 0.75, 10, 20)"), 20);
+  EXPECT_EQ(vec("if(t == 0.5, [1, 2], ex)"), Vec3(1, 2, 0)) << "branches are any values";
+  EXPECT_DOUBLE_EQ(num("if(0, 1 / 0, 3)"), 3) << "the branch not taken is not evaluated";
+  EXPECT_DOUBLE_EQ(num("if(1, 4, sqrt(-1))"), 4);
+  EXPECT_DOUBLE_EQ(num("2 * if(t, min(1, 2), (3)) + 1"), 3);
+  EXPECT_NE(error("1 < 2 < 3").message().find("comparisons do not chain"), std::string::npos);
+  EXPECT_NE(error("if(1, 2)").message().find("if takes 3 arguments"), std::string::npos);
+  EXPECT_NE(error("if(1, 2, 3, 4)").message().find("if takes 3 arguments"), std::string::npos);
+  EXPECT_NE(error("if(ex, 2, 3)").message().find("expected a number, found a vector"), std::string::npos);
+  EXPECT_NE(error("ex < 1").message().find("expected a number, found a vector"), std::string::npos);
+}
+
+TEST(Expression, TranslationIsAMotion) {
+  const Motion m = std::get<Motion>(eval("translation([1, 2, 3])"));
+  EXPECT_EQ(m.R, Mat3::Identity());
+  EXPECT_EQ(m.o_prime, Vec3(1, 2, 3));
+  EXPECT_EQ(vec("translation(ex) * x"), Vec3(2, 2, 3));
+  EXPECT_EQ(vec("(translation(ey) * translation(ex))^3 * origin"), Vec3(3, 3, 0));
+  EXPECT_NE(error("translation(2)").message().find("translation needs a vector"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace geofig::scene

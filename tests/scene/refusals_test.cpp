@@ -123,5 +123,65 @@ TEST(Refusal, NotYaml) {
   EXPECT_NE(e.find("error: not valid YAML"), std::string::npos) << e;
 }
 
+TEST(Refusal, UnquotedCommaInAFlowMap) {
+  const std::string hint =
+      "; YAML cut an expression at a comma here, as it does in an unquoted flow map {...} or list [...]: quote the whole "
+      "expression, 'f(a, b)'";
+  EXPECT_EQ(refusal("draw:\n  - for: {k: range(1, 7)}\n    draw:\n      - point: [k, 0]\n"),
+            kFile + ":2:14: error: a loop's values are a list, range(n), range(a, b[, step]) or linspace(a, b, n)" + hint);
+  EXPECT_EQ(refusal("draw:\n  - {vector: cross(ex, ey)}\n"), kFile + ":2:24: error: unknown field 'ey)' in vector" + hint);
+  EXPECT_EQ(refusal("let:\n  v: {vector: cross(ex, ey)}\n"), kFile + ":2:6: error: an object is one kind with its arguments, e.g. {basis: [...]}" + hint);
+}
+
+TEST(Refusal, TabsAndIndentation) {
+  EXPECT_EQ(refusal("let:\n\tb: {basis: [[1,0,0],[0,1,0],[0,0,1]]}\n"),
+            kFile + ":2:1: error: a tab in the indentation: YAML indents with spaces only");
+  EXPECT_EQ(refusal("let:\n  b: 1\n  \tc: 2\n"), kFile + ":3:3: error: a tab in the indentation: YAML indents with spaces only");
+  EXPECT_EQ(refusal("draw:\n  - vector: [1, 0, 0]\n     color: red\n"),
+            kFile + ":3:6: error: not valid YAML (end of map not found): line 3 is indented out of line with the entries "
+                    "above it; the entries of one map or list start at the same column");
+}
+
+TEST(Refusal, PlacementListsItsValues) {
+  EXPECT_EQ(refusal("draw:\n  - label: {text: x, placement: bottom}\n    at: origin\n"),
+            kFile + ":2:33: error: unknown placement 'bottom' (auto, center, above, below, left, right, above_left, "
+                    "above_right, below_left, below_right)");
+}
+
+TEST(Refusal, RotationSpellingsAreNoObjects) {
+  EXPECT_EQ(refusal("let:\n  q: {quaternion: [1, 0, 0, 0]}\n"),
+            kFile + ":2:7: error: unknown object 'quaternion'; a quaternion is a way to write a rotation: "
+                    "{rotation: {quaternion: [q1, q2, q3, q4]}}");
+}
+
+TEST(Refusal, UnknownUnitListsTheUnits) {
+  EXPECT_EQ(refusal("figure: {size: ['5 furlongs', '4 cm']}\ndraw:\n  - point: origin\n"),
+            kFile + ":1:17: error: unknown unit 'furlongs': a length is a number of pixels or a number with cm, mm, in, pt or px");
+  EXPECT_NE(refusal("figure: {size: ['5 * wide', '4 cm']}\ndraw:\n  - point: origin\n").find("'wide' is not defined"),
+            std::string::npos)
+      << "an undefined name in an expression is no unit";
+}
+
+TEST(Refusal, RotationToleranceIsBounded) {
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {matrix: [[0, 0, 0], [0, 0, 0], [0, 0, 0]], tolerance: 10}}\n"),
+            kFile + ":2:72: error: a rotation's tolerance is a number above 0 and at most 0.1");
+  EXPECT_EQ(refusal("let:\n  R: {rotation: {matrix: [[0, 0, 0], [0, 0, 0], [0, 0, 0]], tolerance: 0.1}}\n"),
+            kFile + ":2:26: error: not a rotation: R^T R differs from I by 1.73 (tolerance 0.1)");
+}
+
+TEST(Refusal, PointOffTheFramesPlane) {
+  EXPECT_EQ(refusal("let:\n  F: {frame: {origin: [1, 2], basis: [[1, 0], [0, 1]]}}\n  c: {coordinates: {of: [1, 2, 5], in: F}}\n"),
+            kFile + ":3:25: error: the point is off the plane z = 0 of the two-vector frame: it has no coordinates in it");
+}
+
+TEST(Refusal, DeterminantBeyondADouble) {
+  EXPECT_EQ(refusal("let:\n  B: {basis: [[1e160, 0, 0], [0, 1e160, 0], [0, 0, 1e160]]}\n"),
+            kFile + ":2:14: error: the determinant of the basis, about 1e480, is beyond the range of a number "
+                    "(1e-308 to 1e308); scale its vectors");
+  EXPECT_EQ(refusal("let:\n  B: {basis: [[1e-160, 0, 0], [0, 1e-160, 0], [0, 0, 1e-160]]}\n"),
+            kFile + ":2:14: error: the determinant of the basis, about 1e-480, is beyond the range of a number "
+                    "(1e-308 to 1e308); scale its vectors");
+}
+
 }  // namespace
 }  // namespace geofig::scene

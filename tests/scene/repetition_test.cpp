@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -328,7 +329,49 @@ TEST(Loop, DefinesNamedObjectsInALetList) {
   for (const auto& [n, r] : f.objects) names.push_back(n);
   EXPECT_EQ(names, (std::vector<std::string>{"m", "P0", "F0", "P1", "F1", "P2", "F2"}));
   EXPECT_EQ(refusal("let:\n  - for: {k: range(2)}\n    let:\n      'P': {point: [0, 0, 0]}\ndraw: [{point: origin}]\n"),
-            kFile + ":4:12: error: 'P' is defined twice");
+            kFile + ":4:12: error: 'P' is defined twice (for k = 1)") << "and in which iteration";
+}
+
+// Every digit, whatever the value: %.0f of 1e70 has 71 characters.
+TEST(LabelNumbers, PrintEveryDigit) {
+  const Figure f = load("draw:\n  - label: '{= 1e70 : d} {= -1e300 : .17f} {= 1e300}'\n");
+  const std::string& t = f.panels[0].texts[0].label.text;
+  char d[400], g[400], p[400];
+  std::snprintf(d, sizeof d, "%.0f", 1e70);
+  std::snprintf(g, sizeof g, "%.17f", -1e300);
+  std::snprintf(p, sizeof p, "%.3f", 1e300);
+  ASSERT_EQ(std::string(d).size(), 71u);
+  EXPECT_EQ(t, std::string(d) + " " + g + " " + std::string(p).substr(0, std::string(p).size() - 4)) << t;
+}
+
+TEST(Loop, AnErrorInALoopNamesTheLoopsValues) {
+  EXPECT_EQ(refusal("draw:\n  - for: {k: [1, 2, 3, 4]}\n    draw:\n      - point: '[1 / (k - 3), 0]'\n"),
+            kFile + ":4:20: error: division by zero in '[1 / (k - 3), 0]' (for k = 3)");
+  EXPECT_EQ(refusal("draw:\n  - for: {k: [0.5, 1]}\n    draw:\n      - for: {j: [2, 0]}\n        draw:\n"
+                    "          - point: '[k / j, 0]'\n"),
+            kFile + ":6:24: error: division by zero in '[k / j, 0]' (for k = 0.5, j = 0)");
+}
+
+// A scene that only computes: objects without draw, for geofig inspect.
+TEST(Inspect, ObjectsWithoutDraw) {
+  const SceneDocument doc =
+      parse_scene_text("params: {phi: 0.3}\nlet:\n  R: {rotation: {axis: ez, angle: phi}}\n  d: 'det(R) + 1'\n", kFile);
+  const Figure f = evaluate_scene_objects(doc);
+  ASSERT_EQ(f.objects.size(), 2u) << "the objects and the numbers of let, not the params";
+  EXPECT_EQ(f.objects[0].first, "R");
+  EXPECT_DOUBLE_EQ(std::get<double>(*f.objects[0].second.field("angle")), 0.3);
+  EXPECT_EQ(f.objects[1].first, "d");
+  EXPECT_EQ(f.objects[1].second.kind, "number");
+  EXPECT_DOUBLE_EQ(std::get<double>(*f.objects[1].second.field("value")), 2);
+  EXPECT_TRUE(f.panels.empty());
+  try {
+    evaluate_scene(doc);
+    ADD_FAILURE() << "a figure to render needs its draw";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.formatted(), kFile + ":1:1: error: the scene has no draw: the items the figure shows");
+  }
+  // A draw it has is still evaluated, and its errors reported.
+  EXPECT_THROW(evaluate_scene_objects(parse_scene_text("draw:\n  - point: nosuch\n", kFile)), SceneError);
 }
 
 }  // namespace
