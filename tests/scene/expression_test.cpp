@@ -38,6 +38,13 @@ SceneError error(const std::string& s) {
   return SceneError({}, "");
 }
 
+// Whether evaluating `s` is refused with a message that contains `words`.
+::testing::AssertionResult refused(const std::string& s, const std::string& words) {
+  const std::string m = error(s).message();
+  if (m.find(words) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << s << ": " << m;
+}
+
 TEST(Expression, Numbers) {
   EXPECT_DOUBLE_EQ(num("pi/3"), std::numbers::pi / 3);
   EXPECT_DOUBLE_EQ(num("30 deg"), std::numbers::pi / 6);
@@ -69,37 +76,46 @@ TEST(Expression, ErrorsNameTheColumnAndSuggest) {
   EXPECT_EQ(e.at().line, 3);
   EXPECT_EQ(e.at().column, 14);  // 10 + the offset of 'betta'
   EXPECT_NE(e.message().find("'betta' is not defined; did you mean 'beta'?"), std::string::npos) << e.message();
-  EXPECT_NE(error("beta.b4").message().find("has no field 'b4'; did you mean 'b1'?"), std::string::npos);
-  EXPECT_NE(error("sinn(1)").message().find("did you mean 'sin'?"), std::string::npos);
-  EXPECT_NE(error("1e999").message().find("not finite"), std::string::npos);
-  EXPECT_NE(error(".nan").message().find("not a number"), std::string::npos);
-  EXPECT_NE(error("1/0").message().find("division by zero"), std::string::npos);
-  EXPECT_NE(error("sqrt(-1)").message().find("not a finite number"), std::string::npos);
-  EXPECT_NE(error("beta.b1 * beta.b2").message().find("use dot or cross"), std::string::npos);
-  EXPECT_NE(error("[1, 2, 3, 4]").message().find("2 or 3 coordinates"), std::string::npos);
+  EXPECT_TRUE(refused("beta.b4", "has no field 'b4'; did you mean 'b1'?"));
+  EXPECT_TRUE(refused("sinn(1)", "did you mean 'sin'?"));
+  EXPECT_TRUE(refused("1e999", "not finite"));
+  EXPECT_TRUE(refused(".nan", "not a number"));
+  EXPECT_TRUE(refused("1/0", "division by zero"));
+  EXPECT_TRUE(refused("sqrt(-1)", "not a finite number"));
+  EXPECT_TRUE(refused("beta.b1 * beta.b2", "use dot or cross"));
+  EXPECT_TRUE(refused("[1, 2, 3, 4]", "2 or 3 coordinates"));
   EXPECT_EQ(error("beta").message().rfind("'beta' is basis; name one of its fields", 0), 0u);
-  EXPECT_NE(error("(1 + 2).x").message().find("only a vector has components x, y and z"), std::string::npos);
-  EXPECT_NE(error("(x).w").message().find("only a vector has components x, y and z"), std::string::npos);
+  EXPECT_TRUE(refused("(1 + 2).x", "only a vector has components x, y and z"));
+  EXPECT_TRUE(refused("(x).w", "only a vector has components x, y and z"));
+}
+
+// Each expression and the number it is, or the words of its refusal.
+struct Evaluates { const char* expression; double value; const char* why = ""; };
+struct Refuses { const char* expression; const char* words; };
+
+void check(std::initializer_list<Evaluates> values, std::initializer_list<Refuses> refusals) {
+  for (const Evaluates& e : values) EXPECT_DOUBLE_EQ(num(e.expression), e.value) << e.expression << " " << e.why;
+  for (const Refuses& r : refusals) EXPECT_TRUE(refused(r.expression, r.words));
 }
 
 TEST(Expression, RoundingAndRemainders) {
-  EXPECT_DOUBLE_EQ(num("7 % 3"), 1);
-  EXPECT_DOUBLE_EQ(num("-1 % 3"), 2) << "the sign of the divisor, so that k % n cycles for negative k";
-  EXPECT_DOUBLE_EQ(num("mod(-7, 3)"), 2);
-  EXPECT_DOUBLE_EQ(num("mod(7.5, -2)"), -0.5);
-  EXPECT_DOUBLE_EQ(num("2 * 7 % 4"), 2) << "% binds as * and / do, left to right";
-  EXPECT_DOUBLE_EQ(num("1 + 7 % 4"), 4);
-  EXPECT_DOUBLE_EQ(num("floor(-2.5)"), -3);
-  EXPECT_DOUBLE_EQ(num("ceil(-2.5)"), -2);
-  EXPECT_DOUBLE_EQ(num("round(2.5)"), 3);
-  EXPECT_DOUBLE_EQ(num("round(-2.5)"), -3);
-  EXPECT_DOUBLE_EQ(num("sign(-0.2) + 10 * sign(0) + 100 * sign(t)"), 99);
-  EXPECT_DOUBLE_EQ(num("clamp(t, 0, 0.25)"), 0.25);
-  EXPECT_DOUBLE_EQ(num("clamp(-4, -1, 1)"), -1);
-  EXPECT_NE(error("5 % 0").message().find("remainder of a division by zero"), std::string::npos);
-  EXPECT_NE(error("clamp(1, 2, 0)").message().find("needs lo <= hi"), std::string::npos);
-  EXPECT_NE(error("ex % 2").message().find("expected a number, found a vector"), std::string::npos);
-  EXPECT_NE(error("flor(1.5)").message().find("did you mean 'floor'?"), std::string::npos);
+  check({{"7 % 3", 1},
+         {"-1 % 3", 2, "the sign of the divisor, so that k % n cycles for negative k"},
+         {"mod(-7, 3)", 2},
+         {"mod(7.5, -2)", -0.5},
+         {"2 * 7 % 4", 2, "% binds as * and / do, left to right"},
+         {"1 + 7 % 4", 4},
+         {"floor(-2.5)", -3},
+         {"ceil(-2.5)", -2},
+         {"round(2.5)", 3},
+         {"round(-2.5)", -3},
+         {"sign(-0.2) + 10 * sign(0) + 100 * sign(t)", 99},
+         {"clamp(t, 0, 0.25)", 0.25},
+         {"clamp(-4, -1, 1)", -1}},
+        {{"5 % 0", "remainder of a division by zero"},
+         {"clamp(1, 2, 0)", "needs lo <= hi"},
+         {"ex % 2", "expected a number, found a vector"},
+         {"flor(1.5)", "did you mean 'floor'?"}});
 }
 
 // Invertibility by condition, not determinant (which scales as s^3).
@@ -112,8 +128,7 @@ TEST(Expression, InverseIsScaleFree) {
   const SceneError e = error("inverse([[1, 0, 0], [0, 1, 0], [0, 0, 1e-17]])");
   EXPECT_NE(e.message().find("inverse: the matrix is singular to working precision: its condition number is 1e+17, above 1e+10"),
             std::string::npos) << e.message();
-  EXPECT_NE(error("[[1, 0, 0], [0, 1, 0], [0, 0, 0]]^-1").message().find("a negative power: the matrix is singular"),
-            std::string::npos);
+  EXPECT_TRUE(refused("[[1, 0, 0], [0, 1, 0], [0, 0, 0]]^-1", "a negative power: the matrix is singular"));
 }
 
 TEST(Expression, DidYouMeanPrefersTheScenesOwnNames) {
@@ -138,22 +153,22 @@ TEST(Expression, DidYouMeanPrefersTheScenesOwnNames) {
 }
 
 TEST(Expression, ComparisonsAndConditions) {
-  EXPECT_DOUBLE_EQ(num("t < 1"), 1);
-  EXPECT_DOUBLE_EQ(num("t >= 1"), 0);
-  EXPECT_DOUBLE_EQ(num("1 + 1 == 2"), 1) << "+ binds tighter than ==";
-  EXPECT_DOUBLE_EQ(num("7 % 2 != 0"), 1);
-  EXPECT_DOUBLE_EQ(num("2 <= 2") + num("3 > 2") + num("2 > 3"), 2);
-  EXPECT_DOUBLE_EQ(num("if(t > 0.25, 10, 20)"), 10);
-  EXPECT_DOUBLE_EQ(num("if(t > 0.75, 10, 20)"), 20);
+  check({{"t < 1", 1},
+         {"t >= 1", 0},
+         {"1 + 1 == 2", 1, "+ binds tighter than =="},
+         {"7 % 2 != 0", 1},
+         {"(2 <= 2) + (3 > 2) + (2 > 3)", 2},
+         {"if(t > 0.25, 10, 20)", 10},
+         {"if(t > 0.75, 10, 20)", 20},
+         {"if(0, 1 / 0, 3)", 3, "the branch not taken is not evaluated"},
+         {"if(1, 4, sqrt(-1))", 4},
+         {"2 * if(t, min(1, 2), (3)) + 1", 3}},
+        {{"1 < 2 < 3", "comparisons do not chain"},
+         {"if(1, 2)", "if takes 3 arguments"},
+         {"if(1, 2, 3, 4)", "if takes 3 arguments"},
+         {"if(ex, 2, 3)", "expected a number, found a vector"},
+         {"ex < 1", "expected a number, found a vector"}});
   EXPECT_EQ(vec("if(t == 0.5, [1, 2], ex)"), Vec3(1, 2, 0)) << "branches are any values";
-  EXPECT_DOUBLE_EQ(num("if(0, 1 / 0, 3)"), 3) << "the branch not taken is not evaluated";
-  EXPECT_DOUBLE_EQ(num("if(1, 4, sqrt(-1))"), 4);
-  EXPECT_DOUBLE_EQ(num("2 * if(t, min(1, 2), (3)) + 1"), 3);
-  EXPECT_NE(error("1 < 2 < 3").message().find("comparisons do not chain"), std::string::npos);
-  EXPECT_NE(error("if(1, 2)").message().find("if takes 3 arguments"), std::string::npos);
-  EXPECT_NE(error("if(1, 2, 3, 4)").message().find("if takes 3 arguments"), std::string::npos);
-  EXPECT_NE(error("if(ex, 2, 3)").message().find("expected a number, found a vector"), std::string::npos);
-  EXPECT_NE(error("ex < 1").message().find("expected a number, found a vector"), std::string::npos);
 }
 
 TEST(Expression, TranslationIsAMotion) {
@@ -162,7 +177,7 @@ TEST(Expression, TranslationIsAMotion) {
   EXPECT_EQ(m.o_prime, Vec3(1, 2, 3));
   EXPECT_EQ(vec("translation(ex) * x"), Vec3(2, 2, 3));
   EXPECT_EQ(vec("(translation(ey) * translation(ex))^3 * origin"), Vec3(3, 3, 0));
-  EXPECT_NE(error("translation(2)").message().find("translation needs a vector"), std::string::npos);
+  EXPECT_TRUE(refused("translation(2)", "translation needs a vector"));
 }
 
 }  // namespace
