@@ -415,9 +415,10 @@ SceneError yaml_error(const std::string& text, const std::string& path, const YA
   for (size_t start = 0; start < text.size() && line <= error_line; ++line) {
     const size_t end = std::min(text.find('\n', start), text.size());
     const size_t indent_end = std::min(text.find_first_not_of(" \t", start), end);
-    if (const size_t tab = text.find('\t', start); tab < indent_end) {
-      return SceneError(Position{path, line, int(tab - start) + 1},
-                        "a tab in the indentation: YAML indents with spaces only");
+    for (size_t tab = start; tab < indent_end; ++tab) {
+      if (text[tab] == '\t') {
+        return SceneError(Position{path, line, int(tab - start) + 1}, "a tab in the indentation: YAML indents with spaces only");
+      }
     }
     start = end + 1;
   }

@@ -427,13 +427,15 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
   } else {
     // The ways of writing a rotation are not objects of their own: say how they are written.
     static const std::vector<std::pair<std::string, std::string>> kRotationSpellings = {
-        {"quaternion", "{rotation: {quaternion: [q1, q2, q3, q4]}}"}, {"euler", "{rotation: {euler: [a, b, c], order: zyx}}"},
-        {"euler_vector", "{rotation: {euler_vector: [x, y, z]}}"}, {"matrix", "{rotation: {matrix: [[...], [...], [...]]}}"},
-        {"axis", "{rotation: {axis: ez, angle: 30 deg}}"}, {"angle_axis", "{rotation: {axis: ez, angle: 30 deg}}"}};
-    for (const auto& [spelling, example] : kRotationSpellings) {
-      if (kind == spelling) {
-        r.fail(spec.begin()->first, "unknown object '" + kind + "'; a " + kind + " is a way to write a rotation: " + example);
-      }
+        {"quaternion", "a quaternion is a way to write a rotation: {rotation: {quaternion: [q1, q2, q3, q4]}}"},
+        {"euler", "Euler angles are a way to write a rotation: {rotation: {euler: [a, b, c], order: zyx}}"},
+        {"euler_vector", "an Euler vector is a way to write a rotation: {rotation: {euler_vector: [x, y, z]}}"},
+        {"axis", "an axis and angle are a way to write a rotation: {rotation: {axis: ez, angle: 30 deg}}"},
+        {"angle_axis", "an axis and angle are a way to write a rotation: {rotation: {axis: ez, angle: 30 deg}}"},
+        {"matrix", "a matrix is an expression, M: '[[1, 0, 0], [0, 1, 0], [0, 0, 1]]', or a rotation's: "
+                   "{rotation: {matrix: [[...], [...], [...]]}}"}};
+    for (const auto& [spelling, hint] : kRotationSpellings) {
+      if (kind == spelling) r.fail(spec.begin()->first, "unknown object '" + kind + "'; " + hint);
     }
     const std::string guess = closest(kind, object_kinds());
     r.fail(spec.begin()->first, "unknown object '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));

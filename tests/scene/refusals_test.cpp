@@ -152,6 +152,9 @@ TEST(Refusal, RotationSpellingsAreNoObjects) {
   EXPECT_EQ(refusal("let:\n  q: {quaternion: [1, 0, 0, 0]}\n"),
             kFile + ":2:7: error: unknown object 'quaternion'; a quaternion is a way to write a rotation: "
                     "{rotation: {quaternion: [q1, q2, q3, q4]}}");
+  EXPECT_EQ(refusal("let:\n  M: {matrix: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"),
+            kFile + ":2:7: error: unknown object 'matrix'; a matrix is an expression, M: '[[1, 0, 0], [0, 1, 0], [0, 0, 1]]', "
+                    "or a rotation's: {rotation: {matrix: [[...], [...], [...]]}}");
 }
 
 TEST(Refusal, UnknownUnitListsTheUnits) {
