@@ -3,7 +3,7 @@
 layout(location = 0) in vec3 a_pixel;   // x, y in target pixels, z NDC depth
 layout(location = 1) in vec4 a_geom0;   // stroke: p0.xy, p1.xy | point: center.xy, radius, ring | tri: a.xy, b.xy
 layout(location = 2) in vec4 a_geom1;   // stroke: arc0, z0, z1, - | point: z | tri: c.xy, z
-layout(location = 3) in vec4 a_style;   // kind, half width (px), hidden style, order
+layout(location = 3) in vec4 a_style;   // kind, half width (px), hidden style, object id
 layout(location = 4) in vec4 a_color;
 layout(location = 5) in vec4 a_dash;    // on, off, on, off (px); 0 = solid
 uniform vec4 u_viewport;  // the panel in target pixels: x, y (top-down), width, height

@@ -1,5 +1,6 @@
-// A stand-in label bitmap until the typesetter (issue 4) exists: a framed box
-// whose width follows the text length, so placement and halos can be tested.
+// A stand-in label bitmap for draw's own tests and sheets, which cannot reach
+// the typesetter (it sits above draw): a framed box whose width follows the
+// text length, so placement and halos can be tested without fonts.
 #pragma once
 
 #include <string_view>

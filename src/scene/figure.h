@@ -1,6 +1,7 @@
 // An evaluated scene: what the figure shows, as marks with every number
 // computed (by the geometry core where the notes define the construction).
-// The draw module turns this into a DrawList; it knows no YAML.
+// The figure module turns this into a DrawList (figure/figure_drawlist.h);
+// it knows no YAML.
 #pragma once
 
 #include <optional>

@@ -326,7 +326,9 @@ TEST(Output, SizesInPhysicalUnits) {
   std::ofstream(scene) << "figure: {size: [\"2 furlongs\", 100]}\ndraw:\n  - vector: [1, 0, 0]\n";
   const Outcome bad = geofig("render " + scene.string() + " -o " + d.string());
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find(":1:20: error: unexpected 'f'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find(":1:17: error: unknown unit 'furlongs': a length is a number of pixels or a number with cm, mm, in, pt or px"),
+            std::string::npos)
+      << bad.err;
 }
 
 TEST(Output, VectorFormats) {
