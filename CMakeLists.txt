@@ -18,7 +18,7 @@ option(GEOFIG_FUZZ "Build the libFuzzer targets of tests/fuzz only (clang; scrip
 include(cmake/warnings.cmake)
 include(cmake/modules.cmake)
 # GCC's `undefined` leaves out float-cast-overflow (a double too large for
-# the integer it is converted to: issue #10's 1.44e19 px), so it is named.
+# the integer it is converted to: a size of 1.44e19 px once), so it is named.
 set(GEOFIG_SANITIZERS address,undefined,float-cast-overflow)
 if(GEOFIG_SANITIZE)
   add_compile_options(-fsanitize=${GEOFIG_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -32,13 +32,13 @@ if(GEOFIG_FUZZ)
   add_link_options(-fsanitize=${GEOFIG_SANITIZERS})
   set(GEOFIG_TESTS OFF)
 endif()
-# Pixels must not depend on whether the compiler fuses multiply-adds (PLATFORM.md),
+# Pixels must not depend on whether the compiler fuses multiply-adds,
 # and the build must not tune itself to the machine it was built on.
 add_compile_options(-ffp-contract=off)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# Modules, one way (DESIGN.md): geometry <- scene <- figure -> draw <- render <- cli;
+# Modules, one way (README, "How a figure is rendered"): geometry <- scene <- figure -> draw <- render <- cli;
 # figure (scene -> DrawList) is the only target that sees both scene and draw.
 add_subdirectory(src/base)
 add_subdirectory(src/geometry)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Whole-process benchmark of the workloads W1-W3 (../shared/WORKLOADS.md), run
+# Whole-process benchmark of the workloads W1-W3 (docs/workloads.md), run
 # the way a user runs them: `geofig render` of bench/w1-dual-basis.yaml and
 # bench/w3-quaternion-sphere.yaml, `geofig animate` of bench/w2-rotation.yaml
 # (120 frames in one process). Each run is a fresh process (start-up, scene,
@@ -41,7 +41,7 @@ measure() { # workload -> "median_s max_rss_mib"
     "$(printf '%s\n' "${rss[@]}" | sort -n | tail -1 | awk '{printf "%.0f", $1/1024}')"
 }
 
-# Peer figures from WORKLOADS.md (median wall seconds, whole process, these machines).
+# Peer figures from docs/workloads.md (median wall seconds, whole process, these machines).
 declare -A matplotlib=([W1]=0.72 [W2]=5.71 [W3]=0.71)
 declare -A vtk=([W1]=1.56 [W2]=10.49 [W3]=1.87)
 declare -A povray=([W1]=1.41 [W2]=57.5 [W3]=4.94)
@@ -71,7 +71,7 @@ read -r jobs _ < <(measure W2j)
 split=$(for ((i = 0; i < runs; i++)); do shards; done | median)
 printf 'W2 split: --jobs 2 %.2f s, two --shard K/2 processes side by side %.2f s (one process: see W2)\n' "$jobs" "$split"
 
-# Vector output (#14): W1 as PDF and SVG, whole process, against W1's PNG
+# Vector output: W1 as PDF and SVG, whole process, against W1's PNG
 # render measured now on this machine; targets: at most 1.5x the PNG's time,
 # the PDF under 150 kB.
 read -r png_s _ < <(measure W1)

@@ -1,4 +1,4 @@
-# W1 of ../shared/WORKLOADS.md as a scene: the basis b1=(1,0,0), b2=(1,1,0),
+# W1 of docs/workloads.md as a scene: the basis b1=(1,0,0), b2=(1,1,0),
 # b3=(0,1,1) and its dual (eq. 2.79), cone arrows of the workload's sizes,
 # the translucent patch spanned by b1 and b2, six math labels.
 figure: {size: [1600, 1200], dpi: 300, style: {label: 14}}

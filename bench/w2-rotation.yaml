@@ -1,4 +1,4 @@
-# W2 of ../shared/WORKLOADS.md as a scene: 120 frames at 1280x720 of a frame
+# W2 of docs/workloads.md as a scene: 120 frames at 1280x720 of a frame
 # rotating by theta_k = 2 pi k / 120 about v = (1,1,1)/sqrt(3) (Rodrigues,
 # eq. 7.17), over the fixed grey frame, with the dashed rotation axis.
 figure: {size: [1280, 720], dpi: 150}

@@ -1,4 +1,4 @@
-# W3 of ../shared/WORKLOADS.md as a scene: 2000 rotation axes from
+# W3 of docs/workloads.md as a scene: 2000 rotation axes from
 # bench/w3_points.csv on a translucent unit sphere, coloured by angle; the
 # first 50 with their antipodes -p, joined through the centre.
 figure: {size: [1600, 1200], dpi: 300}

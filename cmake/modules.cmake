@@ -1,4 +1,4 @@
-# The module order of DESIGN.md, enforced by the build: each module's headers
+# The module order (README, "How a figure is rendered"), enforced by the build: each module's headers
 # are reachable only through its own include root, build/modules/<module>/,
 # which holds one link, <module> -> src/<module>. A target sees the headers of
 # exactly the modules it links (and their PUBLIC dependencies), so an include

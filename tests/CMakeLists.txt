@@ -109,6 +109,8 @@ add_test(NAME module_headers
 set_tests_properties(module_headers PROPERTIES LABELS "lint")
 add_test(NAME limits_doc COMMAND bash ${PROJECT_SOURCE_DIR}/tests/limits_doc.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(limits_doc PROPERTIES LABELS "lint")
+add_test(NAME docs_standalone COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs_standalone.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_standalone PROPERTIES LABELS "lint")
 
 # Install, package and use from another project (tests/install): label `install`.
 add_test(NAME install.consumer COMMAND ${PROJECT_SOURCE_DIR}/tests/install/consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})

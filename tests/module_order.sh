@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fails when an include runs against the module order of DESIGN.md:
+# Fails when an include runs against the module order (README, "How a figure is rendered"):
 #   geometry <- scene <- figure -> draw <- render <- cli   (golden needs no GL;
 #   base is under all; figure, the scene -> DrawList adapter, alone sees both)
 # and when the geometry core does I/O. The build enforces the same order
