@@ -1,30 +1,39 @@
 #!/usr/bin/env bash
-# Installs every Debian package geofig needs to build, test and render.
+# Installs the Debian packages geofig needs, in two sets:
+#   scripts/setup.sh render   what building geofig and rendering figures need
+#                             (scripts/figures.sh)
+#   scripts/setup.sh test     the render set and what the test suite, fuzzing,
+#   scripts/setup.sh          packaging and the vector checks need (scripts/test.sh)
 # Idempotent: packages already installed are skipped, and `apt-get update`
 # runs only when something is missing. Works as root on a fresh Debian 12
 # machine (or through sudo where the user is not root).
 set -euo pipefail
 
-packages=(
+set_name=${1:-test}
+render=(
   # toolchain
   g++ cmake make pkg-config
   # geometry core
   libeigen3-dev
-  # tests
-  libgtest-dev
-  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and its sanitizer runtimes
-  clang libclang-rt-14-dev
   # rendering: OSMesa and EGL (surfaceless) on Mesa's llvmpipe
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   # PNG out: stb_image_write with libdeflate as its deflate
   libstb-dev libdeflate-dev
   # labels: FreeType and the Latin Modern fonts (Latin Modern Math has the MATH table)
   libfreetype-dev fonts-lmodern
-  # vector output (PDF, SVG) through Cairo; its tests rasterize them with
-  # poppler's pdftocairo and librsvg's rsvg-convert
-  libcairo2-dev poppler-utils librsvg2-bin
+  # vector output (PDF, SVG) through Cairo
+  libcairo2-dev
   # scenes and meshes
   libyaml-cpp-dev libassimp-dev
+)
+test=(
+  # the suite
+  libgtest-dev
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and its sanitizer runtimes
+  clang libclang-rt-14-dev
+  # the vector checks rasterize PDF and SVG with poppler's pdftocairo and
+  # librsvg's rsvg-convert
+  poppler-utils librsvg2-bin
   # animation: `geofig animate --video` joins frames with ffmpeg (and its test needs it)
   ffmpeg
   # the test of `geofig check`'s HTML report opens it in a real headless browser
@@ -33,9 +42,15 @@ packages=(
   # single-node Slurm (with munge) and GNU parallel
   slurm-wlm munge parallel
   # install and package: the man page from the help (help2man), the .deb's
-  # library dependencies (dpkg-shlibdeps, in dpkg-dev)
-  help2man dpkg-dev
+  # library dependencies (dpkg-shlibdeps, in dpkg-dev) and Debian's own check
+  # of the package (lintian, run by tests/install/deb.sh)
+  help2man dpkg-dev lintian
 )
+case $set_name in
+  render) packages=("${render[@]}") ;;
+  test) packages=("${render[@]}" "${test[@]}") ;;
+  *) echo "geofig setup: error: unknown package set '$set_name' (render or test)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
@@ -45,7 +60,7 @@ for p in "${packages[@]}"; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages present"
+  echo "setup: all ${#packages[@]} packages of the $set_name set present"
   exit 0
 fi
 
