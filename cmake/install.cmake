@@ -23,40 +23,44 @@ install(FILES ${PROJECT_BINARY_DIR}/package/geofigConfig.cmake ${PROJECT_BINARY_
 # never falls behind the parser.
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/geofig.bash-completion
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME geofig)
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/scene-language.md ${PROJECT_SOURCE_DIR}/docs/limits.md
+# The documents, beside the licence. The installed README is the repository's
+# without its gallery: the gallery shows the golden images of the test suite,
+# which a package has no business carrying (several MiB of 300 dpi PNGs), and
+# its links into docs/ point at the same folder once installed
+# (cmake/installed_readme.cmake).
+set(readme ${PROJECT_BINARY_DIR}/package/README.md)
+add_custom_command(OUTPUT ${readme}
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/README.md -DOUT=${readme}
+          -P ${PROJECT_SOURCE_DIR}/cmake/installed_readme.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/cmake/installed_readme.cmake
+  COMMENT "README for installing, without the gallery")
+add_custom_target(geofig_readme ALL DEPENDS ${readme})
+install(FILES ${readme} ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/docs/scene-language.md
+              ${PROJECT_SOURCE_DIR}/docs/limits.md ${PROJECT_SOURCE_DIR}/docs/workloads.md
+              ${PROJECT_SOURCE_DIR}/docs/decisions.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The man page, made from the help of geofig and of each command by help2man
-# (scripts/setup.sh installs it); without help2man the build says so and goes on.
+# (scripts/setup.sh test installs it); without help2man the build says so and
+# goes on. Its SEE ALSO names the doc folder of the prefix it is installed
+# into, known only at install time (`cmake --install build --prefix DIR`), so
+# the build writes it with a placeholder and the install fills it in and
+# compresses it (gzip -9n, as Debian's policy wants).
 find_program(GEOFIG_HELP2MAN help2man)
 if(GEOFIG_HELP2MAN)
-  set(man ${PROJECT_BINARY_DIR}/man/geofig.1)
+  set(man ${PROJECT_BINARY_DIR}/man/geofig.1.in)
   add_custom_command(OUTPUT ${man}
     COMMAND ${CMAKE_COMMAND} -DGEOFIG=$<TARGET_FILE:geofig> -DHELP2MAN=${GEOFIG_HELP2MAN} -DOUT=${man}
             -P ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
     DEPENDS geofig ${PROJECT_SOURCE_DIR}/cmake/man_page.cmake
     COMMENT "Man page from geofig --help (help2man)")
   add_custom_target(geofig_man ALL DEPENDS ${man})
-  install(FILES ${man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  set(installed_man ${PROJECT_BINARY_DIR}/man/install/geofig.1)
+  install(CODE "set(GEOFIG_MAN_IN [[${man}]])\nset(GEOFIG_MAN_OUT [[${installed_man}]])\nset(GEOFIG_DOCDIR [[${CMAKE_INSTALL_DOCDIR}]])")
+  install(SCRIPT ${PROJECT_SOURCE_DIR}/cmake/install_man_page.cmake)
+  install(FILES ${installed_man}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 else()
-  message(STATUS "help2man not found: no man page (scripts/setup.sh installs it)")
+  message(STATUS "help2man not found: no man page (scripts/setup.sh test installs it)")
 endif()
 
-# The Debian package. dpkg-shlibdeps finds the libraries geofig links; the ones
-# it opens at run time (OSMesa, EGL and Mesa's llvmpipe driver) and the fonts
-# are named here.
-set(CPACK_GENERATOR DEB)
-set(CPACK_PACKAGE_NAME geofig)
-set(CPACK_PACKAGE_VENDOR "geofig")
-set(CPACK_PACKAGE_CONTACT "geofig maintainers <geofig@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "figures of robotics geometry, headless on a CPU, with golden-image tests")
-set(CPACK_PACKAGE_DESCRIPTION
-    "geofig draws the figures of robotics geometry - bases and dual bases, affine frames, rigid motions, screw axes, rotation representations - from YAML scenes into PNG files, on Mesa's CPU renderer, and checks them against golden images.")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_STRIP_FILES ON)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libegl1, libegl-mesa0, libgl1-mesa-dri, fonts-lmodern")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")
-include(CPack)
+include(${PROJECT_SOURCE_DIR}/cmake/debian_package.cmake)

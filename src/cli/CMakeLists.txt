@@ -1,7 +1,11 @@
 # geofig::cli — the geofig executable (build/geofig).
 add_executable(geofig main.cpp render_command.cpp inspect_command.cpp watch_command.cpp animate_command.cpp check_command.cpp accept_command.cpp sheet_command.cpp lint_command.cpp figure_lint.cpp
-  scene_render.cpp vector_raster.cpp whole_numbers.cpp subprocess.cpp options.cpp)
+  scene_render.cpp vector_raster.cpp install_hint.cpp whole_numbers.cpp subprocess.cpp options.cpp)
 target_link_libraries(geofig PRIVATE geofig::base geofig::scene geofig::figure geofig::draw geofig::render geofig::vector geofig::golden)
 target_compile_definitions(geofig PRIVATE GEOFIG_VERSION="${PROJECT_VERSION}")
+# Where it was built, so that a message can tell a source tree's geofig from an
+# installed one (install_hint.cpp).
+set_source_files_properties(install_hint.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GEOFIG_BUILD_DIR=\"${CMAKE_RUNTIME_OUTPUT_DIRECTORY}\";GEOFIG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 geofig_module_headers(geofig cli)
 geofig_warnings(geofig)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli/install_hint.h"
 #include "cli/subprocess.h"
 
 namespace geofig::cli {
@@ -14,8 +15,8 @@ std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes
   const bool pdf = format == scene::OutputFormat::pdf;
   const std::string program = pdf ? "pdftocairo" : "rsvg-convert";
   if (!on_path(program)) {
-    error = program + " is not installed (scripts/setup.sh installs it): it rasterizes the " + scene::format_name(format) +
-            " to compare it";
+    error = program + " is not installed (" + install_hint(pdf ? "poppler-utils" : "librsvg2-bin") +
+            "): it rasterizes the " + scene::format_name(format) + " to compare it";
     return std::nullopt;
   }
   namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // A vector figure rasterized for comparison with its PNG golden: a PDF by
-// poppler's pdftocairo, an SVG by librsvg's rsvg-convert (both Debian
-// packages, installed by scripts/setup.sh), at the figure's dpi, so one pixel
+// poppler's pdftocairo, an SVG by librsvg's rsvg-convert (Debian's
+// poppler-utils and librsvg2-bin: scripts/setup.sh test, or apt), at the figure's dpi, so one pixel
 // of the raster is one pixel of the PNG. pdftocairo, not pdftoppm: poppler's
 // own rasterizer snaps thin strokes to whole pixels ("stroke adjustment"),
 // which no viewer of a LaTeX document does and which would hide real

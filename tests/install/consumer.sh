@@ -22,7 +22,10 @@ geofig=$work/prefix/bin/geofig
 [ -f "$work/prefix/lib/cmake/geofig/geofigConfigVersion.cmake" ] || fail "no version file"
 [ -f "$work/prefix/share/bash-completion/completions/geofig" ] || fail "no bash completion"
 if command -v help2man >/dev/null; then
-  [ -f "$work/prefix/share/man/man1/geofig.1" ] || fail "no man page"
+  [ -f "$work/prefix/share/man/man1/geofig.1.gz" ] || fail "no compressed man page"
+  # Its SEE ALSO names the doc folder of the prefix it was installed into.
+  zcat "$work/prefix/share/man/man1/geofig.1.gz" | grep -q "in $work/staged/share/doc/geofig:" ||
+    fail "the man page's SEE ALSO does not name $work/staged/share/doc/geofig"
 fi
 
 cp -r "$source_dir/tests/consumer" "$work/project"
