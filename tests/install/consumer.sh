@@ -24,7 +24,8 @@ geofig=$work/prefix/bin/geofig
 if command -v help2man >/dev/null; then
   [ -f "$work/prefix/share/man/man1/geofig.1.gz" ] || fail "no compressed man page"
   # Its SEE ALSO names the doc folder of the prefix it was installed into.
-  zcat "$work/prefix/share/man/man1/geofig.1.gz" | grep -q "in $work/staged/share/doc/geofig:" ||
+  zcat "$work/prefix/share/man/man1/geofig.1.gz" >"$work/geofig.1"
+  grep -q "in $work/staged/share/doc/geofig:" "$work/geofig.1" ||
     fail "the man page's SEE ALSO does not name $work/staged/share/doc/geofig"
 fi
 
