@@ -27,7 +27,8 @@ recommends=$(dpkg-deb -f "$deb" Recommends)
 for need in poppler-utils librsvg2-bin; do
   case $recommends in *"$need"*) ;; *) fail "Recommends lacks $need: $recommends" ;; esac
 done
-dpkg-deb -f "$deb" Description | grep -q "PNG, PDF and SVG" || fail "the Description does not say PNG, PDF and SVG"
+description=$(dpkg-deb -f "$deb" Description)
+case $description in *"PNG, PDF and SVG"*) ;; *) fail "the Description does not say PNG, PDF and SVG: $description" ;; esac
 
 command -v lintian >/dev/null || fail "no lintian here (scripts/setup.sh test installs it)"
 lintian --tag-display-limit 0 "$deb" >"$work/lintian.log" 2>&1 || true
@@ -44,7 +45,7 @@ for f in usr/bin/geofig usr/lib/cmake/geofig/geofigConfig.cmake usr/share/bash-c
   [ -e "$work/root/$f" ] || fail "the package has no /$f"
 done
 [ ! -e "$work/root/usr/share/man/man1/geofig.1" ] || fail "an uncompressed man page"
-head -1 "$doc/copyright" | grep -qx 'Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' ||
+[ "$(head -1 "$doc/copyright")" = 'Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' ] ||
   fail "the copyright file is not in the machine-readable format"
 grep -qx 'License: Expat' "$doc/copyright" || fail "the copyright file names no Expat (MIT) licence"
 grep -q '^ Permission is hereby granted' "$doc/copyright" || fail "the copyright file lacks the licence text"
@@ -57,7 +58,10 @@ man=$(zcat "$work/root/usr/share/man/man1/geofig.1.gz")
 case $man in *'???'*) fail "the man page has '???' where the help has a non-ASCII character" ;; esac
 grep -q "in /usr/share/doc/geofig:" <<<"$man" || fail "the man page's SEE ALSO does not name /usr/share/doc/geofig"
 # Every link and image of the installed README is installed beside it.
-grep -oE '\]\([^)#]+\)' "$doc/README.md" | sed 's/^](//; s/)$//' | grep -v '://' | while read -r target; do
+mapfile -t targets < <(grep -oE '\]\([^)#]+\)' "$doc/README.md" | sed 's/^](//; s/)$//')
+[ ${#targets[@]} -gt 0 ] || fail "the installed README links nothing (docs/ at least)"
+for target in "${targets[@]}"; do
+  case $target in *://*) continue ;; esac
   [ -e "$doc/$target" ] || fail "the installed README links $target, which is not installed"
 done
 version=$("$work/root/usr/bin/geofig" --version)
@@ -71,10 +75,12 @@ missing() {  # GEOFIG FORMAT: the error of a check whose rasterizer is not on PA
   (cd / && PATH=$work/no-programs "$1" check "$source_dir/scenes/dual-basis.yaml" --golden "$source_dir/tests/golden" \
      --format "$2" --report "$work/report-$2" 2>&1 >/dev/null) || true
 }
-missing "$work/root/usr/bin/geofig" pdf | grep -q "pdftocairo is not installed (apt install poppler-utils installs it)" ||
-  fail "installed, a missing pdftocairo says: $(missing "$work/root/usr/bin/geofig" pdf)"
-missing "$work/root/usr/bin/geofig" svg | grep -q "rsvg-convert is not installed (apt install librsvg2-bin installs it)" ||
-  fail "installed, a missing rsvg-convert says: $(missing "$work/root/usr/bin/geofig" svg)"
-missing "$build/geofig" pdf | grep -q "pdftocairo is not installed (scripts/setup.sh test installs it)" ||
-  fail "in the build, a missing pdftocairo says: $(missing "$build/geofig" pdf)"
+expect_missing() {  # GEOFIG FORMAT MESSAGE
+  local said
+  said=$(missing "$1" "$2")
+  case $said in *"$3"*) ;; *) fail "$1 --format $2 without its rasterizer says: $said" ;; esac
+}
+expect_missing "$work/root/usr/bin/geofig" pdf "pdftocairo is not installed (apt install poppler-utils installs it)"
+expect_missing "$work/root/usr/bin/geofig" svg "rsvg-convert is not installed (apt install librsvg2-bin installs it)"
+expect_missing "$build/geofig" pdf "pdftocairo is not installed (scripts/setup.sh test installs it)"
 echo "deb: ok ($(basename "$deb"), $(du -k "$deb" | cut -f1) KiB; Depends: $depends)"
