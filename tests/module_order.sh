@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Fails when an include runs against the module order (README, cmake/modules.cmake):
+# Fails when an include runs against the module order (README, "How a figure is rendered"):
 #   geometry <- scene <- figure -> draw <- render <- vector <- cli   (golden needs
 #   no GL; base is under all; figure, the scene -> DrawList adapter, alone sees
 #   both; vector draws a DrawList through render's depth), when an include
 #   climbs out of its module's root with "../" (which would slip past both the
-#   grep and the build's include roots), and when the geometry core does I/O. The build enforces the same order
+#   grep and the build's include roots), and when the geometry core does I/O.
+# The build enforces the same order
 # (cmake/modules.cmake: a target sees only the headers of what it links);
 # this grep is the second net, and it reads the sources without building.
 set -u
