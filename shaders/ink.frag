@@ -72,6 +72,11 @@ void main() {
   float coverage;
   float z_ndc;
   float along = 0.0;   // arc length for dashes (strokes only)
+  // Where the surfaces are asked whether this ink is hidden (target pixels):
+  // a point is decided as a whole at its centre, so a dot lying on a tilted
+  // surface is not cut in two tones by it (draw/look.h); strokes and heads
+  // fragment by fragment.
+  vec2 decided_at = p;
   if (kind == KIND_STROKE) {
     vec2 a = v_geom0.xy, b = v_geom0.zw;
     vec2 ab = b - a;
@@ -85,6 +90,7 @@ void main() {
     float d = length(p - v_geom0.xy);
     coverage = clamp(v_geom0.z + 0.5 - d, 0.0, 1.0);
     z_ndc = v_geom1.x;
+    decided_at = v_geom0.xy;
   } else {
     vec2 a = v_geom0.xy, b = v_geom0.zw, c = v_geom1.xy;
     float s = sign(edge(a, b, c));
@@ -97,7 +103,10 @@ void main() {
   // A relative eye-depth bias of 1e-3 towards the camera.
   float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3));
 
-  ivec2 px = ivec2(gl_FragCoord.xy);
+  // Target pixels are y down and window pixels y up: the same offset from this
+  // fragment, mirrored in y.
+  ivec2 size = textureSize(u_opaque_depth, 0) - 1;
+  ivec2 px = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (decided_at - p))), ivec2(0), size);
   vec4 color = v_color;
   // A stroke's own dash; where it is drawn in the dashed hidden style the
   // hidden dash replaces it (draw/look.h), the phase running on along the path.

@@ -1,5 +1,7 @@
 #include "draw/screen_shapes.h"
 
+#include <cmath>
+
 #include <algorithm>
 
 namespace geofig::draw {
@@ -38,6 +40,15 @@ std::optional<FlatArrowShape> flat_arrow_shape(const Arrow& a, const ViewTransfo
   s.base_right = base.xy - n * head_half;
   s.has_shaft = !a.head_only;
   return s;
+}
+
+double point_decision_depth(const Point& p, const Camera& camera, const ViewTransform& view, double px_per_pt) {
+  const double radius = p.radius_pt * px_per_pt / view.pixels_per_unit_at(camera, p.position);
+  const Vec3 towards_eye = camera.projection == Projection::orthographic ? Vec3(camera.eye - camera.target)
+                                                                         : Vec3(camera.eye - p.position);
+  const double n = towards_eye.norm();
+  if (!(n > 0) || !std::isfinite(radius)) return view.world_to_pixel(p.position).z();
+  return view.world_to_pixel(p.position + towards_eye * (radius / n)).z();
 }
 
 }  // namespace geofig::draw

@@ -20,6 +20,13 @@ struct ScreenPoint {
 // The part of the segment a-b in front of the near plane, projected; false when none of it is.
 bool project_segment(const ViewTransform& view, const Vec3& a, const Vec3& b, ScreenPoint& pa, ScreenPoint& pb);
 
+// The NDC depth at which a point is decided hidden or seen, as a whole: its
+// dot taken as a ball of its radius, the ball's point nearest the eye. A dot
+// lying on a surface, tilted or not, is then in front of it, and one at the
+// start of arrows whose shafts are thinner than it (the origin of a basis)
+// shows over them, as a reader sees a dot drawn there (draw/look.h).
+double point_decision_depth(const Point& p, const Camera& camera, const ViewTransform& view, double px_per_pt);
+
 // A flat arrow on screen: the shaft from `from` to a little past the head's
 // base (so no gap shows under it), and the head, a triangle with its tip
 // exactly at the arrow's end.

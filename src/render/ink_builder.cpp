@@ -106,7 +106,8 @@ void InkBuilder::point(const draw::Point& p) {
   const double r = p.radius_pt * px_per_pt_;
   InkVertex v{};
   set4(v.geom0, q.x(), q.y(), r, p.hollow ? p.ring_pt * px_per_pt_ : 0.0);
-  set4(v.geom1, q.z(), 0, 0, 0);
+  // The hidden test reads geom1.x: the depth the dot is decided at, as a whole at its centre.
+  set4(v.geom1, draw::point_decision_depth(p, camera_, view_, px_per_pt_), 0, 0, 0);
   set4(v.style, double(InkKind::point), r, hidden_style(p.hidden, p.hidden_behind_translucent), p.object_id);
   set_color(v.color, p.color);
   const double e = r + kAaMargin;

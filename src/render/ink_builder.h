@@ -26,7 +26,8 @@ struct InkVertex {
 class InkBuilder {
  public:
   // `view` maps world to target pixels; `px_per_pt` converts sizes.
-  InkBuilder(const draw::ViewTransform& view, double px_per_pt) : view_(view), px_per_pt_(px_per_pt) {}
+  InkBuilder(const draw::ViewTransform& view, const draw::Camera& camera, double px_per_pt)
+      : view_(view), camera_(camera), px_per_pt_(px_per_pt) {}
 
   void polyline(const draw::Polyline& line);
   void polyline(const draw::Polyline& line, int object_id);
@@ -49,6 +50,7 @@ class InkBuilder {
   void quad(const draw::Vec2& lo, const draw::Vec2& hi, double z, const InkVertex& proto);
 
   draw::ViewTransform view_;
+  draw::Camera camera_;
   double px_per_pt_;
   // Marks the vertices added since `start` as one primitive.
   void close_primitive(size_t start) {

@@ -84,7 +84,7 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   for (const auto& m : seen.surfaces) add_mesh(work, m);
   for (const auto& m : panel.meshes) add_mesh(work, m);
   for (const auto& m : seen.arrow_meshes) add_mesh(work, m);
-  InkBuilder ink(work.view, px_per_pt * factor);
+  InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
   for (const draw::Arrow* a : art.arrows) ink.flat_arrow(*a);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "draw/look.h"
 #include "draw/screen_shapes.h"
@@ -57,8 +58,8 @@ struct Primitive {
 
 class Builder {
  public:
-  Builder(const draw::ViewTransform& view, const DepthOracle& oracle, double px_per_pt)
-      : view_(view), oracle_(oracle), px_per_pt_(px_per_pt) {}
+  Builder(const draw::ViewTransform& view, const draw::Camera& camera, const DepthOracle& oracle, double px_per_pt)
+      : view_(view), camera_(camera), oracle_(oracle), px_per_pt_(px_per_pt) {}
 
   // A path, cut into runs where what hides it changes, the runs joined across
   // its vertices while they are seen alike.
@@ -113,7 +114,7 @@ class Builder {
     const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, draw::look::dash_px(a.dash, px_per_pt_)};
     Primitive prim;
     if (shape->has_shaft) {
-      Builder shaft(view_, oracle_, px_per_pt_);
+      Builder shaft(view_, camera_, oracle_, px_per_pt_);
       shaft.stroke_screen(shape->from, shape->shaft_end, a.shaft_width_pt, look);
       for (auto& p : shaft.primitives_) prim.pieces.insert(prim.pieces.end(), p.pieces.begin(), p.pieces.end());
     }
@@ -135,7 +136,8 @@ class Builder {
     prim.depth = q.z();
     const double r = p.radius_pt * px_per_pt_;
     add_area(prim, look, Disc{q.head<2>(), r, p.hollow ? (p.radius_pt - p.ring_pt) * px_per_pt_ : 0.0},
-             q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r), q.z());
+             q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r),
+             draw::point_decision_depth(p, camera_, view_, px_per_pt_), q.head<2>());
     add(std::move(prim));
   }
 
@@ -168,9 +170,17 @@ class Builder {
 
   // A filled shape over the pixels lo..hi, all at depth z: one piece when
   // every pixel is seen alike, else one per way it is seen, each clipped to
-  // its pixels.
+  // its pixels; or, given `decided_at`, one piece as that pixel is seen.
   void add_area(Primitive& prim, const ItemLook& look, const std::variant<StrokeRun, Triangle, Disc>& shape, const Vec2& lo,
-                const Vec2& hi, double z) {
+                const Vec2& hi, double z, std::optional<Vec2> decided_at = std::nullopt) {
+    if (decided_at) {
+      // Decided as a whole at one pixel, as the PNG decides a point (its
+      // centre: draw/look.h), never cut in two tones by a tilted surface.
+      const Vec2 pixel(std::floor(decided_at->x()) + 0.5, std::floor(decided_at->y()) + 0.5);
+      const Styled st = style_for(look, oracle_.classify(pixel, z), oracle_.layers(), false, px_per_pt_);
+      if (st.drawn) prim.pieces.push_back({st.pass, st.color, shape, {}});
+      return;
+    }
     const int x0 = int(std::floor(lo.x())) - 1, x1 = int(std::ceil(hi.x())) + 1;
     const int y0 = int(std::floor(lo.y())) - 1, y1 = int(std::ceil(hi.y())) + 1;
     std::vector<std::pair<Sight, std::vector<PixelSpan>>> spans;  // by way seen, in order of appearance
@@ -206,6 +216,7 @@ class Builder {
   }
 
   const draw::ViewTransform& view_;
+  const draw::Camera& camera_;
   const DepthOracle& oracle_;
   double px_per_pt_;
   std::vector<Primitive> primitives_;
@@ -225,7 +236,7 @@ void add_pixel_span(std::vector<PixelSpan>& spans, const PixelSpan& row) {
 
 std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry& seen, const DepthOracle& oracle,
                               double px_per_pt) {
-  Builder b(seen.view, oracle, px_per_pt);
+  Builder b(seen.view, panel.camera, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) {
     b.stroke(l->points, l->closed, l->width_pt, {l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt)});

@@ -40,7 +40,7 @@ std::pair<Vec2, Vec2> bounds(const std::vector<InkVertex>& v, size_t begin, size
 }
 
 TEST(InkBuilder, AStrokeIsOneQuadAroundItsSegmentWithItsStyle) {
-  InkBuilder b(front_view(), 2.0);  // 2 px per pt
+  InkBuilder b(front_view(), front_camera(), 2.0);  // 2 px per pt
   draw::Polyline l;
   l.points = {Vec3(-1, 0, 0), Vec3(1, 0, 0)};
   l.width_pt = 1.5f;
@@ -65,7 +65,7 @@ TEST(InkBuilder, AStrokeIsOneQuadAroundItsSegmentWithItsStyle) {
 }
 
 TEST(InkBuilder, DashesAreInPixelsAndContinueAlongThePath) {
-  InkBuilder b(front_view(), 2.0);
+  InkBuilder b(front_view(), front_camera(), 2.0);
   draw::Polyline l;
   l.points = {Vec3(-1, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)};
   l.dash = {3};
@@ -79,7 +79,7 @@ TEST(InkBuilder, DashesAreInPixelsAndContinueAlongThePath) {
 }
 
 TEST(InkBuilder, APointIsASquareAroundItsDisc) {
-  InkBuilder b(front_view(), 2.0);
+  InkBuilder b(front_view(), front_camera(), 2.0);
   draw::Point p;
   p.position = Vec3(0.5, 0.5, 0);
   p.radius_pt = 2;
@@ -95,7 +95,7 @@ TEST(InkBuilder, APointIsASquareAroundItsDisc) {
 }
 
 TEST(InkBuilder, AFlatArrowEndsExactlyAtItsTip) {
-  InkBuilder b(front_view(), 2.0);
+  InkBuilder b(front_view(), front_camera(), 2.0);
   draw::Arrow a;
   a.from = Vec3(-1, 0, 0);
   a.to = Vec3(1, 0, 0);
@@ -115,7 +115,7 @@ TEST(InkBuilder, AFlatArrowEndsExactlyAtItsTip) {
 TEST(InkBuilder, PrimitivesAreSortedFarToNearAndStableWhenLevel) {
   draw::Camera c = front_camera();
   const auto view = draw::make_view_transform(c, kViewport, 1, 20);
-  InkBuilder b(view, 1.0);
+  InkBuilder b(view, c, 1.0);
   draw::Point near_point, far_point, level_a, level_b;
   near_point.position = Vec3(0, 0, 5);
   near_point.object_id = 1;
@@ -139,7 +139,7 @@ TEST(InkBuilder, WhatIsBehindTheEyeIsNotDrawn) {
   c.eye = Vec3(0, -5, 0);
   c.target = Vec3(0, 0, 0);
   c.up = Vec3(0, 0, 1);
-  InkBuilder b(draw::make_view_transform(c, kViewport, 0.1, 20), 1.0);
+  InkBuilder b(draw::make_view_transform(c, kViewport, 0.1, 20), c, 1.0);
   draw::Point p;
   p.position = Vec3(0, -10, 0);  // behind the eye
   b.point(p);
