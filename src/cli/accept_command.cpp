@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
 #include "cli/options.h"
+#include "cli/vector_raster.h"
 #include "golden/image.h"
 #include "golden/manifest.h"
 #include "golden/report.h"
@@ -22,8 +23,10 @@ constexpr const char* kHelp =
     "test, REPORT/NAME/, found as well), writes DIR/NAME.png, DIR/NAME.ids.png and the object\n"
     "names, and records its digest, the environment that rendered it (renderer, Mesa, CPU) and the\n"
     "reason in DIR/NAME.digests; digests accepted before in the same environment stay there as\n"
-    "comments, no longer approved. --all accepts every failed candidate of the report, after listing\n"
-    "them. Look at the candidates first. CI never accepts (it refuses when CI is set).\n";
+    "comments, no longer approved. NAME.pdf or NAME.svg (a vector figure's raster, checked against\n"
+    "NAME.png) approves that raster's digest in DIR/NAME.digests, for its rasterizer and environment,\n"
+    "and leaves the PNG golden as it is. --all accepts every failed candidate of the report, after\n"
+    "listing them. Look at the candidates first. CI never accepts (it refuses when CI is set).\n";
 
 // The report folder that holds NAME's candidate: the report itself, or
 // ctest's per-test folder REPORT/NAME/ (geofig_add_golden_tests).
@@ -36,8 +39,40 @@ std::optional<std::filesystem::path> candidate_folder(const std::filesystem::pat
 
 // Copies the candidate of `name` from the report folder `from` into the goldens
 // and records its approval. Returns the exit status (0, or 1/2 with a message).
-int accept_one(const std::string& name, const std::filesystem::path& from, const std::filesystem::path& golden_dir,
-               const std::string& reason) {
+// A vector figure's raster is approved by its digest alone, in its PNG's
+// manifest: its golden stays the PNG, which every format is compared with. A
+// digest, not a larger real-pixel allowance, so what was looked at passes and
+// nothing else: an allowance would let any later change of as many pixels
+// through. Recorded for the rasterizer and the environment, so that accepting
+// it again after either changed supersedes it, as a PNG's digest is.
+int accept_vector(const golden::Candidate& c, const golden::Pixels& raster, const std::filesystem::path& golden_dir,
+                  const std::string& env, const std::string& reason) {
+  const std::filesystem::path file(c.name);
+  const std::string stem = file.stem().string();
+  const auto format = scene::format_named(file.extension().string().substr(std::min<size_t>(1, file.extension().string().size())));
+  if (!format || *format == scene::OutputFormat::png) {
+    std::fprintf(stderr, "geofig accept: error: %s is a vector figure's report, but not named NAME.pdf or NAME.svg\n", c.name.c_str());
+    return 1;
+  }
+  const std::string rasterized = std::string(scene::format_name(*format)) + " rasterized by " + rasterizer_of(*format);
+  std::error_code ec;
+  if (!std::filesystem::exists(golden_dir / (stem + ".png"), ec)) {
+    std::fprintf(stderr, "geofig accept: error: %s is checked against %s, which is not there: accept %s first\n",
+                 c.name.c_str(), (golden_dir / (stem + ".png")).string().c_str(), stem.c_str());
+    return 1;
+  }
+  if (!golden::record_approval(golden_dir / (stem + ".digests"), stem, golden::digest(raster), rasterized + ", " + env, reason)) {
+    std::fprintf(stderr, "geofig accept: error: cannot write %s.digests in %s\n", stem.c_str(), golden_dir.string().c_str());
+    return 2;
+  }
+  std::printf("accepted %s (%s, the digest of its raster; %s.png unchanged)\n", c.name.c_str(), golden::digest(raster).c_str(),
+              stem.c_str());
+  return 0;
+}
+
+int accept_one(const golden::Candidate& c, const std::filesystem::path& golden_dir, const std::string& reason) {
+  const std::string& name = c.name;
+  const std::filesystem::path& from = c.report_dir;
   const auto candidate = from / name / "actual.png";
   std::string error;
   const auto px = golden::read_png(candidate, &error);
@@ -47,6 +82,7 @@ int accept_one(const std::string& name, const std::filesystem::path& from, const
   }
   std::string env = "unknown environment";
   if (std::ifstream e(from / "environment.txt"); e) std::getline(e, env);
+  if (c.vector) return accept_vector(c, *px, golden_dir, env, reason);
   std::error_code ec;
   std::filesystem::create_directories(golden_dir, ec);
   std::filesystem::copy_file(candidate, golden_dir / (name + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
@@ -107,11 +143,11 @@ int accept_command(const Args& args) {
                      (at.report_dir / n / n / "actual.png").string().c_str());
         return 1;
       }
-      chosen.push_back(golden::Candidate{n, *from});
+      chosen.push_back(golden::Candidate{n, *from, golden::report_is_vector(*from / n / "report.json")});
     }
   }
   for (const auto& c : chosen) {
-    if (const int status = accept_one(c.name, c.report_dir, at.golden_dir, reason)) return status;
+    if (const int status = accept_one(c, at.golden_dir, reason)) return status;
   }
   return 0;
 }

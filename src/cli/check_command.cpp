@@ -33,7 +33,8 @@ constexpr const char* kHelp =
     "rendering instead of a golden. A PDF or SVG format (--format pdf,svg, or the scene's formats)\n"
     "checks the vector figure too: rasterized at the figure's dpi (pdftocairo, rsvg-convert), it must\n"
     "match the same PNG golden within the vector tier, which allows for another rasterizer's\n"
-    "anti-aliasing. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
+    "anti-aliasing along each object's edges, or have a raster digest approved by `geofig accept\n"
+    "<stem>.pdf`. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
 
 struct Rendered {
   golden::Pixels pixels;
@@ -81,6 +82,7 @@ bool read_overrides(const std::filesystem::path& manifest, golden::Thresholds& t
     else if (key == "max_shift_fraction") t.max_shift_fraction = value;
     else if (key == "max_real_pixels") t.max_real_pixels = long(value);
     else if (key == "vector_max_real_pixels") t.vector_max_real_pixels = long(value);
+    else if (key == "vector_object_real_fraction") t.vector_object_real_fraction = value;
     else {
       error = manifest.string() + ":" + std::to_string(n) + ": error: unknown threshold '" + key + "'";
       return false;
@@ -200,10 +202,12 @@ int check_command(const Args& args) {
         const scene::OutputFormat format = formats[k];
         golden::SceneResult r = scene_result;
         const bool vector_format = format != scene::OutputFormat::png;
+        r.vector = vector_format;  // before the report is written: report.json records it
         golden::Pixels pixels;
         if (vector_format) {
-          // Named for its file (`fig.pdf`); no digest can be approved for it:
-          // another program's raster, it is held to the vector tier alone.
+          // Named for its file (`fig.pdf`). Held to the vector tier against the
+          // PNG's golden, or passed at once by a digest of its own raster that
+          // `geofig accept fig.pdf` approved in the same manifest.
           r.name += std::string(".") + scene::format_name(format);
           const vector::VectorResult& bytes = vector_pages.at(k - 1);  // formats[0] is the PNG
           auto raster = rasterize_vector(bytes.bytes, format, bytes.width_px, bytes.height_px, error);
@@ -218,10 +222,11 @@ int check_command(const Args& args) {
         const golden::Thresholds tier = vector_format ? golden::vector_thresholds(thresholds) : thresholds;
         r.digest = golden::digest(pixels);
         r.pixels = long(pixels.width) * pixels.height;
-        r.exact = !vector_format && approved.count(r.digest);
+        r.exact = approved.count(r.digest);
         golden::Comparison c;
         if (expected && !r.exact && r.status == golden::Status::passed) {
-          c = golden::compare(pixels, *expected, tier);
+          c = vector_format ? golden::compare_vector(pixels, *expected, actual->ids, expected_ids, tier)
+                            : golden::compare(pixels, *expected, tier);
           r.noise = c.noise;
           r.shift = c.shift;
           r.real = c.real;
@@ -230,8 +235,9 @@ int check_command(const Args& args) {
             r.message = "the image is " + std::to_string(pixels.width) + "x" + std::to_string(pixels.height) +
                         ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
           } else {
-            // Objects are judged on the PNG alone: a vector raster's edges are another program's.
-            if (!vector_format) r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names);
+            // A vector raster's objects are the PNG's: the same plan drew them.
+            r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names,
+                                             vector_format ? golden::vector_object_budget(tier) : golden::ObjectBudget{});
             bool object_failed = false;
             for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
             if (!c.passes(tier, r.pixels) || object_failed) {
@@ -245,7 +251,8 @@ int check_command(const Args& args) {
         }
         if (r.status == golden::Status::passed) {
           if (vector_format) {
-            std::printf("PASS %s (within the vector tier: %ld shifted, %ld real pixels)\n", r.name.c_str(), r.shift, r.real);
+            if (r.exact) std::printf("PASS %s (exact: its raster's digest is approved)\n", r.name.c_str());
+            else std::printf("PASS %s (within the vector tier: %ld shifted, %ld real pixels)\n", r.name.c_str(), r.shift, r.real);
           } else {
             std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
           }
@@ -259,7 +266,6 @@ int check_command(const Args& args) {
           golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
                                      expected && !r.exact ? &c : nullptr);
         }
-        r.vector = vector_format;
         results.push_back(std::move(r));
       }
     }
@@ -271,8 +277,7 @@ int check_command(const Args& args) {
       std::printf("report: %s\n", (at.report_dir / "index.html").string().c_str());
       std::string names;
       for (const auto& r : results) {
-        // A vector figure is not accepted: its golden is the PNG's, and it must match that.
-        if (!r.vector && (r.status == golden::Status::failed || r.status == golden::Status::missing_golden)) names += " " + r.name;
+        if ((r.status == golden::Status::failed || r.status == golden::Status::missing_golden)) names += " " + r.name;
       }
       if (!names.empty() && !against) {
         std::printf("after looking at the report, accept with:\n  geofig accept%s --golden %s --report %s --reason \"...\"\n",

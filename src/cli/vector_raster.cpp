@@ -9,10 +9,14 @@
 
 namespace geofig::cli {
 
+const char* rasterizer_of(scene::OutputFormat format) {
+  return format == scene::OutputFormat::pdf ? "pdftocairo" : "rsvg-convert";
+}
+
 std::optional<golden::Pixels> rasterize_vector(const std::vector<uint8_t>& bytes, scene::OutputFormat format, int width,
                                                int height, std::string& error) {
   const bool pdf = format == scene::OutputFormat::pdf;
-  const std::string program = pdf ? "pdftocairo" : "rsvg-convert";
+  const std::string program = rasterizer_of(format);
   if (!on_path(program)) {
     error = program + " is not installed (scripts/setup.sh installs it): it rasterizes the " + scene::format_name(format) +
             " to compare it";

@@ -17,6 +17,9 @@
 
 namespace geofig::cli {
 
+// The program that rasterizes a format ("pdftocairo", "rsvg-convert").
+const char* rasterizer_of(scene::OutputFormat format);
+
 // The page rasterized to width x height pixels (its size at its dpi, which a
 // rasterizer might otherwise round up by one where the page's size in points
 // is not whole); nullopt, with `error` saying why (the rasterizer missing or

@@ -27,6 +27,35 @@ bool matches_nearby(const Pixels& a, const Pixels& b, int x, int y, int delta) {
   return false;
 }
 
+// Whether the object map `ids` (of a w x h image) has another id than (x, y)'s within one pixel.
+bool on_object_edge(const std::vector<uint32_t>& ids, int w, int h, int x, int y) {
+  if (ids.size() != size_t(w) * size_t(h)) return false;
+  const uint32_t here = ids[size_t(y) * size_t(w) + size_t(x)];
+  for (int v = std::max(y - 1, 0); v <= std::min(y + 1, h - 1); ++v) {
+    for (int u = std::max(x - 1, 0); u <= std::min(x + 1, w - 1); ++u) {
+      if (ids[size_t(v) * size_t(w) + size_t(u)] != here) return true;
+    }
+  }
+  return false;
+}
+
+// Whether every channel of `a` at (x, y) lies within the range of `b`'s 3x3
+// neighbourhood there, widened by delta.
+bool within_neighbourhood(const Pixels& a, const Pixels& b, int x, int y, int delta) {
+  const uint8_t* p = a.at(x, y);
+  for (int c = 0; c < 4; ++c) {
+    int lo = 255, hi = 0;
+    for (int v = std::max(y - 1, 0); v <= std::min(y + 1, b.height - 1); ++v) {
+      for (int u = std::max(x - 1, 0); u <= std::min(x + 1, b.width - 1); ++u) {
+        lo = std::min(lo, int(b.at(u, v)[c]));
+        hi = std::max(hi, int(b.at(u, v)[c]));
+      }
+    }
+    if (int(p[c]) < lo - delta || int(p[c]) > hi + delta) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Thresholds vector_thresholds(const Thresholds& png) {
@@ -64,6 +93,25 @@ Comparison compare(const Pixels& actual, const Pixels& expected, const Threshold
         k = PixelClass::real;
         ++c.real;
       }
+    }
+  }
+  return c;
+}
+
+Comparison compare_vector(const Pixels& actual, const Pixels& expected, const std::vector<uint32_t>& actual_ids,
+                          const std::vector<uint32_t>& expected_ids, const Thresholds& t) {
+  Comparison c = compare(actual, expected, t);
+  if (!c.size_matches) return c;
+  const int w = actual.width, h = actual.height;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      PixelClass& k = c.classes[size_t(y) * size_t(w) + size_t(x)];
+      if (k != PixelClass::real) continue;
+      if (!on_object_edge(actual_ids, w, h, x, y) && !on_object_edge(expected_ids, w, h, x, y)) continue;
+      if (!within_neighbourhood(actual, expected, x, y, t.noise_delta)) continue;
+      k = PixelClass::shift;
+      --c.real;
+      ++c.shift;
     }
   }
   return c;

@@ -36,6 +36,12 @@ struct ObjectBudget {
   double max_real_fraction = 0.02;   // more changed than this (and at least 3 pixels): it changed
 };
 
+// The budget of a vector raster's objects, named by the PNG's object map (one
+// plan draws both): a shift there is what another rasterizer's anti-aliasing
+// looks like (compare_vector), so no object "moves"; one fails where more of
+// its pixels are real than the thresholds' vector_object_real_fraction.
+inline ObjectBudget vector_object_budget(const Thresholds& t) { return ObjectBudget{1.0, t.vector_object_real_fraction}; }
+
 // Objects are matched between the two images by their names' keys (the
 // part before " (at …)": an item's kind and ordinal, or a label's text), so
 // ids renumbered by an edit elsewhere still match. `expected_ids` may be

@@ -123,8 +123,10 @@ std::string recorded_field(const std::filesystem::path& json, const std::string&
   return "";
 }
 std::string recorded_status(const std::filesystem::path& json) { return recorded_field(json, "status"); }
-bool recorded_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
+
 }  // namespace
+
+bool report_is_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
 
 std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir) {
   std::vector<Candidate> out;
@@ -140,8 +142,8 @@ std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir
       const auto json = d / "report.json";
       if (std::filesystem::exists(json, ec)) {
         const std::string status = recorded_status(json);
-        if (status != "passed" && status != "error" && !recorded_vector(json) && std::filesystem::exists(d / "actual.png", ec)) {
-          out.push_back(Candidate{d.filename().string(), dir});
+        if (status != "passed" && status != "error" && std::filesystem::exists(d / "actual.png", ec)) {
+          out.push_back(Candidate{d.filename().string(), dir, report_is_vector(json)});
         }
       } else if (depth > 0) {
         self(d, self, depth - 1);

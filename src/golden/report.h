@@ -29,7 +29,7 @@ struct SceneResult {
   long noise = 0, shift = 0, real = 0, pixels = 0;
   std::vector<ObjectFinding> objects;
   // A vector figure's raster (NAME is `stem.pdf`), judged against the PNG's
-  // golden: never a candidate to accept, since its golden is the PNG's.
+  // golden; accepting it approves its raster's digest, the golden stays.
   bool vector = false;
 };
 
@@ -51,7 +51,11 @@ void remove_run_report(const std::filesystem::path& report_dir);
 struct Candidate {
   std::string name;
   std::filesystem::path report_dir;
+  bool vector = false;  // a vector figure's raster (report.json's "vector")
 };
+
+// Whether a scene's report.json is a vector figure's.
+bool report_is_vector(const std::filesystem::path& json);
 std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir);
 
 // Writes report_dir/index.html for the run.

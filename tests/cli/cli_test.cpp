@@ -372,15 +372,62 @@ TEST(Check, AVectorFormatIsJudgedAgainstThePngGolden) {
   EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
   EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion (exact)"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion.pdf (within the vector tier"), std::string::npos) << ok.out;
-  // Against another figure's golden the vector figure fails too, and is no candidate to accept.
+  // Against the golden of an edit (a body moved along the axis) the vector
+  // figure fails too, naming its objects, and is a candidate to accept, as the PNG is.
   fs::create_directories(d / "g");
-  fs::copy_file(golden + "/fig-6-2-axis-geometry.png", d / "g" / "fig-6-1-axis-of-motion.png");
+  {
+    std::string text = bytes(scene);
+    const std::string from = "k1: {point: 'a.P + [1.2, 0, -0.1]'}";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "k1: {point: 'a.P + [1.2, 0, 0.3]'}");
+    std::ofstream(d / "fig-6-1-axis-of-motion.yaml") << text;
+  }
+  ASSERT_EQ(geofig("render " + (d / "fig-6-1-axis-of-motion.yaml").string() + " -o " +
+                   (d / "g" / "fig-6-1-axis-of-motion.png").string()).status, 0);
   const Outcome bad = geofig("check " + scene + " --golden " + (d / "g").string() + " --report " + (d / "r").string() +
                              " --format pdf");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("FAIL fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
-  EXPECT_NE(bad.out.find("geofig accept fig-6-1-axis-of-motion --golden"), std::string::npos) << bad.out;
-  EXPECT_EQ(bad.out.find("accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("geofig accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf --golden"), std::string::npos) << bad.out;
+  const std::string json = bytes(d / "r" / "fig-6-1-axis-of-motion.pdf" / "report.json");
+  EXPECT_NE(json.find("\"vector\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"verdict\": \"changed\""), std::string::npos) << json;
+  // Accepting the PDF approves its raster's digest in the PNG's manifest and
+  // leaves the PNG golden as it was: the next check passes the PDF exactly.
+  const std::string png_before = bytes(d / "g" / "fig-6-1-axis-of-motion.png");
+  const Outcome accepted = geofig("accept fig-6-1-axis-of-motion.pdf --golden " + (d / "g").string() + " --report " +
+                                  (d / "r").string() + " --reason 'looked at'");
+  ASSERT_EQ(accepted.status, 0) << accepted.out << accepted.err;
+  EXPECT_EQ(bytes(d / "g" / "fig-6-1-axis-of-motion.png"), png_before);
+  EXPECT_NE(bytes(d / "g" / "fig-6-1-axis-of-motion.digests").find("pdf rasterized by pdftocairo, "), std::string::npos);
+  const Outcome again = geofig("check " + scene + " --golden " + (d / "g").string() + " --report " + (d / "r").string() +
+                               " --format pdf");
+  EXPECT_EQ(again.status, 1);  // the PNG still differs
+  EXPECT_NE(again.out.find("FAIL fig-6-1-axis-of-motion: "), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("PASS fig-6-1-axis-of-motion.pdf (exact"), std::string::npos) << again.out;
+}
+
+TEST(Check, AUsersOwnFigurePassesInEveryFormatWithoutOverrides) {
+  // An axis of motion (a dashed arc on a translucent plane) and a helix with
+  // a head: its golden made by `render`, its PDF and SVG must pass against it.
+  const fs::path d = scratch("check-own-vector");
+  std::ofstream(d / "screw.yaml") << "figure: {size: [1200, 1000], dpi: 300}\n"
+                                     "camera: {elevation: 20, azimuth: -35, fit: content, fov: 30}\n"
+                                     "let:\n"
+                                     "  m: {motion: {rotation: {axis: [0, 0, 1], angle: 70 deg}, translation: [1.2, 0.3, 1.0]}}\n"
+                                     "  a: {axis_of_motion: m}\n"
+                                     "draw:\n"
+                                     "  - axis_of_motion: a\n"
+                                     "  - curve: {point: '[cos(t), sin(t), t/8]', over: {t: [0, 4*pi]}, samples: 200}\n"
+                                     "    arrow: true\n"
+                                     "    color: orange\n";
+  fs::create_directories(d / "g");
+  ASSERT_EQ(geofig("render " + (d / "screw.yaml").string() + " -o " + (d / "g" / "screw.png").string()).status, 0);
+  const Outcome r = geofig("check " + (d / "screw.yaml").string() + " --golden " + (d / "g").string() + " --report " +
+                           (d / "r").string() + " --format pdf,svg");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS screw.pdf (within the vector tier"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS screw.svg (within the vector tier"), std::string::npos) << r.out;
 }
 
 TEST(Output, FlatSurfacesAreVectorFillsWhereTheyLookTheSame) {

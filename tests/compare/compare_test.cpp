@@ -59,5 +59,58 @@ TEST(Compare, SizeMismatchFails) {
   EXPECT_FALSE(c.passes(Thresholds{}, 16));
 }
 
+// The vector tier: a bar of object 1 (columns 4 to 7 in `ink`) whose right
+// edge the PNG anti-aliases into column 8 and another rasterizer does not.
+struct EdgeCase {
+  Pixels png = blank(16, 16), vector = blank(16, 16);
+  std::vector<uint32_t> ids = std::vector<uint32_t>(16 * 16, 0);
+  EdgeCase(const uint8_t ink[3], const uint8_t edge[3], const uint8_t vector_edge[3]) {
+    for (int y = 2; y < 14; ++y) {
+      for (int x = 4; x <= 8; ++x) {
+        uint8_t* p = &png.rgba[(size_t(y) * 16 + size_t(x)) * 4];
+        uint8_t* v = &vector.rgba[(size_t(y) * 16 + size_t(x)) * 4];
+        for (int c = 0; c < 3; ++c) {
+          p[c] = x < 8 ? ink[c] : edge[c];
+          v[c] = x < 8 ? ink[c] : vector_edge[c];
+        }
+        ids[size_t(y) * 16 + size_t(x)] = 1;
+      }
+    }
+  }
+};
+constexpr uint8_t kBlack[3] = {0, 0, 0}, kGrey[3] = {128, 128, 128}, kWhite[3] = {255, 255, 255};
+constexpr uint8_t kBlue[3] = {0, 0, 255}, kPaleBlue[3] = {128, 128, 255}, kRed[3] = {255, 0, 0};
+
+TEST(CompareVector, AnEdgeAFractionOfAPixelElsewhereIsAShift) {
+  const EdgeCase e(kBlack, kGrey, kWhite);
+  const Thresholds t = vector_thresholds({});
+  // Too sharp for the shift test: no neighbour is within noise_delta.
+  EXPECT_EQ(compare(e.vector, e.png, t).real, 12);
+  const Comparison c = compare_vector(e.vector, e.png, e.ids, {}, t);
+  EXPECT_EQ(c.real, 0);
+  EXPECT_EQ(c.shift, 12);
+  // The golden's own object map is enough as well.
+  EXPECT_EQ(compare_vector(e.vector, e.png, {}, e.ids, t).real, 0);
+}
+
+TEST(CompareVector, WithoutAnObjectMapTheEdgeStaysReal) {
+  const EdgeCase e(kBlack, kGrey, kWhite);
+  EXPECT_EQ(compare_vector(e.vector, e.png, {}, {}, vector_thresholds({})).real, 12);
+}
+
+TEST(CompareVector, AnotherColourOnTheEdgeIsReal) {
+  // Neither the blue bar nor the paper has red's blue channel of 0.
+  const EdgeCase e(kBlue, kPaleBlue, kRed);
+  EXPECT_EQ(compare_vector(e.vector, e.png, e.ids, {}, vector_thresholds({})).real, 12);
+}
+
+TEST(CompareVector, AChangeInsideAnObjectIsReal) {
+  EdgeCase e(kBlack, kGrey, kWhite);
+  Pixels vector = e.png;
+  set(vector, 10, 8, 0);  // a black dot on the paper, far from any edge
+  const Comparison c = compare_vector(vector, e.png, e.ids, e.ids, vector_thresholds({}));
+  EXPECT_EQ(c.real, 1);
+}
+
 }  // namespace
 }  // namespace geofig::golden
