@@ -243,9 +243,7 @@ int check_command(const Args& args) {
             if (!c.passes(tier, r.pixels) || object_failed) {
               r.status = golden::Status::failed;
               r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
-              for (const auto& f : r.objects) {
-                if (f.verdict != golden::Verdict::unchanged) r.message += "; " + f.sentence();
-              }
+              for (const std::string& finding : golden::finding_sentences(r.objects)) r.message += "; " + finding;
             }
           }
         }

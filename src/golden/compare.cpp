@@ -76,6 +76,7 @@ Comparison compare(const Pixels& actual, const Pixels& expected, const Threshold
     return c;
   }
   c.classes.assign(size_t(actual.width) * size_t(actual.height), PixelClass::same);
+  c.width = actual.width;
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       const uint8_t* a = actual.at(x, y);

@@ -39,6 +39,7 @@ struct Comparison {
   bool size_matches = true;
   long noise = 0, shift = 0, real = 0;
   std::vector<PixelClass> classes;  // per pixel, when the sizes match
+  int width = 0;                     // of the images: classes' rows
   bool passes(const Thresholds& t, long total_pixels) const;
 };
 

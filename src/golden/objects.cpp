@@ -1,6 +1,7 @@
 #include "golden/objects.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 namespace geofig::golden {
@@ -42,6 +43,69 @@ long ObjectFinding::size() const {
 
 namespace {
 std::string key_of(const std::string& name) { return name.substr(0, name.find(" (")); }
+
+// actual ≈ s · expected + t for the centres of `fit` (indices into f).
+struct ViewFit {
+  double s = 1, tx = 0, ty = 0;
+  double off(const ObjectFinding& o) const { return std::hypot(o.actual_x - (s * o.expected_x + tx), o.actual_y - (s * o.expected_y + ty)); }
+};
+ViewFit fit_view(const std::vector<ObjectFinding>& f, const std::vector<size_t>& fit) {
+  ViewFit v;
+  double ex = 0, ey = 0, ax = 0, ay = 0;
+  for (size_t i : fit) ex += f[i].expected_x, ey += f[i].expected_y, ax += f[i].actual_x, ay += f[i].actual_y;
+  const double n = double(fit.size());
+  ex /= n, ey /= n, ax /= n, ay /= n;
+  double num = 0, den = 0;
+  for (size_t i : fit) {
+    const double dx = f[i].expected_x - ex, dy = f[i].expected_y - ey;
+    num += dx * (f[i].actual_x - ax) + dy * (f[i].actual_y - ay);
+    den += dx * dx + dy * dy;
+  }
+  if (den > 0) v.s = num / den;
+  v.tx = ax - v.s * ex;
+  v.ty = ay - v.s * ey;
+  return v;
+}
+
+void mark_moved_with_view(std::vector<ObjectFinding>& f) {
+  constexpr double kNear = 2.0;  // px: where the view puts it, give or take its anti-aliasing
+  std::vector<size_t> failing;  // in both images
+  for (size_t i = 0; i < f.size(); ++i) {
+    if (f[i].expected_pixels > 0 && f[i].actual_pixels > 0 && f[i].verdict != Verdict::unchanged) failing.push_back(i);
+  }
+  if (failing.size() < 3) return;
+  const auto carried_by = [&](const ViewFit& v) {
+    std::vector<size_t> in;
+    for (size_t i : failing) {
+      if (v.off(f[i]) <= kNear) in.push_back(i);
+    }
+    return in;
+  };
+  // Every two failing objects propose a view (the scale of their distance,
+  // the shift of the first); the one that carries the most wins, refitted to them.
+  std::vector<size_t> best;
+  for (size_t p = 0; p < failing.size(); ++p) {
+    for (size_t q = p + 1; q < failing.size(); ++q) {
+      const ObjectFinding &i = f[failing[p]], &j = f[failing[q]];
+      const double de = std::hypot(i.expected_x - j.expected_x, i.expected_y - j.expected_y);
+      if (de < 10) continue;
+      ViewFit v;
+      v.s = std::hypot(i.actual_x - j.actual_x, i.actual_y - j.actual_y) / de;
+      v.tx = i.actual_x - v.s * i.expected_x;
+      v.ty = i.actual_y - v.s * i.expected_y;
+      std::vector<size_t> in = carried_by(v);
+      if (in.size() > best.size()) best = std::move(in);
+    }
+  }
+  if (best.size() < 3) return;
+  best = carried_by(fit_view(f, best));
+  // The view moved: some object it carries is more than a pixel away from where it was.
+  const bool moved = std::any_of(best.begin(), best.end(), [&](size_t i) {
+    return std::hypot(f[i].actual_x - f[i].expected_x, f[i].actual_y - f[i].expected_y) > 1.0;
+  });
+  if (!moved || best.size() < 3) return;
+  for (size_t i : best) f[i].with_view = true;
+}
 }  // namespace
 
 std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<uint32_t>& actual_ids,
@@ -65,11 +129,17 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
     return it->second;
   };
   const bool have_expected = expected_ids.size() == actual_ids.size();
+  const size_t width = size_t(std::max(c.width, 1));
   for (size_t i = 0; i < actual_ids.size() && i < c.classes.size(); ++i) {
     const size_t a = slot(actual_ids[i], actual_names);
     const size_t e = have_expected ? slot(expected_ids[i], expected_names) : a;
+    const double x = double(i % width), y = double(i / width);
     slots[a].actual_pixels++;
+    slots[a].actual_x += x;
+    slots[a].actual_y += y;
     slots[e].expected_pixels++;
+    slots[e].expected_x += x;
+    slots[e].expected_y += y;
     slots[a].either_pixels++;
     if (e != a) slots[e].either_pixels++;
     const PixelClass k = c.classes[i];
@@ -88,8 +158,11 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
     else if (have_expected && f.expected_pixels == 0 && f.actual_pixels > 0) f.verdict = Verdict::added;
     else if (f.real >= 3 && double(f.real) > budget.max_real_fraction * cover) f.verdict = Verdict::changed;
     else if (double(f.shifted) > budget.max_shift_fraction * cover) f.verdict = Verdict::moved;
+    if (f.actual_pixels) f.actual_x /= double(f.actual_pixels), f.actual_y /= double(f.actual_pixels);
+    if (f.expected_pixels) f.expected_x /= double(f.expected_pixels), f.expected_y /= double(f.expected_pixels);
     out.push_back(f);
   }
+  if (have_expected) mark_moved_with_view(out);
   // A small edit that re-frames the view moves every object a little: the
   // object the edit was about is the one with the most changed pixels, so it
   // comes first, not wherever its id happens to fall.
@@ -99,6 +172,29 @@ std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<u
     if (x.size() != y.size()) return x.size() > y.size();
     return x.name < y.name;
   });
+  return out;
+}
+
+std::vector<std::string> finding_sentences(const std::vector<ObjectFinding>& findings) {
+  const auto moved = std::count_if(findings.begin(), findings.end(), [](const ObjectFinding& f) { return f.with_view; });
+  const bool view_changed = moved > 0;
+  std::vector<std::string> out;
+  std::string moved_with_view;
+  int named = 0;
+  for (const ObjectFinding& f : findings) {
+    if (f.verdict == Verdict::unchanged) continue;
+    if (!f.with_view) {
+      out.push_back(f.sentence());
+      continue;
+    }
+    // The largest first (find_objects' order); three named, the rest counted.
+    if (named < 3) moved_with_view += (named ? ", " : "") + key_of(f.name.empty() ? "object #" + std::to_string(f.id) : f.name);
+    else if (named == 3) moved_with_view += ", …";
+    ++named;
+  }
+  if (view_changed) {
+    out.push_back("the view changed: " + std::to_string(moved) + " objects moved with it (" + moved_with_view + ")");
+  }
   return out;
 }
 

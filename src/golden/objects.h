@@ -24,6 +24,10 @@ struct ObjectFinding {
   long either_pixels = 0;  // where it is in the golden, the render or both: its changed pixels are among these
   long shifted = 0, real = 0;
   Verdict verdict = Verdict::unchanged;
+  // Where its pixels are on average, in the golden and the render (when it is in both).
+  double expected_x = 0, expected_y = 0, actual_x = 0, actual_y = 0;
+  // It changed only as the whole view did (see find_objects).
+  bool with_view = false;
   std::string sentence() const;  // "beta.b2 moved (38 of the 52 pixels it covers in either image shifted)"
   // How large the finding is, in the pixels its sentence counts: a missing
   // object's in the golden, a new one's in the render, else those that shifted or differ.
@@ -46,12 +50,22 @@ inline ObjectBudget vector_object_budget(const Thresholds& t) { return ObjectBud
 // part before " (at …)": an item's kind and ordinal, or a label's text), so
 // ids renumbered by an edit elsewhere still match. `expected_ids` may be
 // empty (a golden without an id image): then only the actual objects are known.
+// A view re-framed by an edit (`fit: content`) is told from the edit itself:
+// the centres of the failing objects in the golden and the render are fitted
+// by one scaling and shift of the image (the one that carries most of them
+// within 2 px, refitted to those); where it carries at least 3 and the view
+// did move, they are `with_view`.
 // The findings come in the order a reader needs them: those that fail first,
 // the largest first (by size()), then by name; the unchanged after them.
 std::vector<ObjectFinding> find_objects(const Comparison& c, const std::vector<uint32_t>& actual_ids,
                                         const std::map<int, std::string>& actual_names,
                                         const std::vector<uint32_t>& expected_ids,
                                         const std::map<int, std::string>& expected_names, const ObjectBudget& budget = {});
+
+// The failing findings in sentences, as a reader takes them in: those that
+// moved with a re-framed view are one finding, "the view changed: 8 objects
+// moved with it (a, b, c, …)", after the findings that are the edit itself.
+std::vector<std::string> finding_sentences(const std::vector<ObjectFinding>& findings);
 
 // The names of a golden's objects, one "id name" per line.
 std::map<int, std::string> read_names(const std::filesystem::path& path);

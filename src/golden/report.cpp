@@ -124,6 +124,12 @@ std::string recorded_field(const std::filesystem::path& json, const std::string&
 }
 std::string recorded_status(const std::filesystem::path& json) { return recorded_field(json, "status"); }
 
+// A failure's message for its page, less the findings it ends with: the page
+// lists those below it, once.
+std::string headline(const SceneResult& r) {
+  const bool listed = std::any_of(r.objects.begin(), r.objects.end(), [](const ObjectFinding& o) { return o.verdict != Verdict::unchanged; });
+  return listed ? r.message.substr(0, r.message.find("; ")) : r.message;
+}
 }  // namespace
 
 bool report_is_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
@@ -187,16 +193,14 @@ td, th { text-align: left; padding: .1em .8em .1em 0; }
     if (r.status == Status::passed) continue;
     const std::string n = escape(r.name, false);
     h << "<section class=\"failure\" id=\"" << n << "\" data-name=\"" << n << "\">\n<h2>" << n << " <small class=\"failed\">"
-      << to_string(r.status) << "</small></h2>\n<p>" << escape(r.scene, false) << ": " << escape(r.message, false) << "</p>\n";
+      << to_string(r.status) << "</small></h2>\n<p>" << escape(r.scene, false) << ": " << escape(headline(r), false) << "</p>\n";
     if (r.status == Status::error) {
       h << "</section>\n";
       continue;
     }
     h << "<p>" << r.real << " real, " << r.shift << " shifted, " << r.noise << " noise pixels of " << r.pixels << "</p>\n";
     h << "<ul class=\"findings\">\n";
-    for (const auto& o : r.objects) {
-      if (o.verdict != Verdict::unchanged) h << "<li class=\"finding\">" << escape(o.sentence(), false) << "</li>\n";
-    }
+    for (const std::string& finding : finding_sentences(r.objects)) h << "<li class=\"finding\">" << escape(finding, false) << "</li>\n";
     const long unchanged = std::count_if(r.objects.begin(), r.objects.end(), [](const ObjectFinding& o) { return o.verdict == Verdict::unchanged; });
     h << "<li>" << unchanged << " objects unchanged</li>\n</ul>\n";
     h << "<div class=\"views\"><button data-view=\"side\">side by side</button><button data-view=\"diff\">difference</button>"

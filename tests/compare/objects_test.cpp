@@ -64,5 +64,49 @@ TEST(Objects, AMissingOrNewObjectIsAsLargeAsItsCoverage) {
   EXPECT_EQ(found[1].size(), 5);
 }
 
+// An edit that re-frames the view: squares 1 to 4 are where the view, 10 %
+// larger and shifted, puts them; square 5, the edit, is elsewhere; square 6
+// did not change. Squares 1 to 4 are one finding, after the edit.
+TEST(Objects, ObjectsMovedWithTheViewAreOneFinding) {
+  constexpr int kW = 200, kH = 200;
+  std::vector<uint32_t> golden(kW * kH, 0), render(kW * kH, 0);
+  const auto square = [](std::vector<uint32_t>& ids, uint32_t id, int x, int y) {
+    for (int v = y; v < y + 6; ++v) {
+      for (int u = x; u < x + 6; ++u) ids[size_t(v) * kW + size_t(u)] = id;
+    }
+  };
+  const int at[4][2] = {{20, 20}, {120, 30}, {40, 140}, {150, 150}};
+  for (uint32_t id = 1; id <= 4; ++id) {
+    square(golden, id, at[id - 1][0], at[id - 1][1]);
+    square(render, id, int(1.1 * at[id - 1][0]) + 5, int(1.1 * at[id - 1][1]) + 3);
+  }
+  square(golden, 5, 90, 90);
+  square(render, 5, 60, 100);
+  square(golden, 6, 5, 180);
+  square(render, 6, 5, 180);
+  Comparison c;
+  c.width = kW;
+  c.classes.assign(size_t(kW) * kH, PixelClass::same);
+  for (size_t i = 0; i < c.classes.size(); ++i) {
+    if (golden[i] != render[i]) c.classes[i] = PixelClass::real;
+  }
+  std::map<int, std::string> names;
+  for (int id = 1; id <= 6; ++id) names[id] = "point #" + std::to_string(id) + " (point at x.yaml:" + std::to_string(id) + ":5)";
+  const auto found = find_objects(c, render, names, golden, names);
+  const std::vector<std::string> s = finding_sentences(found);
+  ASSERT_EQ(s.size(), 2u) << ::testing::PrintToString(s);
+  EXPECT_EQ(s[0].rfind("point #5 (", 0), 0u) << s[0];
+  EXPECT_EQ(s[1].rfind("the view changed: 4 objects moved with it (point #", 0), 0u) << s[1];
+  // Without the view moving, each change is its own finding.
+  std::vector<uint32_t> edited = golden;
+  for (uint32_t& id : edited) id = id == 5 ? 0 : id;
+  square(edited, 5, 60, 100);
+  Comparison d = c;
+  for (size_t i = 0; i < d.classes.size(); ++i) d.classes[i] = golden[i] != edited[i] ? PixelClass::real : PixelClass::same;
+  const std::vector<std::string> one = finding_sentences(find_objects(d, edited, names, golden, names));
+  ASSERT_EQ(one.size(), 1u) << ::testing::PrintToString(one);
+  EXPECT_EQ(one[0].rfind("point #5 (", 0), 0u) << one[0];
+}
+
 }  // namespace
 }  // namespace geofig::golden
