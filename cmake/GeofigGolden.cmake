@@ -11,7 +11,9 @@
 # A failing test leaves its report (images, differences, per-object findings, index.html)
 # under REPORT/<scene> (default: <build>/golden-report) and prints the command that accepts
 # it; `geofig accept --all --report REPORT --golden GOLDEN --reason WHY` accepts every failed
-# scene of the run at once. In your own project, after installing geofig:
+# scene of the run at once. After the tests, a test golden-summary (a ctest fixture's cleanup, so
+# it runs however they end, also under -R) writes REPORT/index.html, one page linking each
+# failed figure's report (`geofig report REPORT`). In your own project, after installing geofig:
 #
 #   find_package(geofig CONFIG REQUIRED)
 #   enable_testing()
@@ -46,6 +48,21 @@ function(geofig_add_golden_tests)
   endif()
   # geofig renders both extensions; a scene's name is its file name less the
   # last extension (NAME_WLE), as geofig names its golden (`a.b.yaml`: a.b.png).
+  # One summary test per report folder, however many calls share it: the
+  # cleanup of a fixture every golden test of the folder requires.
+  get_property(report_dirs GLOBAL PROPERTY GEOFIG_GOLDEN_REPORT_DIRS)
+  list(FIND report_dirs "${G_REPORT}" report_index)
+  if(report_index EQUAL -1)
+    list(LENGTH report_dirs report_index)
+    set_property(GLOBAL APPEND PROPERTY GEOFIG_GOLDEN_REPORT_DIRS "${G_REPORT}")
+    set(summary golden-summary)
+    if(report_index GREATER 0)
+      set(summary golden-summary-${report_index})
+    endif()
+    add_test(NAME ${summary} COMMAND ${G_GEOFIG} report ${G_REPORT})
+    set_tests_properties(${summary} PROPERTIES LABELS "${G_LABEL}" FIXTURES_CLEANUP geofig_golden_report_${report_index})
+  endif()
+  set(fixture geofig_golden_report_${report_index})
   file(GLOB scenes CONFIGURE_DEPENDS ${G_DIR}/*.yaml ${G_DIR}/*.yml)
   set(stems "")
   foreach(scene IN LISTS scenes)
@@ -57,7 +74,7 @@ function(geofig_add_golden_tests)
     list(APPEND stems ${stem})
     add_test(NAME golden.${stem}
              COMMAND ${G_GEOFIG} check ${scene} --golden ${G_GOLDEN} --report ${G_REPORT}/${stem} ${format_args})
-    set_tests_properties(golden.${stem} PROPERTIES LABELS "${G_LABEL}")
+    set_tests_properties(golden.${stem} PROPERTIES LABELS "${G_LABEL}" FIXTURES_REQUIRED ${fixture})
   endforeach()
   # A golden with no scene: its figure was deleted or renamed, and no test
   # looks at it. Reported here, where every scene and every golden of the set

@@ -2,7 +2,7 @@
 # geofig_add_golden_tests (cmake/GeofigGolden.cmake) on a project of its own:
 # every scene registered, .yaml and .yml alike, named as geofig names its
 # golden; a golden whose scene is gone reported at configure time by name; two
-# scenes of one name refused. Configures only: the tests it registers are
+# scenes of one name refused; the summary page's test after them. Configures only: the tests it registers are
 # listed, not run (GEOFIG is a stand-in).
 set -euo pipefail
 source_dir=$(cd "${1:?usage: golden_function.sh SOURCE_DIR WORK_DIR}" && pwd)
@@ -29,7 +29,12 @@ cmake -S . -B build >configure.log 2>&1 || { cat configure.log; fail "the projec
 for t in golden.frame golden.helix golden.fig.3.1; do
   grep -q "Test *#[0-9]*: $t\$" tests.log || { cat tests.log; fail "$t is not registered"; }
 done
-[ "$(grep -c 'Test *#' tests.log)" = 3 ] || { cat tests.log; fail "not one test per scene"; }
+[ "$(grep -c 'Test *#[0-9]*: golden\.' tests.log)" = 3 ] || { cat tests.log; fail "not one test per scene"; }
+# After them, one page for the run: its test is the cleanup of a fixture each requires.
+grep -q "Test *#[0-9]*: golden-summary\$" tests.log || { cat tests.log; fail "golden-summary is not registered"; }
+[ "$(grep -c 'Test *#' tests.log)" = 4 ] || { cat tests.log; fail "more than the scenes and the summary"; }
+(cd build && ctest -N -R '^golden\.frame$') >one.log
+grep -q "golden-summary" one.log || { cat one.log; fail "a test run alone does not bring the summary along"; }
 [ "$(said 'golden/gone.png has no scene')" = 1 ] || { cat configure.log; fail "the orphan golden gone.png is not reported"; }
 [ "$(said 'has no scene')" = 1 ] ||
   { cat configure.log; fail "a golden with a scene, an object map or one of OTHER_GOLDENS was reported"; }

@@ -15,6 +15,7 @@ int watch_command(const Args& args);
 int animate_command(const Args& args);
 int check_command(const Args& args);
 int accept_command(const Args& args);
+int report_command(const Args& args);
 int sheet_command(const Args& args);
 int lint_command(const Args& args);
 

@@ -25,6 +25,7 @@ constexpr const char* kUsage =
     "                        compare scenes with their golden images; a report when any fails\n"
     "  accept NAME...|--all --golden DIR --reason WHY [--report DIR]\n"
     "                        make a checked candidate the golden (the only way a golden changes)\n"
+    "  report DIR            one page linking the reports of many checks (a ctest run's)\n"
     "  lint SCENE_OR_DIR...  report labels on strokes, cut objects and other flaws; renders nothing\n"
     "  sheet [-o FILE] [--labels] [--backend osmesa|egl]\n"
     "                        the primitive sheet, or the label sheet\n"
@@ -43,7 +44,8 @@ constexpr Command kCommands[] = {
     {"render", geofig::cli::render_command}, {"inspect", geofig::cli::inspect_command},
     {"watch", geofig::cli::watch_command},   {"animate", geofig::cli::animate_command},
     {"check", geofig::cli::check_command},   {"accept", geofig::cli::accept_command},
-    {"sheet", geofig::cli::sheet_command},   {"lint", geofig::cli::lint_command},
+    {"report", geofig::cli::report_command}, {"sheet", geofig::cli::sheet_command},
+    {"lint", geofig::cli::lint_command},
 };
 
 // Runs the command `name` with `args`, or reports it unknown (with a did-you-mean).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 namespace geofig::golden {
 
@@ -158,6 +159,47 @@ std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir
   };
   look_in(report_dir, look_in, 1);
   return out;
+}
+
+std::optional<std::string> summary_page(const std::filesystem::path& report_dir, int& linked, std::string& error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  linked = 0;
+  if (fs::exists(report_dir / "environment.txt", ec)) {
+    error = (report_dir / "index.html").string() + " is the page of one check, not of a run of many; name the folder above it";
+    return std::nullopt;
+  }
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(report_dir, ec)) {
+    if (e.is_directory() && fs::exists(e.path() / "index.html", ec)) runs.push_back(e.path());
+  }
+  std::sort(runs.begin(), runs.end());
+  if (runs.empty()) return std::string();
+  std::ostringstream h;
+  h << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>geofig checks</title>\n"
+       "<style>body { font-family: sans-serif; margin: 2em; color: #222; } .failed { color: #c0392b; }</style>\n"
+       "</head><body>\n<h1>geofig checks: "
+    << runs.size() << " with failures</h1>\n<ul>\n";
+  for (const fs::path& run : runs) {
+    const std::string name = run.filename().string();
+    h << "<li><a href=\"" << escape(name, false) << "/index.html\">" << escape(name, false) << "</a>\n<ul>\n";
+    std::vector<fs::path> scenes;
+    for (const auto& e : fs::directory_iterator(run, ec)) {
+      if (e.is_directory() && fs::exists(e.path() / "report.json", ec)) scenes.push_back(e.path());
+    }
+    std::sort(scenes.begin(), scenes.end());
+    for (const fs::path& scene : scenes) {
+      const fs::path json = scene / "report.json";
+      h << "<li><a href=\"" << escape(name + "/index.html#" + scene.filename().string(), false) << "\">"
+        << escape(scene.filename().string(), false) << "</a> <span class=\"failed\">" << escape(recorded_field(json, "status"), false)
+        << "</span>: " << escape(recorded_field(json, "message"), false) << "</li>\n";
+    }
+    h << "</ul></li>\n";
+  }
+  h << "</ul>\n<p>Accept every failure at once: <code>geofig accept --all --report " << escape(report_dir.string(), false)
+    << " --golden DIR --reason \"...\"</code></p>\n</body></html>\n";
+  linked = int(runs.size());
+  return h.str();
 }
 
 void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,

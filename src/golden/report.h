@@ -58,6 +58,14 @@ struct Candidate {
 bool report_is_vector(const std::filesystem::path& json);
 std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir);
 
+// One page for many runs, as a ctest run of geofig_add_golden_tests leaves
+// them (report_dir/TEST/index.html, a check's page each): the text of
+// report_dir/index.html, linking each with the status and message of every
+// figure it failed, and how many it links (none: an empty text). nullopt,
+// with `error`, where report_dir is one check's own report (it has the run's
+// environment.txt), whose page it must not replace.
+std::optional<std::string> summary_page(const std::filesystem::path& report_dir, int& linked, std::string& error);
+
 // Writes report_dir/index.html for the run.
 void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
                       const std::filesystem::path& golden_dir, const std::string& environment);

@@ -237,7 +237,7 @@ using namespace geofig_cli_test;
 // One parser for every command (src/cli/options.h): the conventions of git,
 // ripgrep and clang.
 TEST(Conventions, EveryCommandTakesHelpAndExitsZero) {
-  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet"}) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "report", "sheet"}) {
     for (const char* h : {"--help", "-h"}) {
       const Outcome o = geofig(std::string(c) + " " + h);
       EXPECT_EQ(o.status, 0) << c << " " << h << ": " << o.err;
@@ -407,6 +407,39 @@ TEST(Check, AVectorFormatIsJudgedAgainstThePngGolden) {
   EXPECT_NE(again.out.find("PASS fig-6-1-axis-of-motion.pdf (exact"), std::string::npos) << again.out;
 }
 
+TEST(Report, OnePageLinksTheReportOfEveryFailedCheck) {
+  // As a ctest run of geofig_add_golden_tests leaves them: one report folder per test.
+  const fs::path d = scratch("report-summary");
+  const std::string golden = std::string(GEOFIG_SOURCE_DIR) + "/tests/golden";
+  for (const char* name : {"fig-3-2-scalars", "fig-3-5-coordinates"}) {
+    // Each checked against the other's golden: both fail.
+    fs::create_directories(d / "g");
+    const std::string other = std::string(name) == "fig-3-2-scalars" ? "fig-3-5-coordinates" : "fig-3-2-scalars";
+    fs::copy_file(golden + "/" + other + ".png", d / "g" / (std::string(name) + ".png"), fs::copy_options::overwrite_existing);
+    const Outcome r = geofig("check " + std::string(GEOFIG_SOURCE_DIR) + "/scenes/" + name + ".yaml --golden " +
+                             (d / "g").string() + " --report " + (d / "r" / name).string());
+    EXPECT_EQ(r.status, 1) << r.out;
+  }
+  const Outcome summary = geofig("report " + (d / "r").string());
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  EXPECT_NE(summary.out.find("(2 checks failed)"), std::string::npos) << summary.out;
+  const std::string page = bytes(d / "r" / "index.html");
+  EXPECT_NE(page.find("href=\"fig-3-2-scalars/index.html#fig-3-2-scalars\""), std::string::npos) << page;
+  EXPECT_NE(page.find("href=\"fig-3-5-coordinates/index.html#fig-3-5-coordinates\""), std::string::npos) << page;
+  // A check's own report folder is no run of many: refused, its page kept.
+  const std::string own = bytes(d / "r" / "fig-3-2-scalars" / "index.html");
+  const Outcome refused = geofig("report " + (d / "r" / "fig-3-2-scalars").string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("is the page of one check"), std::string::npos) << refused.err;
+  EXPECT_EQ(bytes(d / "r" / "fig-3-2-scalars" / "index.html"), own);
+  // Every check passing again: the stale summary goes.
+  fs::remove_all(d / "r" / "fig-3-2-scalars");
+  fs::remove_all(d / "r" / "fig-3-5-coordinates");
+  const Outcome none = geofig("report " + (d / "r").string());
+  EXPECT_EQ(none.status, 0);
+  EXPECT_FALSE(fs::exists(d / "r" / "index.html"));
+}
+
 TEST(Check, AUsersOwnFigurePassesInEveryFormatWithoutOverrides) {
   // An axis of motion (a dashed arc on a translucent plane) and a helix with
   // a head: its golden made by `render`, its PDF and SVG must pass against it.
@@ -569,7 +602,7 @@ TEST(Output, AWriteErrorReadsTheSameInEveryFormat) {
 
 // `geofig help CMD` is `geofig CMD --help`, `geofig help` the overview, -V --version.
 TEST(Conventions, HelpAndVersionSpelledEveryWay) {
-  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"}) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "report", "sheet", "lint"}) {
     const Outcome help = geofig(std::string("help ") + c);
     EXPECT_EQ(help.status, 0) << c << ": " << help.err;
     EXPECT_EQ(help.out, geofig(std::string(c) + " --help").out) << c;

@@ -312,7 +312,8 @@ TEST(Reliability, EveryWritingCommandSweepsStaleTemporaries) {
       {"render", "render " + kAnim + " -o "},
       {"render -o FILE.pdf", "render " + kAnim + " -o FILE/fig.pdf"},
       {"animate", anim},
-      {"sheet", "sheet -o FILE/sheet.svg"}};
+      {"sheet", "sheet -o FILE/sheet.svg"},
+      {"report", "report FILE"}};
   for (size_t i = 0; i < commands.size(); ++i) {
     const auto& [what, command] = commands[i];
     const fs::path d = dir / std::to_string(i);
