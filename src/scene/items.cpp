@@ -148,6 +148,9 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
   const size_t made = panel.arrows.size() - arrows + panel.points.size() - points + panel.lines.size() - lines +
                       panel.surfaces.size() - surfaces + panel.meshes.size() - meshes + panel.texts.size() - texts;
   // `name:` names them so instead, the object's fields still naming its parts.
+  // One scheme for every part: NAME.PART, the part the field it shows or,
+  // showing none, its kind and number (`E.b3`, `E.arrow2`); a second item of
+  // the same name adds ` #2` to the whole (`E.b3 #2`, figure/figure_drawlist).
   const std::string& named = c.name.empty() ? object_name : c.name;
   auto tag = [&](auto& marks, size_t from, const char* what, auto shown) {
     for (size_t i = from; i < marks.size(); ++i) {
@@ -156,7 +159,7 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
       const std::string field = object ? shown(marks[i]) : "";
       marks[i].name = !field.empty() ? named + "." + field
                       : made == 1    ? named
-                                     : named + "[" + what + " " + std::to_string(i - from + 1) + "]";
+                                     : named + "." + what + std::to_string(i - from + 1);
     }
   };
   const auto none = [](const auto&) { return std::string(); };

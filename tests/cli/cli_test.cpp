@@ -662,7 +662,7 @@ TEST(Names, AnItemsNameIsWhatFindingsAndLintCallIt) {
   // or, drawing a named object, by its fields under the item's name.
   const Outcome parts = geofig("lint " + scene("parts.yaml", "  - basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n    name: E\n"
                                                              "  - label: 'xyz'\n    at: [0, 0.5, 0]\n    placement: center\n"));
-  EXPECT_NE(parts.out.find("lies on E[arrow 2] (basis at "), std::string::npos) << parts.out;
+  EXPECT_NE(parts.out.find("lies on E.arrow2 (basis at "), std::string::npos) << parts.out;
   std::ofstream(d / "fields.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
                                       "let:\n  B: {basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
                                       "draw:\n  - basis: B\n    name: F\n  - label: 'xyz'\n    at: [0, 0.5, 0]\n"
