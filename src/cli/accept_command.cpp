@@ -37,8 +37,6 @@ std::optional<std::filesystem::path> candidate_folder(const std::filesystem::pat
   return std::nullopt;
 }
 
-// Copies the candidate of `name` from the report folder `from` into the goldens
-// and records its approval. Returns the exit status (0, or 1/2 with a message).
 // A vector figure's raster is approved by its digest alone, in its PNG's
 // manifest: its golden stays the PNG, which every format is compared with. A
 // digest, not a larger real-pixel allowance, so what was looked at passes and
@@ -70,6 +68,8 @@ int accept_vector(const golden::Candidate& c, const golden::Pixels& raster, cons
   return 0;
 }
 
+// Copies the candidate of `c` from its report folder into the goldens
+// and records its approval. Returns the exit status (0, or 1/2 with a message).
 int accept_one(const golden::Candidate& c, const std::filesystem::path& golden_dir, const std::string& reason) {
   const std::string& name = c.name;
   const std::filesystem::path& from = c.report_dir;
