@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 namespace geofig::golden {
 
@@ -123,8 +124,16 @@ std::string recorded_field(const std::filesystem::path& json, const std::string&
   return "";
 }
 std::string recorded_status(const std::filesystem::path& json) { return recorded_field(json, "status"); }
-bool recorded_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
+
+// A failure's message for its page, less the findings it ends with: the page
+// lists those below it, once.
+std::string headline(const SceneResult& r) {
+  const bool listed = std::any_of(r.objects.begin(), r.objects.end(), [](const ObjectFinding& o) { return o.verdict != Verdict::unchanged; });
+  return listed ? r.message.substr(0, r.message.find("; ")) : r.message;
+}
 }  // namespace
+
+bool report_is_vector(const std::filesystem::path& json) { return recorded_field(json, "vector") == "true"; }
 
 std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir) {
   std::vector<Candidate> out;
@@ -140,8 +149,8 @@ std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir
       const auto json = d / "report.json";
       if (std::filesystem::exists(json, ec)) {
         const std::string status = recorded_status(json);
-        if (status != "passed" && status != "error" && !recorded_vector(json) && std::filesystem::exists(d / "actual.png", ec)) {
-          out.push_back(Candidate{d.filename().string(), dir});
+        if (status != "passed" && status != "error" && std::filesystem::exists(d / "actual.png", ec)) {
+          out.push_back(Candidate{d.filename().string(), dir, report_is_vector(json)});
         }
       } else if (depth > 0) {
         self(d, self, depth - 1);
@@ -150,6 +159,47 @@ std::vector<Candidate> failed_candidates(const std::filesystem::path& report_dir
   };
   look_in(report_dir, look_in, 1);
   return out;
+}
+
+std::optional<std::string> summary_page(const std::filesystem::path& report_dir, int& linked, std::string& error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  linked = 0;
+  if (fs::exists(report_dir / "environment.txt", ec)) {
+    error = (report_dir / "index.html").string() + " is the page of one check, not of a run of many; name the folder above it";
+    return std::nullopt;
+  }
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(report_dir, ec)) {
+    if (e.is_directory() && fs::exists(e.path() / "index.html", ec)) runs.push_back(e.path());
+  }
+  std::sort(runs.begin(), runs.end());
+  if (runs.empty()) return std::string();
+  std::ostringstream h;
+  h << "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>geofig checks</title>\n"
+       "<style>body { font-family: sans-serif; margin: 2em; color: #222; } .failed { color: #c0392b; }</style>\n"
+       "</head><body>\n<h1>geofig checks: "
+    << runs.size() << " with failures</h1>\n<ul>\n";
+  for (const fs::path& run : runs) {
+    const std::string name = run.filename().string();
+    h << "<li><a href=\"" << escape(name, false) << "/index.html\">" << escape(name, false) << "</a>\n<ul>\n";
+    std::vector<fs::path> scenes;
+    for (const auto& e : fs::directory_iterator(run, ec)) {
+      if (e.is_directory() && fs::exists(e.path() / "report.json", ec)) scenes.push_back(e.path());
+    }
+    std::sort(scenes.begin(), scenes.end());
+    for (const fs::path& scene : scenes) {
+      const fs::path json = scene / "report.json";
+      h << "<li><a href=\"" << escape(name + "/index.html#" + scene.filename().string(), false) << "\">"
+        << escape(scene.filename().string(), false) << "</a> <span class=\"failed\">" << escape(recorded_field(json, "status"), false)
+        << "</span>: " << escape(recorded_field(json, "message"), false) << "</li>\n";
+    }
+    h << "</ul></li>\n";
+  }
+  h << "</ul>\n<p>Accept every failure at once: <code>geofig accept --all --report " << escape(report_dir.string(), false)
+    << " --golden DIR --reason \"...\"</code></p>\n</body></html>\n";
+  linked = int(runs.size());
+  return h.str();
 }
 
 void write_run_report(const std::filesystem::path& report_dir, const std::vector<SceneResult>& results,
@@ -185,16 +235,14 @@ td, th { text-align: left; padding: .1em .8em .1em 0; }
     if (r.status == Status::passed) continue;
     const std::string n = escape(r.name, false);
     h << "<section class=\"failure\" id=\"" << n << "\" data-name=\"" << n << "\">\n<h2>" << n << " <small class=\"failed\">"
-      << to_string(r.status) << "</small></h2>\n<p>" << escape(r.scene, false) << ": " << escape(r.message, false) << "</p>\n";
+      << to_string(r.status) << "</small></h2>\n<p>" << escape(r.scene, false) << ": " << escape(headline(r), false) << "</p>\n";
     if (r.status == Status::error) {
       h << "</section>\n";
       continue;
     }
     h << "<p>" << r.real << " real, " << r.shift << " shifted, " << r.noise << " noise pixels of " << r.pixels << "</p>\n";
     h << "<ul class=\"findings\">\n";
-    for (const auto& o : r.objects) {
-      if (o.verdict != Verdict::unchanged) h << "<li class=\"finding\">" << escape(o.sentence(), false) << "</li>\n";
-    }
+    for (const std::string& finding : finding_sentences(r.objects)) h << "<li class=\"finding\">" << escape(finding, false) << "</li>\n";
     const long unchanged = std::count_if(r.objects.begin(), r.objects.end(), [](const ObjectFinding& o) { return o.verdict == Verdict::unchanged; });
     h << "<li>" << unchanged << " objects unchanged</li>\n</ul>\n";
     h << "<div class=\"views\"><button data-view=\"side\">side by side</button><button data-view=\"diff\">difference</button>"

@@ -237,7 +237,7 @@ using namespace geofig_cli_test;
 // One parser for every command (src/cli/options.h): the conventions of git,
 // ripgrep and clang.
 TEST(Conventions, EveryCommandTakesHelpAndExitsZero) {
-  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet"}) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "report", "sheet"}) {
     for (const char* h : {"--help", "-h"}) {
       const Outcome o = geofig(std::string(c) + " " + h);
       EXPECT_EQ(o.status, 0) << c << " " << h << ": " << o.err;
@@ -374,15 +374,95 @@ TEST(Check, AVectorFormatIsJudgedAgainstThePngGolden) {
   EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
   EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion (exact)"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("PASS fig-6-1-axis-of-motion.pdf (within the vector tier"), std::string::npos) << ok.out;
-  // Against another figure's golden the vector figure fails too, and is no candidate to accept.
+  // Against the golden of an edit (a body moved along the axis) the vector
+  // figure fails too, naming its objects, and is a candidate to accept, as the PNG is.
   fs::create_directories(d / "g");
-  fs::copy_file(golden + "/fig-6-2-axis-geometry.png", d / "g" / "fig-6-1-axis-of-motion.png");
+  {
+    std::string text = bytes(scene);
+    const std::string from = "k1: {point: 'a.P + [1.2, 0, -0.1]'}";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "k1: {point: 'a.P + [1.2, 0, 0.3]'}");
+    std::ofstream(d / "fig-6-1-axis-of-motion.yaml") << text;
+  }
+  ASSERT_EQ(geofig("render " + (d / "fig-6-1-axis-of-motion.yaml").string() + " -o " +
+                   (d / "g" / "fig-6-1-axis-of-motion.png").string()).status, 0);
   const Outcome bad = geofig("check " + scene + " --golden " + (d / "g").string() + " --report " + (d / "r").string() +
                              " --format pdf");
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.out.find("FAIL fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
-  EXPECT_NE(bad.out.find("geofig accept fig-6-1-axis-of-motion --golden"), std::string::npos) << bad.out;
-  EXPECT_EQ(bad.out.find("accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("geofig accept fig-6-1-axis-of-motion fig-6-1-axis-of-motion.pdf --golden"), std::string::npos) << bad.out;
+  const std::string json = bytes(d / "r" / "fig-6-1-axis-of-motion.pdf" / "report.json");
+  EXPECT_NE(json.find("\"vector\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"verdict\": \"changed\""), std::string::npos) << json;
+  // Accepting the PDF approves its raster's digest in the PNG's manifest and
+  // leaves the PNG golden as it was: the next check passes the PDF exactly.
+  const std::string png_before = bytes(d / "g" / "fig-6-1-axis-of-motion.png");
+  const Outcome accepted = geofig("accept fig-6-1-axis-of-motion.pdf --golden " + (d / "g").string() + " --report " +
+                                  (d / "r").string() + " --reason 'looked at'");
+  ASSERT_EQ(accepted.status, 0) << accepted.out << accepted.err;
+  EXPECT_EQ(bytes(d / "g" / "fig-6-1-axis-of-motion.png"), png_before);
+  EXPECT_NE(bytes(d / "g" / "fig-6-1-axis-of-motion.digests").find("pdf rasterized by pdftocairo, "), std::string::npos);
+  const Outcome again = geofig("check " + scene + " --golden " + (d / "g").string() + " --report " + (d / "r").string() +
+                               " --format pdf");
+  EXPECT_EQ(again.status, 1);  // the PNG still differs
+  EXPECT_NE(again.out.find("FAIL fig-6-1-axis-of-motion: "), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("PASS fig-6-1-axis-of-motion.pdf (exact"), std::string::npos) << again.out;
+}
+
+TEST(Report, OnePageLinksTheReportOfEveryFailedCheck) {
+  // As a ctest run of geofig_add_golden_tests leaves them: one report folder per test.
+  const fs::path d = scratch("report-summary");
+  const std::string golden = std::string(GEOFIG_SOURCE_DIR) + "/tests/golden";
+  for (const char* name : {"fig-3-2-scalars", "fig-3-5-coordinates"}) {
+    // Each checked against the other's golden: both fail.
+    fs::create_directories(d / "g");
+    const std::string other = std::string(name) == "fig-3-2-scalars" ? "fig-3-5-coordinates" : "fig-3-2-scalars";
+    fs::copy_file(golden + "/" + other + ".png", d / "g" / (std::string(name) + ".png"), fs::copy_options::overwrite_existing);
+    const Outcome r = geofig("check " + std::string(GEOFIG_SOURCE_DIR) + "/scenes/" + name + ".yaml --golden " +
+                             (d / "g").string() + " --report " + (d / "r" / name).string());
+    EXPECT_EQ(r.status, 1) << r.out;
+  }
+  const Outcome summary = geofig("report " + (d / "r").string());
+  ASSERT_EQ(summary.status, 0) << summary.err;
+  EXPECT_NE(summary.out.find("(2 checks failed)"), std::string::npos) << summary.out;
+  const std::string page = bytes(d / "r" / "index.html");
+  EXPECT_NE(page.find("href=\"fig-3-2-scalars/index.html#fig-3-2-scalars\""), std::string::npos) << page;
+  EXPECT_NE(page.find("href=\"fig-3-5-coordinates/index.html#fig-3-5-coordinates\""), std::string::npos) << page;
+  // A check's own report folder is no run of many: refused, its page kept.
+  const std::string own = bytes(d / "r" / "fig-3-2-scalars" / "index.html");
+  const Outcome refused = geofig("report " + (d / "r" / "fig-3-2-scalars").string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("is the page of one check"), std::string::npos) << refused.err;
+  EXPECT_EQ(bytes(d / "r" / "fig-3-2-scalars" / "index.html"), own);
+  // Every check passing again: the stale summary goes.
+  fs::remove_all(d / "r" / "fig-3-2-scalars");
+  fs::remove_all(d / "r" / "fig-3-5-coordinates");
+  const Outcome none = geofig("report " + (d / "r").string());
+  EXPECT_EQ(none.status, 0);
+  EXPECT_FALSE(fs::exists(d / "r" / "index.html"));
+}
+
+TEST(Check, AUsersOwnFigurePassesInEveryFormatWithoutOverrides) {
+  // An axis of motion (a dashed arc on a translucent plane) and a helix with
+  // a head: its golden made by `render`, its PDF and SVG must pass against it.
+  const fs::path d = scratch("check-own-vector");
+  std::ofstream(d / "screw.yaml") << "figure: {size: [1200, 1000], dpi: 300}\n"
+                                     "camera: {elevation: 20, azimuth: -35, fit: content, fov: 30}\n"
+                                     "let:\n"
+                                     "  m: {motion: {rotation: {axis: [0, 0, 1], angle: 70 deg}, translation: [1.2, 0.3, 1.0]}}\n"
+                                     "  a: {axis_of_motion: m}\n"
+                                     "draw:\n"
+                                     "  - axis_of_motion: a\n"
+                                     "  - curve: {point: '[cos(t), sin(t), t/8]', over: {t: [0, 4*pi]}, samples: 200}\n"
+                                     "    arrow: true\n"
+                                     "    color: orange\n";
+  fs::create_directories(d / "g");
+  ASSERT_EQ(geofig("render " + (d / "screw.yaml").string() + " -o " + (d / "g" / "screw.png").string()).status, 0);
+  const Outcome r = geofig("check " + (d / "screw.yaml").string() + " --golden " + (d / "g").string() + " --report " +
+                           (d / "r").string() + " --format pdf,svg");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS screw.pdf (within the vector tier"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("PASS screw.svg (within the vector tier"), std::string::npos) << r.out;
 }
 
 TEST(Output, FlatSurfacesAreVectorFillsWhereTheyLookTheSame) {
@@ -524,7 +604,7 @@ TEST(Output, AWriteErrorReadsTheSameInEveryFormat) {
 
 // `geofig help CMD` is `geofig CMD --help`, `geofig help` the overview, -V --version.
 TEST(Conventions, HelpAndVersionSpelledEveryWay) {
-  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "sheet", "lint"}) {
+  for (const char* c : {"render", "inspect", "watch", "animate", "check", "accept", "report", "sheet", "lint"}) {
     const Outcome help = geofig(std::string("help ") + c);
     EXPECT_EQ(help.status, 0) << c << ": " << help.err;
     EXPECT_EQ(help.out, geofig(std::string(c) + " --help").out) << c;
@@ -584,7 +664,7 @@ TEST(Names, AnItemsNameIsWhatFindingsAndLintCallIt) {
   // or, drawing a named object, by its fields under the item's name.
   const Outcome parts = geofig("lint " + scene("parts.yaml", "  - basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n    name: E\n"
                                                              "  - label: 'xyz'\n    at: [0, 0.5, 0]\n    placement: center\n"));
-  EXPECT_NE(parts.out.find("lies on E[arrow 2] (basis at "), std::string::npos) << parts.out;
+  EXPECT_NE(parts.out.find("lies on E.arrow2 (basis at "), std::string::npos) << parts.out;
   std::ofstream(d / "fields.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
                                       "let:\n  B: {basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n"
                                       "draw:\n  - basis: B\n    name: F\n  - label: 'xyz'\n    at: [0, 0.5, 0]\n"
