@@ -146,6 +146,60 @@ TEST(VectorFigure, ADashedLineLooksTheSameInPngAndPdfWhereItIsHidden) {
   }
 }
 
+// A dot lying on a tilted glass plane, seen at a slant: the plane's depth
+// changes across the dot, which must not cut it in two tones.
+draw::DrawList dot_on_tilted_glass() {
+  draw::DrawList list;
+  list.width_px = 300;
+  list.height_px = 240;
+  list.dpi = 150;
+  draw::Camera c;
+  c.eye = Vec3(3, -4, 2.5);
+  c.target = Vec3(0, 0, 0);
+  c.up = Vec3(0, 0, 1);
+  c.fov_y_deg = 30;
+  list.panels.push_back(draw::full_image_panel(list, c));
+  draw::Mesh glass = draw::parallelogram(Vec3(-1, -1, -0.4), Vec3(2, 0, 0.8), Vec3(0, 2, 0));
+  glass.color = draw::Rgba{0.43f, 0.66f, 0.86f, 0.35f};
+  glass.shading = draw::Shading::unlit;
+  list.panels[0].meshes.push_back(glass);
+  draw::Point dot;
+  dot.position = Vec3(0.2, 0.1, 0.08);  // on the plane z = 0.4 x
+  dot.radius_pt = 4;
+  list.panels[0].points.push_back(dot);
+  return list;
+}
+
+// The spread of colour over the pixels well inside the dot (its radius less 1.5 px).
+int colour_spread_inside_dot(const golden::Pixels& img, const draw::DrawList& list) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::Point& dot = list.panels[0].points[0];
+  const Vec2 c = seen.views[0].view.world_to_pixel(dot.position).head<2>();
+  const double r = dot.radius_pt * seen.px_per_pt() - 1.5;
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  for (int y = int(c.y() - r); y <= int(c.y() + r); ++y) {
+    for (int x = int(c.x() - r); x <= int(c.x() + r); ++x) {
+      if ((Vec2(x + 0.5, y + 0.5) - c).norm() > r) continue;
+      const uint8_t* p = &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], int(p[k])), hi[k] = std::max(hi[k], int(p[k]));
+    }
+  }
+  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+}
+
+// A point is decided as a whole (draw::point_decision_depth): one colour
+// inside, in the PNG and in the rasterised PDF. Decided fragment by fragment,
+// the plane cut it into a dark and a dimmed half.
+TEST(VectorFigure, ADotOnATiltedGlassPlaneIsOneColourInPngAndPdf) {
+  const draw::DrawList list = dot_on_tilted_glass();
+  render::Renderer renderer(render::Backend::osmesa);
+  const render::Image png = renderer.render(list).image;
+  EXPECT_LE(colour_spread_inside_dot(golden::Pixels{png.width, png.height, png.rgba}, list), 3) << "PNG";
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  EXPECT_LE(colour_spread_inside_dot(*pdf, list), 3) << "PDF";
+}
+
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
 TEST(VectorFigure, IdenticalFiguresGiveIdenticalBytes) {
