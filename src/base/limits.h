@@ -34,6 +34,13 @@ inline constexpr int kMaxLabelNesting = 40;            // groups, scripts, fract
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::int64_t kMaxImagePixels = 8192LL * 8192LL;
 inline constexpr double kMinDpi = 10, kMaxDpi = 4800;
+// A PDF or SVG holds its surfaces as full-size images, and is made from each
+// translucent layer of a panel alone (colour and depth, up to 16 layers):
+// three overlapping glass spheres at 8192 x 8192 took 51 s and 5.7 GB, at
+// 4096 x 4096 15 s and 1.5 GB. So vector output takes a quarter of the PNG's
+// pixels (13.7 x 13.7 in at 300 dpi, far beyond a page): within 4 GiB even
+// with every layer.
+inline constexpr std::int64_t kMaxVectorPixels = 4096LL * 4096LL;
 
 // Meshes: the file's size is checked before assimp reads it (assimp holds the
 // whole file and its parsed form in memory), the triangles after.

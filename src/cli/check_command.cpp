@@ -196,6 +196,13 @@ int check_command(const Args& args) {
       for (const auto f : formats) {
         if (f != scene::OutputFormat::png) vector_formats.push_back(vector_format_of(f));
       }
+      if (auto why = vector_formats.empty() ? std::nullopt : vector::check_vector_limits(actual->figure.list)) {
+        scene_result.status = golden::Status::error;
+        scene_result.message = path.string() + ": error: " + *why;
+        std::fprintf(stderr, "%s\n", scene_result.message.c_str());
+        results.push_back(scene_result);
+        continue;
+      }
       const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
       if (profiling()) std::fprintf(stderr, "%s: profile: counts: %s\n", path.string().c_str(), counts.summary().c_str());
       for (size_t k = 0; k < formats.size(); ++k) {

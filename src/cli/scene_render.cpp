@@ -162,6 +162,12 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
     std::fprintf(stderr, "%s: error: %s%s\n", scene.c_str(), why->c_str(), context.c_str());
     return Outcome::bad_input;
   }
+  const bool any_vector = std::any_of(targets.begin(), targets.end(),
+                                      [](const FrameTarget& t) { return t.format != scene::OutputFormat::png; });
+  if (auto why = any_vector ? vector::check_vector_limits(seen.list) : std::nullopt) {
+    std::fprintf(stderr, "%s: error: %s%s\n", scene.c_str(), why->c_str(), context.c_str());
+    return Outcome::bad_input;  // before any file of the figure is written
+  }
   const FrameTarget* png = nullptr;
   std::vector<const FrameTarget*> vector_targets;
   std::vector<vector::Format> vector_formats;

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "base/limits.h"
 #include "draw/look.h"
 #include "draw/screen_ink.h"
 #include "render/label_compositor.h"
@@ -336,8 +337,18 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
 
 }  // namespace
 
+std::optional<std::string> check_vector_limits(const draw::DrawList& list) {
+  const std::int64_t pixels = std::int64_t(list.width_px) * list.height_px;
+  if (pixels <= base::kMaxVectorPixels) return std::nullopt;
+  return "a PDF or SVG of " + std::to_string(list.width_px) + "x" + std::to_string(list.height_px) +
+         " px is over the limit of " + std::to_string(base::kMaxVectorPixels) +
+         " pixels (4096x4096) for vector output, whose surfaces are full-size images: lower the size or the dpi, "
+         "or write a PNG";
+}
+
 VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer,
                               std::optional<render::PixelBox> page) {
+  if (auto why = check_vector_limits(figure.list)) throw std::runtime_error(*why);
   using Clock = std::chrono::steady_clock;
   auto t = Clock::now();
   VectorPlan plan;

@@ -51,6 +51,10 @@ VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& 
 // The page in one format. Throws std::runtime_error when Cairo fails.
 VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format);
 
+// Why a figure cannot be written as PDF or SVG (over kMaxVectorPixels), in
+// words that name the limit; nullopt when it can.
+std::optional<std::string> check_vector_limits(const draw::DrawList& list);
+
 // The figure in each of `formats`, from one plan.
 std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, render::Renderer& renderer,
                                                 const std::vector<Format>& formats,

@@ -103,3 +103,17 @@ TEST(Views, EachFrameOfAnAnimationIsSeenOncePerPanel) {
     EXPECT_EQ(f.surfaces, 0);
   }
 }
+
+// A figure too large for vector output is refused before anything is written,
+// naming the limit; the same figure as a PNG alone is accepted.
+TEST(Views, AFigureTooLargeForVectorOutputIsRefusedNamingTheLimit) {
+  const fs::path d = scratch("views-large");
+  std::ofstream(d / "big.yaml") << "figure: {size: [5000, 4000], dpi: 600}\ndraw:\n  - vector: [1, 0, 0]\n";
+  const Outcome o = geofig("render " + (d / "big.yaml").string() + " --format png,pdf -o " + d.string());
+  EXPECT_EQ(o.status, 1);
+  EXPECT_NE(o.err.find("error: a PDF or SVG of 5000x4000 px is over the limit of 16777216 pixels (4096x4096)"),
+            std::string::npos)
+      << o.err;
+  EXPECT_FALSE(fs::exists(d / "big.pdf"));
+  EXPECT_FALSE(fs::exists(d / "big.png")) << "nothing of a refused figure is written";
+}
