@@ -28,7 +28,7 @@ inline constexpr std::size_t kMaxLabelLength = 2'000;  // code points
 inline constexpr int kMaxLabelNesting = 40;            // groups, scripts, fractions, \left…\right
 
 // Images. 16384 is llvmpipe's texture, renderbuffer and viewport limit
-// (PLATFORM.md); the pixel budget keeps the largest figure's buffers (about
+// (measured on these machines); the pixel budget keeps the largest figure's buffers (about
 // 30 bytes a pixel with 4x multisampling) to about 2 GiB and its time to
 // seconds: 8192 x 8192, e.g. 34.7 cm square at 600 dpi.
 inline constexpr int kMaxImageSide = 16384;

@@ -2,7 +2,7 @@
 # evaluated scene::Figure into a draw::DrawList (marks to primitives, labels
 # typeset, meshes loaded through assimp), and the label sheet. It is the one
 # target that sees both scene and draw, so render, which links draw only,
-# cannot reach the scene language even transitively (DESIGN.md's one way).
+# cannot reach the scene language even transitively (the modules' one way: cmake/modules.cmake).
 find_package(assimp REQUIRED)
 add_library(geofig_figure STATIC
   typeset_label.cpp

@@ -1,5 +1,5 @@
 // The label sheet: every construct the typesetter supports and every label
-// of the figure catalogue (FIGURES.md), set at 300 dpi, for the labels'
+// of the notes' figures, set at 300 dpi, for the labels'
 // golden test and for judging them beside TeX's output.
 #pragma once
 

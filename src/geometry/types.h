@@ -1,5 +1,5 @@
 // Coordinate types of the geometry core. Coordinates are always *of* something
-// *in* a basis (DESIGN.md: frames in names where they matter, e.g. x_in_beta).
+// *in* a basis (frames in names where they matter, e.g. x_in_beta).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
-// Comparison of an actual image with its golden, in tiers (DESIGN.md,
-// "Golden images"): first an exact digest against the approved set, then,
+// Comparison of an actual image with its golden, in tiers (README, "Visual
+// regression"): first an exact digest against the approved set, then,
 // only when none matches, a tolerant comparison that classes every pixel as
 // noise, shift or real.
 #pragma once

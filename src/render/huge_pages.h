@@ -1,5 +1,5 @@
 // On these VMs the first touch of fresh memory dominates a one-figure run
-// (about 2.7 ms per MiB, PLATFORM.md): a 1600x1200 figure's buffers cost
+// (about 2.7 ms per MiB, measured on these machines): a 1600x1200 figure's buffers cost
 // more to fault in than to render. glibc's malloc can back large allocations
 // with transparent huge pages, but only when GLIBC_TUNABLES says so before
 // the process starts. This re-executes the program once with

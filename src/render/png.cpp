@@ -15,7 +15,7 @@
 namespace {
 // stb_image_write's zlib hook (STBIW_ZLIB_COMPRESS): libdeflate at level 6,
 // which on these machines is about 4x faster than stb's own deflate and
-// makes smaller files (PLATFORM.md).
+// makes smaller files (measured on figure-like images).
 unsigned char* geofig_zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
   libdeflate_compressor* c = libdeflate_alloc_compressor(6);
   if (!c) return nullptr;
@@ -70,7 +70,7 @@ uint32_t get_u32(const uint8_t* p) { return uint32_t(p[0]) << 24 | uint32_t(p[1]
 
 std::vector<uint8_t> encode_png(const Image& image, double dpi, const PngText& text) {
   // The "Up" filter alone: as small as stb's per-row choice on figures and
-  // much faster (PLATFORM.md). stb reads this setting; we always set the same.
+  // much faster (measured). stb reads this setting; we always set the same.
   stbi_write_force_png_filter = 2;
   int len = 0;
   unsigned char* png = stbi_write_png_to_mem(image.rgba.data(), image.width * 4, image.width, image.height, 4, &len);

@@ -35,7 +35,7 @@ GlObject framebuffer(const GlApi& gl, const GlObject* color, const GlObject* dep
   if (depth) gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth->id(), 0);
   const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    // llvmpipe reports an over-sized target this way, with no GL error (PLATFORM.md).
+    // llvmpipe reports an over-sized target this way, with no GL error (measured on llvmpipe).
     char code[16];
     std::snprintf(code, sizeof code, "0x%04x", status);
     throw RenderError(std::string("the ") + what + " framebuffer is incomplete (status " + code + ")");

@@ -1,5 +1,5 @@
 // The offscreen targets a Renderer draws into, made for one image size and
-// supersampling factor and kept while they stay (PLATFORM.md: the first touch
+// supersampling factor and kept while they stay (measured: the first touch
 // of fresh memory is the largest cost of a one-figure process, so buffers are
 // reused across figures and frames).
 //

@@ -164,7 +164,7 @@ CameraSpec read_camera(Reader& r, const YAML::Node& n, double dpi, bool animated
   if (n["target"]) c.target = r.vector(n["target"]);
   if (c.projection == ProjectionKind::orthographic && !n["eye"]) c.eye = c.target + Vec3(0, 0, 10);
   if (n["elevation"] || n["azimuth"] || n["distance"]) {
-    // WORKLOADS.md's convention: the eye at T + d (cos e cos a, cos e sin a, sin e), degrees.
+    // The workloads' convention (docs/workloads.md): the eye at T + d (cos e cos a, cos e sin a, sin e), degrees.
     const double e = (n["elevation"] ? r.number(n["elevation"]) : 20) * std::numbers::pi / 180;
     const double a = (n["azimuth"] ? r.number(n["azimuth"]) : -50) * std::numbers::pi / 180;
     const double d = n["distance"] ? r.number(n["distance"]) : 7;

@@ -1,4 +1,4 @@
-// geofig run unattended (issue #10): killed mid-write, resumed, signalled,
+// geofig run unattended: killed mid-write, resumed, signalled,
 // run twice at once, out of disk, given hostile names and numbers. Every
 // interruption happens at a known frame (GEOFIG_FAULT, frame_writer.h), never
 // after a time, so the tests mean the same on fast and slow machines.

@@ -1,4 +1,4 @@
-// Hostile input (issue #10's reproducers and their kind): each gets an error
+// Hostile input (the reproducers the fuzzers and users found, and their kind): each gets an error
 // that names the limit, at its file:line:col, quickly and in bounded memory —
 // never a stack overflow, a cast that is undefined behaviour, or a run whose
 // cost grows without bound.
