@@ -102,6 +102,16 @@ foreach(engine slurm parallel)
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/distributed/split_batch.sh ${engine} $<TARGET_FILE:geofig>
                    ${PROJECT_SOURCE_DIR}/scenes/anim-euler-disc.yaml ${PROJECT_BINARY_DIR}/test-output/distributed-${engine})
   set_tests_properties(distributed.${engine} PROPERTIES LABELS "gl;distributed" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  if(GEOFIG_SANITIZE)
+    # LeakSanitizer's own tracer crashes at the exit of some shard runs of this
+    # batch ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
+    # error": a sanitizer failure, not a leak report), deterministically on
+    # these machines (e.g. shard 2/4 into a folder holding frames 24-47). These
+    # two tests keep AddressSanitizer and UBSan; leaks of animate, resume and
+    # sharding stay checked by the CLI's animate and reliability tests.
+    set_tests_properties(distributed.${engine} PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1")
+  endif()
 endforeach()
 
 add_test(NAME module_order COMMAND bash ${PROJECT_SOURCE_DIR}/tests/module_order.sh ${PROJECT_SOURCE_DIR}/src)
