@@ -32,8 +32,14 @@ for t in "${targets[@]}"; do
   dict=()
   [ -f "tests/fuzz/dict/$t.dict" ] && dict=("-dict=tests/fuzz/dict/$t.dict")
   log=build-fuzz/logs/$t.log
+  # An input's time limit: the mesh reader's own limit (assimp in a child
+  # process, killed after kMaxMeshReaderSeconds = 30 s and then an error
+  # naming the file) must come first, or a slow OFF file is a "timeout" of
+  # libFuzzer's instead of the refusal geofig gives it.
+  per_input=10
+  [ "$t" = mesh ] && per_input=40
   # A fresh scratch folder per run: the targets write their file inputs there.
-  if TMPDIR=$(mktemp -d) "$exe" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  if TMPDIR=$(mktemp -d) "$exe" -max_total_time="$seconds" -timeout="$per_input" -rss_limit_mb=4096 -print_final_stats=1 \
       -artifact_prefix="build-fuzz/crashes/$t/" "${dict[@]}" "build-fuzz/corpus/$t" "${seeds[@]}" >"$log" 2>&1; then
     verdict="no crash"
   else
