@@ -1,7 +1,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <string>
 
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
@@ -9,6 +11,7 @@
 #include "cli/vector_raster.h"
 #include "golden/image.h"
 #include "golden/manifest.h"
+#include "golden/objects.h"
 #include "golden/report.h"
 
 namespace geofig::cli {
@@ -68,6 +71,22 @@ int accept_vector(const golden::Candidate& c, const golden::Pixels& raster, cons
   return 0;
 }
 
+// An object's name carries the place of its item in the scene as the scene was
+// named when it was rendered — absolute where ctest rendered it. A golden's names
+// are read by everyone who checks out the repository, so a scene under the
+// directory accept runs in (the repository root, as the README runs it) is
+// named relative to it, as a check run there names it.
+std::map<int, std::string> names_relative_to_here(std::map<int, std::string> names) {
+  std::error_code ec;
+  const std::string here = std::filesystem::current_path(ec).string() + "/";
+  if (ec) return names;
+  const std::string absolute = " at " + here;
+  for (auto& [id, name] : names) {
+    for (auto at = name.find(absolute); at != std::string::npos; at = name.find(absolute, at)) name.erase(at + 4, here.size());
+  }
+  return names;
+}
+
 // Copies the candidate of `c` from its report folder into the goldens
 // and records its approval. Returns the exit status (0, or 1/2 with a message).
 int accept_one(const golden::Candidate& c, const std::filesystem::path& golden_dir, const std::string& reason) {
@@ -86,10 +105,12 @@ int accept_one(const golden::Candidate& c, const std::filesystem::path& golden_d
   std::error_code ec;
   std::filesystem::create_directories(golden_dir, ec);
   std::filesystem::copy_file(candidate, golden_dir / (name + ".png"), std::filesystem::copy_options::overwrite_existing, ec);
-  for (const auto& [file, to] : {std::pair{"ids.png", ".ids.png"}, std::pair{"names.txt", ".names.txt"}}) {
-    if (!ec && std::filesystem::exists(from / name / file)) {
-      std::filesystem::copy_file(from / name / file, golden_dir / (name + to), std::filesystem::copy_options::overwrite_existing, ec);
-    }
+  if (!ec && std::filesystem::exists(from / name / "ids.png")) {
+    std::filesystem::copy_file(from / name / "ids.png", golden_dir / (name + ".ids.png"), std::filesystem::copy_options::overwrite_existing,
+                               ec);
+  }
+  if (!ec && std::filesystem::exists(from / name / "names.txt")) {
+    golden::write_names(golden_dir / (name + ".names.txt"), names_relative_to_here(golden::read_names(from / name / "names.txt")));
   }
   if (ec) {
     std::fprintf(stderr, "geofig accept: error: cannot write into %s: %s\n", golden_dir.string().c_str(), ec.message().c_str());

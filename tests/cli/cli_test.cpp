@@ -144,6 +144,19 @@ fs::path base_golden(const std::string& test) {
   return g;
 }
 
+// ctest renders scenes by their absolute paths; the golden's names, read by
+// everyone who checks the repository out, name them as a user at its root would.
+TEST(Accept, NamesScenesRelativeToWhereItRuns) {
+  const fs::path g = scratch("relative-names-golden"), r = scratch("relative-names-report");
+  EXPECT_EQ(geofig("check " + kCheck + "/base.yaml --golden " + g.string() + " --report " + r.string()).status, 1);
+  EXPECT_NE(bytes(r / "base" / "names.txt").find(" at " + kCheck + "/base.yaml:"), std::string::npos);
+  const std::string here = "cd " + std::string(GEOFIG_SOURCE_DIR) + " && env -u CI";
+  ASSERT_EQ(geofig("accept base --golden " + g.string() + " --report " + r.string() + " --reason x", here).status, 0);
+  const std::string names = bytes(g / "base.names.txt");
+  EXPECT_NE(names.find("(point at tests/check/base.yaml:"), std::string::npos) << names;
+  EXPECT_EQ(names.find(GEOFIG_SOURCE_DIR), std::string::npos) << names;
+}
+
 TEST(Check, CatchesAndAttributesAOnePixelMove) {
   const fs::path g = base_golden("moved"), r = scratch("r-moved");
   const Outcome o = geofig("check " + kCheck + "/moved/base.yaml --golden " + g.string() + " --report " + r.string());
