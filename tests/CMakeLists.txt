@@ -43,7 +43,7 @@ gtest_discover_tests(tex_comparison_tests PROPERTIES LABELS "typeset")
 
 # The renderer's halves that need no GL: PNG files and atomic writes, the
 # InkBuilder and prepare_panel.
-add_executable(render_cpu_tests render/png_file_test.cpp render/panel_work_test.cpp render/canvas_test.cpp)
+add_executable(render_cpu_tests render/png_file_test.cpp render/panel_work_test.cpp render/canvas_test.cpp render/opaque_tiles_test.cpp)
 target_link_libraries(render_cpu_tests PRIVATE geofig::render GTest::gtest_main)
 target_compile_definitions(render_cpu_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(render_cpu_tests)

@@ -22,6 +22,8 @@ add_library(geofig_render STATIC
   label_compositor.cpp
   render_targets.cpp
   gpu_resources.cpp
+  pixel_rect.cpp
+  opaque_tiles.cpp
   panel_work.cpp
   panel_passes.cpp
   renderer.cpp

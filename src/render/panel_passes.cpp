@@ -106,7 +106,9 @@ void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, 
 
 void PanelPasses::opaque(int msaa_samples) {
   // Outside the opaque meshes' screen rectangle the panel is paper at depth 1,
-  // so the costly multisampled target is cleared, drawn and resolved only there.
+  // so the costly multisampled target covers that rectangle alone; and within
+  // it, only the tiles the triangles touch are cleared and resolved
+  // (render/opaque_tiles.h): the rest stays paper at depth 1 as cleared.
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
   gl_.ClearDepth(1.0);
   gl_.Clear(GL_DEPTH_BUFFER_BIT);
@@ -117,45 +119,52 @@ void PanelPasses::opaque(int msaa_samples) {
   const PixelRect orect = work_.opaque_rect.clipped(vp_);
   const bool msaa = msaa_samples > 1 && !orect.empty();
   const int H = target_height_;
-  const int ox0 = orect.x0, ox1 = orect.x1, oy0 = H - orect.y1, oy1 = H - orect.y0;  // GL window coordinates
-  const int ow = ox1 - ox0, oh = oy1 - oy0;
+  const int ox0 = orect.x0, oy0 = H - orect.y1;  // GL window coordinates
+  const int ow = orect.x1 - orect.x0, oh = orect.y1 - orect.y0;
+  // A tile of the opaque rectangle in GL window coordinates.
+  const auto window = [&](const PixelRect& r) { return PixelRect{r.x0, H - r.y1, r.x1, H - r.y0}; };
   if (msaa) {
     // The multisampled target holds the rectangle alone, at its own origin:
     // the viewport moves by the rectangle's corner, a whole number of pixels.
     ensure_multisampled(gl_, t_, ow, oh);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_msaa.id());
     gl_.Viewport(vp_.x - ox0, gl_y_ - oy0, vp_.width, vp_.height);
-    gl_.Scissor(0, 0, ow, oh);
     gl_.ClearColor(paper_.r, paper_.g, paper_.b, paper_.a);
-    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    for (const PixelRect& tile : work_.opaque_tiles) {
+      const PixelRect w = window(tile);
+      gl_.Scissor(w.x0 - ox0, w.y0 - oy0, w.x1 - w.x0, w.y1 - w.y0);
+      gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    gl_.Scissor(0, 0, ow, oh);
   }
   use_mesh_program({});  // the opaque pass
   draw_meshes(work_.opaque);
-  if (msaa) resolve_multisampled(ox0, oy0, ow, oh);
-}
-
-// The multisampled rectangle, resolved into the single-sampled opaque target
-// at (x, y) in GL window coordinates (shaders/resolve.frag): its colour and
-// its depth, which the ink passes read.
-void PanelPasses::resolve_multisampled(int x, int y, int w, int h) {
+  if (!msaa) return;
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_opaque.id());
-  gl_.Viewport(x, y, w, h);
-  gl_.Scissor(x, y, w, h);
   gl_.DepthFunc(GL_ALWAYS);
   r_.resolve.use();
   r_.resolve_u.color.set(0);
   r_.resolve_u.depth.set(1);
-  r_.resolve_u.origin.set(Eigen::Vector2f(float(x), float(y)));
+  r_.resolve_u.origin.set(Eigen::Vector2f(float(ox0), float(oy0)));
   r_.resolve_u.samples.set(t_.samples);
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, t_.msaa_color.id());
   gl_.ActiveTexture(GL_TEXTURE1);
   gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, t_.msaa_depth.id());
   gl_.BindVertexArray(r_.empty_vao.id());
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  for (const PixelRect& tile : work_.opaque_tiles) resolve_multisampled(window(tile));
   gl_.DepthFunc(GL_LESS);
   gl_.Viewport(vp_.x, gl_y_, vp_.width, vp_.height);
   gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
+}
+
+// One tile `w` (GL window coordinates) of the multisampled rectangle, resolved
+// into the single-sampled opaque target (shaders/resolve.frag): its colour and
+// its depth, which the ink passes read. The resolve program is bound.
+void PanelPasses::resolve_multisampled(const PixelRect& w) {
+  gl_.Viewport(w.x0, w.y0, w.x1 - w.x0, w.y1 - w.y0);
+  gl_.Scissor(w.x0, w.y0, w.x1 - w.x0, w.y1 - w.y0);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 void PanelPasses::hidden_ink() {

@@ -1,7 +1,7 @@
 // The GPU passes of one panel (see renderer.h), in the order the Renderer
 // runs them:
-//   1. opaque: opaque surfaces, multisampled inside their screen rectangle,
-//      resolved into the colour and depth the later passes read;
+//   1. opaque: opaque surfaces, multisampled in the tiles their triangles
+//      touch, resolved into the colour and depth the later passes read;
 //   2. hidden_ink: ink behind opaque surfaces, in each primitive's hidden style;
 //   3. translucent: translucent surfaces peeled back to front, the ink lying
 //      between two layers composited before the nearer one, so ink shows
@@ -60,7 +60,7 @@ class PanelPasses {
     Faces faces = Faces::all;
   };
   void use_mesh_program(const MeshPassState& state);
-  void resolve_multisampled(int x, int y, int w, int h);
+  void resolve_multisampled(const PixelRect& window_tile);
   void draw_meshes(const std::vector<MeshDraw>& draws);
   void draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode = IdMode::color);
   bool peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces);

@@ -3,47 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <array>
 
 #include "draw/view_tessellation.h"
+#include "render/opaque_tiles.h"
 
 namespace geofig::render {
 
 using draw::Vec3;
 
-void PixelRect::add(const PixelRect& o) {
-  if (o.empty()) return;
-  if (empty()) {
-    *this = o;
-    return;
-  }
-  x0 = std::min(x0, o.x0); y0 = std::min(y0, o.y0); x1 = std::max(x1, o.x1); y1 = std::max(y1, o.y1);
-}
-
-PixelRect PixelRect::clipped(const draw::Viewport& v) const {
-  return PixelRect{std::max(x0, v.x), std::max(y0, v.y), std::min(x1, v.x + v.width), std::min(y1, v.y + v.height)};
-}
-
 namespace {
 
-// The pixels a mesh can cover: its projected vertices' bounds, grown by two
-// pixels for anti-aliasing; the whole viewport when it reaches behind the eye.
-PixelRect screen_rect(const draw::Mesh& m, const draw::ViewTransform& vt) {
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+// A mesh's vertices in target pixels; none when one reaches behind the eye
+// (then it can cover the whole viewport).
+std::optional<std::vector<Vec3>> project(const draw::Mesh& m, const draw::ViewTransform& vt) {
+  std::vector<Vec3> px;
+  px.reserve(m.positions.size());
   for (const Vec3& p : m.positions) {
     const draw::Vec4 c = vt.world_to_clip * draw::Vec4(p.x(), p.y(), p.z(), 1.0);
-    if (c.w() <= 1e-9) {
-      const auto& v = vt.viewport;
-      return PixelRect{v.x, v.y, v.x + v.width, v.y + v.height};
-    }
-    const Vec3 q = vt.clip_to_pixel(c);
+    if (c.w() <= 1e-9) return std::nullopt;
+    px.push_back(vt.clip_to_pixel(c));
+  }
+  return px;
+}
+
+// The pixels points can cover: their bounds, grown by two pixels for
+// anti-aliasing.
+template <class Points>
+PixelRect bounds(const Points& points, const draw::Viewport& viewport) {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Vec3& q : points) {
     x0 = std::min(x0, q.x()); y0 = std::min(y0, q.y()); x1 = std::max(x1, q.x()); y1 = std::max(y1, q.y());
   }
   const auto clampi = [](double v) { return int(std::clamp(v, -1e8, 1e8)); };
   return PixelRect{clampi(std::floor(x0)) - 2, clampi(std::floor(y0)) - 2, clampi(std::ceil(x1)) + 2,
-                   clampi(std::ceil(y1)) + 2}.clipped(vt.viewport);
+                   clampi(std::ceil(y1)) + 2}.clipped(viewport);
 }
 
-void add_mesh(PanelWork& w, const draw::Mesh& m) {
+void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
   if (m.indices.empty()) return;
   MeshDraw d;
   d.object_id = m.object_id;
@@ -61,13 +59,23 @@ void add_mesh(PanelWork& w, const draw::Mesh& m) {
   }
   w.mesh_indices.insert(w.mesh_indices.end(), m.indices.begin(), m.indices.end());
   d.convex = m.convex;
-  const PixelRect rect = screen_rect(m, w.view);
+  const auto& vp = w.view.viewport;
+  const auto px = project(m, w.view);
+  const PixelRect rect = px ? bounds(*px, vp) : PixelRect{vp.x, vp.y, vp.x + vp.width, vp.y + vp.height};
   if (m.color.a < 1.0f) {
     w.translucent.push_back(d);
     w.translucent_rects.push_back(rect);
-  } else {
-    w.opaque.push_back(d);
-    w.opaque_rect.add(rect);
+    return;
+  }
+  w.opaque.push_back(d);
+  w.opaque_rect.add(rect);
+  if (!px) {
+    tiles.add(rect);
+    return;
+  }
+  for (size_t i = 0; i + 2 < m.indices.size(); i += 3) {
+    const std::array<Vec3, 3> corners{(*px)[m.indices[i]], (*px)[m.indices[i + 1]], (*px)[m.indices[i + 2]]};
+    tiles.add(bounds(corners, vp));
   }
 }
 
@@ -81,9 +89,13 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   work.far = seen.depth.far;
   work.view = draw::panel_view(panel.camera, seen.depth, vp_hi);
   work.view_1x = seen.view;
-  for (const auto& m : seen.surfaces) add_mesh(work, m);
-  for (const auto& m : panel.meshes) add_mesh(work, m);
-  for (const auto& m : seen.arrow_meshes) add_mesh(work, m);
+  OpaqueTiles tiles(work.view.viewport);
+  for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
+  for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
+  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m);
+  // Whole tiles may reach past the rectangle, which is all the multisampled
+  // target holds.
+  for (const PixelRect& tile : tiles.rectangles()) work.opaque_tiles.push_back(tile.clipped(work.opaque_rect));
   InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) ink.polyline(*l);

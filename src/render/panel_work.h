@@ -14,6 +14,7 @@
 #include "draw/view_tessellation.h"
 #include "render/gl_api.h"
 #include "render/ink_builder.h"
+#include "render/pixel_rect.h"
 #include "render/shader_contract.h"
 
 namespace geofig::render {
@@ -34,23 +35,13 @@ struct MeshDraw {
   int object_id;
 };
 
-// A rectangle of target pixels, top-down, half-open; empty when x1 <= x0.
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  void add(const PixelRect& o);
-  bool overlaps(const PixelRect& o) const {
-    return !empty() && !o.empty() && x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
-  }
-  PixelRect clipped(const draw::Viewport& v) const;
-};
-
 struct PanelWork {
   std::vector<MeshVertex> mesh_vertices;
   std::vector<uint32_t> mesh_indices;
   std::vector<MeshDraw> opaque, translucent;
   std::vector<PixelRect> translucent_rects;  // on screen, one per translucent draw
   PixelRect opaque_rect;                     // on screen, all opaque draws
+  std::vector<PixelRect> opaque_tiles;       // within it, the tiles their triangles touch (render/opaque_tiles.h)
   std::vector<InkVertex> ink;
   double near = 0.1, far = 100;
   draw::ViewTransform view;  // into the supersampled target

@@ -175,6 +175,20 @@ TEST(PanelWork, MeshesAreSplitIntoOpaqueAndTranslucentWithTheirRectangles) {
   EXPECT_GE(w.opaque_rect.y1, 200);
   EXPECT_LE(w.opaque_rect.x1, 310);
   EXPECT_TRUE(w.translucent_rects[0].overlaps(w.opaque_rect));
+  // Its tiles hold the triangle and stay within the rectangle.
+  ASSERT_FALSE(w.opaque_tiles.empty());
+  PixelRect tiles;
+  for (const PixelRect& t : w.opaque_tiles) {
+    EXPECT_GE(t.x0, w.opaque_rect.x0);
+    EXPECT_LE(t.x1, w.opaque_rect.x1);
+    EXPECT_GE(t.y0, w.opaque_rect.y0);
+    EXPECT_LE(t.y1, w.opaque_rect.y1);
+    tiles.add(t);
+  }
+  EXPECT_LE(tiles.x0, 200);
+  EXPECT_GE(tiles.x1, 300);
+  EXPECT_LE(tiles.y0, 100);
+  EXPECT_GE(tiles.y1, 200);
 }
 
 TEST(PanelWork, ConeArrowsBecomeMeshesAndFlatArrowsInk) {
