@@ -3,6 +3,7 @@
 #
 # Registers one ctest per scene file (*.yaml or *.yml) in DIR: `geofig check SCENE --golden
 # GOLDEN`, which passes when the scene renders to an approved golden (see `geofig check --help`).
+# A build (figure: {steps: N}) has a golden per step, GOLDEN/<name>-<k>.png.
 # A golden GOLDEN/<name>.png whose scene is gone (deleted, renamed) is reported by a warning at
 # configure time, which names its files: nothing tests it any more. OTHER_GOLDENS names the
 # goldens in GOLDEN that other tests own (not orphans).
@@ -79,6 +80,9 @@ function(geofig_add_golden_tests)
     get_filename_component(name ${golden} NAME_WLE)
     if(name MATCHES "\\.ids$")
       continue()  # the object map of ${name}'s golden
+    endif()
+    if(name MATCHES "^(.+)-[0-9]+$" AND CMAKE_MATCH_1 IN_LIST stems)
+      continue()  # step K of the build (figure: {steps: N}) of ${CMAKE_MATCH_1}: its check compares each step
     endif()
     if(NOT name IN_LIST stems AND NOT name IN_LIST G_OTHER_GOLDENS)
       message(WARNING "geofig_add_golden_tests: the golden ${golden} has no scene ${G_DIR}/${name}.yaml (or .yml): "

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "cli/build_steps.h"
 #include "cli/commands.h"
 #include "cli/golden_locations.h"
 #include "cli/output_files.h"
@@ -24,7 +25,8 @@ constexpr const char* kCheckHelp =
     "                    [--backend osmesa|egl]\n"
     "\n"
     "Renders each scene (an animated one at frame 0) and compares it with DIR/<stem>.png on decoded\n"
-    "pixels: an approved digest (DIR/<stem>.digests) passes at once; otherwise a tolerant comparison\n"
+    "pixels (each step k of a build, figure: {steps: N}, with DIR/<stem>-<k>.png): an approved digest\n"
+    "(DIR/<stem>.digests) passes at once; otherwise a tolerant comparison\n"
     "classes each pixel as noise, shift or real, and each object of the scene is judged against its\n"
     "own coverage (DIR/<stem>.ids.png holds the golden's objects). On failure it writes, under the\n"
     "report directory (default check-report/), the actual and expected images, an amplified\n"
@@ -37,6 +39,7 @@ constexpr const char* kCheckHelp =
     "<stem>.pdf`. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
 
 struct Rendered {
+  std::string name;  // its golden's: the scene's stem, or step_name's for a step of a build
   golden::Pixels pixels;
   std::vector<uint32_t> ids;
   std::map<int, std::string> names;
@@ -45,20 +48,36 @@ struct Rendered {
   std::vector<scene::OutputFormat> formats;  // the scene's own
 };
 
-std::optional<Rendered> render_for_check(const std::filesystem::path& path, render::Renderer& renderer,
-                                         const typeset::Typesetter& t, std::string& error) {
+// The scene rendered as check sees it: one figure, or each step of a build
+// (a golden per step, all on the page box the steps share).
+std::optional<std::vector<Rendered>> render_for_check(const std::filesystem::path& path, render::Renderer& renderer,
+                                                      const typeset::Typesetter& t, std::string& error) {
   try {
     const scene::SceneDocument doc = scene::parse_scene(path.string());
-    const scene::Figure figure = scene::evaluate_scene(doc, {}, 0);
-    draw::SeenFigure seen = figure::see_scene_figure(figure, t);
-    if (auto why = render::check_limits(seen.list, renderer.settings())) {
-      error = path.string() + ": error: " + *why;
-      return std::nullopt;
+    std::vector<scene::Figure> figures;
+    std::vector<draw::SeenFigure> seen;
+    if (doc.steps > 0) {
+      seen = see_build_steps(doc, {}, nullptr, t, &figures);
+    } else {
+      figures.push_back(scene::evaluate_scene(doc, {}, 0));
+      seen.push_back(figure::see_scene_figure(figures.front(), t));
     }
-    auto r = renderer.render(seen);
-    std::map<int, std::string> names = seen.list.object_names;
-    return Rendered{golden::Pixels{r.image.width, r.image.height, std::move(r.image.rgba)}, std::move(r.object_ids),
-                    std::move(names), std::move(seen), r.crop, figure.formats};
+    for (const draw::SeenFigure& s : seen) {
+      if (auto why = render::check_limits(s.list, renderer.settings())) {
+        error = path.string() + ": error: " + *why;
+        return std::nullopt;
+      }
+    }
+    BuildRasters rasters = render_build_rasters(seen, renderer);
+    std::vector<Rendered> out;
+    for (size_t k = 0; k < seen.size(); ++k) {
+      render::RenderResult& r = rasters.steps[k];
+      const std::string stem = path.stem().string();
+      out.push_back(Rendered{doc.steps > 0 ? step_name(stem, int(k + 1), doc.steps) : stem,
+                             golden::Pixels{r.image.width, r.image.height, std::move(r.image.rgba)}, std::move(r.object_ids),
+                             seen[k].list.object_names, std::move(seen[k]), r.crop, figures[k].formats});
+    }
+    return out;
   } catch (const scene::SceneError& e) {
     error = e.formatted();
     return std::nullopt;
@@ -136,142 +155,149 @@ int check_command(const Args& args) {
     std::optional<Rendered> reference;
     if (against) {
       std::string error;
-      reference = render_for_check(*against, renderer, typesetter, error);
-      if (!reference) {
+      auto renderings = render_for_check(*against, renderer, typesetter, error);
+      if (!renderings) {
         std::fprintf(stderr, "%s\n", error.c_str());
         return 1;
       }
+      reference = std::move(renderings->back());  // a build: its last step, everything shown
     }
     for (const auto& path : *scenes) {
-      golden::SceneResult scene_result;
-      scene_result.name = path.stem().string();
-      scene_result.scene = path.string();
       std::string error;
       const FigureCounts counts;
-      const auto actual = render_for_check(path, renderer, typesetter, error);
-      if (!actual) {
+      auto renderings = render_for_check(path, renderer, typesetter, error);
+      if (!renderings) {
+        golden::SceneResult scene_result;
+        scene_result.name = path.stem().string();
+        scene_result.scene = path.string();
         scene_result.status = golden::Status::error;
         scene_result.message = error;
         std::fprintf(stderr, "%s\n", error.c_str());
         results.push_back(scene_result);
         continue;
       }
-      std::optional<golden::Pixels> expected;
-      std::vector<uint32_t> expected_ids;
-      std::map<int, std::string> expected_names;
-      golden::Thresholds thresholds;
-      std::set<std::string> approved;
-      if (against) {
-        expected = reference->pixels;
-        expected_ids = reference->ids;
-        expected_names = reference->names;
-      } else {
-        const auto png = at.golden_dir / (scene_result.name + ".png");
-        const auto manifest = at.golden_dir / (scene_result.name + ".digests");
-        if (!std::filesystem::exists(png)) {
-          scene_result.status = golden::Status::missing_golden;
-          scene_result.message = "no golden " + png.string() + "; the candidate is in the report";
+      for (const Rendered& rendering : *renderings) {  // each step of a build against its own golden
+        const Rendered* actual = &rendering;
+        golden::SceneResult scene_result;
+        scene_result.name = actual->name;
+        scene_result.scene = path.string();
+        std::optional<golden::Pixels> expected;
+        std::vector<uint32_t> expected_ids;
+        std::map<int, std::string> expected_names;
+        golden::Thresholds thresholds;
+        std::set<std::string> approved;
+        if (against) {
+          expected = reference->pixels;
+          expected_ids = reference->ids;
+          expected_names = reference->names;
         } else {
-          approved = golden::read_approved_digests(manifest);
-          if (!read_overrides(manifest, thresholds, error)) {
-            std::fprintf(stderr, "%s\n", error.c_str());
-            return 1;
-          }
-          expected = golden::read_png(png, &error);
-          if (!expected) {
-            scene_result.status = golden::Status::error;
-            scene_result.message = error;
-          }
-          if (auto ids = golden::read_png(at.golden_dir / (scene_result.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
-          expected_names = golden::read_names(at.golden_dir / (scene_result.name + ".names.txt"));
-        }
-      }
-      // The PNG first, always: the vector formats are judged against its golden.
-      std::vector<scene::OutputFormat> formats{scene::OutputFormat::png};
-      for (const auto f : o.formats.empty() ? actual->formats : o.formats) {
-        if (f != scene::OutputFormat::png) formats.push_back(f);
-      }
-      // Every vector format from one set of surface passes, on the PNG's crop box.
-      std::vector<vector::Format> vector_formats;
-      for (const auto f : formats) {
-        if (f != scene::OutputFormat::png) vector_formats.push_back(vector_format_of(f));
-      }
-      if (auto why = vector_formats.empty() ? std::nullopt : vector::check_vector_limits(actual->figure.list)) {
-        scene_result.status = golden::Status::error;
-        scene_result.message = path.string() + ": error: " + *why;
-        std::fprintf(stderr, "%s\n", scene_result.message.c_str());
-        results.push_back(scene_result);
-        continue;
-      }
-      const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
-      if (profiling()) std::fprintf(stderr, "%s: profile: counts: %s\n", path.string().c_str(), counts.summary().c_str());
-      for (size_t k = 0; k < formats.size(); ++k) {
-        const scene::OutputFormat format = formats[k];
-        golden::SceneResult r = scene_result;
-        const bool vector_format = format != scene::OutputFormat::png;
-        r.vector = vector_format;  // before the report is written: report.json records it
-        golden::Pixels pixels;
-        if (vector_format) {
-          // Named for its file (`fig.pdf`). Held to the vector tier against the
-          // PNG's golden, or passed at once by a digest of its own raster that
-          // `geofig accept fig.pdf` approved in the same manifest.
-          r.name += std::string(".") + scene::format_name(format);
-          const vector::VectorResult& bytes = vector_pages.at(k - 1);  // formats[0] is the PNG
-          auto raster = rasterize_vector(bytes.bytes, format, bytes.width_px, bytes.height_px, error);
-          if (!raster) {
-            std::fprintf(stderr, "geofig check: error: %s\n", error.c_str());
-            return 2;
-          }
-          pixels = std::move(*raster);
-        } else {
-          pixels = actual->pixels;
-        }
-        const golden::Thresholds tier = vector_format ? golden::vector_thresholds(thresholds) : thresholds;
-        r.digest = golden::digest(pixels);
-        r.pixels = long(pixels.width) * pixels.height;
-        r.exact = approved.count(r.digest);
-        golden::Comparison c;
-        if (expected && !r.exact && r.status == golden::Status::passed) {
-          c = vector_format ? golden::compare_vector(pixels, *expected, actual->ids, expected_ids, tier)
-                            : golden::compare(pixels, *expected, tier);
-          r.noise = c.noise;
-          r.shift = c.shift;
-          r.real = c.real;
-          if (!c.size_matches) {
-            r.status = golden::Status::failed;
-            r.message = "the image is " + std::to_string(pixels.width) + "x" + std::to_string(pixels.height) +
-                        ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
+          const auto png = at.golden_dir / (scene_result.name + ".png");
+          const auto manifest = at.golden_dir / (scene_result.name + ".digests");
+          if (!std::filesystem::exists(png)) {
+            scene_result.status = golden::Status::missing_golden;
+            scene_result.message = "no golden " + png.string() + "; the candidate is in the report";
           } else {
-            // A vector raster's objects are the PNG's: the same plan drew them.
-            r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names,
-                                             vector_format ? golden::vector_object_budget(tier) : golden::ObjectBudget{});
-            bool object_failed = false;
-            for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
-            if (!c.passes(tier, r.pixels) || object_failed) {
+            approved = golden::read_approved_digests(manifest);
+            if (!read_overrides(manifest, thresholds, error)) {
+              std::fprintf(stderr, "%s\n", error.c_str());
+              return 1;
+            }
+            expected = golden::read_png(png, &error);
+            if (!expected) {
+              scene_result.status = golden::Status::error;
+              scene_result.message = error;
+            }
+            if (auto ids = golden::read_png(at.golden_dir / (scene_result.name + ".ids.png"))) expected_ids = golden::pixels_to_ids(*ids);
+            expected_names = golden::read_names(at.golden_dir / (scene_result.name + ".names.txt"));
+          }
+        }
+        // The PNG first, always: the vector formats are judged against its golden.
+        std::vector<scene::OutputFormat> formats{scene::OutputFormat::png};
+        for (const auto f : o.formats.empty() ? actual->formats : o.formats) {
+          if (f != scene::OutputFormat::png) formats.push_back(f);
+        }
+        // Every vector format from one set of surface passes, on the PNG's crop box.
+        std::vector<vector::Format> vector_formats;
+        for (const auto f : formats) {
+          if (f != scene::OutputFormat::png) vector_formats.push_back(vector_format_of(f));
+        }
+        if (auto why = vector_formats.empty() ? std::nullopt : vector::check_vector_limits(actual->figure.list)) {
+          scene_result.status = golden::Status::error;
+          scene_result.message = path.string() + ": error: " + *why;
+          std::fprintf(stderr, "%s\n", scene_result.message.c_str());
+          results.push_back(scene_result);
+          continue;
+        }
+        const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
+        if (profiling()) std::fprintf(stderr, "%s: profile: counts: %s\n", path.string().c_str(), counts.summary().c_str());
+        for (size_t k = 0; k < formats.size(); ++k) {
+          const scene::OutputFormat format = formats[k];
+          golden::SceneResult r = scene_result;
+          const bool vector_format = format != scene::OutputFormat::png;
+          r.vector = vector_format;  // before the report is written: report.json records it
+          golden::Pixels pixels;
+          if (vector_format) {
+            // Named for its file (`fig.pdf`). Held to the vector tier against the
+            // PNG's golden, or passed at once by a digest of its own raster that
+            // `geofig accept fig.pdf` approved in the same manifest.
+            r.name += std::string(".") + scene::format_name(format);
+            const vector::VectorResult& bytes = vector_pages.at(k - 1);  // formats[0] is the PNG
+            auto raster = rasterize_vector(bytes.bytes, format, bytes.width_px, bytes.height_px, error);
+            if (!raster) {
+              std::fprintf(stderr, "geofig check: error: %s\n", error.c_str());
+              return 2;
+            }
+            pixels = std::move(*raster);
+          } else {
+            pixels = actual->pixels;
+          }
+          const golden::Thresholds tier = vector_format ? golden::vector_thresholds(thresholds) : thresholds;
+          r.digest = golden::digest(pixels);
+          r.pixels = long(pixels.width) * pixels.height;
+          r.exact = approved.count(r.digest);
+          golden::Comparison c;
+          if (expected && !r.exact && r.status == golden::Status::passed) {
+            c = vector_format ? golden::compare_vector(pixels, *expected, actual->ids, expected_ids, tier)
+                              : golden::compare(pixels, *expected, tier);
+            r.noise = c.noise;
+            r.shift = c.shift;
+            r.real = c.real;
+            if (!c.size_matches) {
               r.status = golden::Status::failed;
-              r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
-              for (const std::string& finding : golden::finding_sentences(r.objects)) r.message += "; " + finding;
+              r.message = "the image is " + std::to_string(pixels.width) + "x" + std::to_string(pixels.height) +
+                          ", the golden " + std::to_string(expected->width) + "x" + std::to_string(expected->height);
+            } else {
+              // A vector raster's objects are the PNG's: the same plan drew them.
+              r.objects = golden::find_objects(c, actual->ids, actual->names, expected_ids, expected_names,
+                                               vector_format ? golden::vector_object_budget(tier) : golden::ObjectBudget{});
+              bool object_failed = false;
+              for (const auto& f : r.objects) object_failed |= f.verdict != golden::Verdict::unchanged;
+              if (!c.passes(tier, r.pixels) || object_failed) {
+                r.status = golden::Status::failed;
+                r.message = std::to_string(c.real) + " real and " + std::to_string(c.shift) + " shifted pixels";
+                for (const std::string& finding : golden::finding_sentences(r.objects)) r.message += "; " + finding;
+              }
             }
           }
-        }
-        if (r.status == golden::Status::passed) {
-          if (vector_format) {
-            if (r.exact) std::printf("PASS %s (exact: its raster's digest is approved)\n", r.name.c_str());
-            else std::printf("PASS %s (within the vector tier: %ld shifted, %ld real pixels)\n", r.name.c_str(), r.shift, r.real);
+          if (r.status == golden::Status::passed) {
+            if (vector_format) {
+              if (r.exact) std::printf("PASS %s (exact: its raster's digest is approved)\n", r.name.c_str());
+              else std::printf("PASS %s (within the vector tier: %ld shifted, %ld real pixels)\n", r.name.c_str(), r.shift, r.real);
+            } else {
+              std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
+            }
+            golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
           } else {
-            std::printf("PASS %s%s\n", r.name.c_str(), r.exact ? " (exact)" : " (within tolerance)");
+            std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
+            // The folders the report is written into: the run's and the scene's.
+            if (!prepare_output_directory("check", at.report_dir) || !prepare_output_directory("check", at.report_dir / r.name)) {
+              return 2;
+            }
+            golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
+                                       expected && !r.exact ? &c : nullptr);
           }
-          golden::remove_scene_report(at.report_dir, r.name);  // a failure of an earlier run is stale now
-        } else {
-          std::printf("FAIL %s: %s\n", r.name.c_str(), r.message.c_str());
-          // The folders the report is written into: the run's and the scene's.
-          if (!prepare_output_directory("check", at.report_dir) || !prepare_output_directory("check", at.report_dir / r.name)) {
-            return 2;
-          }
-          golden::write_scene_report(at.report_dir, r, pixels, actual->ids, actual->names, expected ? &*expected : nullptr,
-                                     expected && !r.exact ? &c : nullptr);
+          results.push_back(std::move(r));
         }
-        results.push_back(std::move(r));
       }
     }
     const bool failed = std::any_of(results.begin(), results.end(),

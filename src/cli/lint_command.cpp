@@ -1,5 +1,6 @@
 #include <cstdio>
 
+#include "cli/build_steps.h"
 #include "cli/commands.h"
 #include "cli/figure_lint.h"
 #include "cli/options.h"
@@ -37,12 +38,18 @@ int lint_command(const Args& args) {
     const typeset::Typesetter typesetter;
     int status = 0;
     for (const auto& path : *scenes) {
-      draw::SeenFigure seen;
+      std::vector<draw::SeenFigure> steps;  // one figure, or each step of a build
       bool lacks_alt = false;
       try {
-        const scene::Figure figure = scene::evaluate_scene(read_scene(path), o.params);
-        lacks_alt = scene::lacks_alt_text(figure);
-        seen = figure::see_scene_figure(figure, typesetter);
+        const scene::SceneDocument doc = read_scene(path);
+        std::vector<scene::Figure> figures;
+        if (doc.steps > 0) {
+          steps = see_build_steps(doc, o.params, nullptr, typesetter, &figures);
+        } else {
+          figures.push_back(scene::evaluate_scene(doc, o.params));
+          steps.push_back(figure::see_scene_figure(figures.front(), typesetter));
+        }
+        lacks_alt = scene::lacks_alt_text(figures.front());
       } catch (const scene::SceneError& e) {
         std::fprintf(stderr, "%s\n", e.formatted().c_str());
         status = 1;
@@ -54,11 +61,15 @@ int lint_command(const Args& args) {
                     "or an alt on every panel\n", file.c_str());
         status = 1;
       }
-      const draw::DrawList& list = seen.list;
-      for (const LintFinding& f : lint_figure(seen)) {
-        const auto at = list.object_at.find(f.object_id);
-        std::printf("%s: warning: %s\n", at == list.object_at.end() ? file.c_str() : at->second.c_str(), f.message.c_str());
-        status = 1;
+      for (size_t k = 0; k < steps.size(); ++k) {
+        const draw::DrawList& list = steps[k].list;
+        const std::string step = steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : "";
+        for (const LintFinding& f : lint_figure(steps[k])) {
+          const auto at = list.object_at.find(f.object_id);
+          std::printf("%s: warning: %s%s\n", at == list.object_at.end() ? file.c_str() : at->second.c_str(),
+                      f.message.c_str(), step.c_str());
+          status = 1;
+        }
       }
     }
     return status;

@@ -34,7 +34,9 @@ constexpr const char* kRenderHelp =
     "at the dpi; --width 12cm (or a4-article, beamer-43, beamer-169: those pages' text widths) makes\n"
     "the figure that wide and as high as its content. --depfile writes, once every figure is written,\n"
     "a make rule per scene: its files, then the scene and every file it loaded (meshes, CSV), for\n"
-    "make, Ninja and CMake's DEPFILE (standard input is refused then). Exit 0, 1 (bad input), 2 (environment).\n";
+    "make, Ninja and CMake's DEPFILE (standard input is refused then). A build, figure: {steps: N}, is one\n"
+    "PDF of a page per step and DIR/<stem>-<k>.png (or .svg) per step, all with the same box and\n"
+    "framing, and the beamer lines that show them are printed. Exit 0, 1 (bad input), 2 (environment).\n";
 
 // One side of --size: whole pixels (1 to the largest target), or a positive
 // length with a unit, turned into pixels once the dpi is known.

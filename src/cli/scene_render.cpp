@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/build_steps.h"
 #include "cli/output_files.h"
 #include "figure/figure_drawlist.h"
 #include "render/atomic_file.h"
@@ -153,14 +154,11 @@ void print_profile(const std::string& scene, double load_ms, double drawlist_ms,
 }
 }  // namespace
 
-namespace {
-// The PNG's text with the figure's alt text, as PNG's own keywords (iTXt).
 render::PngText with_alt_text(render::PngText text, const draw::DrawList& list) {
   if (!list.alt_title.empty()) text["Title"] = list.alt_title;
   if (!list.alt_description.empty()) text["Description"] = list.alt_description;
   return text;
 }
-}  // namespace
 
 vector::Format vector_format_of(scene::OutputFormat format) {
   return format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg;
@@ -252,7 +250,9 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   const auto t0 = Clock::now();
   const bool from_stdin = path == kStandardInput;
   try {
-    figure = scene::evaluate_scene(read_scene(path), o.params);
+    const scene::SceneDocument doc = read_scene(path);
+    if (doc.steps > 0) return render_build(path, doc, o, renderer, typesetter, writer, files, outputs);
+    figure = scene::evaluate_scene(doc, o.params);
     apply_overrides(figure, o);
   } catch (const scene::SceneError& e) {
     std::fprintf(stderr, "%s\n", e.formatted().c_str());

@@ -115,6 +115,9 @@ class FigureCounts {
   render::PassCounts passes_;
 };
 
+// The PNG's text with the figure's alt text, as PNG's own keywords (iTXt).
+render::PngText with_alt_text(render::PngText text, const draw::DrawList& list);
+
 // The vector back end's name for a vector output format (pdf or svg).
 vector::Format vector_format_of(scene::OutputFormat format);
 

@@ -151,13 +151,26 @@ bool fit_camera(Camera& camera, const Viewport& viewport, const std::vector<Cont
 }
 
 bool fit_panel_to_content(Panel& panel, double px_per_pt, double margin_px) {
+  return fit_panels_to_content({&panel}, px_per_pt, margin_px);
+}
+
+bool fit_panels_to_content(const std::vector<Panel*>& steps, double px_per_pt, double margin_px) {
+  if (steps.empty()) return false;
+  Panel& first = *steps.front();
   FitMargins m{margin_px, margin_px, margin_px, margin_px};
-  for (const Label& l : panel.labels) {
+  for (const Label& l : first.labels) {
     if (!l.in_pixels) continue;  // the tag: the content starts below it
     const Vec2 o = label_origin(l, label_anchor_px(l, ViewTransform{}), px_per_pt);
-    m.top = std::max(m.top, o.y() - panel.viewport.y + l.bitmap.height + 0.5 * margin_px);
+    m.top = std::max(m.top, o.y() - first.viewport.y + l.bitmap.height + 0.5 * margin_px);
   }
-  return fit_camera(panel.camera, panel.viewport, panel_content(panel, px_per_pt), m);
+  std::vector<ContentMark> all;
+  for (const Panel* p : steps) {
+    const std::vector<ContentMark> marks = panel_content(*p, px_per_pt);
+    all.insert(all.end(), marks.begin(), marks.end());
+  }
+  if (!fit_camera(first.camera, first.viewport, all, m)) return false;
+  for (Panel* p : steps) p->camera = first.camera;
+  return true;
 }
 
 }  // namespace geofig::draw

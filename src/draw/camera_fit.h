@@ -33,4 +33,9 @@ bool fit_camera(Camera& camera, const Viewport& viewport, const std::vector<Cont
 // pixels at its top-left corner), so the content does not run under it.
 bool fit_panel_to_content(Panel& panel, double px_per_pt, double margin_px);
 
+// One camera for the same panel in every step of a build: fitted to what all
+// of them draw together, so the framing does not move from step to step; each
+// panel gets it (the first one's camera, tag and viewport stand for all).
+bool fit_panels_to_content(const std::vector<Panel*>& steps, double px_per_pt, double margin_px);
+
 }  // namespace geofig::draw

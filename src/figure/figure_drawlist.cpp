@@ -249,9 +249,6 @@ class Builder {
       l.movable = false;  // the panel's tag stays in its corner
       p.labels.push_back(l);
     }
-    // Framed by what it draws, labels at their preferred sides; where that
-    // cannot be done (nothing drawn, or all at one point) the view stays as given.
-    if (c.fit_margin_px) fit_panel_to_content(p, points_to_pixels(1.0, f_.dpi), *c.fit_margin_px);
     return p;
   }
 
@@ -267,7 +264,9 @@ class Builder {
 
 }  // namespace
 
-draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typesetter& t) {
+namespace {
+// The figure's DrawList, its panels as the scene gives their cameras (not yet fitted).
+DrawList unfitted_drawlist(const scene::Figure& f, const typeset::Typesetter& t) {
   DrawList list;
   list.width_px = f.width_px;
   list.height_px = f.height_px;
@@ -288,9 +287,40 @@ draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typeset
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n, widths);
   Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
-  draw::SeenFigure seen = draw::see_figure(std::move(list));
-  place_labels(seen);
+  return list;
+}
+
+// The steps seen together: panels asked to fit their content are fitted once
+// over what every step draws (the steps share the scene's panels and cameras).
+std::vector<draw::SeenFigure> see_steps(const std::vector<const scene::Figure*>& steps, const typeset::Typesetter& t) {
+  std::vector<DrawList> lists;
+  for (const scene::Figure* f : steps) lists.push_back(unfitted_drawlist(*f, t));
+  // Framed by what it draws, labels at their preferred sides; where that
+  // cannot be done (nothing drawn, or all at one point) the view stays as given.
+  for (size_t i = 0; !steps.empty() && i < steps.front()->panels.size(); ++i) {
+    const scene::CameraSpec& c = steps.front()->panels[i].camera;
+    if (!c.fit_margin_px) continue;
+    std::vector<Panel*> panels;
+    for (DrawList& list : lists) panels.push_back(&list.panels[i]);
+    fit_panels_to_content(panels, points_to_pixels(1.0, steps.front()->dpi), *c.fit_margin_px);
+  }
+  std::vector<draw::SeenFigure> seen;
+  for (DrawList& list : lists) {
+    seen.push_back(draw::see_figure(std::move(list)));
+    place_labels(seen.back());  // each step against what it draws
+  }
   return seen;
+}
+}  // namespace
+
+std::vector<draw::SeenFigure> see_scene_steps(const std::vector<scene::Figure>& steps, const typeset::Typesetter& t) {
+  std::vector<const scene::Figure*> figures;
+  for (const scene::Figure& f : steps) figures.push_back(&f);
+  return see_steps(figures, t);
+}
+
+draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typesetter& t) {
+  return std::move(see_steps({&f}, t).front());
 }
 
 DrawList figure_to_drawlist(const scene::Figure& f, const typeset::Typesetter& t) {

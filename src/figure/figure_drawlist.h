@@ -6,6 +6,8 @@
 // the position of their text in the scene file.
 #pragma once
 
+#include <vector>
+
 #include "draw/draw_list.h"
 #include "draw/seen_figure.h"
 #include "scene/figure.h"
@@ -15,6 +17,13 @@ namespace geofig::figure {
 
 // The figure as every back end and lint draw it: one view per panel.
 draw::SeenFigure see_scene_figure(const scene::Figure& figure, const typeset::Typesetter& typesetter);
+
+// The steps of a build (figure: {steps: N}), each evaluated at its step, as
+// one figure each: a panel asked to fit its content is fitted once over what
+// every step draws, so each step shows the same framing; labels are placed
+// per step. Every step is one figure of the same scene (same panels, size).
+std::vector<draw::SeenFigure> see_scene_steps(const std::vector<scene::Figure>& steps,
+                                              const typeset::Typesetter& typesetter);
 
 // Its DrawList alone (labels placed), for what needs no view: dumps, tests.
 draw::DrawList figure_to_drawlist(const scene::Figure& figure, const typeset::Typesetter& typesetter);

@@ -22,6 +22,7 @@ add_library(geofig_scene STATIC
   urdf_chain.cpp
   item_marks.cpp
   items.cpp
+  step_range.cpp
   loops.cpp
   label_numbers.cpp
   item_kinds_marks.cpp

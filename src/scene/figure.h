@@ -164,6 +164,10 @@ struct Figure {
   Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
   std::string alt;                  // figure: {alt: …}, what the figure shows in words; empty: none
   std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin
+  // figure: {steps: N}: a build of N pages, each the scene evaluated at its
+  // step (items' show:/hide:, the expression variable `step`); 0: none.
+  int steps = 0;
+  int step = 0;  // the step this figure is (1..steps); 0 without steps
   std::vector<OutputFormat> formats;     // figure: {formats: [pdf, png]}; empty: as the command says (PNG)
   VectorSurfaces vector_surfaces = VectorSurfaces::automatic;  // figure: {surfaces: ...}
   StyleSpec style;

@@ -5,6 +5,7 @@
 
 #include "scene/item_kind.h"
 #include "scene/item_marks.h"
+#include "scene/step_range.h"
 
 namespace geofig::scene {
 
@@ -41,7 +42,7 @@ namespace {
 
 const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
                                                          "dashed", "style", "opacity", "outline", "hollow", "radius",
-                                                         "label_at", "hidden_behind", "name"};
+                                                         "label_at", "hidden_behind", "name", "show", "hide"};
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -106,6 +107,8 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
 }  // namespace
 
 void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure) {
+  // Not in this step of the build: nothing of it is drawn, so it hides nothing either.
+  if (item.IsMap() && !item_shown_at_step(r, item, figure.steps, figure.step)) return;
   // The marks this item makes are those past these sizes of the panel's lists.
   const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
                surfaces = panel.surfaces.size(), meshes = panel.meshes.size(), texts = panel.texts.size();

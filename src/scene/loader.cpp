@@ -17,6 +17,7 @@
 #include "scene/label_numbers.h"
 #include "scene/loops.h"
 #include "scene/objects.h"
+#include "scene/step_range.h"
 #include "scene/style.h"
 #include "typeset/macros.h"
 
@@ -133,7 +134,7 @@ std::string read_macros(Reader& r, const YAML::Node& n) {
 }
 
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"alt", "size", "width", "height", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces"}, "figure");
+  r.check_keys(n, {"alt", "steps", "size", "width", "height", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces"}, "figure");
   if (const YAML::Node surfaces = n["surfaces"]) {
     const std::string w = r.word(surfaces);
     if (w == "auto") f.vector_surfaces = VectorSurfaces::automatic;
@@ -336,7 +337,8 @@ void check_overrides(const SceneDocument& scene, const std::map<std::string, dou
   }
 }
 
-Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame, bool draw_required) {
+Figure load(const SceneDocument& scene, const std::map<std::string, double>& overrides, int frame, int step,
+            bool draw_required) {
   const YAML::Node& doc = scene.doc;
   const std::string& path = scene.path;
   Environment env;
@@ -356,6 +358,15 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
   std::map<std::string, double> params = scene.animation ? scene.animation->params_at(frame) : std::map<std::string, double>{};
   check_overrides(scene, overrides);
   for (const auto& [k, v] : overrides) params[k] = v;
+  if (scene.steps > 0) {
+    // The step of a build is a variable of every expression: `opacity: "step < 3 ? 1 : 0.3"`.
+    if (const YAML::Node p = doc["params"]; p && p.IsMap() && p["step"]) {
+      r.fail(p["step"], "step is the number of the build's step (figure: {steps: N}); name the parameter otherwise");
+    }
+    f.steps = scene.steps;
+    f.step = step > 0 ? step : scene.steps;
+    params["step"] = f.step;
+  }
   define_environment(r, doc, params, &f.objects);
   // Trails evaluate a point at every frame so far, each in its own
   // environment; the frames evaluated before are remembered (TrailCache), so
@@ -524,6 +535,16 @@ SceneDocument parse_scene_text(const std::string& text, const std::string& path)
     Reader r(path, env);
     s.animation = read_animation(r, s.doc["animate"]);
   }
+  // The steps are known before any step is evaluated: a command renders each.
+  if (s.doc.IsMap() && s.doc["figure"].IsMap() && s.doc["figure"]["steps"]) {
+    Environment env;
+    Reader r(path, env);
+    const YAML::Node n = s.doc["figure"]["steps"];
+    s.steps = r.whole(n, 1, kMaxSteps, "steps (the pages of a build)");
+    if (s.animation) {
+      r.fail(n, "a figure with steps is a build of pages, not an animation: give it either steps or animate");
+    }
+  }
   return s;
 }
 
@@ -541,11 +562,11 @@ SceneDocument parse_scene(const std::string& path) {
   return parse_scene_text(ss.str(), path);
 }
 
-Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params, int frame) {
-  return load(scene, params, frame, true);
+Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params, int frame, int step) {
+  return load(scene, params, frame, step, true);
 }
 
-Figure evaluate_scene_objects(const SceneDocument& scene) { return load(scene, {}, 0, false); }
+Figure evaluate_scene_objects(const SceneDocument& scene) { return load(scene, {}, 0, 0, false); }
 
 Figure load_scene_text(const std::string& text, const std::string& path, const std::map<std::string, double>& params) {
   return evaluate_scene(parse_scene_text(text, path), params);

@@ -34,6 +34,7 @@ struct SceneDocument {
   YAML::Node doc;
   std::optional<Animation> animation;
   std::string digest;
+  int steps = 0;  // figure: {steps: N}, the pages of a build; 0: none
   std::shared_ptr<TrailCache> trails = std::make_shared<TrailCache>();  // filled as frames are evaluated
 };
 
@@ -42,8 +43,10 @@ SceneDocument parse_scene(const std::string& path);
 SceneDocument parse_scene_text(const std::string& text, const std::string& path);
 
 // Evaluates a parsed scene: `params` override its own parameters; `frame` is
-// the animation frame (for trails, which draw the frames up to it).
-Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params = {}, int frame = 0);
+// the animation frame (for trails, which draw the frames up to it); `step`
+// the step of a build (1..scene.steps; 0: its last, everything revealed).
+Figure evaluate_scene(const SceneDocument& scene, const std::map<std::string, double>& params = {}, int frame = 0,
+                      int step = 0);
 
 // The same for a scene that may have no draw: one that only computes, for
 // `geofig inspect` (a draw or panels it has are evaluated, and checked, too).

@@ -447,8 +447,9 @@ struct PdfPages::State {
 PdfPages::PdfPages() : state_(std::make_unique<State>()) {}
 PdfPages::~PdfPages() = default;
 
-std::vector<std::string> PdfPages::add(const draw::SeenFigure& figure, render::Renderer& renderer) {
-  const VectorPlan plan = plan_vector_figure(figure, renderer);
+std::vector<std::string> PdfPages::add(const draw::SeenFigure& figure, render::Renderer& renderer,
+                                       std::optional<render::PixelBox> page) {
+  const VectorPlan plan = plan_vector_figure(figure, renderer, page);
   const auto [width_pt, height_pt] = page_points(figure, plan);
   State& s = *state_;
   if (!s.surface) {

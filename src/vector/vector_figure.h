@@ -63,7 +63,9 @@ class PdfPages {
   PdfPages(const PdfPages&) = delete;
   PdfPages& operator=(const PdfPages&) = delete;
   // Adds the figure as the next page; returns its warnings (a label clipped at its panel's edge).
-  std::vector<std::string> add(const draw::SeenFigure& figure, render::Renderer& renderer);
+  // `page`: the pixels it shows, as plan_vector_figure takes them (the steps of a build share one).
+  std::vector<std::string> add(const draw::SeenFigure& figure, render::Renderer& renderer,
+                               std::optional<render::PixelBox> page = std::nullopt);
   int pages() const;
   // The file's bytes; no page can be added after.
   std::vector<uint8_t> finish();

@@ -26,11 +26,6 @@ fs::path alt_scene(const fs::path& dir) {
 
 const std::string kDescription = std::string(kAlt) + " (a) Three vectors — the basis.";
 
-std::uint32_t be32(const std::string& b, size_t at) {
-  return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
-         std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
-}
-
 // The iTXt chunks of a PNG, keyword to text (uncompressed ones, as geofig writes them).
 std::map<std::string, std::string> itxt(const fs::path& png) {
   const std::string b = bytes(png);

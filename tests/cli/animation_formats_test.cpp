@@ -72,17 +72,6 @@ TEST(AnimationFormats, AFailedEncoderLeavesNoFile) {
   }
 }
 
-// The page sizes pdfinfo reports for each page ("108 x 90 pts"), in order.
-std::vector<std::string> page_sizes(const fs::path& pdf) {
-  const std::string info = command_output("pdfinfo -f 1 -l 9999 " + pdf.string());
-  std::vector<std::string> out;
-  for (size_t at = info.find("Page "); at != std::string::npos; at = info.find("Page ", at + 1)) {
-    const size_t colon = info.find("size:", at), end = info.find('\n', at);
-    if (colon < end) out.push_back(info.substr(info.find_first_not_of(' ', colon + 5), end - info.find_first_not_of(' ', colon + 5)));
-  }
-  return out;
-}
-
 TEST(AnimationFormats, PdfFramesAreThePagesOfOneFile) {
   if (std::system("command -v pdfinfo >/dev/null 2>&1") != 0) GTEST_SKIP() << "pdfinfo (poppler-utils) is not installed";
   const fs::path dir = scratch("animate-pdf");

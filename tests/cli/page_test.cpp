@@ -38,28 +38,6 @@ std::optional<PageBox> pdf_page(const fs::path& pdf) {
   return PageBox{x1 - x0, y1 - y0};
 }
 
-std::uint32_t be32(const std::string& b, size_t at) {
-  return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
-         std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
-}
-
-// The PNG's size in pixels (IHDR) and its pixels per metre (pHYs, unit 1).
-struct PngSize {
-  std::uint32_t width = 0, height = 0, per_metre_x = 0, per_metre_y = 0;
-};
-PngSize png_size(const fs::path& png) {
-  const std::string b = bytes(png);
-  PngSize s;
-  for (size_t at = 8; at + 8 <= b.size();) {
-    const std::uint32_t n = be32(b, at);
-    const std::string type = b.substr(at + 4, 4);
-    if (type == "IHDR") s.width = be32(b, at + 8), s.height = be32(b, at + 12);
-    if (type == "pHYs" && b[at + 16] == 1) s.per_metre_x = be32(b, at + 8), s.per_metre_y = be32(b, at + 12);
-    at += 12 + size_t(n);
-  }
-  return s;
-}
-
 constexpr double kPointsPerCm = 72 / 2.54;
 
 TEST(Page, AWidthInCentimetresIsThePdfsMediaBoxAndThePngsPhys) {

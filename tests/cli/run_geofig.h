@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,39 @@ inline std::vector<std::string> temporary_files(const fs::path& dir) {
   std::vector<std::string> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().filename().string().find(".tmp-") != std::string::npos) out.push_back(e.path().filename().string());
+  }
+  return out;
+}
+
+inline std::uint32_t be32(const std::string& b, size_t at) {
+  return std::uint32_t(std::uint8_t(b[at])) << 24 | std::uint32_t(std::uint8_t(b[at + 1])) << 16 |
+         std::uint32_t(std::uint8_t(b[at + 2])) << 8 | std::uint32_t(std::uint8_t(b[at + 3]));
+}
+
+// The PNG's size in pixels (IHDR) and its pixels per metre (pHYs, unit 1).
+struct PngSize {
+  std::uint32_t width = 0, height = 0, per_metre_x = 0, per_metre_y = 0;
+};
+inline PngSize png_size(const fs::path& png) {
+  const std::string b = bytes(png);
+  PngSize s;
+  for (size_t at = 8; at + 8 <= b.size();) {
+    const std::uint32_t n = be32(b, at);
+    const std::string type = b.substr(at + 4, 4);
+    if (type == "IHDR") s.width = be32(b, at + 8), s.height = be32(b, at + 12);
+    if (type == "pHYs" && b[at + 16] == 1) s.per_metre_x = be32(b, at + 8), s.per_metre_y = be32(b, at + 12);
+    at += 12 + size_t(n);
+  }
+  return s;
+}
+
+// The page sizes pdfinfo reports for each page ("108 x 90 pts"), in order.
+inline std::vector<std::string> page_sizes(const fs::path& pdf) {
+  const std::string info = command_output("pdfinfo -f 1 -l 9999 " + pdf.string());
+  std::vector<std::string> out;
+  for (size_t at = info.find("Page "); at != std::string::npos; at = info.find("Page ", at + 1)) {
+    const size_t colon = info.find("size:", at), end = info.find('\n', at);
+    if (colon < end) out.push_back(info.substr(info.find_first_not_of(' ', colon + 5), end - info.find_first_not_of(' ', colon + 5)));
   }
   return out;
 }
