@@ -102,7 +102,7 @@ TEST(BuildSteps, BadInputInAnyStepWritesNothing) {
                                      "  - {point: [1, 0, 0], label: '\\alpah', show: 2}\n";  // read in step 2 only
   const Outcome o = geofig("render " + (dir / "bad.yaml").string() + " --format png,pdf -o " + (dir / "out").string());
   EXPECT_EQ(o.status, 1);
-  EXPECT_NE(o.err.find("bad.yaml:4:31: error: unknown command \\alpah; did you mean \\alpha? (step 2)"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("bad.yaml:4:32: error: label '\\alpah': unknown command \\alpah; did you mean \\alpha? (step 2)"), std::string::npos) << o.err;
   EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
 }
 

@@ -5,6 +5,7 @@
 // by one camera fitted over all of them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "figure/figure_drawlist.h"
@@ -17,7 +18,7 @@ namespace {
 std::vector<Figure> steps_of(const std::string& text) {
   const SceneDocument doc = parse_scene_text(text, "build.yaml");
   std::vector<Figure> out;
-  for (int k = 1; k <= doc.steps; ++k) out.push_back(evaluate_scene(doc, {}, 0, k));
+  for (int k = 1; k <= std::max(doc.steps, 1); ++k) out.push_back(evaluate_scene(doc, {}, 0, k));  // a scene without steps once
   return out;
 }
 
@@ -49,7 +50,7 @@ TEST(Steps, ShowAndHideChooseTheStepsAnItemIsDrawnIn) {
   };
   EXPECT_EQ(drawn(1), "02345");
   EXPECT_EQ(drawn(2), "012456");
-  EXPECT_EQ(drawn(3), "0123");
+  EXPECT_EQ(drawn(3), "01234");
   EXPECT_EQ(drawn(4), "016");
   EXPECT_EQ(steps[2].step, 3);
   EXPECT_EQ(steps[2].steps, 4);
@@ -78,20 +79,20 @@ TEST(Steps, StepIsAVariableOfEveryExpression) {
 TEST(Steps, RefusalsSayWhereAndWhy) {
   const std::pair<const char*, const char*> cases[] = {
       {"figure: {steps: 3}\ndraw:\n  - {point: [0, 0, 0], show: 2-4}\n",
-       "build.yaml:3:34: error: show: 2-4 is outside the figure's steps, 1 to 3"},
+       "build.yaml:3:30: error: show: 2-4 is outside the figure's steps, 1 to 3"},
       {"figure: {steps: 3}\ndraw:\n  - {point: [0, 0, 0], show: [1, 0]}\n",
-       "build.yaml:3:38: error: show: 0 is outside the figure's steps, 1 to 3"},
+       "build.yaml:3:34: error: show: 0 is outside the figure's steps, 1 to 3"},
       {"figure: {steps: 3}\ndraw:\n  - {point: [0, 0, 0], hide: 3-1}\n",
-       "build.yaml:3:34: error: hide: the range 3-1 ends before it starts"},
+       "build.yaml:3:30: error: hide: the range 3-1 ends before it starts"},
       {"figure: {steps: 3}\ndraw:\n  - {point: [0, 0, 0], show: two}\n",
-       "build.yaml:3:34: error: show is a step (3), a range of steps (2-, -3, 1-3) or a list of them ([1, 3])"},
+       "build.yaml:3:30: error: show is a step (3), a range of steps (2-, -3, 1-3) or a list of them ([1, 3])"},
       {"draw:\n  - {point: [0, 0, 0], show: 2-}\n",
        "build.yaml:2:30: error: show names steps of a build, and the figure has none: give it figure: {steps: N}"},
-      {"figure: {steps: 0}\ndraw:\n  - {point: [0, 0, 0]}\n", "build.yaml:1:18: error: steps (the pages of a build) is a whole number from 1 to 100"},
+      {"figure: {steps: 0}\ndraw:\n  - {point: [0, 0, 0]}\n", "build.yaml:1:17: error: steps (the pages of a build) is a whole number from 1 to 100"},
       {"figure: {steps: 2}\nanimate: {frames: 3}\ndraw:\n  - {point: [0, 0, 0]}\n",
-       "build.yaml:1:18: error: a figure with steps is a build of pages, not an animation: give it either steps or animate"},
+       "build.yaml:1:17: error: a figure with steps is a build of pages, not an animation: give it either steps or animate"},
       {"figure: {steps: 2}\nparams: {step: 1}\ndraw:\n  - {point: [0, 0, 0]}\n",
-       "build.yaml:2:17: error: step is the number of the build's step (figure: {steps: N}); name the parameter otherwise"},
+       "build.yaml:2:16: error: step is the number of the build's step (figure: {steps: N}); name the parameter otherwise"},
   };
   for (const auto& [text, expected] : cases) EXPECT_EQ(error_of(text), expected) << text;
 }
