@@ -83,13 +83,7 @@ TEST(AnimationFormats, PdfFramesAreThePagesOfOneFile) {
   ASSERT_EQ(sizes.size(), 6u);
   for (const auto& s : sizes) EXPECT_EQ(s, "108 x 90 pts");  // 300x250 px at the scene's 200 dpi, every page
   EXPECT_TRUE(pngs(dir).empty()) << "--format pdf writes no frame files";
-  // Each page is its own frame: rasterized, no two are the same.
-  ASSERT_EQ(std::system(("pdftocairo -png -r 36 " + (dir / "anim-euler-disc.pdf").string() + " " + (dir / "page").string()).c_str()), 0);
-  std::vector<std::string> rasters;
-  for (const auto& p : pngs(dir)) rasters.push_back(bytes(dir / p));
-  ASSERT_EQ(rasters.size(), 6u);
-  std::sort(rasters.begin(), rasters.end());
-  EXPECT_EQ(std::unique(rasters.begin(), rasters.end()), rasters.end());
+  EXPECT_EQ(distinct_pages(dir / "anim-euler-disc.pdf", 36), 6u) << "each page is its own frame";
 
 }
 

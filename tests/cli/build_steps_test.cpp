@@ -28,13 +28,7 @@ TEST(BuildSteps, FiveStepsAreFivePagesOfOneBoxInOnePdf) {
     EXPECT_NE(o.out.find(line), std::string::npos) << line << " in\n" << o.out;
   }
   EXPECT_TRUE(pngs(dir).empty());
-  // Each page is its own step: rasterized, no two are the same.
-  ASSERT_EQ(std::system(("pdftocairo -png -r 20 " + pdf.string() + " " + (dir / "page").string()).c_str()), 0);
-  std::vector<std::string> rasters;
-  for (const auto& p : pngs(dir)) rasters.push_back(bytes(dir / p));
-  ASSERT_EQ(rasters.size(), 5u);
-  std::sort(rasters.begin(), rasters.end());
-  EXPECT_EQ(std::unique(rasters.begin(), rasters.end()), rasters.end());
+  EXPECT_EQ(distinct_pages(pdf, 20), 5u) << "each page is its own step";
 }
 
 // The lines render prints, pasted into a beamer frame, make a slide per step.

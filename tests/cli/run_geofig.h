@@ -114,4 +114,17 @@ inline std::vector<std::string> page_sizes(const fs::path& pdf) {
   return out;
 }
 
+// How many of the PDF's pages differ from every other one: each rasterized
+// (pdftocairo, at `dpi`) into a folder of its own beside it.
+inline size_t distinct_pages(const fs::path& pdf, int dpi) {
+  const fs::path dir = pdf.parent_path() / (pdf.stem().string() + "-pages");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  if (std::system(("pdftocairo -png -r " + std::to_string(dpi) + " " + pdf.string() + " " + (dir / "page").string()).c_str()) != 0) return 0;
+  std::vector<std::string> rasters;
+  for (const auto& p : pngs(dir)) rasters.push_back(bytes(dir / p));
+  std::sort(rasters.begin(), rasters.end());
+  return size_t(std::unique(rasters.begin(), rasters.end()) - rasters.begin());
+}
+
 }  // namespace geofig_cli_test
