@@ -72,17 +72,6 @@ TEST(AnimationFormats, AFailedEncoderLeavesNoFile) {
   }
 }
 
-// The page sizes pdfinfo reports for each page ("108 x 90 pts"), in order.
-std::vector<std::string> page_sizes(const fs::path& pdf) {
-  const std::string info = command_output("pdfinfo -f 1 -l 9999 " + pdf.string());
-  std::vector<std::string> out;
-  for (size_t at = info.find("Page "); at != std::string::npos; at = info.find("Page ", at + 1)) {
-    const size_t colon = info.find("size:", at), end = info.find('\n', at);
-    if (colon < end) out.push_back(info.substr(info.find_first_not_of(' ', colon + 5), end - info.find_first_not_of(' ', colon + 5)));
-  }
-  return out;
-}
-
 TEST(AnimationFormats, PdfFramesAreThePagesOfOneFile) {
   if (std::system("command -v pdfinfo >/dev/null 2>&1") != 0) GTEST_SKIP() << "pdfinfo (poppler-utils) is not installed";
   const fs::path dir = scratch("animate-pdf");
@@ -94,13 +83,7 @@ TEST(AnimationFormats, PdfFramesAreThePagesOfOneFile) {
   ASSERT_EQ(sizes.size(), 6u);
   for (const auto& s : sizes) EXPECT_EQ(s, "108 x 90 pts");  // 300x250 px at the scene's 200 dpi, every page
   EXPECT_TRUE(pngs(dir).empty()) << "--format pdf writes no frame files";
-  // Each page is its own frame: rasterized, no two are the same.
-  ASSERT_EQ(std::system(("pdftocairo -png -r 36 " + (dir / "anim-euler-disc.pdf").string() + " " + (dir / "page").string()).c_str()), 0);
-  std::vector<std::string> rasters;
-  for (const auto& p : pngs(dir)) rasters.push_back(bytes(dir / p));
-  ASSERT_EQ(rasters.size(), 6u);
-  std::sort(rasters.begin(), rasters.end());
-  EXPECT_EQ(std::unique(rasters.begin(), rasters.end()), rasters.end());
+  EXPECT_EQ(distinct_pages(dir / "anim-euler-disc.pdf", 36), 6u) << "each page is its own frame";
 
 }
 
