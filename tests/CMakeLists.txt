@@ -71,7 +71,7 @@ geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
 
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/page_size_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp
-  scene/robot_items_test.cpp scene/style_macros_test.cpp)
+  scene/robot_items_test.cpp scene/style_macros_test.cpp scene/measure_items_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(scene_tests)
@@ -169,6 +169,9 @@ set_tests_properties(figures_build PROPERTIES LABELS "gl")
 add_test(NAME docs.examples COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_examples.sh $<TARGET_FILE:geofig>
          ${PROJECT_SOURCE_DIR}/docs/scene-language.md ${PROJECT_BINARY_DIR}/test-output/docs)
 set_tests_properties(docs.examples PROPERTIES LABELS "gl;lint")
+add_test(NAME docs.first_figure COMMAND ${PROJECT_SOURCE_DIR}/tests/docs_examples.sh $<TARGET_FILE:geofig>
+         ${PROJECT_SOURCE_DIR}/docs/first-figure.md ${PROJECT_BINARY_DIR}/test-output/docs-first-figure)
+set_tests_properties(docs.first_figure PROPERTIES LABELS "gl;lint")
 
 # Every figure of the repository lints clean (geofig lint: no label on the ink,
 # nothing cut at a panel's edge, no stroke on its twin), so a change to the

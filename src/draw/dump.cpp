@@ -90,6 +90,11 @@ std::string dump(const DrawList& list) {
           .num(double(m.indices.size() / 3)).raw(" ").color(m.color).raw(" ").raw(name(m.shading))
           .raw(m.outline ? " outline" : "").raw("\n");
     }
+    auto heads_at = [&](const CurveHead& h) {
+      if (h.at_fractions.empty()) return;
+      w.raw(" heads at");
+      for (double f : h.at_fractions) w.raw(" ").num(f);
+    };
     for (const Polyline& l : p.polylines) {
       w.raw("  polyline #").num(l.object_id).raw(l.closed ? " closed" : "").raw(l.head.at_end ? " head" : "").raw(" width ").num(l.width_pt)
           .raw("pt ").color(l.color).raw(" hidden ").raw(name(l.hidden));
@@ -97,6 +102,7 @@ std::string dump(const DrawList& list) {
         w.raw(" dash");
         for (float d : l.dash) w.raw(" ").num(d);
       }
+      heads_at(l.head);
       w.raw("\n   ");
       for (const Vec3& q : l.points) w.raw(" ").vec(q);
       w.raw("\n");
@@ -107,6 +113,7 @@ std::string dump(const DrawList& list) {
           .raw("pt ").color(a.color).raw(" hidden ").raw(name(a.hidden));
       if (a.segments > 0) w.raw(" segments ").num(a.segments);
       if (a.head.at_end) w.raw(" head");
+      heads_at(a.head);
       w.raw("\n");
     }
     for (const Arrow& a : p.arrows) {

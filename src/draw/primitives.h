@@ -35,9 +35,14 @@ struct StrokeStyle {
 // A head at the end of a curve (an arc, a polyline): aligned with the curve
 // over the head's own length on screen and with the stroke ending under it,
 // so no straight spur shows beside a curved line (draw/view_tessellation.h).
+// Heads may also stand inside the curve, their tips at fractions of its length
+// in the world (a direction of travel marked halfway along), the stroke
+// running on through them.
 struct CurveHead {
   bool at_end = false;
   float length_pt = 7.0f, width_pt = 4.5f;
+  std::vector<double> at_fractions;  // in (0, 1): tips at these fractions of the length
+  bool any() const { return at_end || !at_fractions.empty(); }
 };
 
 struct Polyline : StrokeStyle {

@@ -85,13 +85,35 @@ std::pair<Vec3, size_t> back_along(const std::vector<Vec3>& pts, const ViewTrans
 }
 }  // namespace
 
-void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads) {
-  if (!curve.head.at_end || curve.points.size() < 2) return;
-  const double head_px = curve.head.length_pt * px_per_pt;
-  const auto [base, base_segment] = back_along(curve.points, view, head_px);
+namespace {
+// The curve's path from its start to the point a fraction `f` of its length
+// (in the world) along it, the closing side of a closed one included.
+std::vector<Vec3> path_to_fraction(const Polyline& curve, double f) {
+  std::vector<Vec3> path = curve.points;
+  if (curve.closed) path.push_back(curve.points.front());
+  double total = 0;
+  for (size_t i = 1; i < path.size(); ++i) total += (path[i] - path[i - 1]).norm();
+  const double goal = f * total;
+  double walked = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double len = (path[i] - path[i - 1]).norm();
+    if (walked + len >= goal && len > 0) {
+      const Vec3 p = path[i - 1] + (goal - walked) / len * (path[i] - path[i - 1]);
+      path.resize(i);
+      path.push_back(p);
+      return path;
+    }
+    walked += len;
+  }
+  return path;
+}
+
+// A head-only arrow whose tip is the end of `path`, its base one head length
+// back along the path on screen.
+Arrow head_at_end_of(const std::vector<Vec3>& path, const Polyline& curve, const ViewTransform& view, double px_per_pt) {
   Arrow a;
-  a.from = base;
-  a.to = curve.points.back();
+  a.from = back_along(path, view, curve.head.length_pt * px_per_pt).first;
+  a.to = path.back();
   a.head_only = true;
   a.head_length_pt = curve.head.length_pt;
   a.head_width_pt = curve.head.width_pt;
@@ -100,6 +122,17 @@ void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, s
   a.hidden = curve.hidden;
   a.hidden_behind_translucent = curve.hidden_behind_translucent;
   a.object_id = curve.object_id;
+  return a;
+}
+}  // namespace
+
+void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads) {
+  if (curve.points.size() < 2) return;
+  for (const double f : curve.head.at_fractions) heads.push_back(head_at_end_of(path_to_fraction(curve, f), curve, view, px_per_pt));
+  if (!curve.head.at_end) return;
+  const double head_px = curve.head.length_pt * px_per_pt;
+  const auto [base, base_segment] = back_along(curve.points, view, head_px);
+  const Arrow a = head_at_end_of(curve.points, curve, view, px_per_pt);
   heads.push_back(a);
   // The stroke runs on under the head to the head's middle, where the head is
   // wider than it, or -- where the curve bends so tightly that it would leave
@@ -142,7 +175,7 @@ ViewGeometry tessellate(const Panel& panel, double px_per_pt) {
   }
   for (auto& l : g.arcs) put_head_on(l, g.view, px_per_pt, g.heads);
   for (const auto& l : panel.polylines) {
-    if (!l.head.at_end) continue;
+    if (!l.head.any()) continue;
     g.headed.push_back(l);
     put_head_on(g.headed.back(), g.view, px_per_pt, g.heads);
   }
@@ -180,7 +213,7 @@ LineArt line_art(const Panel& panel, const ViewGeometry& seen) {
   LineArt art;
   for (const auto& l : seen.outlines) art.strokes.push_back(&l);
   for (const auto& l : panel.polylines) {
-    if (!l.head.at_end) art.strokes.push_back(&l);  // a headed one is drawn as tessellated, below
+    if (!l.head.any()) art.strokes.push_back(&l);  // a headed one is drawn as tessellated, below
   }
   for (const auto& l : seen.headed) art.strokes.push_back(&l);
   for (const auto& l : seen.arcs) art.strokes.push_back(&l);

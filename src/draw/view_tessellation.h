@@ -39,7 +39,8 @@ LineArt line_art(const Panel& panel, const ViewGeometry& seen);
 // For a curve with a head at its end: the head, a flat head-only arrow from
 // the curve's point one head length back (on screen) to its tip, and the curve
 // cut at half that length, under the head. A curve shorter than its head gets
-// the head along its whole length.
+// the head along its whole length. Heads at fractions of its length are such
+// arrows too, tips at those points, the stroke left whole under them.
 void put_head_on(Polyline& curve, const ViewTransform& view, double px_per_pt, std::vector<Arrow>& heads);
 
 // px_per_pt: pixels per point in the panel's own (1x) viewport. Done once per

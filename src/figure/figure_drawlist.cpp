@@ -166,7 +166,7 @@ class Builder {
       look.hidden_behind_translucent = l.hidden_behind_translucent;
       look.object_id = id(l);
       Vec3 middle = Vec3::Zero();
-      const CurveHead head{l.head, float(f_.style.head_length_pt), float(f_.style.head_width_pt)};
+      const CurveHead head{l.head, float(f_.style.head_length_pt), float(f_.style.head_width_pt), l.heads};
       if (l.arc) {
         const geometry::CircleArc& circle = l.arc->arc;
         Arc arc;

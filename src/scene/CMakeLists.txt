@@ -32,6 +32,7 @@ add_library(geofig_scene STATIC
   rotation_space_item.cpp
   axis_of_motion_item.cpp
   item_kinds_robots.cpp
+  item_kinds_measures.cpp
   page_length.cpp
   alt_text.cpp
   loader.cpp

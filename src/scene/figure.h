@@ -66,6 +66,7 @@ struct LineMark {
   std::vector<Vec3> points;         // empty when `arc` is set
   std::optional<ArcPath> arc;       // the line is this arc
   bool head = false;                // an arrowhead at its end, along the line
+  std::vector<double> heads;        // arrowheads inside it, tips at these fractions of its length
   bool closed = false;
   Color color;
   float width_pt = 0.8f;

@@ -34,13 +34,14 @@ struct ItemKind {
 // The families: marks (vectors, points, lines, arcs, labels, rulers), surfaces
 // (planes, spheres, discs, boxes, meshes), bases and frames, data (trails, CSV
 // points), the rotation families (axis of motion, rotation space), and robots
-// (chains, screws, ellipsoids).
+// (chains, screws, ellipsoids), and measures (boxes, angles, dimension lines).
 std::vector<ItemKind> mark_kinds();
 std::vector<ItemKind> surface_kinds();
 std::vector<ItemKind> basis_kinds();
 std::vector<ItemKind> data_kinds();
 std::vector<ItemKind> rotation_kinds();
 std::vector<ItemKind> robot_kinds();
+std::vector<ItemKind> measure_kinds();  // boxes, angle marks, dimension lines
 
 // Every kind, in the families' order.
 const std::vector<ItemKind>& item_kind_table();

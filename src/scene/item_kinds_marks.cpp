@@ -46,6 +46,7 @@ void build_point(ItemContext& x) {
 void build_segment(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   panel.lines.push_back(line(vectors_of(r, spec, 2, "segment"), c, s));
+  add_heads(r, item, panel.lines, panel.lines.size() - 1);
 }
 
 void build_polyline(ItemContext& x) {
@@ -56,6 +57,7 @@ void build_polyline(ItemContext& x) {
   LineMark l = line(pts, c, s);
   if (item["closed"]) l.closed = r.boolean(item["closed"]);
   panel.lines.push_back(l);
+  add_heads(r, item, panel.lines, panel.lines.size() - 1);
 }
 
 void build_line(ItemContext& x) {
@@ -71,6 +73,7 @@ void build_line(ItemContext& x) {
     t1 = r.number(spec["extent"][1]);
   }
   panel.lines.push_back(line({p + t0 * d, p + t1 * d}, c, s));
+  add_heads(r, item, panel.lines, panel.lines.size() - 1);
 }
 
 void build_right_angle(ItemContext& x) {
@@ -79,10 +82,7 @@ void build_right_angle(ItemContext& x) {
   const auto uv = vectors_of(r, spec["between"] ? spec["between"] : spec, 2, "right_angle");
   const double size = spec["size"] ? r.number(spec["size"]) : 0.12;
   if (uv[0].norm() < g::kZeroLength || uv[1].norm() < g::kZeroLength) r.fail(spec, "a right angle needs two non-zero vectors");
-  const Vec3 a = size * uv[0].normalized(), b = size * uv[1].normalized();
-  Common rc = c;
-  if (!c.width) rc.width = 0.6f;
-  panel.lines.push_back(line({at + a, at + a + b, at + b}, rc, s));
+  panel.lines.push_back(right_angle_mark(at, uv[0], uv[1], size, c, s));
 }
 
 void build_arc(ItemContext& x) {
@@ -104,6 +104,7 @@ void build_arc(ItemContext& x) {
   l.head = !item["arrow"] || r.boolean(item["arrow"]);  // along the arc at its tip (draw/view_tessellation)
   l.label = c.label;
   panel.lines.push_back(l);
+  add_heads(r, item, panel.lines, panel.lines.size() - 1);
 }
 
 void build_label(ItemContext& x) {
@@ -198,6 +199,7 @@ void build_curve(ItemContext& x) {
     }
   }
   env.params.erase(var);
+  const size_t first = panel.lines.size();
   if (item["jump"]) {
     // A path of rotations through an identified boundary (the ball's antipodes): no chord across the diagram.
     add_broken_path(pts, r.number(item["jump"]), c, s, panel);
@@ -206,6 +208,7 @@ void build_curve(ItemContext& x) {
   }
   // The head along the curve's end on screen (draw/view_tessellation), on its last piece.
   if (item["arrow"] && r.boolean(item["arrow"]) && !panel.lines.empty()) panel.lines.back().head = true;
+  add_heads(r, item, panel.lines, first);
 }
 
 }  // namespace
@@ -215,15 +218,15 @@ std::vector<ItemKind> mark_kinds() {
       {"vector", {"at"}, build_vector},
       {"arrow", {}, build_arrow},
       {"point", {}, build_point},
-      {"segment", {}, build_segment},
-      {"polyline", {"closed"}, build_polyline},
-      {"line", {}, build_line},
+      {"segment", {"heads"}, build_segment},
+      {"polyline", {"closed", "heads"}, build_polyline},
+      {"line", {"heads"}, build_line},
       {"right_angle", {"size"}, build_right_angle},
-      {"arc", {"arrow"}, build_arc},
+      {"arc", {"arrow", "heads"}, build_arc},
       {"label", {}, build_label},
       {"free_vector", {"anchors"}, build_free_vector},
       {"ruler", {}, build_ruler},
-      {"curve", {"arrow", "jump"}, build_curve},
+      {"curve", {"arrow", "jump", "heads"}, build_curve},
   };
 }
 

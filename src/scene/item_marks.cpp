@@ -1,5 +1,8 @@
 #include "scene/item_marks.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace geofig::scene::item_marks {
 
 Color with_alpha(Color c, double a) {
@@ -34,6 +37,48 @@ LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s) {
   l.hidden = c.hidden.value_or(HiddenStyle::dashed);
   l.label = c.label;
   return l;
+}
+
+LineMark right_angle_mark(const Vec3& at, const Vec3& u, const Vec3& v, double size, const Common& c, const StyleSpec& s) {
+  const Vec3 a = size * u.normalized(), b = size * v.normalized();
+  Common rc = c;
+  if (!c.width) rc.width = 0.6f;
+  return line({at + a, at + a + b, at + b}, rc, s);
+}
+
+namespace {
+double length_of(const LineMark& l) {
+  if (l.arc) return std::abs(l.arc->arc.angle) * l.arc->arc.radius;
+  double sum = 0;
+  for (size_t i = 1; i < l.points.size(); ++i) sum += (l.points[i] - l.points[i - 1]).norm();
+  if (l.closed && l.points.size() > 2) sum += (l.points.front() - l.points.back()).norm();
+  return sum;
+}
+}  // namespace
+
+void add_heads(const Reader& r, const YAML::Node& item, std::vector<LineMark>& lines, size_t first) {
+  const YAML::Node heads = item["heads"];
+  if (!heads) return;
+  if (!heads.IsSequence() || heads.size() == 0) r.fail(heads, "heads is a list of fractions of the line's length, [0.5] for one halfway");
+  double total = 0;
+  for (size_t i = first; i < lines.size(); ++i) total += length_of(lines[i]);
+  for (const auto& h : heads) {
+    const double f = r.number(h);
+    if (!(f > 0 && f <= 1)) r.fail(h, "a head stands at a fraction of the line's length above 0 and at most 1 (the end)");
+    if (lines.size() == first || !(total > 0)) r.fail(h, "the line has no length to put a head on");
+    // The piece of a broken path the fraction falls in, and the fraction of that piece.
+    double before = 0;
+    for (size_t i = first; i < lines.size(); ++i) {
+      const double len = length_of(lines[i]);
+      if (f * total <= before + len || i + 1 == lines.size()) {
+        const double local = len > 0 ? std::clamp((f * total - before) / len, 0.0, 1.0) : 1.0;
+        if (f == 1 || local >= 1) lines[i].head = true;
+        else if (local > 0) lines[i].heads.push_back(local);
+        break;
+      }
+      before += len;
+    }
+  }
 }
 
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color) {

@@ -44,6 +44,13 @@ LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
 // apart than `jump` (across an identified boundary of a diagram, say);
 // without its label.
 void add_broken_path(const std::vector<Vec3>& pts, double jump, const Common& c, const StyleSpec& s, PanelSpec& panel);
+// The square of a right-angle mark at `at` between the directions u and v
+// (non-zero), its sides `size` long.
+LineMark right_angle_mark(const Vec3& at, const Vec3& u, const Vec3& v, double size, const Common& c, const StyleSpec& s);
+// `heads: [0.5]` of a line item, fractions of its length in (0, 1], onto the
+// lines it drew (several for a path broken at jumps, shared by their lengths):
+// a head inside a line at each fraction below 1, at the end for 1.
+void add_heads(const Reader& r, const YAML::Node& item, std::vector<LineMark>& lines, size_t first);
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
 LabelSpec default_label(const std::string& tex, Placement p);
 // `count` vectors from a YAML list, refused otherwise.

@@ -13,7 +13,7 @@ using namespace item_marks;
 const std::vector<ItemKind>& item_kind_table() {
   static const std::vector<ItemKind> table = [] {
     std::vector<ItemKind> all;
-    for (auto family : {mark_kinds, surface_kinds, basis_kinds, data_kinds, rotation_kinds, robot_kinds}) {
+    for (auto family : {mark_kinds, surface_kinds, basis_kinds, data_kinds, rotation_kinds, robot_kinds, measure_kinds}) {
       for (ItemKind& k : family()) all.push_back(std::move(k));
     }
     return all;

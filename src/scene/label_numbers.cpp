@@ -115,4 +115,6 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
   return out + text.substr(std::min(i, text.size()));
 }
 
+std::string formatted_number(double v, const std::string& format, const Position& at) { return formatted(v, format, at); }
+
 }  // namespace geofig::scene

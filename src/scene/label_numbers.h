@@ -19,4 +19,8 @@ namespace geofig::scene {
 // Throws SceneError.
 std::string with_numbers(const std::string& text, const Environment& env, const Position& at);
 
+// One number written with FORMAT as `{= v : FORMAT}` writes it (empty: the
+// default), for the values a measuring item shows; a bad format is an error at `at`.
+std::string formatted_number(double v, const std::string& format, const Position& at);
+
 }  // namespace geofig::scene
