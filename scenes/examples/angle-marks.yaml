@@ -7,8 +7,8 @@ let:
   u: {vector: [1.8, 0, 0]}
   v: {vector: [1.2, 1.1, 0.9]}
   n: {vector: [0, 0, 1]}
-  p: {point: [0, 2.2, 0]}
-  d: {vector: [1.2, 0.4, 1]}
+  p: {point: [2.0, 2.2, 0]}
+  d: {vector: [-0.8, 0.5, 1.1]}
 draw:
   - plane: {span: [[3, 0, 0], [0, 3.4, 0]]}
     at: [-0.4, -0.4, 0]
@@ -29,6 +29,7 @@ draw:
   - angle: {line_plane: [d, n], radius: 0.55}
     at: p
     color: blue
+    label: '\varphi'
     value: .1f
   - vector: n
     at: p

@@ -81,9 +81,12 @@ void build_box(ItemContext& x) {
     std::snprintf(det, sizeof det, "%.3g", volume);
     r.fail(spec["span"], std::string("the box is flat: its spanning vectors are dependent (det [a b c] = ") + det + ")");
   }
-  const Color face = with_alpha(c.has_color ? c.color : palette_color("lightblue"), c.opacity.value_or(0.3));
+  const Color hue = c.has_color ? c.color : palette_color("lightblue");
+  const Color face = with_alpha(hue, c.opacity.value_or(0.3));
+  // The edges in a dark shade of the faces' colour, so that they read as the
+  // same body's and stay visible over it; the label in that shade too.
   Common edge = c;
-  edge.color = c.has_color ? c.color : Color{0.1f, 0.1f, 0.1f, 1};
+  edge.color = Color{0.45f * hue.r, 0.45f * hue.g, 0.45f * hue.b, 1};
   for (int i = 0; i < 3; ++i) {
     const Vec3& u = e[size_t(i)];
     const Vec3& v = e[size_t((i + 1) % 3)];
@@ -105,7 +108,7 @@ void build_box(ItemContext& x) {
       panel.lines.push_back(l);
     }
   }
-  add_text(x, o + e[0] + e[1] + e[2], value_label(r, x, volume, "", false));
+  if (auto l = value_label(r, x, volume, "", false)) panel.texts.push_back(text_mark(o + e[0] + e[1] + e[2], *l, edge.color));
 }
 
 // The two directions an angle item measures between, from `between: [u, v]`,

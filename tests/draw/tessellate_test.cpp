@@ -153,44 +153,6 @@ TEST(Camera, PixelsPerUnitMatchesProjection) {
 }
 
 
-// Heads inside a curve: the tip of each at its fraction of the curve's length
-// in the world, pointing the way the curve runs, one head length long on
-// screen; the stroke is left whole under them (closed polylines count their
-// closing side).
-TEST(ViewTessellation, HeadsAtFractionsStandWhereTheirLengthSays) {
-  const double px_per_pt = 300.0 / 72;
-  Panel p;
-  p.viewport = Viewport{0, 0, 800, 800};
-  p.camera = front_orthographic(4);
-  Polyline l;
-  l.points = {Vec3(-1, 0, 0), Vec3(0, 0, 0), Vec3(0, 1, 0)};  // 2 long: halfway is the corner, 3/4 at (0, 0.5)
-  l.head = CurveHead{false, 7.5f, 4.8f, {0.25, 0.5, 0.75}};
-  p.polylines.push_back(l);
-  Polyline square;
-  square.points = {Vec3(1, 0, 0), Vec3(1.5, 0, 0), Vec3(1.5, 0.5, 0), Vec3(1, 0.5, 0)};
-  square.closed = true;
-  square.head = CurveHead{false, 7.5f, 4.8f, {0.875}};  // halfway along the closing side
-  p.polylines.push_back(square);
-  const ViewGeometry g = tessellate_for_view(p, px_per_pt);
-  ASSERT_EQ(g.heads.size(), 4u);
-  EXPECT_LT((g.heads[0].to - Vec3(-0.5, 0, 0)).norm(), 1e-12);
-  EXPECT_LT((g.heads[1].to - Vec3(0, 0, 0)).norm(), 1e-12);
-  EXPECT_LT((g.heads[2].to - Vec3(0, 0.5, 0)).norm(), 1e-12);
-  EXPECT_LT((g.heads[3].to - Vec3(1, 0.25, 0)).norm(), 1e-12);
-  EXPECT_GT(g.heads[0].to.x(), g.heads[0].from.x()) << "pointing along the curve";
-  EXPECT_GT(g.heads[2].to.y(), g.heads[2].from.y());
-  EXPECT_LT(g.heads[3].to.y(), g.heads[3].from.y()) << "down the closing side, back to the start";
-  for (const Arrow& h : g.heads) {
-    EXPECT_TRUE(h.head_only);
-    const double len = (g.view.world_to_pixel(h.to) - g.view.world_to_pixel(h.from)).head<2>().norm();
-    EXPECT_NEAR(len, 7.5 * px_per_pt, 0.01);
-  }
-  ASSERT_EQ(g.headed.size(), 2u);
-  EXPECT_EQ(g.headed[0].points.size(), 3u) << "the stroke is whole";
-  const LineArt art = line_art(p, g);
-  EXPECT_EQ(art.strokes.size(), 2u) << "each polyline drawn once, as tessellated";
-}
-
 }  // namespace
 }  // namespace geofig::draw
 

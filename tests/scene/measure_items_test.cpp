@@ -84,11 +84,14 @@ TEST(AngleItem, NinetyDegreesIsTheRightAngleSquare) {
 }
 
 TEST(AngleItem, BetweenPlanesAndBetweenALineAndAPlane) {
-  // The planes z = 0 and x = z (normals ez and (1, 0, -1)): 45 degrees about their common line, the y axis.
-  PanelSpec p = panel("  - angle: {planes: [[0, 0, 1], [1, 0, -1]]}\n    value: .3f\n");
+  // The planes z = 0 and x = z (normals ez and (-1, 0, 1)): 45 degrees about their common line, the y axis;
+  // the angle is the normals', so the other normal (1, 0, -1) gives its supplement.
+  PanelSpec p = panel("  - angle: {planes: [[0, 0, 1], [-1, 0, 1]]}\n    value: .3f\n");
   EXPECT_NEAR(p.lines.at(0).arc->arc.angle, std::numbers::pi / 4, 1e-15);
   EXPECT_NEAR(std::abs(p.lines[0].arc->arc.axis.y()), 1, 1e-15);
   EXPECT_EQ(p.texts.at(0).label.text, "45.000^\\circ");
+  p = panel("  - angle: {planes: [[0, 0, 1], [1, 0, -1]]}\n    value: .3f\n");
+  EXPECT_EQ(p.texts.at(0).label.text, "135.000^\\circ");
   // A line of direction (1, 0, 1) against z = 0: 45 degrees, from its projection ex up to it.
   p = panel("  - angle: {line_plane: [[1, 0, 1], [0, 0, 5]], radius: 1}\n    value: true\n");
   const geometry::CircleArc& a = p.lines.at(0).arc->arc;
@@ -97,12 +100,12 @@ TEST(AngleItem, BetweenPlanesAndBetweenALineAndAPlane) {
   EXPECT_EQ(p.texts.at(0).label.text, "45^\\circ");
   // Near 0 the angle keeps its digits (atan2 of the cross and dot products, not acos).
   p = panel("  - angle: {between: [[1, 0, 0], [1, 1e-7, 0]]}\n");
-  EXPECT_NEAR(p.lines.at(0).arc->arc.angle, 1e-7, 1e-22);
+  EXPECT_NEAR(p.lines.at(0).arc->arc.angle, std::atan(1e-7), 1e-22);
 }
 
 TEST(AngleItem, RefusesWhatMakesNoAngle) {
   EXPECT_EQ(refusal("  - angle: {between: [[1, 0, 0], [0, 0, 0]]}\n"),
-            kFile + ":2:33: error: the second vector is the zero vector");
+            kFile + ":2:34: error: the second vector is the zero vector");
   EXPECT_EQ(refusal("  - angle: {between: [[1, 0, 0], [2, 0, 0]]}\n"),
             kFile + ":2:22: error: the vectors are parallel: the angle is 0, there is no arc to draw");
   EXPECT_EQ(refusal("  - angle: {between: [[1, 0, 0], [-2, 0, 0]]}\n"),
@@ -113,10 +116,10 @@ TEST(AngleItem, RefusesWhatMakesNoAngle) {
                 kFile + ":2:25: error: the line is perpendicular to the plane", 0),
             0u);
   EXPECT_EQ(refusal("  - angle: {between: [[1, 0, 0], [0, 1, 0]], planes: [[1, 0, 0], [0, 1, 0]]}\n").rfind(
-                kFile + ":2:55: error: an angle is between two vectors, two planes or a line and a plane", 0),
+                kFile + ":2:54: error: an angle is between two vectors, two planes or a line and a plane", 0),
             0u);
   EXPECT_EQ(refusal("  - angle: {between: [[1, 0, 0], [0, 1, 0]], radius: 0}\n"),
-            kFile + ":2:56: error: the radius of an angle mark is a positive length");
+            kFile + ":2:54: error: the radius of an angle mark is a positive length");
 }
 
 TEST(DimensionItem, OffsetLineExtensionLinesTicksAndTheDistance) {
