@@ -1,7 +1,7 @@
 # Dimension lines in 3D: the edges of a block measured beside it, each line
 # moved off the body by its offset, with extension lines, ticks or arrows,
 # and the distance the core computes; the diagonal dimensioned along itself.
-figure: {size: ["11 cm", "8 cm"], dpi: 200, crop: content, margin: 2 mm}
+figure: {size: ["11 cm", "8 cm"], dpi: 200, crop: content, margin: 2.5 mm}
 camera: {elevation: 25, azimuth: -55, fit: content, fov: 28}
 let:
   o: {point: [0, 0, 0]}
