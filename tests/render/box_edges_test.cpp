@@ -31,12 +31,13 @@ Image cube(const std::string& opacity) {
   return r.render(figure::figure_to_drawlist(f, t)).image;
 }
 
-// Whether the column x has edge ink (dark: the edges are 0.45 of the faces'
-// grey) within two rows of `row`.
+// Whether the column x has edge ink within two rows of `row`: the edges are
+// 0.45 of the faces' grey (about 110 seen, 130 hidden behind an opaque face,
+// 165 dimmed behind a translucent one), the faces 215 and lighter.
 bool ink_near(const Image& img, int x, int row) {
   for (int y = row - 2; y <= row + 2; ++y) {
     const uint8_t* q = img.pixel(x, y);
-    if (q[0] < 140 && q[1] < 140 && q[2] < 140) return true;
+    if (q[0] < 190 && q[1] < 190 && q[2] < 190) return true;
   }
   return false;
 }
