@@ -39,6 +39,7 @@ add_custom_target(geofig_readme ALL DEPENDS ${readme})
 install(FILES ${readme} ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/docs/scene-language.md
               ${PROJECT_SOURCE_DIR}/docs/limits.md ${PROJECT_SOURCE_DIR}/docs/workloads.md
               ${PROJECT_SOURCE_DIR}/docs/decisions.md ${PROJECT_SOURCE_DIR}/docs/serve.md
+              ${PROJECT_SOURCE_DIR}/docs/first-figure.md
         DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The man page, made from the help of geofig and of each command by help2man
