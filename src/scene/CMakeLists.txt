@@ -18,6 +18,8 @@ add_library(geofig_scene STATIC
   expression.cpp
   yaml_access.cpp
   objects.cpp
+  object_kinds_spaces.cpp
+  object_kinds_motions.cpp
   robot_object.cpp
   urdf_chain.cpp
   item_marks.cpp
