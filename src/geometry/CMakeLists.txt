@@ -15,6 +15,7 @@ add_library(geofig_geometry STATIC
   circle_arc.cpp
   euler_vector.cpp
   quaternion.cpp
+  rotation_eigen.cpp
   euler_angles.cpp
   rotation_space.cpp
   twist.cpp
