@@ -23,6 +23,9 @@ std::string json(const scene::Value& v) {
     }
     return s + "]";
   }
+  if (auto* q = std::get_if<scene::Quaternion>(&v)) {
+    return "[" + json_number((*q)(0)) + ", " + json_number((*q)(1)) + ", " + json_number((*q)(2)) + ", " + json_number((*q)(3)) + "]";
+  }
   if (auto* m = std::get_if<scene::Motion>(&v)) return "{\"R\": " + json(m->R) + ", \"o_prime\": " + json(m->o_prime) + "}";
   return json_string(std::get<std::string>(v));
 }

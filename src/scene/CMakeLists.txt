@@ -17,6 +17,7 @@ add_library(geofig_scene STATIC
   value.cpp
   expression.cpp
   yaml_access.cpp
+  color_expression.cpp
   objects.cpp
   object_kinds_spaces.cpp
   object_kinds_motions.cpp

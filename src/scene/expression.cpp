@@ -15,18 +15,33 @@
 #include "geometry/quaternion.h"
 #include "geometry/pose_interpolation.h"
 #include "geometry/rotation.h"
+#include "geometry/rotation_eigen.h"
 #include "geometry/rotation_space.h"
 #include "geometry/tolerance.h"
 #include "geometry/twist_exponential.h"
 
 namespace geofig::scene {
 
+const std::vector<std::string>& builtin_functions() {
+  static const std::vector<std::string> known{
+      "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log", "floor", "ceil", "round",
+      "sign", "mod", "clamp", "min", "max", "if", "dot", "cross", "norm", "normalize", "rotation", "motion",
+      "translation", "inverse", "transpose", "det", "euler_vector", "quaternion", "conj", "eigenvalues",
+      "eigenvectors", "angle", "axis", "cylinder_point", "cone_point", "disc_point", "sphere_point", "slerp",
+      "rotation2d", "screw_between", "decoupled_between", "exp_twist"};
+  return known;
+}
+
 namespace {
 
+// The values of a user function's parameters during a call.
+using Locals = std::map<std::string, Value>;
 
 class Evaluator {
  public:
-  Evaluator(const std::string& s, const Environment& env, const Position& at) : s_(s), env_(env), at_(at) {}
+  Evaluator(const std::string& s, const Environment& env, const Position& at, const Locals* locals = nullptr,
+            int depth = 0)
+      : s_(s), env_(env), at_(at), locals_(locals), depth_(depth) {}
 
   Value run() {
     if (s_.size() > base::kMaxExpressionLength) {
@@ -74,6 +89,7 @@ class Evaluator {
     else if (auto* x = std::get_if<Vec3>(&v)) ok = x->allFinite();
     else if (auto* m = std::get_if<Mat3>(&v)) ok = m->allFinite();
     else if (auto* mo = std::get_if<Motion>(&v)) ok = mo->R.allFinite() && mo->o_prime.allFinite();
+    else if (auto* q = std::get_if<Quaternion>(&v)) ok = q->allFinite();
     if (!ok) fail("the result is not a finite number (it overflows, or is undefined)", at);
     return v;
   }
@@ -161,11 +177,13 @@ class Evaluator {
   }
 
   Value add(const Value& a, const Value& b, double sign, size_t at) const {
-    if (a.index() != b.index() || a.index() > 2) {
+    const bool addable = a.index() <= 2 || std::holds_alternative<Quaternion>(a);
+    if (a.index() != b.index() || !addable) {
       fail(std::string("cannot add ") + type_name(b) + " to " + type_name(a), at);
     }
     if (auto* x = std::get_if<double>(&a)) return *x + sign * std::get<double>(b);
     if (auto* x = std::get_if<Vec3>(&a)) return Vec3(*x + sign * std::get<Vec3>(b));
+    if (auto* q = std::get_if<Quaternion>(&a)) return Quaternion(*q + sign * std::get<Quaternion>(b));
     return Mat3(std::get<Mat3>(a) + sign * std::get<Mat3>(b));
   }
 
@@ -185,6 +203,7 @@ class Evaluator {
         if (auto* x = std::get_if<double>(&v)) v = *x / den;
         else if (auto* u = std::get_if<Vec3>(&v)) v = Vec3(*u / den);
         else if (auto* m = std::get_if<Mat3>(&v)) v = Mat3(*m / den);
+        else if (auto* q = std::get_if<Quaternion>(&v)) v = Quaternion(*q / den);
         else fail(std::string("cannot divide ") + type_name(v), at);
         v = finite(v, at);
       } else {
@@ -211,6 +230,12 @@ class Evaluator {
     if (y && std::holds_alternative<Mat3>(a)) return Mat3(*y * std::get<Mat3>(a));
     if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Vec3>(b)) return Vec3(std::get<Mat3>(a) * std::get<Vec3>(b));
     if (std::holds_alternative<Mat3>(a) && std::holds_alternative<Mat3>(b)) return Mat3(std::get<Mat3>(a) * std::get<Mat3>(b));
+    // Quaternions: s q, and the product q p of eq. 7.112-7.114, R(q p) = R(q) R(p).
+    if (x && std::holds_alternative<Quaternion>(b)) return Quaternion(*x * std::get<Quaternion>(b));
+    if (y && std::holds_alternative<Quaternion>(a)) return Quaternion(*y * std::get<Quaternion>(a));
+    if (std::holds_alternative<Quaternion>(a) && std::holds_alternative<Quaternion>(b)) {
+      return geometry::quaternion_product(std::get<Quaternion>(a), std::get<Quaternion>(b));
+    }
     // Motions: m2 * m1 is m2 after m1; m * x moves the point x (eq. 4.7).
     if (auto* m = std::get_if<Motion>(&a)) {
       if (auto* m1 = std::get_if<Motion>(&b)) return geometry::compose(*m, *m1);
@@ -346,6 +371,9 @@ class Evaluator {
   }
 
   Value path(const std::string& name, size_t at) {
+    if (locals_) {
+      if (auto l = locals_->find(name); l != locals_->end()) return l->second;
+    }
     if (name == "pi") return std::numbers::pi;
     if (name == "origin") return Vec3(Vec3::Zero());
     if (name == "ex") return Vec3(Vec3::UnitX());
@@ -357,6 +385,7 @@ class Evaluator {
       // The scene's own names first: of two as close, `ph` is rather the
       // parameter phi than pi, and `j` the loop variable k.
       std::vector<std::string> known;
+      if (locals_) for (const auto& [k, v] : *locals_) known.push_back(k);
       for (const auto& [k, v] : env_.params) known.push_back(k);
       for (const auto& [k, v] : env_.objects) known.push_back(k);
       for (const char* builtin : {"pi", "origin", "ex", "ey", "ez"}) known.emplace_back(builtin);
@@ -393,10 +422,15 @@ class Evaluator {
   }
 
   // Components of a vector, after a name or any other value: x_in_F.x, F.b1.y, (x - o).y,
-  // cross(u, v).z.
+  // cross(u, v).z; and elements by index from 0: v[1], q[0] (q1, the scalar
+  // part), M[0] (the first row), M[0, 1] (row 0, column 1).
   Value components(Value v) {
     while (true) {
       const size_t here = (skip(), i_);
+      if (eat('[')) {
+        v = element(v, here);
+        continue;
+      }
       if (!eat('.')) break;
       const std::string c = identifier();
       const auto* vec = std::get_if<Vec3>(&v);
@@ -406,6 +440,34 @@ class Evaluator {
     return v;
   }
 
+  // After the '[' of v[i] or M[i, j].
+  Value element(const Value& v, size_t at) {
+    const Vec3* x = std::get_if<Vec3>(&v);
+    const Mat3* M = std::get_if<Mat3>(&v);
+    const Quaternion* q = std::get_if<Quaternion>(&v);
+    if (!x && !M && !q) fail(std::string("only a vector, a quaternion or a matrix has elements; this is ") + type_name(v), at);
+    const int count = q ? 4 : 3;
+    const int i = index(count);
+    if (M && eat(',')) {
+      const int j = index(3);
+      expect(']');
+      return (*M)(i, j);
+    }
+    expect(']');
+    if (M) return Vec3(M->row(i).transpose());
+    return x ? (*x)(i) : (*q)(i);
+  }
+
+  // An index from 0 to count - 1, whole.
+  int index(int count) {
+    const size_t at = (skip(), i_);
+    const double k = number_of(expression(), at);
+    if (!(k >= 0 && k < count && k == std::floor(k))) {
+      fail("an index is a whole number from 0 to " + std::to_string(count - 1) + ", this is " + std::to_string(k), at);
+    }
+    return int(k);
+  }
+
   Value call(const std::string& f, size_t at) {
     std::vector<Value> args;
     if (!eat(')')) {
@@ -413,6 +475,7 @@ class Evaluator {
       while (eat(','));
       expect(')');
     }
+    if (auto u = env_.functions.find(f); u != env_.functions.end()) return call_user(u->second, f, args, at);
     auto num = [&](size_t k) { return number_of(args[k], at); };
     auto vec = [&](size_t k) -> Vec3 {
       if (auto* v = std::get_if<Vec3>(&args[k])) return *v;
@@ -448,8 +511,41 @@ class Evaluator {
     }
     if (f == "dot") { arity(2); return vec(0).dot(vec(1)); }
     if (f == "cross") { arity(2); return Vec3(vec(0).cross(vec(1))); }
+    auto quat = [&](size_t k) -> Quaternion {
+      if (auto* q = std::get_if<Quaternion>(&args[k])) return *q;
+      fail(f + " needs a quaternion, found " + type_name(args[k]), at);
+    };
+    // A quaternion that stands for a rotation: of norm 1 (eq. 7.53) within
+    // the tolerance of a typed rotation, then normalised.
+    auto unit_quat = [&](size_t k) -> Quaternion {
+      const Quaternion q = quat(k);
+      if (std::abs(q.stableNorm() - 1.0) > geometry::kRotationTolerance) {
+        fail(f + " needs a unit quaternion (eq. 7.53); this one has norm " + std::to_string(q.stableNorm()), at);
+      }
+      return q.stableNormalized();
+    };
     // stableNorm: [1e200, 0, 0] has norm 1e200, not an overflowed square root.
-    if (f == "norm") { arity(1); return vec(0).stableNorm(); }
+    if (f == "norm") {
+      arity(1);
+      if (auto* q = std::get_if<Quaternion>(&args[0])) return q->stableNorm();
+      return vec(0).stableNorm();
+    }
+    if (f == "conj") { arity(1); return geometry::quaternion_conjugate(quat(0)); }  // q^-1 of a unit q
+    if (f == "quaternion") {
+      // quaternion(R): eq. 7.69, q1 >= 0 (§ 35); quaternion(s, v): [s, v] as
+      // written, e.g. p(x) = [0, x] of eq. 7.115.
+      if (args.size() == 2) {
+        const double s = num(0);
+        const Vec3 v = vec(1);
+        return Quaternion(s, v.x(), v.y(), v.z());
+      }
+      arity(1);
+      const Mat3* M = std::get_if<Mat3>(&args[0]);
+      if (!M) fail("quaternion takes a rotation matrix, or a scalar part and a vector part; found " + std::string(type_name(args[0])), at);
+      const auto R = geometry::check_rotation(*M);
+      if (!R) fail("quaternion needs a rotation: " + R.error().message, at);
+      return geometry::quaternion_from_rotation(*R);
+    }
     if (f == "normalize") {
       arity(1);
       if (vec(0).stableNorm() < geometry::kZeroLength) fail("normalize of the zero vector", at);
@@ -459,6 +555,9 @@ class Evaluator {
       if (auto* m = std::get_if<Mat3>(&args[k])) return *m;
       fail(f + " needs a matrix, found " + type_name(args[k]), at);
     };
+    if (f == "rotation" && args.size() == 1) {  // R(q), eq. 7.62: q and -q give the same R
+      return Mat3(geometry::rotation_from_quaternion(unit_quat(0)));
+    }
     if (f == "rotation") {  // about an axis by an angle: eq. 7.17 / 7.25
       arity(2);
       const auto axis = geometry::unit_axis(vec(0));
@@ -494,6 +593,13 @@ class Evaluator {
     static const std::map<std::string, geometry::RotationDiagram> diagrams = {
         {"cylinder_point", geometry::RotationDiagram::cylinder}, {"cone_point", geometry::RotationDiagram::cone},
         {"disc_point", geometry::RotationDiagram::disc}, {"sphere_point", geometry::RotationDiagram::sphere}};
+    if (f == "sphere_point" && args.size() == 1 && std::holds_alternative<Quaternion>(args[0])) {
+      // The point of q itself on the sphere of Fig. 7.2, (q2, q3, q1), its
+      // sign kept: q and -q are antipodes, one rotation (the double cover).
+      const Quaternion q = unit_quat(0);
+      if (std::abs(q(3)) > 1e-9) fail("sphere_point: the sphere of Fig. 7.2 shows quaternions with q4 = 0 (axes in the xy plane)", at);
+      return Vec3(Vec3(q(1), q(2), q(0)).normalized());
+    }
     if (auto d = diagrams.find(f); d != diagrams.end()) {
       arity(1);
       const Mat3 R = rotation_arg(0);
@@ -532,22 +638,52 @@ class Evaluator {
       R.topLeftCorner<2, 2>() = geometry::rotation_2d(num(0));
       return R;
     }
+    if (f == "eigenvalues") {
+      // Rows (Re, Im, 0) of lambda1 = 1, lambda2,3 = cos(theta) +- i sin(theta) (§ 5.1.2).
+      arity(1);
+      const auto lambda = geometry::rotation_eigenvalues(rotation_arg(0));
+      Mat3 E = Mat3::Zero();
+      for (int k = 0; k < 3; ++k) E.row(k) << lambda[size_t(k)].real(), lambda[size_t(k)].imag(), 0.0;
+      return E;
+    }
+    if (f == "eigenvectors") {
+      // Rows v, a, b: R v = v, and a + i b, a - i b belong to lambda2, lambda3 (§ 5.1.3).
+      arity(1);
+      const auto e = geometry::rotation_eigenvectors(rotation_arg(0));
+      if (!e) fail("eigenvectors: " + e.error().message, at);
+      Mat3 E;
+      E.row(0) = e->v.transpose();
+      E.row(1) = e->a.transpose();
+      E.row(2) = e->b.transpose();
+      return E;
+    }
     if (f == "transpose") { arity(1); return Mat3(mat(0).transpose()); }
     if (f == "det") { arity(1); return mat(0).determinant(); }
-    std::vector<std::string> known{"sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sqrt", "abs", "exp", "log",
-                                   "floor", "ceil", "round", "sign", "mod", "clamp", "min", "max", "if", "dot", "cross", "norm", "normalize", "rotation", "motion", "translation", "inverse",
-                                   "transpose", "det", "euler_vector", "angle", "axis", "cylinder_point",
-                                   "cone_point", "disc_point", "sphere_point", "slerp", "rotation2d", "screw_between",
-                                   "decoupled_between", "exp_twist"};
+    std::vector<std::string> known = builtin_functions();
+    for (const auto& [name, fn] : env_.functions) known.push_back(name);
     const std::string guess = closest(f, known);
     fail("unknown function '" + f + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"), at);
+  }
+
+  // f(a, b) of the scene's own: its body evaluated with the parameters
+  // bound. A call nests as a parenthesis does, so a function that calls
+  // itself stops at the depth limit rather than overflowing the stack.
+  Value call_user(const UserFunction& fn, const std::string& f, const std::vector<Value>& args, size_t at) {
+    if (args.size() != fn.params.size()) {
+      fail(f + " takes " + std::to_string(fn.params.size()) + " argument" + (fn.params.size() == 1 ? "" : "s"), at);
+    }
+    const Nesting nesting(*this);
+    Locals bound;
+    for (size_t k = 0; k < args.size(); ++k) bound[fn.params[k]] = args[k];
+    return Evaluator(fn.body, env_, fn.at, &bound, depth_).run();
   }
 
   const std::string& s_;
   const Environment& env_;
   const Position& at_;
+  const Locals* locals_;
   size_t i_ = 0;
-  int depth_ = 0;
+  int depth_;
 };
 
 }  // namespace

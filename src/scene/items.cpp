@@ -41,7 +41,7 @@ namespace {
 
 const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
                                                          "dashed", "style", "opacity", "outline", "hollow", "radius",
-                                                         "label_at", "hidden_behind", "name"};
+                                                         "label_at", "hidden_behind", "name", "when"};
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -106,6 +106,10 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
 }  // namespace
 
 void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& panel, Figure& figure) {
+  // `when: COND`: drawn only where COND is not 0 (a comparison of a loop's
+  // value, an animation's parameter or a step's): nothing else of the item
+  // is read where it is not drawn, so it may divide by k where k = 0.
+  if (item.IsMap() && item["when"] && r.number(item["when"]) == 0.0) return;
   // The marks this item makes are those past these sizes of the panel's lists.
   const size_t arrows = panel.arrows.size(), points = panel.points.size(), lines = panel.lines.size(),
                surfaces = panel.surfaces.size(), meshes = panel.meshes.size(), texts = panel.texts.size();

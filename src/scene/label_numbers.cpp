@@ -100,6 +100,8 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
       out += show(*d);
     } else if (const Vec3* x = std::get_if<Vec3>(&v)) {
       out += "(" + show(x->x()) + ", " + show(x->y()) + ", " + show(x->z()) + ")";
+    } else if (const Quaternion* q = std::get_if<Quaternion>(&v)) {
+      out += "(" + show((*q)(0)) + ", " + show((*q)(1)) + ", " + show((*q)(2)) + ", " + show((*q)(3)) + ")";
     } else if (const Mat3* m = std::get_if<Mat3>(&v)) {
       out += "\\begin{bmatrix}";
       for (int row = 0; row < 3; ++row) {
@@ -108,7 +110,7 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
       }
       out += "\\end{bmatrix}";
     } else {
-      throw SceneError(expr_at, "a label shows numbers, vectors and matrices; this is " + std::string(type_name(v)));
+      throw SceneError(expr_at, "a label shows numbers, vectors, quaternions and matrices; this is " + std::string(type_name(v)));
     }
     i = close + 1;
   }

@@ -5,7 +5,7 @@
 // A number is written with FORMAT (`.Nf` fixed, `.Ng` significant digits,
 // `.Ne` exponent, `d` whole), by default with at most three decimals and no
 // trailing zeros; an exponent is set as `\times 10^{n}`; a vector is
-// `(x, y, z)` and a matrix a bracketed matrix, each entry so formatted.
+// `(x, y, z)`, a quaternion `(q1, q2, q3, q4)` and a matrix a bracketed matrix, each entry so formatted.
 #pragma once
 
 #include <string>

@@ -276,6 +276,11 @@ void define_objects(Reader& r, const YAML::Node& let, std::vector<std::pair<std:
   Environment& env = r.env();
   auto define = [&](const YAML::Node& map) {
     for (const auto& kv : map) {
+      const std::string& key = kv.first.Scalar();
+      if (key.find('(') != std::string::npos && key.find("{=") == std::string::npos) {  // f(t): EXPR, not 'P{= round(k)}'
+        define_function(r, kv.first, kv.second);
+        continue;
+      }
       const std::string name = with_numbers(kv.first.Scalar(), env, r.at(kv.first));
       define_object(r, name, kv.second);
       if (!objects) continue;

@@ -1,6 +1,7 @@
 #include "scene/objects.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "scene/object_kind.h"
 
@@ -67,6 +68,46 @@ namespace {
 
 }  // namespace
 
+void define_function(Reader& r, const YAML::Node& key, const YAML::Node& body) {
+  const std::string signature = key.Scalar();
+  const auto is_name = [](const std::string& w) {
+    if (w.empty() || !(std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_')) return false;
+    return std::all_of(w.begin(), w.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  };
+  const size_t open = signature.find('(');
+  const std::string name = signature.substr(0, open);
+  if (!is_name(name) || signature.back() != ')') {
+    r.fail(key, "a function is written f(t): EXPR, its name and its parameters' names in parentheses");
+  }
+  const std::vector<std::string>& builtin = builtin_functions();
+  if (std::find(builtin.begin(), builtin.end(), name) != builtin.end()) {
+    r.fail(key, "'" + name + "' is a function of the language; name yours otherwise");
+  }
+  Environment& env = r.env();
+  if (env.functions.count(name) || env.objects.count(name) || env.params.count(name)) {
+    r.fail(key, "'" + name + "' is defined twice");
+  }
+  UserFunction fn;
+  std::string list = signature.substr(open + 1, signature.size() - open - 2);
+  for (size_t start = 0; !list.empty() && start <= list.size();) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    std::string param = list.substr(start, comma - start);
+    param.erase(0, std::min(param.find_first_not_of(' '), param.size()));
+    param.erase(param.find_last_not_of(' ') + 1);
+    if (!is_name(param)) r.fail(key, "a function's parameters are names, f(t) or f(a, b); '" + param + "' is not one");
+    if (std::find(fn.params.begin(), fn.params.end(), param) != fn.params.end()) {
+      r.fail(key, "the parameter '" + param + "' is named twice");
+    }
+    fn.params.push_back(param);
+    start = comma + 1;
+  }
+  if (!body.IsScalar()) r.fail(body, "a function's body is one expression, e.g. f(t): 'cos(t) * ex + sin(t) * ey'");
+  fn.body = body.Scalar();
+  fn.at = r.at(body);
+  if (body.Tag() == "!") fn.at.column += 1;  // a quoted body starts after its quote
+  env.functions[name] = std::move(fn);
+}
+
 Record object_record(Reader& r, const std::string& kind, const YAML::Node& args) {
   // An object written inline in an item: defined under a name no scene can
   // write (it has spaces), read back, and forgotten.
@@ -96,7 +137,7 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
       return;
     }
     Record rec;
-    rec.kind = std::holds_alternative<Vec3>(v) ? "vector" : "matrix";
+    rec.kind = std::holds_alternative<Vec3>(v) ? "vector" : std::holds_alternative<Quaternion>(v) ? "quaternion" : "matrix";
     rec.main = "value";
     rec.set("value", v);
     env.objects[name] = rec;

@@ -14,6 +14,11 @@ namespace geofig::scene {
 // a parameter, anything else a record). Throws SceneError.
 void define_object(Reader& r, const std::string& name, const YAML::Node& spec);
 
+// `f(t, u): EXPR` in `let:`: the function f of the parameters t and u, whose
+// value is EXPR, callable in every later expression. `key` is the
+// signature, `body` the expression. Throws SceneError.
+void define_function(Reader& r, const YAML::Node& key, const YAML::Node& body);
+
 // The record of an object written inline, `kind: args` (a basis or frame in
 // the item that draws it). Throws SceneError.
 Record object_record(Reader& r, const std::string& kind, const YAML::Node& args);

@@ -8,6 +8,7 @@ const char* type_name(const Value& v) {
     case 1: return "a vector";
     case 2: return "a matrix";
     case 4: return "a motion";
+    case 5: return "a quaternion";
     default: return "a word";
   }
 }

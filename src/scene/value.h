@@ -1,5 +1,6 @@
-// Values of the scene language: numbers, vectors, 3x3 matrices and rigid
-// motions, and the records of named objects, whose fields are referred to by
+// Values of the scene language: numbers, vectors, 3x3 matrices, rigid
+// motions and quaternions [q1, q2, q3, q4] (q1 the scalar part, as in the
+// notes' § 7.3, any norm: -q and q p are values of their own), and the records of named objects, whose fields are referred to by
 // path (beta.b1).
 #pragma once
 
@@ -17,7 +18,8 @@ using geometry::Mat3;
 using geometry::Vec3;
 
 using geometry::Motion;
-using Value = std::variant<double, Vec3, Mat3, std::string, Motion>;
+using Quaternion = geometry::Vec4;
+using Value = std::variant<double, Vec3, Mat3, std::string, Motion, Quaternion>;
 
 const char* type_name(const Value& v);
 

@@ -4,6 +4,7 @@
 
 #include "base/hex_color.h"
 #include "base/limits.h"
+#include "scene/color_expression.h"
 #include "scene/label_numbers.h"
 #include "scene/style.h"
 #include "typeset/macros.h"
@@ -97,11 +98,13 @@ bool Reader::boolean(const YAML::Node& n) const {
   fail(n, "expected true or false, found '" + w + "'");
 }
 
-Color Reader::color(const YAML::Node& n) const {
-  const std::string w = word(n);
+namespace {
+
+// A palette name or #rrggbb[aa], refused at `at`.
+Color named_color(const std::string& w, const Position& at) {
   if (!w.empty() && w[0] == '#') {
     const auto c = base::parse_hex_color(w);
-    if (!c) fail(n, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
+    if (!c) throw SceneError(at, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
     return Color{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
   }
   std::vector<std::string> names;
@@ -110,7 +113,17 @@ Color Reader::color(const YAML::Node& n) const {
     names.push_back(k);
   }
   const std::string guess = closest(w, names);
-  fail(n, "unknown colour '" + w + "'" + (guess.empty() ? " (a palette name or #rrggbb)" : "; did you mean '" + guess + "'?"));
+  throw SceneError(at, "unknown colour '" + w + "'" + (guess.empty() ? " (a palette name or #rrggbb)" : "; did you mean '" + guess + "'?"));
+}
+
+}  // namespace
+
+Color Reader::color(const YAML::Node& n) const {
+  const std::string w = word(n);
+  if (w.find('(') == std::string::npos) return named_color(w, at(n));
+  Position p = at(n);
+  if (n.Tag() == "!") p.column += 1;  // a quoted scalar starts after its quote
+  return color_expression(w, env_, p, named_color);
 }
 
 Placement Reader::placement(const YAML::Node& n) const {
