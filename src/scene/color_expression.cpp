@@ -10,7 +10,7 @@ namespace {
 
 // The hues palette(k) cycles through: the palette's colours that are neither
 // black, white nor grey, in an order where neighbours differ most.
-constexpr const char* kCycle[] = {"blue", "red", "green", "orange", "purple", "teal", "brown"};
+constexpr const char* kPaletteCycle[] = {"blue", "red", "green", "orange", "purple", "teal", "brown"};
 
 struct Argument {
   std::string text;
@@ -19,7 +19,7 @@ struct Argument {
 
 // The arguments of `name(a, b, c)` split at the commas outside brackets, each
 // with its position, blanks trimmed.
-std::vector<Argument> arguments(const std::string& text, size_t open, const Position& at) {
+std::vector<Argument> split_arguments(const std::string& text, size_t open, const Position& at) {
   std::vector<Argument> args;
   int depth = 0;
   size_t start = open + 1;
@@ -44,7 +44,7 @@ std::vector<Argument> arguments(const std::string& text, size_t open, const Posi
   return args;
 }
 
-double number(const Argument& a, const Environment& env) {
+double number_argument(const Argument& a, const Environment& env) {
   const Value v = evaluate(a.text, env, a.at);
   if (auto* d = std::get_if<double>(&v)) return *d;
   throw SceneError(a.at, std::string("expected a number, found ") + type_name(v));
@@ -52,14 +52,14 @@ double number(const Argument& a, const Environment& env) {
 
 // A number in [0, 1], for saturations, values and mixing weights.
 double fraction(const Argument& a, const Environment& env, const char* what) {
-  const double x = number(a, env);
+  const double x = number_argument(a, env);
   if (!(x >= 0 && x <= 1)) throw SceneError(a.at, std::string(what) + " is a number from 0 to 1, this is " + std::to_string(x));
   return x;
 }
 
 // h in turns (0 red, 1/3 green, 2/3 blue; wrapped, so k / n cycles), s and v
 // in [0, 1]: the hexcone of Smith's HSV model.
-Color hsv(double h, double s, double v) {
+Color from_hsv(double h, double s, double v) {
   h = (h - std::floor(h)) * 6.0;
   const int sector = int(h) % 6;
   const double f = h - std::floor(h);
@@ -74,7 +74,7 @@ Color color_expression(const std::string& text, const Environment& env, const Po
   const size_t open = text.find('(');
   const std::string f = text.substr(0, open);
   if (text.back() != ')') throw SceneError(at, "a colour expression is hsv(h, s, v), mix(c1, c2, t) or palette(k), ending in ')'");
-  const std::vector<Argument> a = arguments(text, open, at);
+  const std::vector<Argument> a = split_arguments(text, open, at);
   auto arity = [&](size_t n) {
     if (a.size() != n) throw SceneError(at, f + " takes " + std::to_string(n) + " arguments");
   };
@@ -83,7 +83,7 @@ Color color_expression(const std::string& text, const Environment& env, const Po
   };
   if (f == "hsv") {
     arity(3);
-    return hsv(number(a[0], env), fraction(a[1], env, "a saturation"), fraction(a[2], env, "a value"));
+    return from_hsv(number_argument(a[0], env), fraction(a[1], env, "a saturation"), fraction(a[2], env, "a value"));
   }
   if (f == "mix") {  // (1 - t) c1 + t c2, the components and the opacity
     arity(3);
@@ -93,11 +93,11 @@ Color color_expression(const std::string& text, const Environment& env, const Po
   }
   if (f == "palette") {  // palette(k): the k-th of the cycle, k whole, from 0, cycling
     if (a.size() != 1) throw SceneError(at, "palette takes 1 argument");
-    const double k = number(a[0], env);
+    const double k = number_argument(a[0], env);
     if (k != std::floor(k)) throw SceneError(a[0].at, "palette(k) takes a whole number k, this is " + std::to_string(k));
-    constexpr long n = long(std::size(kCycle));
+    constexpr long n = long(std::size(kPaletteCycle));
     const long i = ((long(k) % n) + n) % n;
-    return named(kCycle[i], a[0].at);
+    return named(kPaletteCycle[i], a[0].at);
   }
   const std::string guess = closest(f, {"hsv", "mix", "palette"});
   throw SceneError(at, "unknown colour function '" + f + "'" + (guess.empty() ? " (hsv, mix or palette)" : "; did you mean '" + guess + "'?"));

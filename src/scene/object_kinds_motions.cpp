@@ -101,15 +101,15 @@ Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
   r.fail(n, "a rotation needs a matrix, an axis and angle, an euler_vector, a quaternion or euler angles");
 }
 
-g::Motion motion_of(const Reader& r, const YAML::Node& n) {
+g::Motion motion_named(const Reader& r, const YAML::Node& n) {
   const Record& mr = object_of(r, n, "motion");
   return {std::get<Mat3>(*mr.field("R")), std::get<Vec3>(*mr.field("o_prime"))};
 }
 
-Definition rotation(const Reader& r, const YAML::Node& a) { return rotation_record(rotation_from_spec(r, a)); }
+Definition rotation_object(const Reader& r, const YAML::Node& a) { return rotation_record(rotation_from_spec(r, a)); }
 
 // {rotation, translation}, or an expression of motions: 'n * m', 'm^3', 'motion(R, o)'
-Definition motion(const Reader& r, const YAML::Node& a) {
+Definition motion_object(const Reader& r, const YAML::Node& a) {
   Mat3 R;
   Vec3 o;
   if (a.IsScalar()) {
@@ -137,8 +137,8 @@ Definition motion(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition axis_of_motion(const Reader& r, const YAML::Node& a) {
-  const g::Motion m = motion_of(r, a);
+Definition axis_of_motion_object(const Reader& r, const YAML::Node& a) {
+  const g::Motion m = motion_named(r, a);
   const g::AxisOfMotion ax = g::axis_of_motion(m);  // § 29-31
   Record rec;
   rec.kind = "axis of motion";
@@ -155,10 +155,10 @@ Definition axis_of_motion(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition moved(const Reader& r, const YAML::Node& a) {
+Definition moved_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"point", "by", "as"}, "moved");
   if (!a["point"] || !a["by"]) r.fail(a, "moved needs a point and the motion it is moved by");
-  const g::Motion m = motion_of(r, a["by"]);
+  const g::Motion m = motion_named(r, a["by"]);
   const std::string how = a["as"] ? r.word(a["as"]) : "alibi";
   const Vec3 x = r.vector(a["point"]);
   Record rec;
@@ -171,7 +171,7 @@ Definition moved(const Reader& r, const YAML::Node& a) {
 }
 
 // The Euler angles of a rotation in a sequence: a, b, c and whether it is at gimbal lock.
-Definition euler_angles(const Reader& r, const YAML::Node& a) {
+Definition euler_angles_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"of", "order", "extrinsic"}, "euler_angles");
   if (!a["of"]) r.fail(a, "euler_angles needs the rotation it describes, of: R");
   const g::EulerSequence seq = euler_sequence(r, a);
@@ -185,7 +185,7 @@ Definition euler_angles(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition rodrigues(const Reader& r, const YAML::Node& a) {
+Definition rodrigues_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"axis", "angle", "vector"}, "rodrigues");
   if (!a["axis"] || !a["angle"] || !a["vector"]) r.fail(a, "rodrigues needs an axis, an angle and a vector");
   auto axis = g::unit_axis(r.vector(a["axis"]));
@@ -205,7 +205,7 @@ Definition rodrigues(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition robot(const Reader& r, const YAML::Node& a) { return robot_record(r, a); }  // robot_object.h
+Definition robot_chain_object(const Reader& r, const YAML::Node& a) { return robot_record(r, a); }  // robot_object.h
 
 }  // namespace
 
@@ -215,7 +215,7 @@ std::vector<ObjectKind> motion_object_kinds() {
   constexpr const char* kAxisAngle = "an axis and angle are a way to write a rotation: {rotation: {axis: ez, angle: 30 deg}}";
   return {
       {"rotation",
-       rotation,
+       rotation_object,
        {{"quaternion", "a quaternion is a way to write a rotation: {rotation: {quaternion: [q1, q2, q3, q4]}}"},
         {"euler", "Euler angles are a way to write a rotation: {rotation: {euler: [a, b, c], order: zyx}}"},
         {"euler_vector", "an Euler vector is a way to write a rotation: {rotation: {euler_vector: [x, y, z]}}"},
@@ -223,12 +223,12 @@ std::vector<ObjectKind> motion_object_kinds() {
         {"angle_axis", kAxisAngle},
         {"matrix", "a matrix is an expression, M: '[[1, 0, 0], [0, 1, 0], [0, 0, 1]]', or a rotation's: "
                    "{rotation: {matrix: [[...], [...], [...]]}}"}}},
-      {"motion", motion, {{"translation", "a translation is a motion: {motion: 'translation([1, 0, 0])'}"}}},
-      {"axis_of_motion", axis_of_motion, {}},
-      {"moved", moved, {}},
-      {"euler_angles", euler_angles, {}},
-      {"rodrigues", rodrigues, {}},
-      {"robot", robot, {}},
+      {"motion", motion_object, {{"translation", "a translation is a motion: {motion: 'translation([1, 0, 0])'}"}}},
+      {"axis_of_motion", axis_of_motion_object, {}},
+      {"moved", moved_object, {}},
+      {"euler_angles", euler_angles_object, {}},
+      {"rodrigues", rodrigues_object, {}},
+      {"robot", robot_chain_object, {}},
   };
 }
 

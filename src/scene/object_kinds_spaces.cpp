@@ -68,15 +68,15 @@ g::AffineFrame affine_frame(const Record& f) {
   return {std::get<Vec3>(*f.field("origin")).head(dim), basis_matrix(f).topRows(dim)};
 }
 
-Definition number(const Reader& r, const YAML::Node& a) { return r.number(a); }
+Definition number_object(const Reader& r, const YAML::Node& a) { return r.number(a); }
 
-Definition point(const Reader& r, const YAML::Node& a) { return vector_record("point", r.vector(a)); }
+Definition point_object(const Reader& r, const YAML::Node& a) { return vector_record("point", r.vector(a)); }
 
-Definition vector(const Reader& r, const YAML::Node& a) { return vector_record("vector", r.vector(a)); }
+Definition vector_object(const Reader& r, const YAML::Node& a) { return vector_record("vector", r.vector(a)); }
 
-Definition basis(const Reader& r, const YAML::Node& a) { return make_basis(r, a); }
+Definition basis_object(const Reader& r, const YAML::Node& a) { return make_basis(r, a); }
 
-Definition dual_of(const Reader& r, const YAML::Node& a) {
+Definition dual_of_object(const Reader& r, const YAML::Node& a) {
   const Record& b = object_of(r, a, "basis");
   const int dim = dimension_of(b);
   const g::MatX square = basis_matrix(b).topRows(dim);
@@ -94,7 +94,7 @@ Definition dual_of(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition frame(const Reader& r, const YAML::Node& a) {
+Definition frame_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"origin", "basis"}, "frame");
   if (!a["origin"] || !a["basis"]) r.fail(a, "a frame needs its origin and its basis");
   Record rec = a["basis"].IsScalar() ? object_of(r, a["basis"], "basis") : make_basis(r, a["basis"]);
@@ -108,7 +108,7 @@ Definition frame(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition coordinates(const Reader& r, const YAML::Node& a) {
+Definition coordinates_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"of", "in"}, "coordinates");
   if (!a["of"] || !a["in"]) r.fail(a, "coordinates needs a point (of) and a frame (in)");
   const Record& f = object_of(r, a["in"], "frame");
@@ -125,7 +125,7 @@ Definition coordinates(const Reader& r, const YAML::Node& a) {
 // that h(x) = h_beta*^T x_beta (eq. 2.64) is dot(h, x) in any expression,
 // and its coordinates in the dual of another basis gamma are h(gamma_i),
 // [dot(h, gamma.b1), ...] (eq. 2.69-2.70).
-Definition linear_function(const Reader& r, const YAML::Node& a) {
+Definition linear_function_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"coordinates", "in"}, "linear_function");
   if (!a["coordinates"] || !a["in"]) r.fail(a, "a linear function needs its coordinates and the basis whose dual they are in");
   const Record& b = object_of(r, a["in"], "basis");
@@ -145,7 +145,7 @@ Definition linear_function(const Reader& r, const YAML::Node& a) {
 }
 
 // x_beta = A x'_beta' + o'_beta (eq. 3.19), from the frame `from` (o', beta') to `to` (o, beta)
-Definition change_of_frame(const Reader& r, const YAML::Node& a) {
+Definition change_of_frame_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"from", "to"}, "change_of_frame");
   if (!a["from"] || !a["to"]) r.fail(a, "change_of_frame needs the frame it maps from and the one it maps to");
   const Record& from = object_of(r, a["from"], "frame");
@@ -165,7 +165,7 @@ Definition change_of_frame(const Reader& r, const YAML::Node& a) {
 }
 
 // The point a ruler's mark gives (§ 3.1): from u towards v at a distance (Fig. 3.1(b)).
-Definition along(const Reader& r, const YAML::Node& a) {
+Definition along_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"from", "toward", "distance"}, "along");
   if (!a["from"] || !a["toward"] || !a["distance"]) r.fail(a, "along needs from, toward and distance");
   const Vec3 u = r.vector(a["from"]), v = r.vector(a["toward"]);
@@ -175,7 +175,7 @@ Definition along(const Reader& r, const YAML::Node& a) {
 
 // Where two lines meet: how the ruler constructions of § 3.1 find a point
 // (the product ab of Fig. 3.2(b), by similar triangles).
-Definition intersection(const Reader& r, const YAML::Node& a) {
+Definition intersection_object(const Reader& r, const YAML::Node& a) {
   if (!a.IsSequence() || a.size() != 2) r.fail(a, "intersection takes two lines, [{through, direction}, {through, direction}]");
   g::Line lines[2];
   for (size_t i = 0; i < 2; ++i) {
@@ -193,7 +193,7 @@ Definition intersection(const Reader& r, const YAML::Node& a) {
   return rec;
 }
 
-Definition solution_space(const Reader& r, const YAML::Node& a) {
+Definition solution_space_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"matrix", "rhs"}, "solution_space");
   const YAML::Node M = a["matrix"];
   if (!M || !M.IsSequence() || M.size() != 2) r.fail(a, "solution_space takes a 2x2 matrix and a right-hand side");
@@ -222,18 +222,18 @@ Definition solution_space(const Reader& r, const YAML::Node& a) {
 
 std::vector<ObjectKind> space_object_kinds() {
   return {
-      {"number", number, {}},
-      {"point", point, {}},
-      {"vector", vector, {}},
-      {"basis", basis, {}},
-      {"dual_of", dual_of, {}},
-      {"frame", frame, {}},
-      {"coordinates", coordinates, {}},
-      {"linear_function", linear_function, {}},
-      {"change_of_frame", change_of_frame, {}},
-      {"along", along, {}},
-      {"intersection", intersection, {}},
-      {"solution_space", solution_space, {}},
+      {"number", number_object, {}},
+      {"point", point_object, {}},
+      {"vector", vector_object, {}},
+      {"basis", basis_object, {}},
+      {"dual_of", dual_of_object, {}},
+      {"frame", frame_object, {}},
+      {"coordinates", coordinates_object, {}},
+      {"linear_function", linear_function_object, {}},
+      {"change_of_frame", change_of_frame_object, {}},
+      {"along", along_object, {}},
+      {"intersection", intersection_object, {}},
+      {"solution_space", solution_space_object, {}},
   };
 }
 
