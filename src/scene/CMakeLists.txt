@@ -17,7 +17,10 @@ add_library(geofig_scene STATIC
   value.cpp
   expression.cpp
   yaml_access.cpp
+  color_expression.cpp
   objects.cpp
+  object_kinds_spaces.cpp
+  object_kinds_motions.cpp
   robot_object.cpp
   urdf_chain.cpp
   item_marks.cpp
