@@ -86,7 +86,7 @@ class Builder {
   }
 
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
-    auto r = typeset_label(t_, spec.text, f_.style.label_pt, f_.dpi, &macros_);
+    auto r = typeset_label(t_, spec.text, spec.size_pt.value_or(f_.style.label_pt), f_.dpi, &macros_);
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       scene::Position p = spec.at;
       if (p.line > 0) p.column += e->column - 1;
@@ -190,7 +190,7 @@ class Builder {
         if (l.points.empty()) continue;
         middle = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
       }
-      if (l.label) p.labels.push_back(label(*l.label, middle, l.color));
+      if (l.label) p.labels.push_back(label(*l.label, l.label_anchor.value_or(middle), l.color));
     }
     // A label at an arrow's tip goes beyond it, on the side the arrow points to on screen.
     auto beyond = [&](const Vec3& from, const Vec3& to) {
@@ -218,8 +218,8 @@ class Builder {
       ar.object_id = id(a);
       p.arrows.push_back(ar);
       if (a.label) {
-        Label l = label(*a.label, a.label_at_middle ? Vec3(0.5 * (a.from + a.to)) : a.to, a.color);
-        if (a.label->placement == scene::Placement::automatic && !a.label_at_middle) {
+        Label l = label(*a.label, a.label_anchor.value_or(a.to), a.color);
+        if (a.label->placement == scene::Placement::automatic && !a.label_anchor) {
           l.placement = beyond(a.from, a.to);
           l.offset_pt = 3.5f;
         }
@@ -241,9 +241,11 @@ class Builder {
     for (const auto& t : s.texts) p.labels.push_back(label(t.label, t.at, t.color));
     if (!s.tag.empty()) {
       scene::LabelSpec tag;
-      tag.text = s.tag;
+      // Text, upright as the notes' tags, not math italic (math inside $…$).
+      tag.text = s.tag.find('$') == std::string::npos ? "\\text{" + s.tag + "}" : s.tag;
       tag.placement = scene::Placement::below_right;
       Label l = label(tag, Vec3(vp.x + 12, vp.y + 10, 0), scene::Color{0, 0, 0, 1});
+      l.text = s.tag;  // reports name it as written
       l.in_pixels = true;
       l.offset_pt = 0;
       l.movable = false;  // the panel's tag stays in its corner

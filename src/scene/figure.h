@@ -28,6 +28,7 @@ struct LabelSpec {
   std::string text;  // TeX, set by the typesetter
   Placement placement = Placement::automatic;
   Position at;       // where the label's string stands in the file, for its errors
+  std::optional<double> size_pt;  // `size:` of this label; unset: the style's label size
 };
 
 struct ArrowMark {
@@ -38,8 +39,9 @@ struct ArrowMark {
   std::vector<float> dash;    // flat only: a dashed (construction) shaft
   HiddenStyle hidden = HiddenStyle::dashed;
   bool hidden_behind_translucent = false;  // `hidden_behind: all`
-  std::optional<LabelSpec> label;  // at the tip, or at the middle
-  bool label_at_middle = false;
+  std::optional<LabelSpec> label;
+  // Where the label stands (`label_at`); unset: at the tip, beyond it on screen.
+  std::optional<Vec3> label_anchor;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
@@ -72,7 +74,9 @@ struct LineMark {
   std::vector<float> dash;  // points; empty = solid
   HiddenStyle hidden = HiddenStyle::dashed;
   bool hidden_behind_translucent = false;  // `hidden_behind: all`
-  std::optional<LabelSpec> label;  // at the middle point
+  std::optional<LabelSpec> label;
+  // Where the label stands (`label_at`); unset: the line's middle point.
+  std::optional<Vec3> label_anchor;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };
@@ -126,7 +130,7 @@ struct CameraSpec {
 
 struct PanelSpec {
   CameraSpec camera;
-  std::string tag;  // "(a)"…; empty: none
+  std::string tag;  // "(a)"…, text set upright; empty: none
   std::string alt;  // what the panel shows, in words (a screen reader's); empty: none
   double width = 1;  // its share of its row, relative to the other panels' (draw::panel_grid)
   std::vector<ArrowMark> arrows;
@@ -161,6 +165,7 @@ struct Figure {
   // figure is as wide as asked and as high as its content.
   bool height_from_content = false;
   int columns = 0;                  // panels per row; 0: all in one row
+  bool tags = true;                 // figure: {tags: off}: panels without a tag of their own get none
   Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
   std::string alt;                  // figure: {alt: …}, what the figure shows in words; empty: none
   std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin

@@ -28,6 +28,7 @@ void build_basis(ItemContext& x) {
     std::optional<LabelSpec> l;
     if (!c.labels.empty()) l = c.labels[size_t(i)];
     panel.arrows.push_back(arrow(o, o + vs.back(), c, s, l));
+    panel.arrows.back().label_anchor = arrow_label_anchor(r, c, o, o + vs.back());
   }
   if (item["span"] && r.boolean(item["span"])) {
     Common dc = c;
@@ -67,6 +68,7 @@ void build_frame(ItemContext& x) {
     if (!c.labels.empty() && size_t(i) < c.labels.size()) l = c.labels[size_t(i)];
     const Vec3 b = m.R * std::get<Vec3>(*f.field("b" + std::to_string(i + 1)));
     panel.arrows.push_back(arrow(o, o + scale * b, c, s, l));
+    panel.arrows.back().label_anchor = arrow_label_anchor(r, c, o, o + scale * b);
   }
   PointMark p;
   p.at = o;
@@ -80,8 +82,8 @@ void build_frame(ItemContext& x) {
 
 std::vector<ItemKind> basis_kinds() {
   return {
-      {"basis", {"span"}, build_basis},
-      {"frame", {"origin_label", "motion", "scale"}, build_frame},
+      {"basis", {"span", "labels", "label_at"}, build_basis},
+      {"frame", {"origin_label", "motion", "scale", "labels", "label_at"}, build_frame},
   };
 }
 

@@ -100,8 +100,8 @@ void build_csv_points(ItemContext& x) {
 
 std::vector<ItemKind> data_kinds() {
   return {
-      {"trail", {"jump"}, build_trail},
-      {"csv_points", {"antipodes", "line_color"}, build_csv_points},
+      {"trail", {"jump", "label", "radius"}, build_trail},
+      {"csv_points", {"antipodes", "line_color", "radius"}, build_csv_points},
   };
 }
 

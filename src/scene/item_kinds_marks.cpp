@@ -22,6 +22,7 @@ using namespace item_marks;
 void build_vector(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   panel.arrows.push_back(arrow(at, at + r.vector(spec), c, s, c.label));
+  panel.arrows.back().label_anchor = arrow_label_anchor(r, c, panel.arrows.back().from, panel.arrows.back().to);
 }
 
 void build_arrow(ItemContext& x) {
@@ -29,6 +30,7 @@ void build_arrow(ItemContext& x) {
   r.check_keys(spec, {"from", "to"}, "arrow");
   if (!spec["from"] || !spec["to"]) r.fail(spec, "an arrow needs from and to");
   panel.arrows.push_back(arrow(r.vector(spec["from"]), r.vector(spec["to"]), c, s, c.label));
+  panel.arrows.back().label_anchor = arrow_label_anchor(r, c, panel.arrows.back().from, panel.arrows.back().to);
 }
 
 void build_point(ItemContext& x) {
@@ -45,7 +47,9 @@ void build_point(ItemContext& x) {
 
 void build_segment(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
-  panel.lines.push_back(line(vectors_of(r, spec, 2, "segment"), c, s));
+  LineMark l = line(vectors_of(r, spec, 2, "segment"), c, s);
+  l.label_anchor = path_label_anchor(r, c, l.points);
+  panel.lines.push_back(l);
 }
 
 void build_polyline(ItemContext& x) {
@@ -55,6 +59,8 @@ void build_polyline(ItemContext& x) {
   for (const auto& p : spec) pts.push_back(r.vector(p));
   LineMark l = line(pts, c, s);
   if (item["closed"]) l.closed = r.boolean(item["closed"]);
+  if (l.closed) pts.push_back(pts.front());  // its length goes round, back to the start
+  l.label_anchor = path_label_anchor(r, c, pts);
   panel.lines.push_back(l);
 }
 
@@ -70,7 +76,15 @@ void build_line(ItemContext& x) {
     t0 = r.number(spec["extent"][0]);
     t1 = r.number(spec["extent"][1]);
   }
-  panel.lines.push_back(line({p + t0 * d, p + t1 * d}, c, s));
+  LineMark l = line({p + t0 * d, p + t1 * d}, c, s);
+  // A number is the line's own parameter: the label at p + t d.
+  const LabelAlong along = label_along(r, c);
+  if (along.where == Along::number) {
+    l.label_anchor = p + along.number * d;
+  } else {
+    l.label_anchor = path_label_anchor(r, c, l.points);
+  }
+  panel.lines.push_back(l);
 }
 
 void build_right_angle(ItemContext& x) {
@@ -103,6 +117,11 @@ void build_arc(ItemContext& x) {
   l.arc = ArcPath{*arc, 64};
   l.head = !item["arrow"] || r.boolean(item["arrow"]);  // along the arc at its tip (draw/view_tessellation)
   l.label = c.label;
+  // Along the arc: its ends, or a number, a fraction of its angle.
+  const LabelAlong along = label_along(r, c);
+  if (along.where == Along::start) l.label_anchor = g::point_on(*arc, 0);
+  if (along.where == Along::end) l.label_anchor = g::point_on(*arc, arc->angle);
+  if (along.where == Along::number) l.label_anchor = g::point_on(*arc, fraction_of(r, c, along) * arc->angle);
   panel.lines.push_back(l);
 }
 
@@ -122,6 +141,7 @@ void build_free_vector(ItemContext& x) {
   for (const auto& a : item["anchors"]) {
     const Vec3 p = r.vector(a);
     panel.arrows.push_back(arrow(p, p + v, c, s, first ? c.label : std::nullopt));
+    panel.arrows.back().label_anchor = arrow_label_anchor(r, c, p, p + v);
     first = false;
   }
 }
@@ -141,6 +161,7 @@ void build_ruler(ItemContext& x) {
   Common mark = c;
   mark.width = 1.0f;
   panel.arrows.push_back(arrow(a, b, mark, s, c.label));
+  panel.arrows.back().label_anchor = arrow_label_anchor(r, c, a, b);
 }
 
 // A parametric curve (a helix, a path of rotations in a diagram): its point
@@ -197,12 +218,23 @@ void build_curve(ItemContext& x) {
       if (!split) break;
     }
   }
+  // The label's place: a number is a value of the curve's variable, the label
+  // at its point; unset, the middle sample, as a line's.
+  const LabelAlong along = label_along(r, c);
+  if (along.where == Along::number && !(std::min(t0, t1) <= along.number && along.number <= std::max(t0, t1))) {
+    r.fail(*c.label_at, "label_at is a value of the curve's variable " + var + ", within its interval");
+  }
+  std::optional<Vec3> anchor = along.where == Along::number ? std::optional<Vec3>(point(along.number))
+                                                             : path_label_anchor(r, c, pts);
   env.params.erase(var);
   if (item["jump"]) {
-    // A path of rotations through an identified boundary (the ball's antipodes): no chord across the diagram.
+    // A path of rotations through an identified boundary (the ball's antipodes): no chord across the
+    // diagram; its label, which no one piece carries, stands on its own at the same place.
     add_broken_path(pts, r.number(item["jump"]), c, s, panel);
+    if (c.label) panel.texts.push_back(text_mark(anchor.value_or(pts[pts.size() / 2]), *c.label, c.color));
   } else {
     panel.lines.push_back(line(std::move(pts), c, s));
+    panel.lines.back().label_anchor = anchor;
   }
   // The head along the curve's end on screen (draw/view_tessellation), on its last piece.
   if (item["arrow"] && r.boolean(item["arrow"]) && !panel.lines.empty()) panel.lines.back().head = true;
@@ -212,18 +244,18 @@ void build_curve(ItemContext& x) {
 
 std::vector<ItemKind> mark_kinds() {
   return {
-      {"vector", {"at"}, build_vector},
-      {"arrow", {}, build_arrow},
-      {"point", {}, build_point},
-      {"segment", {}, build_segment},
-      {"polyline", {"closed"}, build_polyline},
-      {"line", {}, build_line},
-      {"right_angle", {"size"}, build_right_angle},
-      {"arc", {"arrow"}, build_arc},
+      {"vector", {"at", "label", "label_at"}, build_vector},
+      {"arrow", {"label", "label_at"}, build_arrow},
+      {"point", {"label", "hollow", "radius"}, build_point},
+      {"segment", {"label", "label_at"}, build_segment},
+      {"polyline", {"closed", "label", "label_at"}, build_polyline},
+      {"line", {"label", "label_at"}, build_line},
+      {"right_angle", {"size", "label"}, build_right_angle},
+      {"arc", {"arrow", "label", "label_at"}, build_arc},
       {"label", {}, build_label},
-      {"free_vector", {"anchors"}, build_free_vector},
-      {"ruler", {}, build_ruler},
-      {"curve", {"arrow", "jump"}, build_curve},
+      {"free_vector", {"anchors", "label", "label_at"}, build_free_vector},
+      {"ruler", {"label", "label_at"}, build_ruler},
+      {"curve", {"arrow", "jump", "label", "label_at"}, build_curve},
   };
 }
 

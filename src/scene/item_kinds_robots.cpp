@@ -297,8 +297,8 @@ void build_ellipsoid(ItemContext& x) {
 std::vector<ItemKind> robot_kinds() {
   return {
       {"robot", {"frames", "frame_scale", "axes", "frame_labels", "meshes"}, build_robot},
-      {"screw", {"length", "helix", "helix_radius", "turns", "pitch_label", "point_label"}, build_screw},
-      {"ellipsoid", {}, build_ellipsoid},
+      {"screw", {"label", "length", "helix", "helix_radius", "turns", "pitch_label", "point_label"}, build_screw},
+      {"ellipsoid", {"labels"}, build_ellipsoid},
   };
 }
 

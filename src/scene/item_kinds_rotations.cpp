@@ -23,7 +23,7 @@ void build_rotation_space(ItemContext& x) {
 std::vector<ItemKind> rotation_kinds() {
   return {
       {"axis_of_motion", {}, build_axis_of_motion},
-      {"rotation_space", {}, build_rotation_space},
+      {"rotation_space", {"radius"}, build_rotation_space},
   };
 }
 

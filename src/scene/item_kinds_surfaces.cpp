@@ -14,6 +14,24 @@ namespace {
 namespace g = geofig::geometry;
 using namespace item_marks;
 
+// Where a patch's label stands, by `label_at`: its centre (the default), or a
+// point [s, t] of it in the coordinates of its span, o + s u + t v, s and t
+// from 0 to 1: [0, 0] the corner at `at`, [1, 1] the one across.
+Vec3 patch_label_anchor(const Reader& r, const Common& c, const Vec3& o, const Vec3& u, const Vec3& v) {
+  if (!c.label_at || (c.label_at->IsScalar() && (c.label_at->Scalar() == "center" || c.label_at->Scalar() == "middle"))) {
+    return o + 0.5 * (u + v);
+  }
+  const char* what = "label_at is center or a point [s, t] of the patch, o + s u + t v with s, t from 0 to 1 "
+                     "(a corner: [0, 0], [1, 0], [0, 1], [1, 1])";
+  const YAML::Node& n = *c.label_at;
+  if (!n.IsSequence() || n.size() != 2) r.fail(n, what);
+  const double st[2] = {r.number(n[0]), r.number(n[1])};
+  for (int i = 0; i < 2; ++i) {
+    if (!(st[i] >= 0 && st[i] <= 1)) r.fail(n[i], what);
+  }
+  return o + st[0] * u + st[1] * v;
+}
+
 void build_plane(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   r.check_keys(spec, {"span"}, kind.c_str());
@@ -35,8 +53,10 @@ void build_plane(ItemContext& x) {
     if (!item["dashed"]) dc.dashed = true;  // construction lines
     LineMark l = line({o, o + uv[0], o + uv[0] + uv[1], o + uv[1]}, dc, s);
     l.closed = true;
+    l.label.reset();  // a label of its own, where the plane's stands
     panel.lines.push_back(l);
   }
+  if (c.label) panel.texts.push_back(text_mark(patch_label_anchor(r, c, o, uv[0], uv[1]), *c.label, c.color));
 }
 
 void build_parallelepiped(ItemContext& x) {
@@ -83,6 +103,7 @@ void build_disc(ItemContext& x) {
   m.lit = false;
   m.outline = c.outline;
   panel.surfaces.push_back(m);
+  if (c.label) panel.texts.push_back(text_mark(m.center, *c.label, c.color));  // at its centre
 }
 
 void build_mesh(ItemContext& x) {
@@ -112,11 +133,11 @@ void build_mesh(ItemContext& x) {
 
 std::vector<ItemKind> surface_kinds() {
   return {
-      {"plane", {"centered"}, build_plane},
-      {"parallelogram", {"centered"}, build_plane},
+      {"plane", {"centered", "label", "label_at"}, build_plane},
+      {"parallelogram", {"centered", "label", "label_at"}, build_plane},
       {"parallelepiped", {}, build_parallelepiped},
       {"sphere", {}, build_sphere},
-      {"disc", {}, build_disc},
+      {"disc", {"label"}, build_disc},
       {"mesh", {}, build_mesh},
   };
 }

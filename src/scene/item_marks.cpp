@@ -21,7 +21,6 @@ ArrowMark arrow(const Vec3& from, const Vec3& to, const Common& c, const StyleSp
   a.dash = dash_of(c);
   a.hidden = c.hidden.value_or(HiddenStyle::dashed);
   a.label = std::move(label);
-  a.label_at_middle = c.label_at_middle;
   return a;
 }
 
@@ -49,6 +48,62 @@ LabelSpec default_label(const std::string& tex, Placement p) {
   l.text = tex;
   l.placement = p;
   return l;
+}
+
+LabelAlong label_along(const Reader& r, const Common& c) {
+  if (!c.label_at) return {};
+  const YAML::Node& n = *c.label_at;
+  if (n.IsScalar()) {
+    const std::string w = n.Scalar();
+    if (w == "start") return {Along::start};
+    if (w == "middle") return {Along::middle};
+    if (w == "end" || w == "tip") return {Along::end};
+  }
+  if (!n.IsScalar()) r.fail(n, "label_at is start, middle, end (or tip), or a number along the item");
+  return {Along::number, r.number(n)};
+}
+
+double fraction_of(const Reader& r, const Common& c, const LabelAlong& along) {
+  if (!(along.number >= 0 && along.number <= 1)) {
+    r.fail(*c.label_at, "label_at is a fraction of the item's length, from 0 (its start) to 1 (its end)");
+  }
+  return along.number;
+}
+
+Vec3 point_along(const std::vector<Vec3>& pts, double fraction) {
+  double total = 0;
+  for (size_t i = 1; i < pts.size(); ++i) total += (pts[i] - pts[i - 1]).norm();
+  double left = fraction * total;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const double piece = (pts[i] - pts[i - 1]).norm();
+    if (left <= piece && piece > 0) return pts[i - 1] + (left / piece) * (pts[i] - pts[i - 1]);
+    left -= piece;
+  }
+  return pts.back();
+}
+
+std::optional<Vec3> arrow_label_anchor(const Reader& r, const Common& c, const Vec3& from, const Vec3& to) {
+  const LabelAlong along = label_along(r, c);
+  switch (along.where) {
+    case Along::unset:
+    case Along::end: return std::nullopt;
+    case Along::start: return from;
+    case Along::middle: return Vec3(0.5 * (from + to));
+    case Along::number: return Vec3(from + fraction_of(r, c, along) * (to - from));
+  }
+  return std::nullopt;
+}
+
+std::optional<Vec3> path_label_anchor(const Reader& r, const Common& c, const std::vector<Vec3>& pts) {
+  const LabelAlong along = label_along(r, c);
+  switch (along.where) {
+    case Along::unset:
+    case Along::middle: return std::nullopt;
+    case Along::start: return pts.front();
+    case Along::end: return pts.back();
+    case Along::number: return point_along(pts, fraction_of(r, c, along));
+  }
+  return std::nullopt;
 }
 
 const Record& record_of(const Reader& r, const YAML::Node& n, std::initializer_list<const char*> kinds) {

@@ -31,7 +31,7 @@ struct Common {
   bool outline = true;
   bool hollow = false;
   std::optional<float> radius_pt;
-  bool label_at_middle = false;
+  std::optional<YAML::Node> label_at;  // `label_at`, read by the kinds that take it (label_along, plane_label_anchor)
   std::string name;  // `name:`, what reports and lint call the item's marks (empty: by kind and number)
 };
 
@@ -46,6 +46,25 @@ LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
 void add_broken_path(const std::vector<Vec3>& pts, double jump, const Common& c, const StyleSpec& s, PanelSpec& panel);
 TextMark text_mark(const Vec3& at, LabelSpec label, Color color);
 LabelSpec default_label(const std::string& tex, Placement p);
+// Where along an item drawn as a path its label stands, by `label_at`: its
+// start, its middle or its end (`tip`), or at a number, which each kind reads
+// as its own parameter (a fraction of the length, a line's t, a curve's variable).
+enum class Along { unset, start, middle, end, number };
+struct LabelAlong {
+  Along where = Along::unset;
+  double number = 0;
+};
+LabelAlong label_along(const Reader& r, const Common& c);
+// `label_at`'s number as a fraction of a length, refused outside [0, 1].
+double fraction_of(const Reader& r, const Common& c, const LabelAlong& along);
+// The point `fraction` (0 to 1) of a path's length from its start.
+Vec3 point_along(const std::vector<Vec3>& pts, double fraction);
+// An arrow's label anchor: unset (or `end`): at the tip, beyond it; else its
+// start, its middle or a fraction of the way to the tip.
+std::optional<Vec3> arrow_label_anchor(const Reader& r, const Common& c, const Vec3& from, const Vec3& to);
+// A path's: unset or `middle`, its middle point; its ends; a fraction of its length.
+std::optional<Vec3> path_label_anchor(const Reader& r, const Common& c, const std::vector<Vec3>& pts);
+
 // `count` vectors from a YAML list, refused otherwise.
 std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count, const char* what);
 // A motion: the name of one, or an expression (`m^k`, `m2 * inverse(m1)`).

@@ -39,9 +39,26 @@ const std::vector<std::string>& item_kinds() {
 
 namespace {
 
-const std::initializer_list<const char*> kCommonKeys = {"color", "label", "labels", "placement", "hidden", "width",
-                                                         "dashed", "style", "opacity", "outline", "hollow", "radius",
-                                                         "label_at", "hidden_behind", "name"};
+const std::initializer_list<const char*> kCommonKeys = {"color", "placement", "hidden", "width", "dashed", "style",
+                                                         "opacity", "outline", "hidden_behind", "name"};
+// Options of the marks an item may draw, read with the common ones but taken
+// only by the kinds that list them among their keys: another kind would drop
+// them without a word, so there they are refused.
+const std::initializer_list<const char*> kMarkKeys = {"label", "labels", "label_at", "hollow", "radius"};
+
+bool listed(const std::string& key, const std::vector<const char*>& keys) {
+  return std::any_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; });
+}
+
+// "a sphere cannot use 'label' (it is for vector, arrow, …)", the kinds from the table.
+[[noreturn]] void refuse_mark_key(const Reader& r, const YAML::Node& key, const std::string& kind) {
+  std::string takers;
+  for (const ItemKind& k : item_kind_table()) {
+    if (listed(key.Scalar(), k.keys)) takers += (takers.empty() ? "" : ", ") + std::string(k.name);
+  }
+  const bool vowel = std::string("aeiou").find(kind[0]) != std::string::npos;
+  r.fail(key, std::string(vowel ? "an " : "a ") + kind + " cannot use '" + key.Scalar() + "' (it is for " + takers + ")");
+}
 
 Common read_common(Reader& r, const YAML::Node& item) {
   Common c;
@@ -78,11 +95,7 @@ Common read_common(Reader& r, const YAML::Node& item) {
   if (item["outline"]) c.outline = r.boolean(item["outline"]);
   if (item["hollow"]) c.hollow = r.boolean(item["hollow"]);
   if (item["radius"]) c.radius_pt = float(r.number(item["radius"]));
-  if (item["label_at"]) {
-    const std::string w = r.word(item["label_at"]);
-    if (w != "tip" && w != "middle") r.fail(item["label_at"], "label_at is tip or middle");
-    c.label_at_middle = w == "middle";
-  }
+  if (item["label_at"]) c.label_at = item["label_at"];
   if (item["name"]) {
     // A key in check's findings (matched between golden and render up to
     // " (") and in lint's warnings: one word, so it reads as a name there.
@@ -186,6 +199,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     const std::string key = kv.first.Scalar();
     bool common = false;
     for (const char* k : kCommonKeys) common |= key == k;
+    for (const char* k : kMarkKeys) common |= key == k;
     if (common || key == "at") continue;
     if (!kind.empty()) break;
     kind = key;
@@ -207,9 +221,11 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
     for (const char* e : extra) all.push_back(e);
     for (const auto& kv : item) {
       const std::string key = kv.first.Scalar();
-      bool ok = false;
-      for (const char* a : all) ok |= key == a;
-      if (!ok) r.fail_unknown_field(kv.first, kind, std::vector<std::string>(all.begin(), all.end()));
+      if (listed(key, all)) continue;
+      if (std::find_if(kMarkKeys.begin(), kMarkKeys.end(), [&](const char* k) { return key == k; }) != kMarkKeys.end()) {
+        refuse_mark_key(r, kv.first, kind);
+      }
+      r.fail_unknown_field(kv.first, kind, std::vector<std::string>(all.begin(), all.end()));
     }
   };
   const Vec3 at = item["at"] ? r.vector(item["at"]) : Vec3(Vec3::Zero());

@@ -132,8 +132,15 @@ std::string read_macros(Reader& r, const YAML::Node& n) {
   return all;
 }
 
+// The tag of the panel at `index`: (a) … (z), then (aa), (ab), ….
+std::string panel_tag(size_t index) {
+  std::string letters(1, char('a' + index % 26));
+  if (index >= 26) letters.insert(letters.begin(), char('a' + index / 26 - 1));
+  return "(" + letters + ")";
+}
+
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
-  r.check_keys(n, {"alt", "size", "width", "height", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces"}, "figure");
+  r.check_keys(n, {"alt", "size", "width", "height", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces", "tags"}, "figure");
   if (const YAML::Node surfaces = n["surfaces"]) {
     const std::string w = r.word(surfaces);
     if (w == "auto") f.vector_surfaces = VectorSurfaces::automatic;
@@ -154,6 +161,11 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
     };
     if (formats.IsScalar()) add(formats);
     else for (const YAML::Node& e : formats) add(e);
+  }
+  if (const YAML::Node tags = n["tags"]) {
+    const std::string w = r.word(tags);
+    if (w != "on" && w != "off") r.fail(tags, "tags is on (the panels of a figure tagged (a), (b), …) or off");
+    f.tags = w == "on";
   }
   if (n["columns"]) {
     f.columns = r.whole(n["columns"], 1, base::kMaxPanels, "columns (panels per row)");
@@ -389,6 +401,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
     }
     for (const auto& p : panels) {
       r.check_keys(p, {"alt", "camera", "draw", "tag", "width"}, "a panel");
+      const size_t index = f.panels.size();
       PanelSpec spec;
       if (p["width"]) {
         spec.width = r.number(p["width"]);
@@ -397,7 +410,10 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
         }
       }
       spec.camera = p["camera"] ? read_camera(r, p["camera"], f.dpi, animated) : camera;
+      // Tagged (a), (b), … in order, as the notes' figures are, unless a tag
+      // is written (`tag: ''` for none) or the figure's tags are off; one panel alone has none.
       if (p["tag"]) spec.tag = r.word(p["tag"]);
+      else if (f.tags && panels.size() > 1) spec.tag = panel_tag(index);
       if (p["alt"]) spec.alt = alt_text(r, p["alt"]);
       if (!p["draw"]) r.fail(p, "the panel has no draw: the items it shows");
       read_draw(r, p["draw"], f.style, spec, f);

@@ -5,6 +5,7 @@
 #include "base/hex_color.h"
 #include "base/limits.h"
 #include "scene/label_numbers.h"
+#include "scene/page_length.h"
 #include "scene/style.h"
 #include "typeset/macros.h"
 
@@ -140,15 +141,32 @@ HiddenStyle Reader::hidden(const YAML::Node& n) const {
   fail(n, "hidden must be hide, dashed, faded or on_top, not '" + w + "'");
 }
 
+double Reader::label_size_pt(const YAML::Node& n) const {
+  // A number is points, as the style's `label`; a length with a unit is one on
+  // the page (not px: a label keeps its size on the page at any dpi).
+  const char* what = "a label's size is a length on the page from 2 to 200 pt: 8, 8pt, 3 mm";
+  double pt = 0;
+  if (const auto unit = n.IsScalar() ? unit_suffix(n.Scalar()) : std::nullopt) {
+    const auto length = parse_page_length(n.Scalar(), false);
+    if (!length || !length->physical) fail(n, what);
+    pt = length->value * 72.0;
+  } else {
+    pt = number(n);
+  }
+  if (!(pt >= 2 && pt <= 200)) fail(n, what);
+  return pt;
+}
+
 LabelSpec Reader::label(const YAML::Node& n, Placement placement) const {
   LabelSpec l;
   l.placement = placement;
   YAML::Node text = n;
   if (n.IsMap()) {
-    check_keys(n, {"text", "placement"}, "label");
+    check_keys(n, {"text", "placement", "size"}, "label");
     text.reset(n["text"]);  // not `=`: yaml-cpp assignment would overwrite the node text aliases
     if (!text) fail(n, "a label needs its text");
     if (n["placement"]) l.placement = this->placement(n["placement"]);
+    if (n["size"]) l.size_pt = label_size_pt(n["size"]);
   }
   l.at = at(text);
   Position inside = l.at;

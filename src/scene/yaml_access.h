@@ -35,6 +35,8 @@ class Reader {
   bool boolean(const YAML::Node& n) const;
   Color color(const YAML::Node& n) const;  // "#rrggbb[aa]" or a palette name
   LabelSpec label(const YAML::Node& n, Placement placement) const;  // checks the TeX now
+  // A label's `size:`, in points: a number of them or a length with a unit.
+  double label_size_pt(const YAML::Node& n) const;
   Placement placement(const YAML::Node& n) const;
   HiddenStyle hidden(const YAML::Node& n) const;
 

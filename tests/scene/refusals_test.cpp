@@ -224,7 +224,7 @@ TEST(Refusal, AltTextIsASentence) {
             kFile + ":1:15: error: alt is a sentence saying what the figure shows, for a reader who cannot see it");
   EXPECT_EQ(refusal("figure: {alt: [a, b]}\n" + kDraw).find(":1:15: error: alt is a sentence"), kFile.size());
   EXPECT_EQ(refusal("panels:\n  - {alt: ' ', draw: [{point: origin}]}\n").find(":2:11: error: alt is a sentence"), kFile.size());
-  const Figure f = load_scene_text("figure: {alt: 'Two points.'}\npanels:\n  - {alt: 'One.', draw: [{point: origin}]}\n"
+  const Figure f = load_scene_text("figure: {alt: 'Two points.', tags: off}\npanels:\n  - {alt: 'One.', draw: [{point: origin}]}\n"
                                    "  - {draw: [{point: origin}]}\n  - {tag: '(c)', alt: 'Three.', draw: [{point: origin}]}\n",
                                    kFile);
   EXPECT_EQ(alt_description(f), "Two points. Panel 1: One. (c) Three.");
