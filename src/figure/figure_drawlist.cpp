@@ -86,7 +86,11 @@ class Builder {
   }
 
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
-    auto r = typeset_label(t_, spec.text, spec.size_pt.value_or(f_.style.label_pt), f_.dpi, &macros_);
+    return label(spec, at, color, spec.text);
+  }
+  // The label named and reported by its text as written, set as `tex`.
+  Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color, const std::string& tex) const {
+    auto r = typeset_label(t_, tex, spec.size_pt.value_or(f_.style.label_pt), f_.dpi, &macros_);
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       scene::Position p = spec.at;
       if (p.line > 0) p.column += e->column - 1;
@@ -242,10 +246,10 @@ class Builder {
     if (!s.tag.empty()) {
       scene::LabelSpec tag;
       // Text, upright as the notes' tags, not math italic (math inside $…$).
-      tag.text = s.tag.find('$') == std::string::npos ? "\\text{" + s.tag + "}" : s.tag;
+      tag.text = s.tag;
       tag.placement = scene::Placement::below_right;
-      Label l = label(tag, Vec3(vp.x + 12, vp.y + 10, 0), scene::Color{0, 0, 0, 1});
-      l.text = s.tag;  // reports name it as written
+      const std::string upright = s.tag.find('$') == std::string::npos ? "\\text{" + s.tag + "}" : s.tag;
+      Label l = label(tag, Vec3(vp.x + 12, vp.y + 10, 0), scene::Color{0, 0, 0, 1}, upright);
       l.in_pixels = true;
       l.offset_pt = 0;
       l.movable = false;  // the panel's tag stays in its corner
