@@ -60,7 +60,8 @@ class PanelLint {
       if (!render::label_fits(panel_.viewport, list_.width_px, list_.height_px, l, o)) {
         report(l.object_id, render::clipped_label_warning(l));
       }
-      draw::LabelInk ink = draw::label_ink(l, o);
+      // The label as a reader sees it, one region: a stroke between two of its glyphs is on it.
+      draw::LabelInk ink = draw::label_region(l, o);
       if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink)});
     }
   }

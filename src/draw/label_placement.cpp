@@ -187,7 +187,7 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   // Two labels keep two halos apart where they can: a clear gap between words.
   const double apart_px = 2 * halo_pt * px_per_pt;
   for (const Label& l : panel.labels) {
-    if (!l.movable) grid.mark_label(label_ink(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)), apart_px);
+    if (!l.movable) grid.mark_label(label_region(l, label_origin(l, label_anchor_px(l, seen.view), px_per_pt)), apart_px);
   }
   for (Label& l : panel.labels) {
     if (!l.movable) continue;
@@ -197,7 +197,9 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
     Anchor best_side = l.placement;
     float best_offset = offset;
     std::optional<Cost> best, preferred_cost;
-    const LabelInk glyphs = label_ink(l, Vec2::Zero());  // the same pixels at every candidate, moved
+    // The label as one region, its glyphs joined: a stroke between two of
+    // them is on the label. The same pixels at every candidate, moved.
+    const LabelInk glyphs = label_region(l, Vec2::Zero());
     for (const Candidate& k : kCandidates) {
       if (best && best->free()) break;
       l.placement = kSides[size_t((preferred + k.step + 8) % 8)];
@@ -218,7 +220,7 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
     }
     l.placement = best_side;
     l.offset_pt = best_offset;
-    grid.mark_label(label_ink(l, label_origin(l, anchor, px_per_pt)), apart_px);
+    grid.mark_label(label_region(l, label_origin(l, anchor, px_per_pt)), apart_px);
   }
 }
 

@@ -1,6 +1,7 @@
 // Labels placed where they touch no ink, without hand-tuning: a
 // movable label (any but a centred one or a panel's tag) keeps its preferred
-// side when its glyphs there touch no stroke, head, point or other label,
+// side when its glyphs there, joined into one region (draw/screen_ink.h,
+// label_region), touch no stroke, head, point or other label,
 // and otherwise goes to the nearest side around its anchor where they do not
 // (the eight sides at the label's offset, then at twice it), or, when none is
 // free, where they touch the least. Labels of one anchor so end up side by

@@ -125,6 +125,35 @@ LabelInk label_ink(const Label& l, const Vec2& origin) {
   return ink;
 }
 
+LabelInk label_region(const Label& l, const Vec2& origin) {
+  const auto& b = l.bitmap;
+  const int w = b.width, h = b.height;
+  const auto inked = [&](int x, int y) { return b.coverage[size_t(y) * size_t(w) + size_t(x)] >= 128; };
+  // The first and last inked pixel of each row and of each column.
+  std::vector<int> row_lo(size_t(std::max(h, 0)), w), row_hi(size_t(std::max(h, 0)), -1);
+  std::vector<int> col_lo(size_t(std::max(w, 0)), h), col_hi(size_t(std::max(w, 0)), -1);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!inked(x, y)) continue;
+      row_lo[size_t(y)] = std::min(row_lo[size_t(y)], x), row_hi[size_t(y)] = std::max(row_hi[size_t(y)], x);
+      col_lo[size_t(x)] = std::min(col_lo[size_t(x)], y), col_hi[size_t(x)] = std::max(col_hi[size_t(x)], y);
+    }
+  }
+  LabelInk region;
+  const int ox = int(std::lround(origin.x())), oy = int(std::lround(origin.y()));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const bool in = (x >= row_lo[size_t(y)] && x <= row_hi[size_t(y)]) || (y >= col_lo[size_t(x)] && y <= col_hi[size_t(x)]);
+      if (!in) continue;
+      const int px = ox + x, py = oy + y;
+      region.pixels.push_back({px, py});
+      region.x0 = std::min(region.x0, px), region.y0 = std::min(region.y0, py);
+      region.x1 = std::max(region.x1, px), region.y1 = std::max(region.y1, py);
+    }
+  }
+  return region;
+}
+
 Vec2 label_anchor_px(const Label& l, const ViewTransform& view) {
   return l.in_pixels ? Vec2(l.anchor.head<2>()) : Vec2(view.world_to_pixel(l.anchor).head<2>());
 }

@@ -59,6 +59,11 @@ struct LabelInk {
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);  // their bounds
 };
 LabelInk label_ink(const Label& label, const Vec2& origin);
+// The region a reader sees as the label: its glyphs joined, every gap between
+// two of its inked pixels on one row or one column closed, so a stroke passing
+// between two glyphs of one label (between the y' and the = of y' = y'') runs
+// through the label, as it reads. Row by row, left to right, as label_ink.
+LabelInk label_region(const Label& label, const Vec2& origin);
 
 // Where the label's anchor lands in its panel.
 Vec2 label_anchor_px(const Label& label, const ViewTransform& view);

@@ -3,6 +3,8 @@
 // stays, and each keeps its preferred side where that is free.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "draw/label_placement.h"
 #include "draw/screen_ink.h"
 #include "draw/test_bitmap.h"
@@ -69,6 +71,55 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   SeenFigure placed_again = see_figure(again);
   place_labels(placed_again);
   for (size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(placed_again.list.panels[0].labels[i].placement, ls[i].placement);
+}
+
+// Two glyphs with a gap between them, "y =" as a reader sees it: one label.
+Label two_glyphs() {
+  Label l;
+  l.text = "y =";
+  l.bitmap.width = 30;
+  l.bitmap.height = 10;
+  l.bitmap.coverage.assign(300, 0);
+  for (int y = 0; y < 10; ++y) {
+    for (int x : {0, 1, 2, 3, 26, 27, 28, 29}) l.bitmap.coverage[size_t(y * 30 + x)] = 255;
+  }
+  return l;
+}
+
+TEST(LabelRegion, TheGapBetweenTwoGlyphsIsPartOfTheLabel) {
+  const Label l = two_glyphs();
+  const LabelInk ink = label_ink(l, Vec2(100, 50));
+  const LabelInk region = label_region(l, Vec2(100, 50));
+  EXPECT_EQ(ink.pixels.size(), 80u);
+  EXPECT_EQ(region.pixels.size(), 300u);  // the glyphs joined row by row
+  EXPECT_EQ(region.x0, 100);
+  EXPECT_EQ(region.x1, 129);
+  // Row by row, left to right, as label_ink: what placement dilates run by run.
+  EXPECT_TRUE(std::is_sorted(region.pixels.begin(), region.pixels.end(),
+                             [](const auto& a, const auto& b) { return a.second != b.second ? a.second < b.second : a.first < b.first; }));
+}
+
+TEST(LabelRegion, AStrokeBetweenTwoGlyphsMovesTheLabel) {
+  DrawList list = one_line();
+  // A vertical line where the gap of the label at its preferred side (right of (0.5, 1)) falls.
+  list.panels[0].polylines[0].points = {Vec3(0.68, -1.4, 0), Vec3(0.68, 1.4, 0)};
+  Label l = two_glyphs();
+  l.anchor = Vec3(0.5, 1, 0);
+  l.placement = Anchor::right;
+  l.offset_pt = 3;
+  l.movable = true;
+  l.object_id = 2;
+  list.panels[0].labels = {l};
+  SeenFigure seen = see_figure(std::move(list));
+  const double line_x = seen.views[0].view.world_to_pixel(Vec3(0.68, 0, 0)).x();
+  // Before placement the line runs through the gap, between the glyphs, touching neither.
+  const Vec2 before = label_origin(l, label_anchor_px(l, seen.views[0].view), seen.px_per_pt());
+  ASSERT_GT(line_x, before.x() + 6);
+  ASSERT_LT(line_x, before.x() + 24);
+  place_labels(seen);
+  const Label& moved = seen.list.panels[0].labels[0];
+  const Vec2 after = label_origin(moved, label_anchor_px(moved, seen.views[0].view), seen.px_per_pt());
+  EXPECT_TRUE(line_x < after.x() - 1 || line_x > after.x() + 31) << "the line still runs through the label at x " << after.x();
 }
 
 }  // namespace
