@@ -41,10 +41,19 @@ class PanelLint {
     draw::LabelInk ink;
   };
 
-  const std::string& name(int id) const {
-    static const std::string unnamed = "an object";
+  // What the scene calls the object: its name, or, for an item with none, the
+  // item and where it is written ("segment at f.yaml:5:5"), never the
+  // counter that tells it from its kind's others ("segment #1 (segment at …)").
+  std::string name(int id) const {
     const auto it = list_.object_names.find(id);
-    return it == list_.object_names.end() ? unnamed : it->second;
+    if (it == list_.object_names.end()) return "an object";
+    const std::string& n = it->second;
+    const size_t hash = n.find(" #"), open = n.find(" (");
+    if (hash != std::string::npos && open != std::string::npos && hash < open && n.back() == ')' &&
+        n.find_first_not_of("0123456789", hash + 2) == open) {
+      return n.substr(open + 2, n.size() - open - 3);
+    }
+    return n;
   }
   void report(int id, std::string message) {
     if (reported_.insert({id, message}).second) out_.push_back({id, std::move(message)});

@@ -1,9 +1,11 @@
 #include <cstdio>
+#include <map>
 
 #include "cli/commands.h"
 #include "cli/figure_lint.h"
 #include "cli/options.h"
 #include "cli/scene_render.h"
+#include "cli/whole_numbers.h"
 #include "figure/figure_drawlist.h"
 #include "scene/alt_text.h"
 #include "scene/loader.h"
@@ -12,13 +14,14 @@ namespace geofig::cli {
 
 namespace {
 constexpr const char* kLintHelp =
-    "usage: geofig lint SCENE_OR_DIR... [--alt] [--param NAME=VALUE]...\n"
+    "usage: geofig lint SCENE_OR_DIR... [--alt] [--frames A:B] [--param NAME=VALUE]...\n"
     "\n"
     "Looks at each scene as it would be drawn, renders nothing and writes nothing, and reports as\n"
     "file:line:col: warning: … each label that lies on a stroke or a point or overprints another\n"
     "label, each label or object cut at the edge of its panel, each stroke drawn on top of another\n"
     "of the same colour and width, each arc of no length on the figure. An animated scene is looked\n"
-    "at in its first frame (--param picks another). --alt reports each figure with no alt text\n"
+    "at in every frame, trails included, each finding once with the first frame that shows it and\n"
+    "how many do (--frames A:B looks at frames A to B only, for a long one). --alt reports each figure with no alt text\n"
     "(figure: {alt: …}, or an alt on every panel), the words a screen reader gives for it. Exit 0 when it found nothing, 1 when it found\n"
     "something or a scene has bad input (reported as file:line:col: error: …), 2 when the fonts are\n"
     "missing.\n";
@@ -27,37 +30,74 @@ constexpr const char* kLintHelp =
 int lint_command(const Args& args) {
   Options given;
   RenderOptions o;
-  if (auto done = start_rendering_command("lint", {{"--param", "", "NAME=VALUE"}, {"--alt", "", ""}}, args, kLintHelp, 1, SIZE_MAX, given, o)) {
+  if (auto done = start_rendering_command("lint", {{"--param", "", "NAME=VALUE"}, {"--alt", "", ""}, {"--frames", "", "A:B"}},
+                                          args, kLintHelp, 1, SIZE_MAX, given, o)) {
     return *done;
   }
   const bool alt = given.has("--alt");
+  std::optional<std::pair<std::int64_t, std::int64_t>> frames;
+  if (auto v = given.value("--frames")) {
+    frames = parse_whole_pair(*v, ':');
+    if (!frames || frames->first > frames->second) {
+      report_error("lint", "--frames is A:B, the first and the last frame to look at (0-based, A <= B)");
+      return 1;
+    }
+  }
   const auto scenes = collect_scenes(given.operands, true);
   if (!scenes) return 1;
   try {
     const typeset::Typesetter typesetter;
     int status = 0;
     for (const auto& path : *scenes) {
-      draw::SeenFigure seen;
-      bool lacks_alt = false;
+      const std::string file = path == kStandardInput ? kStandardInputName : path.string();
+      // Each finding, where it is and what it says, with the first frame that
+      // shows it and how many do, in the order first found.
+      struct Seen {
+        int first_frame = 0, frames = 0;
+      };
+      std::vector<std::pair<std::string, std::string>> order;
+      std::map<std::pair<std::string, std::string>, Seen> found;
+      bool animated = false, lacks_alt = false;
       try {
-        const scene::Figure figure = scene::evaluate_scene(read_scene(path), o.params);
-        lacks_alt = scene::lacks_alt_text(figure);
-        seen = figure::see_scene_figure(figure, typesetter);
+        const scene::SceneDocument doc = read_scene(path);
+        animated = doc.animation.has_value();
+        int first = 0, last = animated ? doc.animation->frame_count() - 1 : 0;
+        if (animated && frames) {
+          first = int(std::min<std::int64_t>(frames->first, last));
+          last = int(std::min<std::int64_t>(frames->second, last));
+        }
+        for (int k = first; k <= last; ++k) {
+          const scene::Figure figure = scene::evaluate_scene(doc, o.params, k);
+          lacks_alt = scene::lacks_alt_text(figure);
+          const draw::SeenFigure seen = figure::see_scene_figure(figure, typesetter);
+          for (const LintFinding& f : lint_figure(seen)) {
+            const auto at = seen.list.object_at.find(f.object_id);
+            const std::pair<std::string, std::string> key{at == seen.list.object_at.end() ? file : at->second, f.message};
+            Seen& s = found[key];
+            if (s.frames++ == 0) {
+              s.first_frame = k;
+              order.push_back(key);
+            }
+          }
+        }
       } catch (const scene::SceneError& e) {
         std::fprintf(stderr, "%s\n", e.formatted().c_str());
         status = 1;
         continue;
       }
-      const std::string file = path == kStandardInput ? kStandardInputName : path.string();
       if (alt && lacks_alt) {
         std::printf("%s: warning: the figure has no alt text: give figure: {alt: …}, what it shows in a sentence, "
                     "or an alt on every panel\n", file.c_str());
         status = 1;
       }
-      const draw::DrawList& list = seen.list;
-      for (const LintFinding& f : lint_figure(seen)) {
-        const auto at = list.object_at.find(f.object_id);
-        std::printf("%s: warning: %s\n", at == list.object_at.end() ? file.c_str() : at->second.c_str(), f.message.c_str());
+      for (const auto& key : order) {
+        const Seen& s = found[key];
+        std::string when;
+        if (animated) {
+          when = " (frame " + std::to_string(s.first_frame) +
+                 (s.frames > 1 ? ", and " + std::to_string(s.frames - 1) + " more frame" + (s.frames > 2 ? "s" : "") : "") + ")";
+        }
+        std::printf("%s: warning: %s%s\n", key.first.c_str(), key.second.c_str(), when.c_str());
         status = 1;
       }
     }

@@ -503,7 +503,7 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_EQ(clean.out, "");
   const Outcome on = lint("on", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n  - label: 'xyz'\n    at: [0, 0, 0]\n    placement: center\n");
   EXPECT_EQ(on.status, 1);
-  EXPECT_NE(on.out.find("on.yaml:5:12: warning: label 'xyz' lies on segment #1 (segment at "), std::string::npos) << on.out;
+  EXPECT_NE(on.out.find("on.yaml:5:12: warning: label 'xyz' lies on segment at "), std::string::npos) << on.out;
   // Centred labels stay where they are put (others are placed off each other).
   const Outcome two = lint("two", "  - label: 'abc'\n    at: [0, 0, 0]\n    placement: center\n  - label: 'abd'\n    at: [0, 0, 0]\n    placement: center\n");
   EXPECT_NE(two.out.find("two.yaml:7:12: warning: label 'abd' overprints label 'abc'"), std::string::npos) << two.out;
@@ -511,14 +511,28 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_NE(clipped.out.find("clipped.yaml:4:12: warning: label 'far' is clipped at the edge of its panel"), std::string::npos)
       << clipped.out;
   const Outcome cut = lint("cut", "  - vector: [3, 0, 0]\n");
-  EXPECT_NE(cut.out.find("cut.yaml:4:5: warning: vector #1 (vector at "), std::string::npos) << cut.out;
+  EXPECT_NE(cut.out.find("cut.yaml:4:5: warning: vector at "), std::string::npos) << cut.out;
   EXPECT_NE(cut.out.find("is cut at the edge of its panel"), std::string::npos) << cut.out;
   const Outcome same = lint("same", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n  - segment: [[-0.5, 0, 0], [0.5, 0, 0]]\n");
-  EXPECT_NE(same.out.find("same.yaml:5:5: warning: segment #2 (segment at "), std::string::npos) << same.out;
-  EXPECT_NE(same.out.find("is drawn on top of segment #1"), std::string::npos) << same.out;
+  EXPECT_NE(same.out.find("same.yaml:5:5: warning: segment at "), std::string::npos) << same.out;
+  EXPECT_NE(same.out.find("is drawn on top of segment at "), std::string::npos) << same.out;
   const Outcome arc = lint("arc", "  - arc: {center: [0, 0, 0], axis: [0, 0, 1], from: [1, 0, 0], angle: 0.0001, radius: 0.5}\n");
-  EXPECT_NE(arc.out.find("arc.yaml:4:5: warning: arc #1 (arc at "), std::string::npos) << arc.out;
+  EXPECT_NE(arc.out.find("arc.yaml:4:5: warning: arc at "), std::string::npos) << arc.out;
   EXPECT_NE(arc.out.find("is an arc of no length on the figure"), std::string::npos) << arc.out;
+  // No internal counter names an item: "segment #1" matches nothing the scene says.
+  EXPECT_EQ(same.out.find(" #"), std::string::npos) << same.out;
+  // An animation is looked at in every frame: a label crossing a wall in frame 5 only.
+  std::ofstream(d / "anim.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
+                                 << "camera: {projection: orthographic, target: [0, 0, 0], height: 4, elevation: 90, azimuth: -90}\n"
+                                 << "animate: {frames: 11, params: {t: {from: -1.5, to: 1.5}}}\n"
+                                 << "draw:\n  - segment: [[0, -2, 0], [0, 2, 0]]\n    name: wall\n"
+                                 << "  - label: 'W'\n    at: '[t, 0, 0]'\n    placement: center\n";
+  const Outcome anim = geofig("lint " + (d / "anim.yaml").string());
+  EXPECT_EQ(anim.status, 1);
+  EXPECT_NE(anim.out.find("anim.yaml:7:12: warning: label 'W' lies on wall (segment at "), std::string::npos) << anim.out;
+  EXPECT_NE(anim.out.find(") (frame 5)\n"), std::string::npos) << anim.out;
+  const Outcome sampled = geofig("lint --frames 0:2 " + (d / "anim.yaml").string());
+  EXPECT_EQ(sampled.status, 0) << sampled.out;  // frames 0 to 2 only: the label is left of the wall
   // Lint writes nothing, and bad input is an error as everywhere.
   EXPECT_FALSE(fs::exists(d / "on.png"));
   EXPECT_FALSE(fs::exists("figures/on.png"));
