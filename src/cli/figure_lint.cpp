@@ -96,9 +96,31 @@ class PanelLint {
         const std::set<std::pair<int, int>> other(m.ink.pixels.begin(), m.ink.pixels.end());
         if (std::any_of(l.ink.pixels.begin(), l.ink.pixels.end(), [&](const auto& p) { return other.count(p) > 0; })) {
           report(l.label->object_id, "label " + base::quoted(l.label->text) + " overprints label " + base::quoted(m.label->text));
+          continue;
+        }
+        // Within the other's halo, the white knocks out glyph ink: one label
+        // erases a piece of the other (a subscript touching an "=").
+        if (within_halo(l.ink, m.ink, std::max(l.label->halo_pt, m.label->halo_pt) * px_per_pt_)) {
+          report(l.label->object_id, "label " + base::quoted(l.label->text) + " lies in the halo of label " +
+                                         base::quoted(m.label->text) + ", which erases part of it");
         }
       }
     }
+  }
+
+  // Some pixel of `a` within `radius` of one of `b`'s (not on it).
+  static bool within_halo(const draw::LabelInk& a, const draw::LabelInk& b, double radius) {
+    const int r = int(std::ceil(radius));
+    if (a.x1 + r < b.x0 || b.x1 + r < a.x0 || a.y1 + r < b.y0 || b.y1 + r < a.y0) return false;
+    std::set<std::pair<int, int>> near;
+    for (const auto& [x, y] : b.pixels) {
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy <= radius * radius) near.insert({x + dx, y + dy});
+        }
+      }
+    }
+    return std::any_of(a.pixels.begin(), a.pixels.end(), [&](const auto& p) { return near.count(p) > 0; });
   }
 
   // Two strokes of one colour and width along each other for 12 px or more,

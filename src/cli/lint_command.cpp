@@ -18,7 +18,7 @@ constexpr const char* kLintHelp =
     "\n"
     "Looks at each scene as it would be drawn, renders nothing and writes nothing, and reports as\n"
     "file:line:col: warning: … each label that lies on a stroke or a point or overprints another\n"
-    "label, each label or object cut at the edge of its panel, each stroke drawn on top of another\n"
+    "label or lies in its halo, each label or object cut at the edge of its panel, each stroke drawn on top of another\n"
     "of the same colour and width, each arc of no length on the figure. An animated scene is looked\n"
     "at in every frame, trails included, each finding once with the first frame that shows it and\n"
     "how many do (--frames A:B looks at frames A to B only, for a long one). --alt reports each figure with no alt text\n"

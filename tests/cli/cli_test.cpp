@@ -533,6 +533,15 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_NE(anim.out.find(") (frame 5)\n"), std::string::npos) << anim.out;
   const Outcome sampled = geofig("lint --frames 0:2 " + (d / "anim.yaml").string());
   EXPECT_EQ(sampled.status, 0) << sampled.out;  // frames 0 to 2 only: the label is left of the wall
+  // A label within another's halo, their glyphs apart: the halo erases part of it.
+  std::ofstream(d / "halo.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
+                                 << "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n"
+                                 << "draw:\n  - label: 'a'\n    at: [0, 0, 0]\n    placement: center\n"
+                                 << "  - label: 'b'\n    at: [0.04, 0, 0]\n    placement: center\n";
+  const Outcome halo = geofig("lint " + (d / "halo.yaml").string());
+  EXPECT_NE(halo.out.find("halo.yaml:7:12: warning: label 'b' lies in the halo of label 'a', which erases part of it"),
+            std::string::npos)
+      << halo.out;
   // Lint writes nothing, and bad input is an error as everywhere.
   EXPECT_FALSE(fs::exists(d / "on.png"));
   EXPECT_FALSE(fs::exists("figures/on.png"));
