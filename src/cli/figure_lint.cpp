@@ -41,10 +41,19 @@ class PanelLint {
     draw::LabelInk ink;
   };
 
-  const std::string& name(int id) const {
-    static const std::string unnamed = "an object";
+  // What the scene calls the object: its name, or, for an item with none, the
+  // item and where it is written ("segment at f.yaml:5:5"), never the
+  // counter that tells it from its kind's others ("segment #1 (segment at …)").
+  std::string name(int id) const {
     const auto it = list_.object_names.find(id);
-    return it == list_.object_names.end() ? unnamed : it->second;
+    if (it == list_.object_names.end()) return "an object";
+    const std::string& n = it->second;
+    const size_t hash = n.find(" #"), open = n.find(" (");
+    if (hash != std::string::npos && open != std::string::npos && hash < open && n.back() == ')' &&
+        n.find_first_not_of("0123456789", hash + 2) == open) {
+      return n.substr(open + 2, n.size() - open - 3);
+    }
+    return n;
   }
   void report(int id, std::string message) {
     if (reported_.insert({id, message}).second) out_.push_back({id, std::move(message)});
@@ -60,7 +69,8 @@ class PanelLint {
       if (!render::label_fits(panel_.viewport, list_.width_px, list_.height_px, l, o)) {
         report(l.object_id, render::clipped_label_warning(l));
       }
-      draw::LabelInk ink = draw::label_ink(l, o);
+      // The label as a reader sees it, one region: a stroke between two of its glyphs is on it.
+      draw::LabelInk ink = draw::label_region(l, o);
       if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink)});
     }
   }
@@ -86,9 +96,31 @@ class PanelLint {
         const std::set<std::pair<int, int>> other(m.ink.pixels.begin(), m.ink.pixels.end());
         if (std::any_of(l.ink.pixels.begin(), l.ink.pixels.end(), [&](const auto& p) { return other.count(p) > 0; })) {
           report(l.label->object_id, "label " + base::quoted(l.label->text) + " overprints label " + base::quoted(m.label->text));
+          continue;
+        }
+        // Within the other's halo, the white knocks out glyph ink: one label
+        // erases a piece of the other (a subscript touching an "=").
+        if (within_halo(l.ink, m.ink, std::max(l.label->halo_pt, m.label->halo_pt) * px_per_pt_)) {
+          report(l.label->object_id, "label " + base::quoted(l.label->text) + " lies in the halo of label " +
+                                         base::quoted(m.label->text) + ", which erases part of it");
         }
       }
     }
+  }
+
+  // Some pixel of `a` within `radius` of one of `b`'s (not on it).
+  static bool within_halo(const draw::LabelInk& a, const draw::LabelInk& b, double radius) {
+    const int r = int(std::ceil(radius));
+    if (a.x1 + r < b.x0 || b.x1 + r < a.x0 || a.y1 + r < b.y0 || b.y1 + r < a.y0) return false;
+    std::set<std::pair<int, int>> near;
+    for (const auto& [x, y] : b.pixels) {
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx * dx + dy * dy <= radius * radius) near.insert({x + dx, y + dy});
+        }
+      }
+    }
+    return std::any_of(a.pixels.begin(), a.pixels.end(), [&](const auto& p) { return near.count(p) > 0; });
   }
 
   // Two strokes of one colour and width along each other for 12 px or more,

@@ -245,9 +245,9 @@ void build_dimension(ItemContext& x) {
 
 std::vector<ItemKind> measure_kinds() {
   return {
-      {"box", {"value"}, build_box},
-      {"angle", {"value"}, build_angle},
-      {"dimension", {"value"}, build_dimension},
+      {"box", {"value", "label"}, build_box},
+      {"angle", {"value", "label"}, build_angle},
+      {"dimension", {"value", "label"}, build_dimension},
   };
 }
 
