@@ -91,6 +91,15 @@ target_compile_definitions(cli_tests PRIVATE
 add_dependencies(cli_tests geofig)
 gtest_discover_tests(cli_tests PROPERTIES LABELS "gl")
 
+# Labels set by LaTeX (pdf_tex) and labels as text: pdflatex, poppler and librsvg where installed.
+add_executable(labels_by_latex_tests cli/labels_by_latex_test.cpp)
+target_link_libraries(labels_by_latex_tests PRIVATE geofig::golden GTest::gtest_main)
+target_compile_definitions(labels_by_latex_tests PRIVATE
+  GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")
+geofig_warnings(labels_by_latex_tests)
+add_dependencies(labels_by_latex_tests geofig)
+gtest_discover_tests(labels_by_latex_tests PROPERTIES LABELS "gl;vector")
+
 # geofig serve: its camera edit byte for byte, and its refusals over loopback.
 add_executable(serve_tests cli/serve_test.cpp)
 target_link_libraries(serve_tests PRIVATE geofig_serve_checks PkgConfig::CPP_HTTPLIB GTest::gtest_main)

@@ -48,7 +48,7 @@ int accept_vector(const golden::Candidate& c, const golden::Pixels& raster, cons
   const std::filesystem::path file(c.name);
   const std::string stem = file.stem().string();
   const auto format = scene::format_named(file.extension().string().substr(std::min<size_t>(1, file.extension().string().size())));
-  if (!format || *format == scene::OutputFormat::png) {
+  if (!format || *format == scene::OutputFormat::png || *format == scene::OutputFormat::pdf_tex) {
     std::fprintf(stderr, "geofig accept: error: %s is a vector figure's report, but not named NAME.pdf or NAME.svg\n", c.name.c_str());
     return 1;
   }

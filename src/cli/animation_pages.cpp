@@ -34,7 +34,7 @@ int write_animation_pdf(const scene::SceneDocument& doc, const RenderOptions& o,
         std::fprintf(stderr, "%s: error: %s%s\n", scene.string().c_str(), why->c_str(), frame.c_str());
         return 1;
       }
-      for (const auto& w : pages.add(seen, renderer)) {
+      for (const auto& w : pages.add(seen, renderer, o.label_glyphs)) {
         std::fprintf(stderr, "%s: warning: %s%s\n", scene.string().c_str(), w.c_str(), frame.c_str());
       }
     }

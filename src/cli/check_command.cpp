@@ -34,7 +34,8 @@ constexpr const char* kCheckHelp =
     "checks the vector figure too: rasterized at the figure's dpi (pdftocairo, rsvg-convert), it must\n"
     "match the same PNG golden within the vector tier, which allows for another rasterizer's\n"
     "anti-aliasing along each object's edges, or have a raster digest approved by `geofig accept\n"
-    "<stem>.pdf`. Exit 0 when all pass, 1 when any fails, 2 on environment failure.\n";
+    "<stem>.pdf`. pdf_tex is not checked: its labels are the document's. Exit 0 when all pass, 1 when\n"
+    "any fails, 2 on environment failure.\n";
 
 struct Rendered {
   golden::Pixels pixels;
@@ -188,8 +189,9 @@ int check_command(const Args& args) {
       }
       // The PNG first, always: the vector formats are judged against its golden.
       std::vector<scene::OutputFormat> formats{scene::OutputFormat::png};
+      // pdf_tex's labels are the document's, set by LaTeX: nothing geofig can hold to its golden.
       for (const auto f : o.formats.empty() ? actual->formats : o.formats) {
-        if (f != scene::OutputFormat::png) formats.push_back(f);
+        if (f != scene::OutputFormat::png && f != scene::OutputFormat::pdf_tex) formats.push_back(f);
       }
       // Every vector format from one set of surface passes, on the PNG's crop box.
       std::vector<vector::Format> vector_formats;
@@ -203,7 +205,8 @@ int check_command(const Args& args) {
         results.push_back(scene_result);
         continue;
       }
-      const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop);
+      const auto vector_pages = vector::render_vector_figures(actual->figure, renderer, vector_formats, actual->crop,
+                                                              {o.label_glyphs});
       if (profiling()) std::fprintf(stderr, "%s: profile: counts: %s\n", path.string().c_str(), counts.summary().c_str());
       for (size_t k = 0; k < formats.size(); ++k) {
         const scene::OutputFormat format = formats[k];

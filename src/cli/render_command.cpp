@@ -18,7 +18,8 @@ namespace geofig::cli {
 
 namespace {
 constexpr const char* kRenderHelp =
-    "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png|FILE.pdf|FILE.svg] [--format png|pdf|svg]\n"
+    "usage: geofig render FILE_OR_DIR... [-o|--output DIR|FILE.png|FILE.pdf|FILE.svg|FILE.pdf_tex]\n"
+    "                     [--format png|pdf|svg|pdf_tex] [--vector-labels outlines|text]\n"
     "                     [--size WxH | --width LENGTH] [--dpi N] [--backend osmesa|egl] [--param NAME=VALUE]...\n"
     "                     [--depfile FILE]\n"
     "\n"
@@ -28,7 +29,12 @@ constexpr const char* kRenderHelp =
     "input (into DIR/stdin.png, or FILE.png). --format pdf or svg (or -o FILE.pdf, FILE.svg) writes a vector\n"
     "figure instead: line art as paths with the PNG's hidden lines, labels as outlines, shaded surfaces\n"
     "as an image at the dpi; a comma list (--format pdf,png) writes each, as does a scene's\n"
-    "figure: {formats: [pdf, png]}. A scene with bad input is reported as file:line:col: error: …\n"
+    "figure: {formats: [pdf, png]}. --vector-labels text writes a PDF's or SVG's labels as text in an\n"
+    "embedded subset of their fonts (searchable and copyable; the same look) instead of outlines.\n"
+    "--format pdf_tex (or -o FILE.pdf_tex) writes FILE.pdf without its labels and FILE.pdf_tex, which\n"
+    "LaTeX reads with \\input to set the labels' TeX in the document's own fonts and macros over it\n"
+    "(graphicx and xcolor; \\def\\geofigwidth{8cm} first scales the drawing, not the labels); pdf and\n"
+    "pdf_tex together are refused (both write FILE.pdf). A scene with bad input is reported as file:line:col: error: …\n"
     "and writes nothing; the others are still rendered. --param fixes a parameter (an animated\n"
     "one too: the frame with that value). --size takes pixels or lengths (12cmx8cm: cm, mm, in, pt, px)\n"
     "at the dpi; --width 12cm (or a4-article, beamer-43, beamer-169: those pages' text widths) makes\n"
@@ -64,7 +70,8 @@ std::vector<OptionSpec> render_option_specs() {
           {"--width", "", "LENGTH"},
           {"--dpi", "", "N"},
           {"--backend", "", "osmesa|egl"},
-          {"--param", "", "NAME=VALUE"}};
+          {"--param", "", "NAME=VALUE"},
+          {"--vector-labels", "", "outlines|text"}};
 }
 
 bool read_render_options(const std::string& command, const Options& given, RenderOptions& o) {
@@ -108,6 +115,11 @@ bool read_render_options(const std::string& command, const Options& given, Rende
       return fail("--param " + p + " is not NAME=NUMBER");
     }
     o.params[p.substr(0, eq)] = d;
+  }
+  if (auto v = given.value("--vector-labels")) {
+    if (*v == "outlines") o.label_glyphs = vector::LabelGlyphs::outlines;
+    else if (*v == "text") o.label_glyphs = vector::LabelGlyphs::text;
+    else return fail("--vector-labels " + *v + ": a PDF's or SVG's labels are outlines (the default) or text");
   }
   if (auto v = given.value("--backend")) {
     if (*v == "osmesa") o.backend = render::Backend::osmesa;

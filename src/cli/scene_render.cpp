@@ -74,7 +74,7 @@ scene::SceneDocument read_scene(const std::filesystem::path& path) {
   return scene::parse_scene_text(text.str(), kStandardInputName);
 }
 
-OptionSpec format_option_spec() { return {"--format", "", "png|pdf|svg"}; }
+OptionSpec format_option_spec() { return {"--format", "", "png|pdf|svg|pdf_tex"}; }
 
 bool read_format_option(const std::string& command, const Options& given, RenderOptions& o) {
   const auto v = given.value("--format");
@@ -93,7 +93,19 @@ bool read_format_option(const std::string& command, const Options& given, Render
     report_error(command, "--format needs a format (" + std::string(scene::kFormatWords) + ")");
     return false;
   }
+  if (auto why = formats_clash(o.formats)) {
+    report_error(command, "--format " + *v + ": " + *why);
+    return false;
+  }
   return true;
+}
+
+std::optional<std::string> formats_clash(const std::vector<scene::OutputFormat>& formats) {
+  const auto has = [&](scene::OutputFormat f) { return std::find(formats.begin(), formats.end(), f) != formats.end(); };
+  if (has(scene::OutputFormat::pdf) && has(scene::OutputFormat::pdf_tex)) {
+    return std::string("pdf and pdf_tex both write FIG.pdf (pdf_tex's without its labels); ask for one of them");
+  }
+  return std::nullopt;
 }
 
 std::vector<scene::OutputFormat> formats_for(const scene::Figure& figure, const RenderOptions& o) {
@@ -163,7 +175,18 @@ render::PngText with_alt_text(render::PngText text, const draw::DrawList& list) 
 }  // namespace
 
 vector::Format vector_format_of(scene::OutputFormat format) {
-  return format == scene::OutputFormat::pdf ? vector::Format::pdf : vector::Format::svg;
+  switch (format) {
+    case scene::OutputFormat::pdf: return vector::Format::pdf;
+    case scene::OutputFormat::pdf_tex: return vector::Format::pdf_tex;
+    case scene::OutputFormat::png:  // not a vector format: its callers never ask
+    case scene::OutputFormat::svg: break;
+  }
+  return vector::Format::svg;
+}
+
+std::filesystem::path pdf_beside(const std::filesystem::path& pdf_tex) {
+  std::filesystem::path pdf = pdf_tex;
+  return pdf.replace_extension(".pdf");
 }
 
 Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget>& targets, render::Renderer& renderer,
@@ -195,12 +218,15 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
   const FrameTarget* png = nullptr;
   std::vector<const FrameTarget*> vector_targets;
   std::vector<vector::Format> vector_formats;
+  vector::VectorOptions vector_options;
   for (const FrameTarget& t : targets) {
     if (t.format == scene::OutputFormat::png) {
       png = &t;
     } else {
       vector_targets.push_back(&t);
       vector_formats.push_back(vector_format_of(t.format));
+      vector_options.glyphs = t.label_glyphs;
+      if (t.format == scene::OutputFormat::pdf_tex) vector_options.pdf_name = pdf_beside(t.file).filename().string();
     }
   }
   const auto warn = [&](const std::vector<std::string>& warnings) {
@@ -220,14 +246,21 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
     }
     if (!vector_targets.empty()) {
       const auto t = Clock::now();
-      auto pages = vector::render_vector_figures(seen, renderer, vector_formats, crop);
+      auto pages = vector::render_vector_figures(seen, renderer, vector_formats, crop, vector_options);
       for (size_t k = 0; k < pages.size(); ++k) {
         if (k == 0) {  // the labels' warnings are the PNG's own
           if (!png) warn(pages[k].warnings);
           phases.insert(phases.end(), pages[k].timings.begin(), pages[k].timings.end() - 1);
         }
         phases.push_back({std::string(scene::format_name(vector_targets[k]->format)) + " page", pages[k].timings.back().second});
-        render::write_file_atomically(vector_targets[k]->file, pages[k].bytes);
+        if (vector_targets[k]->format == scene::OutputFormat::pdf_tex) {
+          // Both files or neither: the overlay names the PDF it lays its labels over.
+          const std::string& tex = pages[k].latex_overlay;
+          render::write_files_atomically({{pdf_beside(vector_targets[k]->file), pages[k].bytes},
+                                          {vector_targets[k]->file, std::vector<uint8_t>(tex.begin(), tex.end())}});
+        } else {
+          render::write_file_atomically(vector_targets[k]->file, pages[k].bytes);
+        }
         if (vector_targets[k]->written) vector_targets[k]->written();
       }
       phases.push_back({"vector in all", ms_since(t)});
@@ -262,12 +295,20 @@ Outcome render_scene(const std::filesystem::path& path, const RenderOptions& o, 
   if (files) *files = figure.loaded_files;
   const std::string shown = from_stdin ? kStandardInputName : path.string();
   std::vector<FrameTarget> targets;
-  for (const scene::OutputFormat format : formats_for(figure, o)) {
+  const auto formats = formats_for(figure, o);
+  if (auto why = formats_clash(formats)) {
+    std::fprintf(stderr, "%s: error: formats: %s\n", shown.c_str(), why->c_str());
+    return Outcome::bad_input;
+  }
+  for (const scene::OutputFormat format : formats) {
     const auto out = o.out_file ? *o.out_file
                                 : o.out_dir / ((from_stdin ? "stdin" : path.stem().string()) + "." + scene::format_name(format));
-    const std::string line = shown + " -> " + out.string();
-    targets.push_back({out, format, {}, [line] { std::printf("%s\n", line.c_str()); }, ""});
-    if (outputs) outputs->push_back(out);
+    const std::string line = shown + " -> " + (format == scene::OutputFormat::pdf_tex ? pdf_beside(out).string() + ", " : "") + out.string();
+    targets.push_back({out, format, {}, [line] { std::printf("%s\n", line.c_str()); }, "", o.label_glyphs});
+    if (outputs) {
+      if (format == scene::OutputFormat::pdf_tex) outputs->push_back(pdf_beside(out));
+      outputs->push_back(out);
+    }
   }
   return render_figure(figure, targets, renderer, typesetter, writer, load_ms);
 }

@@ -34,19 +34,24 @@ struct RenderOptions {
   render::Backend backend = render::Backend::osmesa;
   std::map<std::string, double> params;  // --param NAME=VALUE: fixes a scene parameter
   std::vector<scene::OutputFormat> formats;  // --format (or -o FILE.pdf): instead of the scene's
+  vector::LabelGlyphs label_glyphs = vector::LabelGlyphs::outlines;  // --vector-labels outlines|text
 };
 
-// --format png|pdf|svg (a comma-separated list), for the commands that write figures.
+// --format png|pdf|svg|pdf_tex (a comma-separated list), for the commands that write figures.
 OptionSpec format_option_spec();
 // Reads --format into o.formats; prints an error and returns false on a bad word.
 bool read_format_option(const std::string& command, const Options& given, RenderOptions& o);
+
+// Why these formats cannot be written together (pdf and pdf_tex both write
+// FIG.pdf), or nullopt.
+std::optional<std::string> formats_clash(const std::vector<scene::OutputFormat>& formats);
 
 // The formats a scene is written in: -o FILE.pdf's or --format's, else the
 // scene's `formats`, else PNG.
 std::vector<scene::OutputFormat> formats_for(const scene::Figure& figure, const RenderOptions& o);
 
 // The options render, watch, animate and check share: -o, --size, --dpi,
-// --backend, --param.
+// --backend, --param, --vector-labels.
 std::vector<OptionSpec> render_option_specs();
 
 // Reads them into `o`; prints `geofig COMMAND: error: …` and returns false on a bad value.
@@ -96,7 +101,11 @@ struct FrameTarget {
   render::PngText text;
   std::function<void()> written;
   std::string context;
+  vector::LabelGlyphs label_glyphs = vector::LabelGlyphs::outlines;  // a PDF's or SVG's
 };
+
+// pdf_tex: the PDF written beside FIG.pdf_tex, FIG.pdf.
+std::filesystem::path pdf_beside(const std::filesystem::path& pdf_tex);
 
 // GEOFIG_PROFILE is set: commands print where a figure's time went.
 bool profiling();

@@ -129,6 +129,19 @@ struct Surface : SurfaceStyle {
 // Where a label sits relative to its anchor's projected point.
 enum class Anchor { center, above, below, left, right, above_left, above_right, below_left, below_right };
 
+// One glyph of a typeset label: the font file it comes from (and the face in
+// it), its glyph id, the em it is set at, its pen position in the bitmap's
+// pixels (y down from the top-left), and the characters it stands for in
+// plain text ("x" for a math italic x; empty for a mark such as an accent).
+struct LabelGlyph {
+  std::string font_file;
+  int face_index = 0;
+  uint32_t glyph = 0;
+  double size_px = 0;
+  double x = 0, y = 0;
+  std::string text;
+};
+
 // A typeset label: coverage in [0, 255], rows top to bottom; the baseline and
 // the ink box are in bitmap pixels, for placement and for tests.
 struct LabelBitmap {
@@ -138,6 +151,17 @@ struct LabelBitmap {
   // The same ink as outlines in the bitmap's pixels (y down from its
   // top-left), for vector output; empty for a label given as coverage only.
   base::Outline outline;
+  // Where the typesetter's pen started on the baseline (a column of the
+  // bitmap) and how far it moved: the formula's width, in pixels. An overlay
+  // whose labels another program sets (LaTeX) anchors them by these.
+  int pen_x = 0;
+  double advance_px = 0;
+  // The glyphs as set, for vector output that writes labels as text in the
+  // fonts themselves; empty for a label given as coverage only.
+  std::vector<LabelGlyph> glyphs;
+  // The label's rules (fraction bars, overlines) alone, as in `outline`:
+  // what such output draws as paths beside the glyphs.
+  base::Outline rules;
 };
 
 struct Label {

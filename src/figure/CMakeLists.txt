@@ -6,6 +6,7 @@
 find_package(assimp REQUIRED)
 add_library(geofig_figure STATIC
   typeset_label.cpp
+  glyph_text.cpp
   label_sheet.cpp
   primitive_sheet_labels.cpp
   mesh_file.cpp

@@ -1,5 +1,7 @@
 #include "figure/typeset_label.h"
 
+#include "figure/glyph_text.h"
+
 namespace geofig::figure {
 
 using namespace geofig::draw;  // this module builds DrawLists: their types unqualified
@@ -17,6 +19,15 @@ std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Ty
   out.baseline = b.baseline;
   out.coverage = std::move(b.coverage);
   out.outline = std::move(set.outline);
+  out.pen_x = b.origin_x;
+  out.advance_px = set.box.width;
+  typeset::Box rules_only;
+  rules_only.rules = set.box.rules;
+  out.rules = typeset::outline_of(rules_only, b);
+  for (const typeset::PlacedGlyph& g : set.box.glyphs) {
+    out.glyphs.push_back({g.font->path().string(), 0, g.glyph, g.size_px, b.origin_x + g.x, b.baseline - g.y,
+                          glyph_text(*g.font, g.glyph)});
+  }
   return out;
 }
 

@@ -39,22 +39,53 @@ std::filesystem::path temporary_path_keeping_extension(const std::filesystem::pa
   return temporary_path_for(path).string() + path.extension().string();
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
-                           const std::function<void()>& before_rename) {
+namespace {
+
+// The bytes in path's temporary file, complete; throws WriteError (and leaves no temporary file) when it cannot.
+std::filesystem::path write_temporary(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
   const std::filesystem::path tmp = temporary_path_for(path);
-  auto fail = [&](const std::string& what, int err) {
-    std::remove(tmp.c_str());
-    throw WriteError("cannot write " + what + ": " + std::strerror(err));
-  };
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw WriteError("cannot write " + path.string() + ": " + std::strerror(errno));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
   const int write_error = errno;
   // fclose flushes the last buffer: on a full disk it is often here that the write fails.
   const bool closed = std::fclose(f) == 0;
-  if (!written || !closed) fail(path.string(), written ? errno : write_error);
-  if (before_rename) before_rename();
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(path.string(), errno);
+  if (!written || !closed) {
+    const int err = written ? errno : write_error;
+    std::remove(tmp.c_str());
+    throw WriteError("cannot write " + path.string() + ": " + std::strerror(err));
+  }
+  return tmp;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
+                           const std::function<void()>& before_rename) {
+  write_files_atomically({{path, bytes}}, before_rename);
+}
+
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::vector<uint8_t>>>& files,
+                            const std::function<void()>& before_rename) {
+  std::vector<std::filesystem::path> temporaries;
+  const auto remove_temporaries = [&] {
+    for (const auto& t : temporaries) std::remove(t.c_str());
+  };
+  try {
+    for (const auto& [path, bytes] : files) temporaries.push_back(write_temporary(path, bytes));
+    if (before_rename) before_rename();
+  } catch (...) {
+    remove_temporaries();
+    throw;
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (std::rename(temporaries[i].c_str(), files[i].first.c_str()) != 0) {
+      const int err = errno;
+      remove_temporaries();
+      throw WriteError("cannot write " + files[i].first.string() + ": " + std::strerror(err));
+    }
+    temporaries[i].clear();
+  }
 }
 
 int remove_stale_temporary_files(const std::filesystem::path& dir) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "render/context.h"
@@ -33,6 +34,13 @@ std::filesystem::path temporary_path_keeping_extension(const std::filesystem::pa
 // injection point: GEOFIG_FAULT, see frame_writer.h).
 void write_file_atomically(const std::filesystem::path& path, const std::vector<uint8_t>& bytes,
                            const std::function<void()>& before_rename = {});
+
+// Writes several files as one: each to its temporary file, and only once all
+// are complete is any renamed over its target (a file that refers to another,
+// as a LaTeX overlay to its PDF). A failed write removes every temporary file
+// and leaves all the targets as they were. Throws WriteError.
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::vector<uint8_t>>>& files,
+                            const std::function<void()>& before_rename = {});
 
 // Removes the temporary files in `dir` (of either kind above) left by
 // processes of this host that no longer run (killed with SIGKILL, say);

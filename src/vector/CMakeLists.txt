@@ -2,13 +2,15 @@
 # paths split into visible and hidden runs by the GL renderer's own depth,
 # surfaces as its images, labels as glyph outlines.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 add_library(geofig_vector STATIC
   stroke_visibility.cpp
   ink_pieces.cpp
   svg_ids.cpp
   svg_alt.cpp
   flat_fills.cpp
+  label_fonts.cpp
+  latex_overlay.cpp
   vector_figure.cpp
 )
 add_library(geofig::vector ALIAS geofig_vector)

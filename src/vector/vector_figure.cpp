@@ -15,6 +15,8 @@
 #include "draw/screen_ink.h"
 #include "render/label_compositor.h"
 #include "vector/ink_pieces.h"
+#include "vector/label_fonts.h"
+#include "vector/latex_overlay.h"
 #include "vector/svg_alt.h"
 #include "vector/svg_ids.h"
 
@@ -199,12 +201,53 @@ void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
   }
 }
 
+// The label's glyphs as text in their fonts (label_fonts.h), each glyph where
+// the typesetter set it, with the characters it stands for as its cluster so
+// that the PDF's ToUnicode map (or the SVG's text) says what it reads; its
+// rules as paths. Glyphs of one font and size go in one run.
+void show_label_text(cairo_t* cr, const draw::Label& l, double x0, double y0) {
+  const auto& glyphs = l.bitmap.glyphs;
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_set_font_options(cr, options);
+  cairo_font_options_destroy(options);
+  for (size_t start = 0; start < glyphs.size();) {
+    size_t end = start + 1;
+    while (end < glyphs.size() && glyphs[end].font_file == glyphs[start].font_file &&
+           glyphs[end].face_index == glyphs[start].face_index && glyphs[end].size_px == glyphs[start].size_px) {
+      ++end;
+    }
+    cairo_set_font_face(cr, label_font_face(glyphs[start].font_file, glyphs[start].face_index));
+    cairo_set_font_size(cr, glyphs[start].size_px);
+    std::vector<cairo_glyph_t> run;
+    std::vector<cairo_text_cluster_t> clusters;
+    std::string utf8;
+    for (size_t k = start; k < end; ++k) {
+      const draw::LabelGlyph& g = glyphs[k];
+      run.push_back({g.glyph, x0 + g.x, y0 + g.y});
+      clusters.push_back({int(g.text.size()), 1});
+      utf8 += g.text;
+    }
+    cairo_show_text_glyphs(cr, utf8.data(), int(utf8.size()), run.data(), int(run.size()), clusters.data(),
+                           int(clusters.size()), cairo_text_cluster_flags_t(0));
+    start = end;
+  }
+  if (!l.bitmap.rules.empty()) {
+    outline_path(cr, l.bitmap.rules, x0, y0);
+    cairo_fill(cr);
+  }
+}
+
 // A label as render/label_compositor.h sets it in the PNG: at the same
 // whole-pixel origin, over a halo of the paper (draw/look.h: the halo width all
-// round the glyphs), its glyphs filled in its colour. On a see-through paper
-// there is no halo: a PDF cannot knock out what lies under it, as the PNG's
-// does, without turning the page into pixels.
-void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px_per_pt, const draw::Rgba& paper) {
+// round the glyphs), its glyphs filled in its colour — as outlines, or as text
+// in the fonts (LabelGlyphs). On a see-through paper there is no halo: a PDF
+// cannot knock out what lies under it, as the PNG's does, without turning the
+// page into pixels.
+void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px_per_pt, const draw::Rgba& paper,
+                LabelGlyphs glyphs) {
   const double x0 = std::round(origin.x()), y0 = std::round(origin.y());
   if (l.bitmap.outline.empty()) {
     // A label given as coverage alone (made by a program, not typeset): its
@@ -235,8 +278,12 @@ void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_stroke(cr);
   }
-  outline_path(cr, l.bitmap.outline, x0, y0);
   set_color(cr, l.color);
+  if (glyphs == LabelGlyphs::text && !l.bitmap.glyphs.empty()) {
+    show_label_text(cr, l, x0, y0);
+    return;
+  }
+  outline_path(cr, l.bitmap.outline, x0, y0);
   cairo_fill(cr);
 }
 
@@ -278,9 +325,16 @@ void draw_fill(cairo_t* cr, const FlatFill& f) {
   if (!f.clip.empty()) cairo_restore(cr);
 }
 
+// How a page draws its labels: their glyphs as outlines or text, and whether
+// the typeset ones are left to a LaTeX overlay (pdf_tex).
+struct LabelDrawing {
+  LabelGlyphs glyphs = LabelGlyphs::outlines;
+  bool typeset_by_latex = false;
+};
+
 void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
                  const std::vector<std::vector<Piece>>& pieces, const std::vector<std::vector<FlatFill>>& fills,
-                 std::vector<std::string>* warnings) {
+                 std::vector<std::string>* warnings, const LabelDrawing& labels) {
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   const draw::Rgba& paper = list.background;
   // The opaque surfaces; then, pass by pass, each panel's ink of the pass and
@@ -329,7 +383,8 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
       if (warnings && !render::label_fits(panel.viewport, list.width_px, list.height_px, l, o)) {
         warnings->push_back(render::clipped_label_warning(l));
       }
-      draw_label(cr, l, o, px_per_pt, paper);
+      if (labels.typeset_by_latex && label_set_by_latex(l)) continue;
+      draw_label(cr, l, o, px_per_pt, paper, labels.glyphs);
     }
   }
   cairo_reset_clip(cr);
@@ -403,38 +458,40 @@ void set_pdf_metadata(cairo_surface_t* surface, const draw::DrawList& list) {
 
 // One page of the figure on `surface`: the paper, then the figure in the image's pixels at the page's scale.
 void draw_page(cairo_surface_t* surface, const draw::SeenFigure& figure, const VectorPlan& plan,
-               std::vector<std::string>* warnings, bool show_page) {
+               std::vector<std::string>* warnings, bool show_page, const LabelDrawing& labels) {
   ContextPtr pc(cairo_create(surface));
   cairo_t* c = pc.get();
   const double px_per_pt = figure.px_per_pt();
   paint_paper(c, figure.list.background);
   cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
   cairo_translate(c, -plan.page.x, -plan.page.y);
-  draw_figure(c, figure.list, plan.layers, plan.pieces, plan.fills, warnings);
+  draw_figure(c, figure.list, plan.layers, plan.pieces, plan.fills, warnings, labels);
   if (show_page) cairo_show_page(c);
 }
 
 }  // namespace
 
-VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format) {
+VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format,
+                                 const VectorOptions& options) {
   const draw::DrawList& list = figure.list;
   VectorResult result;
   result.width_px = plan.page.width;
   result.height_px = plan.page.height;
   const auto [width_pt, height_pt] = page_points(figure, plan);
-  SurfacePtr surface(format == Format::pdf
-                      ? cairo_pdf_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt)
-                      : cairo_svg_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt));
+  const bool pdf = format != Format::svg;
+  SurfacePtr surface(pdf ? cairo_pdf_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt)
+                         : cairo_svg_surface_create_for_stream(append_bytes, &result.bytes, width_pt, height_pt));
   check(cairo_surface_status(surface.get()), "page");
-  if (format == Format::pdf) {
+  if (pdf) {
     set_pdf_metadata(surface.get(), list);
   } else {
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
   }
-  draw_page(surface.get(), figure, plan, &result.warnings, false);
+  draw_page(surface.get(), figure, plan, &result.warnings, false, {options.glyphs, format == Format::pdf_tex});
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
   if (format == Format::svg) result.bytes = with_svg_alt(renumber_svg_ids(result.bytes), list.alt_title, list.alt_description);
+  if (format == Format::pdf_tex) result.latex_overlay = latex_overlay(list, plan.layers, plan.page, options.pdf_name);
   return result;
 }
 
@@ -447,7 +504,7 @@ struct PdfPages::State {
 PdfPages::PdfPages() : state_(std::make_unique<State>()) {}
 PdfPages::~PdfPages() = default;
 
-std::vector<std::string> PdfPages::add(const draw::SeenFigure& figure, render::Renderer& renderer) {
+std::vector<std::string> PdfPages::add(const draw::SeenFigure& figure, render::Renderer& renderer, LabelGlyphs glyphs) {
   const VectorPlan plan = plan_vector_figure(figure, renderer);
   const auto [width_pt, height_pt] = page_points(figure, plan);
   State& s = *state_;
@@ -459,7 +516,7 @@ std::vector<std::string> PdfPages::add(const draw::SeenFigure& figure, render::R
     cairo_pdf_surface_set_size(s.surface.get(), width_pt, height_pt);  // before anything is drawn on the page
   }
   std::vector<std::string> warnings;
-  draw_page(s.surface.get(), figure, plan, &warnings, true);
+  draw_page(s.surface.get(), figure, plan, &warnings, true, {glyphs, false});
   check(cairo_surface_status(s.surface.get()), "page");
   ++s.pages;
   return warnings;
@@ -478,13 +535,13 @@ std::vector<uint8_t> PdfPages::finish() {
 
 std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, render::Renderer& renderer,
                                                 const std::vector<Format>& formats,
-                                                std::optional<render::PixelBox> page) {
+                                                std::optional<render::PixelBox> page, const VectorOptions& options) {
   std::vector<VectorResult> out;
   if (formats.empty()) return out;
   const VectorPlan plan = plan_vector_figure(figure, renderer, page);
   for (const Format f : formats) {
     const auto t = std::chrono::steady_clock::now();
-    out.push_back(write_vector_figure(figure, plan, f));
+    out.push_back(write_vector_figure(figure, plan, f, options));
     out.back().timings = plan.timings;
     out.back().timings.push_back(
         {"page", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count()});
@@ -492,12 +549,14 @@ std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, 
   return out;
 }
 
-VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format) {
-  return std::move(render_vector_figures(figure, renderer, {format}).front());
+VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format,
+                                  const VectorOptions& options) {
+  return std::move(render_vector_figures(figure, renderer, {format}, std::nullopt, options).front());
 }
 
-VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format) {
-  return render_vector_figure(draw::see_figure(list), renderer, format);
+VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format,
+                                  const VectorOptions& options) {
+  return render_vector_figure(draw::see_figure(list), renderer, format, options);
 }
 
 }  // namespace geofig::vector

@@ -21,10 +21,24 @@
 
 namespace geofig::vector {
 
-enum class Format { pdf, svg };
+// pdf_tex: the PDF without its typeset labels, and beside it the LaTeX that
+// sets them (latex_overlay.h).
+enum class Format { pdf, svg, pdf_tex };
+
+// How a PDF or SVG draws its labels' glyphs: as the fonts' outlines (paths:
+// exact in every viewer, nothing to embed), or as text in an embedded subset
+// of the fonts, with each glyph's characters (searchable, copyable, read
+// aloud, smaller); the same glyphs at the same places either way.
+enum class LabelGlyphs { outlines, text };
+
+struct VectorOptions {
+  LabelGlyphs glyphs = LabelGlyphs::outlines;
+  std::string pdf_name = "figure.pdf";  // pdf_tex: the name the overlay includes the PDF by
+};
 
 struct VectorResult {
   std::vector<uint8_t> bytes;
+  std::string latex_overlay;          // pdf_tex: the .pdf_tex file's text
   std::vector<std::string> warnings;  // as the PNG's: a label clipped at the edge of its panel
   int width_px = 0, height_px = 0;    // the page in the figure's pixels: the PNG's size
   std::vector<std::pair<std::string, double>> timings;  // milliseconds per phase (GEOFIG_PROFILE)
@@ -50,7 +64,8 @@ VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& 
                               std::optional<render::PixelBox> page = std::nullopt);
 
 // The page in one format. Throws std::runtime_error when Cairo fails.
-VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format);
+VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPlan& plan, Format format,
+                                 const VectorOptions& options = {});
 
 // Frames as the pages of one PDF (animate --format pdf, for LaTeX's
 // \animategraphics, which shows page after page of one file): each page drawn
@@ -63,7 +78,8 @@ class PdfPages {
   PdfPages(const PdfPages&) = delete;
   PdfPages& operator=(const PdfPages&) = delete;
   // Adds the figure as the next page; returns its warnings (a label clipped at its panel's edge).
-  std::vector<std::string> add(const draw::SeenFigure& figure, render::Renderer& renderer);
+  std::vector<std::string> add(const draw::SeenFigure& figure, render::Renderer& renderer,
+                               LabelGlyphs glyphs = LabelGlyphs::outlines);
   int pages() const;
   // The file's bytes; no page can be added after.
   std::vector<uint8_t> finish();
@@ -80,9 +96,12 @@ std::optional<std::string> check_vector_limits(const draw::DrawList& list);
 // The figure in each of `formats`, from one plan.
 std::vector<VectorResult> render_vector_figures(const draw::SeenFigure& figure, render::Renderer& renderer,
                                                 const std::vector<Format>& formats,
-                                                std::optional<render::PixelBox> page = std::nullopt);
-VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format);
+                                                std::optional<render::PixelBox> page = std::nullopt,
+                                                const VectorOptions& options = {});
+VectorResult render_vector_figure(const draw::SeenFigure& figure, render::Renderer& renderer, Format format,
+                                  const VectorOptions& options = {});
 // The list seen first (sheets, tests).
-VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format);
+VectorResult render_vector_figure(const draw::DrawList& list, render::Renderer& renderer, Format format,
+                                  const VectorOptions& options = {});
 
 }  // namespace geofig::vector
