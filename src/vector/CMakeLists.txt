@@ -8,6 +8,7 @@ add_library(geofig_vector STATIC
   ink_pieces.cpp
   svg_ids.cpp
   svg_alt.cpp
+  svg_text.cpp
   flat_fills.cpp
   label_fonts.cpp
   latex_overlay.cpp

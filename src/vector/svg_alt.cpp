@@ -5,9 +5,7 @@
 
 namespace geofig::vector {
 
-namespace {
-
-std::string xml_text(const std::string& s) {
+std::string xml_escaped(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
@@ -20,8 +18,6 @@ std::string xml_text(const std::string& s) {
   return out;
 }
 
-}  // namespace
-
 std::vector<uint8_t> with_svg_alt(const std::vector<uint8_t>& svg, const std::string& title, const std::string& description) {
   if (title.empty() && description.empty()) return svg;
   const std::string root = "<svg";
@@ -29,8 +25,8 @@ std::vector<uint8_t> with_svg_alt(const std::vector<uint8_t>& svg, const std::st
   const auto end = std::find(start, svg.end(), uint8_t('>'));
   // Cairo always writes one root element; a document without it is a bug here, not bad input.
   if (start == svg.end() || end == svg.end()) throw std::runtime_error("the SVG has no root element to give its alt text");
-  std::string children = "\n<title>" + xml_text(title.empty() ? description : title) + "</title>";
-  if (!description.empty() && description != title) children += "\n<desc>" + xml_text(description) + "</desc>";
+  std::string children = "\n<title>" + xml_escaped(title.empty() ? description : title) + "</title>";
+  if (!description.empty() && description != title) children += "\n<desc>" + xml_escaped(description) + "</desc>";
   const std::string role = " role=\"img\"";
   std::vector<uint8_t> out(svg.begin(), end);
   out.insert(out.end(), role.begin(), role.end());

@@ -10,6 +10,9 @@
 
 namespace geofig::vector {
 
+// Text as XML character data (&, < and > escaped).
+std::string xml_escaped(const std::string& text);
+
 // The SVG unchanged when both are empty; <desc> left out when it would repeat the title.
 std::vector<uint8_t> with_svg_alt(const std::vector<uint8_t>& svg, const std::string& title, const std::string& description);
 

@@ -19,6 +19,7 @@
 #include "vector/latex_overlay.h"
 #include "vector/svg_alt.h"
 #include "vector/svg_ids.h"
+#include "vector/svg_text.h"
 
 namespace geofig::vector {
 
@@ -330,7 +331,21 @@ void draw_fill(cairo_t* cr, const FlatFill& f) {
 struct LabelDrawing {
   LabelGlyphs glyphs = LabelGlyphs::outlines;
   bool typeset_by_latex = false;
+  std::vector<LabelWords>* words = nullptr;  // the text labels' words, in page points (an SVG's search layer)
+  const render::PixelBox* page = nullptr;    // with `words`: the page's pixels
 };
+
+// A text label's words for the SVG's search layer: its glyphs' characters,
+// its pen start on the baseline and its width, in the page's points.
+LabelWords label_words(const draw::Label& l, double x0, double y0, const render::PixelBox& page, double px_per_pt) {
+  LabelWords w;
+  for (const draw::LabelGlyph& g : l.bitmap.glyphs) w.text += g.text;
+  w.x = (x0 + l.bitmap.pen_x - page.x) / px_per_pt;
+  w.baseline = (y0 + l.bitmap.baseline - page.y) / px_per_pt;
+  w.width = l.bitmap.advance_px / px_per_pt;
+  w.size = (l.bitmap.glyphs.empty() ? 0 : l.bitmap.glyphs.front().size_px) / px_per_pt;
+  return w;
+}
 
 void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
                  const std::vector<std::vector<Piece>>& pieces, const std::vector<std::vector<FlatFill>>& fills,
@@ -385,6 +400,9 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
       }
       if (labels.typeset_by_latex && label_set_by_latex(l)) continue;
       draw_label(cr, l, o, px_per_pt, paper, labels.glyphs);
+      if (labels.words && labels.glyphs == LabelGlyphs::text && !l.bitmap.glyphs.empty()) {
+        labels.words->push_back(label_words(l, std::round(o.x()), std::round(o.y()), *labels.page, px_per_pt));
+      }
     }
   }
   cairo_reset_clip(cr);
@@ -487,10 +505,15 @@ VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPla
   } else {
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
   }
-  draw_page(surface.get(), figure, plan, &result.warnings, false, {options.glyphs, format == Format::pdf_tex});
+  std::vector<LabelWords> words;
+  draw_page(surface.get(), figure, plan, &result.warnings, false,
+            {options.glyphs, format == Format::pdf_tex, format == Format::svg ? &words : nullptr, &plan.page});
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
-  if (format == Format::svg) result.bytes = with_svg_alt(renumber_svg_ids(result.bytes), list.alt_title, list.alt_description);
+  if (format == Format::svg) {
+    result.bytes = with_svg_alt(with_svg_label_words(renumber_svg_ids(result.bytes), words), list.alt_title,
+                                list.alt_description);
+  }
   if (format == Format::pdf_tex) result.latex_overlay = latex_overlay(list, plan.layers, plan.page, options.pdf_name);
   return result;
 }

@@ -349,7 +349,7 @@ TEST(Output, VectorFormats) {
   EXPECT_NE(clash.err.find("names a pdf file, but --format asks for another"), std::string::npos) << clash.err;
   const Outcome eps = geofig("render " + dual + " --format eps -o " + d.string());
   EXPECT_EQ(eps.status, 1);
-  EXPECT_NE(eps.err.find("unknown format 'eps' (png, pdf or svg)"), std::string::npos) << eps.err;
+  EXPECT_NE(eps.err.find("unknown format 'eps' (png, pdf, svg or pdf_tex)"), std::string::npos) << eps.err;
   // A scene's own formats; a bad one at its line and column, nothing written.
   const fs::path scene = d / "both.yaml";
   std::ofstream(scene) << "figure: {size: [200, 100], formats: [pdf, png]}\ndraw:\n  - vector: [1, 0, 0]\n";
@@ -359,7 +359,7 @@ TEST(Output, VectorFormats) {
   std::ofstream(d / "bad.yaml") << "figure: {formats: [pdf, tiff]}\ndraw:\n  - vector: [1, 0, 0]\n";
   const Outcome bad = geofig("render " + (d / "bad.yaml").string() + " -o " + d.string());
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.err.find("bad.yaml:1:25: error: unknown format 'tiff' (png, pdf or svg)"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("bad.yaml:1:25: error: unknown format 'tiff' (png, pdf, svg or pdf_tex)"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(d / "bad.pdf"));
   std::ofstream(d / "twice.yaml") << "figure: {formats: [pdf, PDF]}\ndraw:\n  - vector: [1, 0, 0]\n";
   EXPECT_NE(geofig("render " + (d / "twice.yaml").string() + " -o " + d.string()).err.find("format PDF is listed twice"),
@@ -552,7 +552,7 @@ TEST(Output, AnExtensionThatIsNoFormatIsRefused) {
     const fs::path out = d / ("x" + ext);
     const Outcome r = geofig("render " + kDualBasis + " -o " + out.string());
     EXPECT_EQ(r.status, 1) << ext << ": " << r.err;
-    EXPECT_NE(r.err.find("geofig render: error: -o " + out.string() + ": unknown output format '" + ext + "' (png, pdf or svg"),
+    EXPECT_NE(r.err.find("geofig render: error: -o " + out.string() + ": unknown output format '" + ext + "' (png, pdf, svg or pdf_tex"),
               std::string::npos) << r.err;
     EXPECT_EQ(r.out, "") << ext;
     const Outcome sheet = geofig("sheet -o " + out.string());
