@@ -44,7 +44,7 @@ int sheet_command(const Args& args) {
   }
   if (refuse_unknown_format("sheet", out)) return 1;
   if (format_of_file(out) == scene::OutputFormat::pdf_tex) {
-    report_error("sheet", "-o " + out.string() + ": a sheet is written as png, pdf or svg");
+    report_error("sheet", "-o " + out + ": a sheet is written as png, pdf or svg");
     return 1;
   }
   if (!prepare_output_directory("sheet", folder_of(out))) return 2;

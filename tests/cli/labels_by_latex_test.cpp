@@ -9,15 +9,20 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <vector>
 
+#include "golden/compare.h"
 #include "golden/image.h"
 #include "run_geofig.h"
 
 namespace {
 
 using namespace geofig_cli_test;
+
+// geofig itself (the namespace of that name is the golden module's).
+Outcome run(const std::string& args) { return geofig_cli_test::geofig(args); }
 
 // 900x600 px at 300 dpi: a page of 216x144 bp. Labels of 10 pt, as the
 // document's own size, in colours of their own, placed on every side: a
@@ -106,9 +111,9 @@ TEST(LabelsByLatex, PdflatexSetsEachLabelWithinAPointOfGeofigsOwn) {
   }
   const fs::path dir = scratch("pdf-tex");
   std::ofstream(dir / "labels.yaml") << kScene;
-  const auto own = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "own.pdf").string());
+  const auto own = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "own.pdf").string());
   ASSERT_EQ(own.status, 0) << own.err;
-  const auto tex = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string());
+  const auto tex = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string());
   ASSERT_EQ(tex.status, 0) << tex.err;
   EXPECT_NE(tex.out.find("fig.pdf, " + (dir / "fig.pdf_tex").string()), std::string::npos) << tex.out;
   const std::string overlay = bytes(dir / "fig.pdf_tex");
@@ -147,7 +152,7 @@ TEST(LabelsByLatex, GeofigwidthScalesTheDrawingAndNotTheLabels) {
   }
   const fs::path dir = scratch("pdf-tex-width");
   std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string()).status, 0);
+  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string()).status, 0);
   write_document(dir / "natural.tex", "", kPageWidthBp, kPageHeightBp);
   write_document(dir / "double.tex", "\\def\\geofigwidth{" + std::to_string(2 * kPageWidthBp) + "bp}", 2 * kPageWidthBp,
                  2 * kPageHeightBp);
@@ -156,29 +161,38 @@ TEST(LabelsByLatex, GeofigwidthScalesTheDrawingAndNotTheLabels) {
   ASSERT_TRUE(pdflatex(dir, "double.tex", log)) << log;
   const auto natural = raster(dir / "natural.pdf", 720), twice = raster(dir / "double.pdf", 720);
   ASSERT_EQ(twice.width, 2 * natural.width);
-  const double px_per_bp = 10;
-  for (const LabelColor& c : label_colors()) {
+  // Each label's reference point, from its \put (units of the figure's width,
+  // y up), in the natural page's pixels at 720 dpi (y down), in the scene's order.
+  const double px_per_bp = 10, width_px = kPageWidthBp * px_per_bp, height_px = kPageHeightBp * px_per_bp;
+  const std::string overlay = bytes(dir / "fig.pdf_tex");
+  const std::regex put(R"(\\put\(([0-9.]+),([0-9.]+)\)\{\\color)");
+  std::vector<std::pair<double, double>> refs;
+  for (auto m = std::sregex_iterator(overlay.begin(), overlay.end(), put); m != std::sregex_iterator(); ++m) {
+    refs.push_back({std::stod((*m)[1]) * width_px, height_px - std::stod((*m)[2]) * width_px});
+  }
+  const auto colors = label_colors();
+  ASSERT_EQ(refs.size(), colors.size()) << overlay;
+  for (size_t k = 0; k < colors.size(); ++k) {
+    const LabelColor& c = colors[k];
     const Box n = ink_of(natural, c), d = ink_of(twice, c);
     ASSERT_FALSE(n.empty() || d.empty()) << c.name;
-    EXPECT_LE(std::abs((d.x1 - d.x0) - (n.x1 - n.x0)), px_per_bp) << c.name << ": the label's width was scaled";
-    EXPECT_LE(std::abs((d.y1 - d.y0) - (n.y1 - n.y0)), px_per_bp) << c.name << ": the label's height was scaled";
-    // Its place doubles (the label's own size, not doubled, moves its far edges by at most its size).
-    const double cx = 0.5 * (d.x0 + d.x1), ncx = 0.5 * (n.x0 + n.x1);
-    EXPECT_LE(std::abs(cx - 2 * ncx), 0.5 * (n.x1 - n.x0) + px_per_bp) << c.name;
-    const double cy = 0.5 * (d.y0 + d.y1), ncy = 0.5 * (n.y0 + n.y1);
-    EXPECT_LE(std::abs(cy - 2 * ncy), 0.5 * (n.y1 - n.y0) + px_per_bp) << c.name;
+    // The label keeps its size and moves with its reference point, which doubles.
+    EXPECT_LE(std::abs((d.x0 - n.x0) - refs[k].first), px_per_bp) << c.name << " left edge";
+    EXPECT_LE(std::abs((d.x1 - n.x1) - refs[k].first), px_per_bp) << c.name << " right edge";
+    EXPECT_LE(std::abs((d.y0 - n.y0) - refs[k].second), px_per_bp) << c.name << " top edge";
+    EXPECT_LE(std::abs((d.y1 - n.y1) - refs[k].second), px_per_bp) << c.name << " bottom edge";
   }
 }
 
 TEST(LabelsByLatex, PdfAndPdfTexTogetherAreRefusedAndWriteNothing) {
   const fs::path dir = scratch("pdf-tex-clash");
   std::ofstream(dir / "labels.yaml") << kScene;
-  const auto r = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf,pdf_tex");
+  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf,pdf_tex");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("pdf and pdf_tex both write FIG.pdf"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "labels.pdf"));
   std::ofstream(dir / "both.yaml") << std::string(kScene).replace(std::string(kScene).find("style"), 0, "formats: [pdf, pdf_tex], ");
-  const auto s = geofig("render " + (dir / "both.yaml").string() + " -o " + (dir / "out").string());
+  const auto s = run("render " + (dir / "both.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(s.status, 1);
   EXPECT_NE(s.err.find("both.yaml: error: formats: pdf and pdf_tex both write"), std::string::npos) << s.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "both.pdf"));
@@ -189,56 +203,75 @@ TEST(LabelsByLatex, AnUnwritablePdfLeavesNoOverlay) {
   const fs::path dir = scratch("pdf-tex-unwritable");
   std::ofstream(dir / "labels.yaml") << kScene;
   fs::create_directories(dir / "out" / "labels.pdf");  // a folder where the PDF goes: its rename fails
-  const auto r = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf_tex");
+  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf_tex");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "labels.pdf_tex"));
   EXPECT_TRUE(temporary_files(dir / "out").empty());
 }
 
+// The text figure's raster against the outline figure's, in the vector tier a
+// PDF or SVG is held to against its PNG golden, with `real_per_label` real
+// pixels allowed for each label: a viewer may set text glyphs at whole pixels
+// (pdftocairo's Cairo 1.16 does: its glyph cache has no sub-pixel positions),
+// up to half a pixel from where the same outline filled as a path lies.
+void expect_same_look(const geofig::golden::Pixels& text, const geofig::golden::Pixels& outlines, long real_per_label) {
+  ASSERT_EQ(text.width, outlines.width);
+  ASSERT_EQ(text.height, outlines.height);
+  auto tier = geofig::golden::vector_thresholds({});
+  tier.vector_max_real_pixels = tier.max_real_pixels = real_per_label * long(label_colors().size());
+  const auto c = geofig::golden::compare(text, outlines, tier);
+  EXPECT_TRUE(c.passes(tier, long(text.width) * text.height))
+      << c.real << " real, " << c.shift << " shift, " << c.noise << " noise pixels";
+}
+
 TEST(LabelsAsText, PdftotextFindsTheLabelsAndTheTextPdfLooksAsTheOutlineOne) {
   if (!have("pdftotext") || !have("pdftocairo")) GTEST_SKIP() << "poppler-utils is not installed";
   const fs::path dir = scratch("labels-as-text");
   std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.pdf").string()).status, 0);
-  const auto t = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.pdf").string() +
+  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.pdf").string()).status, 0);
+  const auto t = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.pdf").string() +
                         " --vector-labels text");
   ASSERT_EQ(t.status, 0) << t.err;
   const std::string words = command_output("pdftotext -raw " + (dir / "text.pdf").string() + " -");
   const std::string none = command_output("pdftotext -raw " + (dir / "outlines.pdf").string() + " -");
   for (const char* w : {"b1", "x", "θ", "p"}) EXPECT_NE(words.find(w), std::string::npos) << w << " in:\n" << words;
   EXPECT_EQ(none.find('x'), std::string::npos) << "the outline PDF has no text:\n" << none;
-  const auto a = raster(dir / "outlines.pdf", 300), b = raster(dir / "text.pdf", 300);
-  ASSERT_EQ(a.width, b.width);
-  ASSERT_EQ(a.height, b.height);
-  long differ = 0;
-  for (size_t k = 0; k < a.rgba.size(); ++k) differ += std::abs(int(a.rgba[k]) - int(b.rgba[k])) > 48;
-  EXPECT_LE(differ, 20) << "channels of the text PDF's raster that differ from the outline PDF's";
-  EXPECT_GT(fs::file_size(dir / "text.pdf"), 0u);
+    expect_same_look(raster(dir / "text.pdf", 300), raster(dir / "outlines.pdf", 300), 24);
+  // The same glyphs at the same places: at 1200 dpi each label's ink box is
+  // the outline one's within a pixel (0.06 pt), the viewer's rounding.
+  const auto fine_text = raster(dir / "text.pdf", 1200), fine_outlines = raster(dir / "outlines.pdf", 1200);
+  for (const LabelColor& c : label_colors()) {
+    const Box t = ink_of(fine_text, c), o = ink_of(fine_outlines, c);
+    ASSERT_FALSE(t.empty()) << c.name;
+    EXPECT_LE(std::abs(t.x0 - o.x0), 1) << c.name;
+    EXPECT_LE(std::abs(t.x1 - o.x1), 1) << c.name;
+    EXPECT_LE(std::abs(t.y0 - o.y0), 1) << c.name;
+    EXPECT_LE(std::abs(t.y1 - o.y1), 1) << c.name;
+  }
 }
 
 TEST(LabelsAsText, TheTextSvgLooksAsTheOutlineOne) {
   if (!have("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
   const fs::path dir = scratch("labels-as-text-svg");
   std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.svg").string()).status, 0);
-  ASSERT_EQ(geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.svg").string() + " --vector-labels text").status, 0);
+  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.svg").string()).status, 0);
+  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.svg").string() + " --vector-labels text").status, 0);
   for (const char* name : {"outlines", "text"}) {
     const std::string cmd = "rsvg-convert -o " + (dir / (std::string(name) + ".png")).string() + " " + (dir / (std::string(name) + ".svg")).string();
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
   const auto a = geofig::golden::read_png(dir / "outlines.png"), b = geofig::golden::read_png(dir / "text.png");
   ASSERT_TRUE(a && b);
-  ASSERT_EQ(a->width, b->width);
-  long differ = 0;
-  for (size_t k = 0; k < a->rgba.size(); ++k) differ += std::abs(int(a->rgba[k]) - int(b->rgba[k])) > 48;
-  EXPECT_LE(differ, 20);
+  expect_same_look(*b, *a, 0);  // librsvg draws Cairo's glyph symbols as paths: the very same outlines
+  const std::string svg = bytes(dir / "text.svg");
+  for (const char* w : {">b1</text>", ">x′</text>", ">θ</text>"}) EXPECT_NE(svg.find(w), std::string::npos) << w;
 }
 
 TEST(LabelsAsText, AnUnknownWordIsRefused) {
   const fs::path dir = scratch("labels-as-text-bad");
   std::ofstream(dir / "labels.yaml") << kScene;
-  const auto r = geofig("render " + (dir / "labels.yaml").string() + " -o " + (dir / "x.pdf").string() + " --vector-labels glyphs");
+  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "x.pdf").string() + " --vector-labels glyphs");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--vector-labels glyphs: a PDF's or SVG's labels are outlines (the default) or text"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "x.pdf"));
