@@ -28,7 +28,7 @@ enum class Format { pdf, svg, pdf_tex };
 // How a PDF or SVG draws its labels' glyphs: as the fonts' outlines (paths:
 // exact in every viewer, nothing to embed), or as text in an embedded subset
 // of the fonts, with each glyph's characters (searchable, copyable, read
-// aloud, smaller); the same glyphs at the same places either way.
+// aloud); the same glyphs at the same places either way.
 enum class LabelGlyphs { outlines, text };
 
 struct VectorOptions {
