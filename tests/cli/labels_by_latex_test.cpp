@@ -87,6 +87,18 @@ geofig::golden::Pixels raster(const fs::path& pdf, int dpi) {
   return p ? *p : geofig::golden::Pixels{};
 }
 
+// A scratch folder holding the scene as labels.yaml.
+fs::path folder_with_scene(const std::string& name) {
+  const fs::path dir = scratch(name);
+  std::ofstream(dir / "labels.yaml") << kScene;
+  return dir;
+}
+
+// geofig render of that scene into `out` (a file or folder of `dir`), with `options`.
+Outcome render(const fs::path& dir, const std::string& out, const std::string& options = "") {
+  return run("render " + (dir / "labels.yaml").string() + " -o " + (dir / out).string() + options);
+}
+
 bool have(const std::string& tools) { return std::system(("command -v " + tools + " >/dev/null 2>&1").c_str()) == 0; }
 
 // A document that ships out the overlay alone on a page of the figure's
@@ -109,11 +121,10 @@ TEST(LabelsByLatex, PdflatexSetsEachLabelWithinAPointOfGeofigsOwn) {
   if (!have("pdflatex") || !have("pdftocairo")) {
     GTEST_SKIP() << "pdflatex (texlive-latex-base) or pdftocairo (poppler-utils) is not installed: the overlay is not compiled";
   }
-  const fs::path dir = scratch("pdf-tex");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  const auto own = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "own.pdf").string());
+  const fs::path dir = folder_with_scene("pdf-tex");
+  const auto own = render(dir, "own.pdf");
   ASSERT_EQ(own.status, 0) << own.err;
-  const auto tex = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string());
+  const auto tex = render(dir, "fig.pdf_tex");
   ASSERT_EQ(tex.status, 0) << tex.err;
   EXPECT_NE(tex.out.find("fig.pdf, " + (dir / "fig.pdf_tex").string()), std::string::npos) << tex.out;
   const std::string overlay = bytes(dir / "fig.pdf_tex");
@@ -150,9 +161,8 @@ TEST(LabelsByLatex, GeofigwidthScalesTheDrawingAndNotTheLabels) {
   if (!have("pdflatex") || !have("pdftocairo")) {
     GTEST_SKIP() << "pdflatex (texlive-latex-base) or pdftocairo (poppler-utils) is not installed: the overlay is not compiled";
   }
-  const fs::path dir = scratch("pdf-tex-width");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "fig.pdf_tex").string()).status, 0);
+  const fs::path dir = folder_with_scene("pdf-tex-width");
+  ASSERT_EQ(render(dir, "fig.pdf_tex").status, 0);
   write_document(dir / "natural.tex", "", kPageWidthBp, kPageHeightBp);
   write_document(dir / "double.tex", "\\def\\geofigwidth{" + std::to_string(2 * kPageWidthBp) + "bp}", 2 * kPageWidthBp,
                  2 * kPageHeightBp);
@@ -185,9 +195,8 @@ TEST(LabelsByLatex, GeofigwidthScalesTheDrawingAndNotTheLabels) {
 }
 
 TEST(LabelsByLatex, PdfAndPdfTexTogetherAreRefusedAndWriteNothing) {
-  const fs::path dir = scratch("pdf-tex-clash");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf,pdf_tex");
+  const fs::path dir = folder_with_scene("pdf-tex-clash");
+  const auto r = render(dir, "out", " --format pdf,pdf_tex");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("pdf and pdf_tex both write FIG.pdf"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "labels.pdf"));
@@ -200,10 +209,9 @@ TEST(LabelsByLatex, PdfAndPdfTexTogetherAreRefusedAndWriteNothing) {
 
 // Both files or neither: an overlay whose PDF could not be written is not left behind.
 TEST(LabelsByLatex, AnUnwritablePdfLeavesNoOverlay) {
-  const fs::path dir = scratch("pdf-tex-unwritable");
-  std::ofstream(dir / "labels.yaml") << kScene;
+  const fs::path dir = folder_with_scene("pdf-tex-unwritable");
   fs::create_directories(dir / "out" / "labels.pdf");  // a folder where the PDF goes: its rename fails
-  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "out").string() + " --format pdf_tex");
+  const auto r = render(dir, "out", " --format pdf_tex");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "labels.pdf_tex"));
@@ -227,11 +235,9 @@ void expect_same_look(const geofig::golden::Pixels& text, const geofig::golden::
 
 TEST(LabelsAsText, PdftotextFindsTheLabelsAndTheTextPdfLooksAsTheOutlineOne) {
   if (!have("pdftotext") || !have("pdftocairo")) GTEST_SKIP() << "poppler-utils is not installed";
-  const fs::path dir = scratch("labels-as-text");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.pdf").string()).status, 0);
-  const auto t = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.pdf").string() +
-                        " --vector-labels text");
+  const fs::path dir = folder_with_scene("labels-as-text");
+  ASSERT_EQ(render(dir, "outlines.pdf").status, 0);
+  const auto t = render(dir, "text.pdf", " --vector-labels text");
   ASSERT_EQ(t.status, 0) << t.err;
   const std::string words = command_output("pdftotext -raw " + (dir / "text.pdf").string() + " -");
   const std::string none = command_output("pdftotext -raw " + (dir / "outlines.pdf").string() + " -");
@@ -253,10 +259,9 @@ TEST(LabelsAsText, PdftotextFindsTheLabelsAndTheTextPdfLooksAsTheOutlineOne) {
 
 TEST(LabelsAsText, TheTextSvgLooksAsTheOutlineOne) {
   if (!have("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) is not installed";
-  const fs::path dir = scratch("labels-as-text-svg");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "outlines.svg").string()).status, 0);
-  ASSERT_EQ(run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "text.svg").string() + " --vector-labels text").status, 0);
+  const fs::path dir = folder_with_scene("labels-as-text-svg");
+  ASSERT_EQ(render(dir, "outlines.svg").status, 0);
+  ASSERT_EQ(render(dir, "text.svg", " --vector-labels text").status, 0);
   for (const char* name : {"outlines", "text"}) {
     const std::string cmd = "rsvg-convert -o " + (dir / (std::string(name) + ".png")).string() + " " + (dir / (std::string(name) + ".svg")).string();
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -269,9 +274,8 @@ TEST(LabelsAsText, TheTextSvgLooksAsTheOutlineOne) {
 }
 
 TEST(LabelsAsText, AnUnknownWordIsRefused) {
-  const fs::path dir = scratch("labels-as-text-bad");
-  std::ofstream(dir / "labels.yaml") << kScene;
-  const auto r = run("render " + (dir / "labels.yaml").string() + " -o " + (dir / "x.pdf").string() + " --vector-labels glyphs");
+  const fs::path dir = folder_with_scene("labels-as-text-bad");
+  const auto r = render(dir, "x.pdf", " --vector-labels glyphs");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--vector-labels glyphs: a PDF's or SVG's labels are outlines (the default) or text"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "x.pdf"));
