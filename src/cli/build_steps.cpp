@@ -144,6 +144,12 @@ Outcome render_build(const std::filesystem::path& path, const scene::SceneDocume
   }
   const std::vector<scene::OutputFormat> formats = formats_for(figures.front(), o);
   const auto has = [&](scene::OutputFormat f) { return std::find(formats.begin(), formats.end(), f) != formats.end(); };
+  if (has(scene::OutputFormat::pdf_tex)) {
+    // One overlay a page would need a LaTeX picture per step; a build's labels
+    // are set by geofig, on the pages of its PDF.
+    std::fprintf(stderr, "%s: error: a build of steps is written as pdf, png or svg, not pdf_tex\n", shown.c_str());
+    return Outcome::bad_input;
+  }
   for (size_t k = 0; k < steps.size(); ++k) {
     auto why = render::check_limits(steps[k].list, renderer.settings());
     if (!why && formats != std::vector{scene::OutputFormat::png}) why = vector::check_vector_limits(steps[k].list);
@@ -178,7 +184,7 @@ Outcome render_build(const std::filesystem::path& path, const scene::SceneDocume
       } else if (format == scene::OutputFormat::pdf) {
         vector::PdfPages pages;
         for (size_t k = 0; k < steps.size(); ++k) {
-          const auto warnings = pages.add(steps[k], renderer, rasters.page);
+          const auto warnings = pages.add(steps[k], renderer, rasters.page, o.label_glyphs);
           if (!has(scene::OutputFormat::png)) warn(warnings, k);  // else the PNG's own
         }
         render::write_file_atomically(out.front(), pages.finish());
@@ -186,7 +192,7 @@ Outcome render_build(const std::filesystem::path& path, const scene::SceneDocume
         pdf_file = std::vector<std::filesystem::path>(steps.size(), out.front());
       } else {
         for (size_t k = 0; k < steps.size(); ++k) {
-          auto page = vector::render_vector_figures(steps[k], renderer, {vector::Format::svg}, rasters.page);
+          auto page = vector::render_vector_figures(steps[k], renderer, {vector::Format::svg}, rasters.page, {o.label_glyphs});
           if (!has(scene::OutputFormat::png) && !has(scene::OutputFormat::pdf)) warn(page.front().warnings, k);
           render::write_file_atomically(out[k], page.front().bytes);
           announce(out[k])();
