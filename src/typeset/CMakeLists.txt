@@ -1,9 +1,10 @@
-# geofig::typeset — the built-in TeX-look typesetter for labels (FreeType, Latin Modern).
+# geofig::typeset — the built-in TeX-look typesetter for labels (FreeType, OpenType math fonts).
 find_package(Freetype REQUIRED)
 add_library(geofig_typeset STATIC
   math_table.cpp
   glyph_assembly.cpp
   script_variants.cpp
+  font_choice.cpp
   font.cpp
   glyph_profile.cpp
   symbols.cpp

@@ -6,7 +6,6 @@
 #include FT_TRUETYPE_TABLES_H
 
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace geofig::typeset {
@@ -149,23 +148,16 @@ GlyphBitmap Font::render(uint32_t glyph, double size_px, double dx, double dy) c
   return out;
 }
 
-FontSet load_latin_modern() {
-  std::vector<std::filesystem::path> dirs;
-  if (const char* d = std::getenv("GEOFIG_FONT_DIR")) dirs.emplace_back(d);
-  dirs.emplace_back("/usr/share/texmf/fonts/opentype/public/lm-math");
-  dirs.emplace_back("/usr/share/texmf/fonts/opentype/public/lm");
-  dirs.emplace_back("/usr/share/fonts/opentype/lmodern");
-  auto find = [&](const char* name) {
-    for (const auto& d : dirs) {
-      if (std::filesystem::exists(d / name)) return d / name;
-    }
-    throw std::runtime_error(std::string("font ") + name +
-                             " not found (install Debian's fonts-lmodern, or set GEOFIG_FONT_DIR)");
-  };
+FontSet load_fonts(const FontFaces& faces) {
   FontSet fs;
-  fs.math = std::make_unique<Font>(find("latinmodern-math.otf"));
-  fs.text = std::make_unique<Font>(find("lmroman10-regular.otf"));
-  if (!fs.math->math()) throw std::runtime_error("latinmodern-math.otf has no MATH table");
+  fs.math = std::make_unique<Font>(faces.math);
+  if (!fs.math->math()) {
+    throw std::runtime_error("font " + faces.math.string() +
+                             " has no MATH table, which labels are set with (its constants, size variants and "
+                             "assemblies): choose an OpenType math font, such as those `font:` names");
+  }
+  fs.text = std::make_unique<Font>(faces.text);
+  if (!faces.letters.empty()) fs.letters = std::make_unique<Font>(faces.letters);
   return fs;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "base/outline.h"
+#include "typeset/font_choice.h"
 #include "typeset/math_table.h"
 #include "typeset/script_variants.h"
 
@@ -63,15 +64,19 @@ class Font {
   mutable std::unordered_map<uint32_t, GlyphMetrics> metrics_;
 };
 
-// The two faces labels are set in: Latin Modern Math (everything in math
-// mode; it has the MATH table and Greek) and Latin Modern Roman (text outside
-// $…$). Found in Debian's fonts-lmodern, or under GEOFIG_FONT_DIR.
+// The faces a label is set in (typeset/font_choice.h): `math`, an OpenType
+// math font whose MATH table sets everything in math mode, `text` for words
+// outside $…$ and in \text, and `letters` (null but for the sans choice) for
+// the Latin letters of math italic.
 struct FontSet {
   std::unique_ptr<Font> math;
   std::unique_ptr<Font> text;
+  std::unique_ptr<Font> letters;
 };
 
-// Throws std::runtime_error saying which font is missing and how to get it.
-FontSet load_latin_modern();
+// Throws std::runtime_error naming the file when one cannot be opened, and
+// when the math font has no MATH table (its constants, size variants and
+// assemblies are what the layout is made of: a plain font cannot set math).
+FontSet load_fonts(const FontFaces& faces);
 
 }  // namespace geofig::typeset

@@ -78,11 +78,33 @@ Box Layout::glyph_box(const Font& f, uint32_t g, Style s, bool math_font) const 
   return b;
 }
 
+Layout::Face Layout::face_of(const Node& n) const {
+  if (n.font == FontChoice::text) return {fonts_.text.get(), n.codepoint, false};
+  if (fonts_.letters) {
+    // The sans choice, as beamer sets slide math: variables in the sans
+    // oblique, digits and upright letters (\mathrm, \cos) in the sans upright.
+    if (const char32_t latin = latin_of_math_italic(n.codepoint)) return {fonts_.letters.get(), latin, false};
+    const char32_t c = n.codepoint;
+    if ((c >= U'0' && c <= U'9') || (c >= U'a' && c <= U'z') || (c >= U'A' && c <= U'Z')) return {fonts_.text.get(), c, false};
+  }
+  return {fonts_.math.get(), n.codepoint, true};
+}
+
 Box Layout::symbol(const Node& n, Style s) const {
-  const Font& f = n.font == FontChoice::text ? *fonts_.text : *fonts_.math;
-  const auto g = f.glyph(n.codepoint);
+  const Face face = face_of(n);
+  const Font& f = *face.font;
+  const auto g = f.glyph(face.codepoint);
   if (!g) return Box{};
-  if (n.font == FontChoice::text) return glyph_box(f, *g, s, false);
+  if (!face.math) {
+    Box b = glyph_box(f, *g, s, false);
+    // A text face has no italic corrections: an oblique letter's overhang
+    // past its advance stands in for one, so a superscript clears its ink.
+    if (face.font == fonts_.letters.get()) {
+      const GlyphMetrics& m = f.metrics(*g);
+      b.italic = std::max(0, m.x_max - m.advance) * em(s) / f.units_per_em();
+    }
+    return b;
+  }
   // In scripts, the math font's script-size variants ('ssty'), as LuaTeX and
   // XeTeX use them: drawn for 70 % and 50 %, not the text glyph scaled down.
   return glyph_box(f, f.script_variant(*g, script_level(s)), s, true);
@@ -557,8 +579,8 @@ Box Layout::lay_out(const Node& root) { return list(root.kids, Style::text, fals
 
 char32_t Layout::missing_glyph(const Node& n, int* column) const {
   if (n.kind == Node::Kind::symbol || n.kind == Node::Kind::accent) {
-    const Font& f = n.font == FontChoice::text ? *fonts_.text : *fonts_.math;
-    if (n.codepoint != U' ' && !f.glyph(n.codepoint)) {
+    const Face face = n.kind == Node::Kind::accent ? Face{fonts_.math.get(), n.codepoint, true} : face_of(n);
+    if (n.codepoint != U' ' && !face.font->glyph(face.codepoint)) {
       if (column) *column = n.column;
       return n.codepoint;
     }

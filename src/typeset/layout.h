@@ -48,6 +48,13 @@ class Layout {
  private:
   double em(Style s) const;
   double font_units(int v, Style s) const;  // math-font units at a style's size
+  // The face a symbol is set in and its character there.
+  struct Face {
+    const Font* font;
+    char32_t codepoint;
+    bool math;  // the math font: its italic corrections, accent points and script variants apply
+  };
+  Face face_of(const Node& n) const;
   Box symbol(const Node& n, Style s) const;
   Box list(const std::vector<Node>& kids, Style s, bool cramped, AtomClass* first = nullptr, AtomClass* last = nullptr);
   Box node(const Node& n, Style s, bool cramped, AtomClass& klass);

@@ -42,7 +42,8 @@ std::optional<MathTable> MathTable::parse(const std::vector<uint8_t>& bytes) {
   if (!r.has(0, 10) || r.u16(0) != 1) return std::nullopt;
   MathTable t;
   const size_t c = r.u16(4);
-  if (c && r.has(c, 214)) {
+  if (!c || !r.has(c, 214)) return std::nullopt;
+  {
     auto v = [&](int index) { return int(r.i16(c + 8 + 4 * size_t(index))); };  // the index-th MathValueRecord
     MathConstants& k = t.constants_;
     k.script_percent_scale_down = r.i16(c);

@@ -12,40 +12,42 @@
 
 namespace geofig::typeset {
 
+// Every value comes from the font's MathConstants subtable (MathTable::parse
+// refuses a table without one): none is Latin Modern's or any other font's.
 struct MathConstants {
-  int script_percent_scale_down = 70;
-  int script_script_percent_scale_down = 50;
-  int axis_height = 250;
-  int accent_base_height = 450;
-  int subscript_shift_down = 247;
-  int subscript_top_max = 344;
-  int subscript_baseline_drop_min = 200;
-  int superscript_shift_up = 363;
-  int superscript_shift_up_cramped = 289;
-  int superscript_bottom_min = 108;
-  int superscript_baseline_drop_max = 250;
-  int sub_superscript_gap_min = 160;
-  int superscript_bottom_max_with_subscript = 344;
-  int space_after_script = 56;
-  int fraction_numerator_shift_up = 394;
-  int fraction_numerator_display_style_shift_up = 677;
-  int fraction_denominator_shift_down = 345;
-  int fraction_denominator_display_style_shift_down = 686;
-  int fraction_numerator_gap_min = 40;
-  int fraction_num_display_style_gap_min = 120;
-  int fraction_rule_thickness = 40;
-  int fraction_denominator_gap_min = 40;
-  int fraction_denom_display_style_gap_min = 120;
-  int overbar_vertical_gap = 120;
-  int overbar_rule_thickness = 40;
-  int overbar_extra_ascender = 40;
-  int radical_vertical_gap = 50;
-  int radical_display_style_vertical_gap = 148;
-  int radical_rule_thickness = 40;
-  int radical_extra_ascender = 40;
-  int radical_kern_before_degree = 278;
-  int radical_kern_after_degree = -556;
-  int radical_degree_bottom_raise_percent = 60;
+  int script_percent_scale_down = 0;
+  int script_script_percent_scale_down = 0;
+  int axis_height = 0;
+  int accent_base_height = 0;
+  int subscript_shift_down = 0;
+  int subscript_top_max = 0;
+  int subscript_baseline_drop_min = 0;
+  int superscript_shift_up = 0;
+  int superscript_shift_up_cramped = 0;
+  int superscript_bottom_min = 0;
+  int superscript_baseline_drop_max = 0;
+  int sub_superscript_gap_min = 0;
+  int superscript_bottom_max_with_subscript = 0;
+  int space_after_script = 0;
+  int fraction_numerator_shift_up = 0;
+  int fraction_numerator_display_style_shift_up = 0;
+  int fraction_denominator_shift_down = 0;
+  int fraction_denominator_display_style_shift_down = 0;
+  int fraction_numerator_gap_min = 0;
+  int fraction_num_display_style_gap_min = 0;
+  int fraction_rule_thickness = 0;
+  int fraction_denominator_gap_min = 0;
+  int fraction_denom_display_style_gap_min = 0;
+  int overbar_vertical_gap = 0;
+  int overbar_rule_thickness = 0;
+  int overbar_extra_ascender = 0;
+  int radical_vertical_gap = 0;
+  int radical_display_style_vertical_gap = 0;
+  int radical_rule_thickness = 0;
+  int radical_extra_ascender = 0;
+  int radical_kern_before_degree = 0;
+  int radical_kern_after_degree = 0;
+  int radical_degree_bottom_raise_percent = 0;
 };
 
 // One piece of a glyph assembly (OpenType GlyphPart): an extender may be
@@ -66,7 +68,8 @@ struct GlyphConstruction {
 class MathTable {
  public:
   // Parses the table's bytes (from FT_Load_Sfnt_Table, tag 'MATH'); nullopt
-  // when they are not a MATH table this reader understands.
+  // when they are not a MATH table this reader understands, or it has no
+  // MathConstants (without them nothing can be placed).
   static std::optional<MathTable> parse(const std::vector<uint8_t>& bytes);
 
   const MathConstants& constants() const { return constants_; }

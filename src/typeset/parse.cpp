@@ -303,6 +303,12 @@ class Parser {
     return name;
   }
 
+  // The characters of a \text argument, in the text face.
+  static void in_text_face(Node& n) {
+    if (n.kind == Node::Kind::symbol) n.font = FontChoice::text;
+    for (Node& k : n.kids) in_text_face(k);
+  }
+
   Node styled_argument(Alphabet a, const std::string& name) {
     const Alphabet saved = alphabet_;
     alphabet_ = a;
@@ -358,6 +364,7 @@ class Parser {
     if (auto a = alphabet_command(name)) {
       Node g = styled_argument(a->alphabet, name);
       if (a->operator_name) g.klass = AtomClass::op;
+      if (a->text_face) in_text_face(g);
       return g;
     }
     if (is_operator_name(name)) {

@@ -70,7 +70,7 @@ constexpr std::pair<std::string_view, Accent> kAccents[] = {
 // upright it has always had here.
 constexpr std::pair<std::string_view, AlphabetCommand> kAlphabetCommands[] = {
     {"mathrm", {Alphabet::upright, false}}, {"mathup", {Alphabet::upright, false}},
-    {"text", {Alphabet::upright, false}},   {"textrm", {Alphabet::upright, false}},
+    {"text", {Alphabet::upright, false, true}}, {"textrm", {Alphabet::upright, false, true}},
     {"operatorname", {Alphabet::upright, true}},
     {"mathbf", {Alphabet::bold, false}},    {"boldsymbol", {Alphabet::bold, false}},
     {"textbf", {Alphabet::bold, false}},    {"bm", {Alphabet::bold_italic, false}},
@@ -212,6 +212,13 @@ char32_t styled_letter(char32_t c, Alphabet a) {
       return c;
   }
   return c;
+}
+
+char32_t latin_of_math_italic(char32_t c) {
+  if (c == U'ℎ') return U'h';
+  if (c >= U'𝐴' && c <= U'𝑍') return U'A' + (c - U'𝐴');
+  if (c >= U'𝑎' && c <= U'𝑧') return U'a' + (c - U'𝑎');
+  return 0;
 }
 
 bool is_calligraphic(char32_t c) {

@@ -26,6 +26,11 @@ std::optional<Symbol> math_character(char32_t c);
 // A Latin letter or Greek code point in the given alphabet.
 char32_t styled_letter(char32_t c, Alphabet a);
 
+// The plain Latin letter (a–z, A–Z) a math-italic letter is (𝑎 → a, ℎ → h);
+// 0 for any other character. A face with no math-italic block (the sans
+// choice's letters) sets the plain letter.
+char32_t latin_of_math_italic(char32_t c);
+
 // A letter of the calligraphic (script) alphabet styled_letter gives.
 bool is_calligraphic(char32_t c);
 
@@ -44,6 +49,9 @@ std::optional<Accent> accent(std::string_view name);
 struct AlphabetCommand {
   Alphabet alphabet;
   bool operator_name;
+  // \text and \textrm: words, set in the text face (the family's roman
+  // beside its math font), as amsmath's \text sets them in the document's.
+  bool text_face = false;
 };
 std::optional<AlphabetCommand> alphabet_command(std::string_view name);
 

@@ -6,14 +6,25 @@
 
 namespace geofig::typeset {
 
-Typesetter::Typesetter() : fonts_(load_latin_modern()) {}
+Typesetter::Typesetter() : default_faces_(default_font()), fonts_(load_fonts(default_faces_)) {}
+
+const FontSet& Typesetter::fonts(const FontFaces& faces) const {
+  if (faces.math == default_faces_.math && faces.text == default_faces_.text && faces.letters == default_faces_.letters) {
+    return fonts_;
+  }
+  const std::string key = faces.math.string() + "\n" + faces.text.string() + "\n" + faces.letters.string();
+  const std::lock_guard<std::mutex> lock(chosen_mutex_);
+  auto it = chosen_.find(key);
+  if (it == chosen_.end()) it = chosen_.emplace(key, load_fonts(faces)).first;
+  return it->second;
+}
 
 std::variant<Typeset, TypesetError> Typesetter::typeset(const std::string& label, double size_pt, double dpi,
-                                                        const Macros* macros) const {
+                                                        const Macros* macros, const FontFaces* font) const {
   auto parsed = parse_expanded(label, macros);
   if (auto* e = std::get_if<ParseError>(&parsed)) return TypesetError{e->column, e->message};
   const Node& root = std::get<Node>(parsed);
-  Layout layout(fonts_, size_pt * dpi / 72.0);
+  Layout layout(font ? fonts(*font) : fonts_, size_pt * dpi / 72.0);
   int column = 0;
   if (char32_t missing = layout.missing_glyph(root, &column)) {
     char hex[16];

@@ -1,9 +1,12 @@
 // The built-in typesetter: a label string in the TeX the notes use, turned
 // into a coverage bitmap with its baseline, in the TeX look, with no TeX
-// installation. Fonts: Latin Modern Math and Latin Modern Roman.
+// installation. Fonts: Latin Modern Math and Latin Modern Roman unless the
+// style chooses others (typeset/font_choice.h).
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <mutex>
 #include <string>
 #include <variant>
 #include <vector>
@@ -39,16 +42,24 @@ struct TypesetError {
 
 class Typesetter {
  public:
-  // Loads the fonts; throws std::runtime_error when they are missing.
+  // Loads the default fonts; throws std::runtime_error when they are missing.
   Typesetter();
   // size_pt: the em of the label in points; dpi: of the figure; `macros`
-  // (a figure style's \newcommands), when given, are expanded first.
+  // (a figure style's \newcommands), when given, are expanded first;
+  // `font`, when given, the faces a style chose (loaded on first use, then
+  // kept: one command sets many figures in few fonts). Throws
+  // std::runtime_error when a chosen font cannot be loaded.
   std::variant<Typeset, TypesetError> typeset(const std::string& label, double size_pt, double dpi,
-                                              const Macros* macros = nullptr) const;
+                                              const Macros* macros = nullptr, const FontFaces* font = nullptr) const;
+  // The default faces, and those of a choice.
   const FontSet& fonts() const { return fonts_; }
+  const FontSet& fonts(const FontFaces& faces) const;
 
  private:
+  FontFaces default_faces_;
   FontSet fonts_;
+  mutable std::mutex chosen_mutex_;  // `serve` sets labels from more than one thread
+  mutable std::map<std::string, FontSet> chosen_;  // by the faces' paths
 };
 
 // Renders a laid-out box (pixels, y up) into a bitmap with a one-pixel margin.
