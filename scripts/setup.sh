@@ -19,8 +19,9 @@ render=(
   libosmesa6-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   # PNG out: stb_image_write with libdeflate as its deflate
   libstb-dev libdeflate-dev
-  # labels: FreeType and the Latin Modern fonts (Latin Modern Math has the MATH table)
-  libfreetype-dev fonts-lmodern
+  # labels: FreeType and the Latin Modern fonts (Latin Modern Math has the MATH table); the
+  # fonts a style's `font:` chooses: TeX Gyre's math fonts, their text fonts, DejaVu Serif
+  libfreetype-dev fonts-lmodern fonts-texgyre-math fonts-texgyre fonts-dejavu-core
   # vector output (PDF, SVG) through Cairo
   libcairo2-dev
   # scenes and meshes

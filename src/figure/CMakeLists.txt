@@ -9,6 +9,7 @@ add_library(geofig_figure STATIC
   label_sheet.cpp
   primitive_sheet_labels.cpp
   mesh_file.cpp
+  theme.cpp
   figure_drawlist.cpp
 )
 add_library(geofig::figure ALIAS geofig_figure)

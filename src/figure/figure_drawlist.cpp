@@ -8,8 +8,9 @@
 #include "draw/camera_fit.h"
 #include "draw/label_placement.h"
 #include "figure/mesh_file.h"
-#include "geometry/circle_arc.h"
+#include "figure/theme.h"
 #include "figure/typeset_label.h"
+#include "geometry/circle_arc.h"
 #include "scene/alt_text.h"
 
 namespace geofig::figure {
@@ -86,7 +87,7 @@ class Builder {
   }
 
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
-    auto r = typeset_label(t_, spec.text, f_.style.label_pt, f_.dpi, &macros_);
+    auto r = typeset_label(t_, spec.text, f_.style.label_pt, f_.dpi, &macros_, f_.style.font ? &*f_.style.font : nullptr);
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       scene::Position p = spec.at;
       if (p.line > 0) p.column += e->column - 1;
@@ -288,6 +289,7 @@ draw::SeenFigure see_scene_figure(const scene::Figure& f, const typeset::Typeset
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n, widths);
   Builder b(f, t, list.object_names, list.object_at);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
+  apply_theme(f.style.theme, list);
   draw::SeenFigure seen = draw::see_figure(std::move(list));
   place_labels(seen);
   return seen;

@@ -32,7 +32,7 @@ const std::vector<std::string>& label_sheet_strings() {
   return s;
 }
 
-DrawList label_sheet(const typeset::Typesetter& t) {
+DrawList label_sheet(const typeset::Typesetter& t, const typeset::FontFaces* font) {
   DrawList list;
   list.dpi = 300;
   list.width_px = 2400;
@@ -47,7 +47,7 @@ DrawList label_sheet(const typeset::Typesetter& t) {
   cam.up = Vec3(0, 1, 0);
   Panel p = full_image_panel(list, cam);
   for (size_t i = 0; i < strings.size(); ++i) {
-    auto r = typeset_label(t, strings[i], 12, list.dpi);
+    auto r = typeset_label(t, strings[i], 12, list.dpi, nullptr, font);
     if (auto* e = std::get_if<typeset::TypesetError>(&r)) {
       throw std::runtime_error("label sheet: \"" + strings[i] + "\" column " + std::to_string(e->column) + ": " + e->message);
     }

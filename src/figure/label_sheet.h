@@ -13,7 +13,9 @@ namespace geofig::figure {
 
 const std::vector<std::string>& label_sheet_strings();
 
-// Throws std::runtime_error if a sheet label fails to typeset (a bug).
-draw::DrawList label_sheet(const typeset::Typesetter& t);
+// Throws std::runtime_error if a sheet label fails to typeset (a bug, or a
+// chosen font that lacks a glyph the sheet needs). `font`: the faces to set
+// it in; none: the default (Latin Modern).
+draw::DrawList label_sheet(const typeset::Typesetter& t, const typeset::FontFaces* font = nullptr);
 
 }  // namespace geofig::figure

@@ -7,11 +7,11 @@
 
 namespace geofig::figure {
 
-draw::DrawList typeset_primitive_sheet(const typeset::Typesetter& t) {
+draw::DrawList typeset_primitive_sheet(const typeset::Typesetter& t, const typeset::FontFaces* font) {
   draw::DrawList list = draw::primitive_sheet();
   for (draw::Panel& p : list.panels) {
     for (draw::Label& l : p.labels) {
-      auto set = typeset_label(t, l.text, draw::kPrimitiveSheetLabelPt, list.dpi);
+      auto set = typeset_label(t, l.text, draw::kPrimitiveSheetLabelPt, list.dpi, nullptr, font);
       if (auto* e = std::get_if<typeset::TypesetError>(&set)) {
         throw std::runtime_error("primitive sheet label '" + l.text + "': " + e->message);
       }

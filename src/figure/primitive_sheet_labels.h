@@ -10,6 +10,7 @@
 namespace geofig::figure {
 
 // Throws std::runtime_error if a sheet label fails to typeset (a bug).
-draw::DrawList typeset_primitive_sheet(const typeset::Typesetter& t);
+// `font`: the faces to set them in; none: the default (Latin Modern).
+draw::DrawList typeset_primitive_sheet(const typeset::Typesetter& t, const typeset::FontFaces* font = nullptr);
 
 }  // namespace geofig::figure

@@ -6,8 +6,9 @@ using namespace geofig::draw;  // this module builds DrawLists: their types unqu
 
 std::variant<LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
                                                                double size_pt, double dpi,
-                                                               const typeset::Macros* macros) {
-  auto r = t.typeset(text, size_pt, dpi, macros);
+                                                               const typeset::Macros* macros,
+                                                               const typeset::FontFaces* font) {
+  auto r = t.typeset(text, size_pt, dpi, macros, font);
   if (auto* e = std::get_if<typeset::TypesetError>(&r)) return *e;
   auto& set = std::get<typeset::Typeset>(r);
   auto& b = set.bitmap;

@@ -11,6 +11,7 @@ namespace geofig::figure {
 
 std::variant<draw::LabelBitmap, typeset::TypesetError> typeset_label(const typeset::Typesetter& t, const std::string& text,
                                                                double size_pt, double dpi,
-                                                               const typeset::Macros* macros = nullptr);
+                                                               const typeset::Macros* macros = nullptr,
+                                                               const typeset::FontFaces* font = nullptr);
 
 }  // namespace geofig::figure

@@ -40,5 +40,5 @@ add_library(geofig_scene STATIC
 )
 add_library(geofig::scene ALIAS geofig_scene)
 geofig_module_headers(geofig_scene scene)
-target_link_libraries(geofig_scene PUBLIC geofig::geometry geofig::base yaml-cpp PRIVATE geofig::typeset urdfdom::urdfdom_model)
+target_link_libraries(geofig_scene PUBLIC geofig::geometry geofig::base geofig::typeset yaml-cpp PRIVATE urdfdom::urdfdom_model)
 geofig_warnings(geofig_scene)

@@ -13,6 +13,7 @@
 #include "scene/output_format.h"
 #include "scene/page_length.h"
 #include "scene/value.h"
+#include "typeset/font_choice.h"
 
 namespace geofig::scene {
 
@@ -137,6 +138,11 @@ struct PanelSpec {
   std::vector<TextMark> texts;
 };
 
+// A theme recolours a whole figure for where it is shown (figure/theme.h):
+// the lecture palette on white; dark slides; grey print; a palette that
+// colour-blind readers tell apart, with letters where colour alone told.
+enum class Theme { lecture, dark, print, colorblind };
+
 struct StyleSpec {
   double label_pt = 11;      // the em of labels
   double halo_pt = 1.6;
@@ -146,6 +152,12 @@ struct StyleSpec {
   // The course's \newcommand definitions (style: {macros: …}), one after
   // another; checked when the scene is read, expanded in every label.
   std::string macros;
+  // The faces labels are set in (style: {font: pagella}); none: Latin Modern.
+  std::optional<typeset::FontFaces> font;
+  // Colours a style names (style: {palette: {navy: '#1d3557'}}), found
+  // before the lecture palette's: added, or in place of one of its names.
+  std::vector<std::pair<std::string, Color>> palette;
+  Theme theme = Theme::lecture;  // style: {theme: dark}
 };
 
 struct Figure {

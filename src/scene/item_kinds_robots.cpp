@@ -47,15 +47,20 @@ std::vector<size_t> frames_to_draw(const Reader& r, const YAML::Node& n, size_t 
 }
 
 // Three arrows along the frame's axes, x red, y green, z blue (the colours
-// robotics texts give them), a point at its origin and its label {i}.
+// robotics texts give them), a point at its origin and its label {i}. In the
+// colorblind theme each axis also carries its letter, x, y or z, so that
+// which is which does not rest on telling red from green.
 void draw_frame(const Motion& f, double scale, std::optional<LabelSpec> label, const Common& c, const StyleSpec& s,
                 PanelSpec& panel) {
   const char* colours[] = {"red", "green", "blue"};
+  const char* letters[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     Common ac = c;
     ac.color = palette_color(colours[k]);
     ac.width = c.width.value_or(0.9f);
-    panel.arrows.push_back(arrow(f.o_prime, f.o_prime + scale * f.R.col(k), ac, s, std::nullopt));
+    std::optional<LabelSpec> letter;
+    if (s.theme == Theme::colorblind) letter = LabelSpec{letters[k], Placement::automatic, {}};
+    panel.arrows.push_back(arrow(f.o_prime, f.o_prime + scale * f.R.col(k), ac, s, letter));
   }
   PointMark p;
   p.at = f.o_prime;

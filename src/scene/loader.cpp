@@ -18,6 +18,7 @@
 #include "scene/loops.h"
 #include "scene/objects.h"
 #include "scene/style.h"
+#include "typeset/font.h"
 #include "typeset/macros.h"
 
 namespace geofig::scene {
@@ -132,6 +133,101 @@ std::string read_macros(Reader& r, const YAML::Node& n) {
   return all;
 }
 
+// style: {font: …}: a name of typeset::font_names() or a font file's path,
+// relative to the scene; refused here, at its place, when unknown, missing,
+// or a font with no MATH table.
+typeset::FontFaces read_font(Reader& r, const YAML::Node& n) {
+  auto chosen = typeset::choose_font(r.word(n), std::filesystem::path(r.file()).parent_path());
+  if (auto* e = std::get_if<std::string>(&chosen)) r.fail(n, *e);
+  auto faces = std::get<typeset::FontFaces>(std::move(chosen));
+  try {
+    typeset::load_fonts(faces);
+  } catch (const std::runtime_error& e) {
+    r.fail(n, e.what());
+  }
+  return faces;
+}
+
+// background: "transparent" (PNG alpha 0), or a colour, with alpha for a tinted see-through paper.
+Color read_background(const Reader& r, const YAML::Node& bg) {
+  if (bg.IsScalar() && bg.Scalar() == "transparent") return Color{1, 1, 1, 0};
+  return r.color(bg);
+}
+
+// The keys a style sets, in a scene's style: map and in a style file alike.
+// A style file's `palette` comes first, so its colours name the others'.
+void read_style_keys(Reader& r, const YAML::Node& st, Figure& f) {
+  if (const YAML::Node palette = st["palette"]) {
+    if (!palette.IsMap()) r.fail(palette, "palette is a map of colour names to colours: {navy: '#1d3557'}");
+    for (const auto& kv : palette) {
+      const std::string name = r.word(kv.first);
+      const Color c = r.color(kv.second);
+      auto& colours = f.style.palette;
+      const auto same = std::find_if(colours.begin(), colours.end(), [&](const auto& e) { return e.first == name; });
+      if (same != colours.end()) same->second = c;
+      else colours.emplace_back(name, c);
+    }
+  }
+  if (st["macros"]) f.style.macros = read_macros(r, st["macros"]);
+  if (st["font"]) f.style.font = read_font(r, st["font"]);
+  if (const YAML::Node theme = st["theme"]) {
+    const std::string w = r.word(theme);
+    std::vector<std::string> words;
+    for (const auto& [name, t] : theme_names()) words.push_back(name);
+    const auto it = std::find_if(theme_names().begin(), theme_names().end(), [&](const auto& e) { return e.first == w; });
+    if (it == theme_names().end()) {
+      const std::string near = closest(w, words);
+      r.fail(theme, "unknown theme '" + w + "' (lecture, dark, print or colorblind)" + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    f.style.theme = it->second;
+  }
+  if (st["background"]) f.background = read_background(r, st["background"]);
+  if (st["label"]) f.style.label_pt = r.number(st["label"]);
+  if (st["halo"]) f.style.halo_pt = r.number(st["halo"]);
+  if (st["stroke"]) f.style.stroke_pt = r.number(st["stroke"]);
+  if (st["arrow"]) f.style.arrow_pt = r.number(st["arrow"]);
+  if (st["head_length"]) f.style.head_length_pt = r.number(st["head_length"]);
+  if (st["head_width"]) f.style.head_width_pt = r.number(st["head_width"]);
+}
+
+#define GEOFIG_STYLE_KEYS \
+  "label", "halo", "stroke", "arrow", "head_length", "head_width", "macros", "font", "theme", "palette", "background"
+
+// style: FILE (or style: {file: FILE, …}): a course's style, a YAML map of
+// the keys a style: map takes, found relative to the scene. Its mistakes are
+// reported at their place in it; it is one of the files the figure is made
+// from (depfiles, watch, the resume key of animations).
+void read_style_file(Reader& r, const YAML::Node& name, Figure& f) {
+  const std::filesystem::path path = std::filesystem::path(r.file()).parent_path() / r.word(name);
+  if (!std::filesystem::is_regular_file(path)) r.fail(name, "style file " + path.string() + " not found");
+  const SceneDocument style = parse_scene(path.string());
+  Environment env;  // a style sees none of the scene's names: it serves every figure of a course
+  Reader in_file(path.string(), env);
+  if (!style.doc.IsMap()) throw SceneError(Position{path.string(), 1, 1}, "a style file is a map of style keys (label, font, palette, macros …)");
+  in_file.check_keys(style.doc, {GEOFIG_STYLE_KEYS}, "the style file");
+  in_file.palette = &f.style.palette;
+  read_style_keys(in_file, style.doc, f);
+  f.loaded_files.push_back(path.string());
+}
+
+// style: lecture (the default), style: FILE, or a map of keys over the
+// lecture style, with file: FILE for a style file the map's keys override.
+void read_style(Reader& r, const YAML::Node& st, Figure& f) {
+  r.palette = &f.style.palette;
+  if (st.IsScalar()) {
+    const std::string w = r.word(st);
+    const std::string ext = std::filesystem::path(w).extension().string();
+    if (ext == ".yaml" || ext == ".yml") read_style_file(r, st, f);
+    else if (w != "lecture") r.fail(st, "style is lecture, a style file (course.yaml), or a map of values over the lecture style");
+    return;
+  }
+  r.check_keys(st, {"file", GEOFIG_STYLE_KEYS}, "style");
+  if (st["file"]) read_style_file(r, st["file"], f);
+  read_style_keys(r, st, f);
+}
+
+#undef GEOFIG_STYLE_KEYS
+
 void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   r.check_keys(n, {"alt", "size", "width", "height", "dpi", "style", "columns", "background", "crop", "margin", "formats", "surfaces"}, "figure");
   if (const YAML::Node surfaces = n["surfaces"]) {
@@ -164,11 +260,6 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   }
   read_figure_size(r, n, f);
   if (n["alt"]) f.alt = alt_text(r, n["alt"]);
-  if (const YAML::Node bg = n["background"]) {
-    // "transparent" (PNG alpha 0), or a colour, with alpha for a tinted see-through paper
-    if (bg.IsScalar() && bg.Scalar() == "transparent") f.background = Color{1, 1, 1, 0};
-    else f.background = r.color(bg);
-  }
   const YAML::Node crop = n["crop"];
   if (crop && r.word(crop) != "content") r.fail(crop, "crop is 'content': the canvas cut to what the figure draws");
   if (crop || f.height_from_content) {
@@ -177,20 +268,8 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   } else if (n["margin"]) {
     r.fail(n["margin"], "margin is the space kept around the content when the figure has crop: content, or a width and no height");
   }
-  if (const YAML::Node st = n["style"]) {
-    if (st.IsScalar()) {
-      if (r.word(st) != "lecture") r.fail(st, "the only style is lecture; override its values with a map");
-    } else {
-      r.check_keys(st, {"label", "halo", "stroke", "arrow", "head_length", "head_width", "macros"}, "style");
-      if (st["macros"]) f.style.macros = read_macros(r, st["macros"]);
-      if (st["label"]) f.style.label_pt = r.number(st["label"]);
-      if (st["halo"]) f.style.halo_pt = r.number(st["halo"]);
-      if (st["stroke"]) f.style.stroke_pt = r.number(st["stroke"]);
-      if (st["arrow"]) f.style.arrow_pt = r.number(st["arrow"]);
-      if (st["head_length"]) f.style.head_length_pt = r.number(st["head_length"]);
-      if (st["head_width"]) f.style.head_width_pt = r.number(st["head_width"]);
-    }
-  }
+  if (const YAML::Node st = n["style"]) read_style(r, st, f);
+  if (const YAML::Node bg = n["background"]) f.background = read_background(r, bg);  // over the style's
 }
 
 CameraSpec read_camera(Reader& r, const YAML::Node& n, double dpi, bool animated) {

@@ -37,6 +37,12 @@ const LectureStyle& lecture_style() {
   return s;
 }
 
+const std::vector<std::pair<std::string, Theme>>& theme_names() {
+  static const std::vector<std::pair<std::string, Theme>> names = {
+      {"lecture", Theme::lecture}, {"dark", Theme::dark}, {"print", Theme::print}, {"colorblind", Theme::colorblind}};
+  return names;
+}
+
 Color palette_color(std::string_view name) {
   for (const auto& [k, c] : lecture_style().palette) {
     if (k == name) return c;

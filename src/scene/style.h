@@ -22,6 +22,9 @@ const LectureStyle& lecture_style();
 // name the palette lacks is a bug (std::logic_error), not bad input.
 Color palette_color(std::string_view name);
 
+// The themes by the words a style names them with (style: {theme: dark}).
+const std::vector<std::pair<std::string, Theme>>& theme_names();
+
 // The embedded text of styles/lecture.yaml.
 extern const char* const kLectureStyleYaml;
 

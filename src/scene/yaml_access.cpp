@@ -105,7 +105,13 @@ Color Reader::color(const YAML::Node& n) const {
     return Color{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
   }
   std::vector<std::string> names;
-  for (const auto& [k, c] : palette()) {
+  if (palette) {
+    for (const auto& [k, c] : *palette) {
+      if (k == w) return c;
+      names.push_back(k);
+    }
+  }
+  for (const auto& [k, c] : scene::palette()) {
     if (k == w) return c;
     names.push_back(k);
   }

@@ -50,6 +50,8 @@ class Reader {
 
   // The figure style's macros, once read: label() expands them before it checks the TeX.
   const typeset::Macros* macros = nullptr;
+  // The figure style's own colours, found by color() before the lecture palette's.
+  const std::vector<std::pair<std::string, Color>>* palette = nullptr;
 
   // Evaluates a point expression at every animation frame up to the current
   // one (set by the loader; empty outside an animation).
