@@ -56,15 +56,50 @@ uint32_t rgb_of(const Rgba& c) {
   return byte(c.r) << 16 | byte(c.g) << 8 | byte(c.b);
 }
 
+Rgba from_rgb(uint32_t rgb, float alpha) {
+  return Rgba{float(rgb >> 16) / 255.0f, float((rgb >> 8) & 0xff) / 255.0f, float(rgb & 0xff) / 255.0f, alpha};
+}
+
+// Hue in degrees and lightness (HSL) of a colour.
+void hue_lightness(const Rgba& c, double& hue, double& lightness) {
+  const double hi = std::max({c.r, c.g, c.b}), lo = std::min({c.r, c.g, c.b}), d = hi - lo;
+  lightness = 0.5 * (hi + lo);
+  if (d <= 0) {
+    hue = 0;
+    return;
+  }
+  if (hi == c.r) hue = 60 * std::fmod((c.g - c.b) / d + 6, 6.0);
+  else if (hi == c.g) hue = 60 * ((c.b - c.r) / d + 2);
+  else hue = 60 * ((c.r - c.g) / d + 4);
+}
+
+// The seven colours of Okabe and Ito's palette (black aside).
+constexpr uint32_t kOkabeItoColours[] = {0xe69f00, 0x56b4e9, 0x009e73, 0xf0e442, 0x0072b2, 0xd55e00, 0xcc79a7};
+
+// A lecture colour by the table; any other colour (not a grey) as the
+// Okabe–Ito colour nearest in hue, lightness breaking ties (blue and sky
+// blue share a hue).
 Rgba okabe_ito(const Rgba& c) {
   const uint32_t rgb = rgb_of(c);
   for (const Swap& s : kOkabeIto) {
-    if (s.lecture == rgb) {
-      return Rgba{float(s.okabe_ito >> 16) / 255.0f, float((s.okabe_ito >> 8) & 0xff) / 255.0f,
-                  float(s.okabe_ito & 0xff) / 255.0f, c.a};
+    if (s.lecture == rgb) return from_rgb(s.okabe_ito, c.a);
+  }
+  if (is_neutral(c)) return c;
+  double hue, lightness;
+  hue_lightness(c, hue, lightness);
+  uint32_t best = kOkabeItoColours[0];
+  double best_distance = 1e9;
+  for (const uint32_t candidate : kOkabeItoColours) {
+    double h, l;
+    hue_lightness(from_rgb(candidate, 1), h, l);
+    const double dh = std::min(std::abs(h - hue), 360 - std::abs(h - hue)) / 180.0;
+    const double distance = 2 * dh + std::abs(l - lightness);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = candidate;
     }
   }
-  return c;
+  return from_rgb(best, c.a);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 //               fills grey by their lightness within a band that neither
 //               vanishes on paper nor hides the lines drawn over it.
 //   colorblind  the lecture palette's colours replaced by the Okabe–Ito
-//               palette's nearest (told apart with any colour vision);
+//               palette's nearest by hue (told apart with any colour vision),
+//               any other colour by the one nearest in hue and lightness;
 //               the scene adds letters where colour alone told (frame axes).
 #pragma once
 
