@@ -29,7 +29,8 @@ target_compile_definitions(draw_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINAR
 geofig_warnings(draw_tests)
 gtest_discover_tests(draw_tests PROPERTIES LABELS "draw")
 
-add_executable(typeset_tests typeset/layout_test.cpp typeset/coverage_test.cpp typeset/macros_test.cpp typeset/otf_tables_test.cpp)
+add_executable(typeset_tests typeset/layout_test.cpp typeset/coverage_test.cpp typeset/macros_test.cpp typeset/otf_tables_test.cpp
+  typeset/font_choice_test.cpp)
 target_link_libraries(typeset_tests PRIVATE geofig::typeset GTest::gtest_main)
 geofig_warnings(typeset_tests)
 gtest_discover_tests(typeset_tests PROPERTIES LABELS "typeset")
@@ -71,7 +72,7 @@ geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
 
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/page_size_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp
-  scene/robot_items_test.cpp scene/style_macros_test.cpp)
+  scene/robot_items_test.cpp scene/style_macros_test.cpp scene/style_file_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(scene_tests)
@@ -110,7 +111,10 @@ include(${PROJECT_SOURCE_DIR}/cmake/GeofigGolden.cmake)
 # The sheets' goldens and two animation frames' are other tests' (render/, scene/).
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden LABEL "gl;golden"
                         FORMATS png pdf svg
-                        OTHER_GOLDENS primitive-sheet label-sheet anim-euler-disc-0000 anim-euler-disc-0036)
+                        OTHER_GOLDENS primitive-sheet label-sheet label-sheet-pagella label-sheet-termes label-sheet-bonum
+                                      label-sheet-schola label-sheet-dejavu label-sheet-sans primitive-sheet-dark
+                                      primitive-sheet-print primitive-sheet-colorblind anim-euler-disc-0000
+                                      anim-euler-disc-0036)
 # The examples beyond the notes, each showing one construct of the language.
 geofig_add_golden_tests(DIR ${PROJECT_SOURCE_DIR}/scenes/examples GOLDEN ${PROJECT_SOURCE_DIR}/tests/golden/examples
                         LABEL "gl;golden" FORMATS png pdf svg)

@@ -11,6 +11,7 @@
 #include "figure/primitive_sheet_labels.h"
 #include "draw/primitive_sheet.h"
 #include "draw/tessellate.h"
+#include "figure/theme.h"
 #include "figure/typeset_label.h"
 #include "golden_check.h"
 #include "render/renderer.h"
@@ -37,6 +38,35 @@ TEST(Renderer, LabelSheet) {
   const auto list = figure::label_sheet(typeset::Typesetter());
   test::expect_matches_golden(r.render(list).image, list.dpi, "label-sheet");
 }
+
+// The label sheet in each font a style can choose besides the default, each
+// its own golden (label-sheet-NAME).
+class LabelSheetInFont : public testing::TestWithParam<const char*> {};
+
+TEST_P(LabelSheetInFont, MatchesItsGolden) {
+  const auto chosen = typeset::choose_font(GetParam(), ".");
+  ASSERT_TRUE(std::holds_alternative<typeset::FontFaces>(chosen)) << std::get<std::string>(chosen);
+  Renderer r(Backend::osmesa);
+  const auto list = figure::label_sheet(typeset::Typesetter(), &std::get<typeset::FontFaces>(chosen));
+  test::expect_matches_golden(r.render(list).image, list.dpi, std::string("label-sheet-") + GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Fonts, LabelSheetInFont, testing::Values("pagella", "termes", "bonum", "schola", "dejavu", "sans"));
+
+// The primitive sheet in each theme, each its own golden (primitive-sheet-NAME).
+class PrimitiveSheetInTheme : public testing::TestWithParam<std::pair<scene::Theme, const char*>> {};
+
+TEST_P(PrimitiveSheetInTheme, MatchesItsGolden) {
+  Renderer r(Backend::osmesa);
+  auto list = figure::typeset_primitive_sheet(typeset::Typesetter());
+  figure::apply_theme(GetParam().first, list);
+  test::expect_matches_golden(r.render(list).image, list.dpi, std::string("primitive-sheet-") + GetParam().second);
+}
+
+INSTANTIATE_TEST_SUITE_P(Themes, PrimitiveSheetInTheme,
+                         testing::Values(std::pair{scene::Theme::dark, "dark"}, std::pair{scene::Theme::print, "print"},
+                                         std::pair{scene::Theme::colorblind, "colorblind"}),
+                         [](const auto& p) { return std::string(p.param.second); });
 
 TEST(Limits, OversizedImageIsAClearError) {
   draw::DrawList list;
