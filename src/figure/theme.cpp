@@ -19,11 +19,6 @@ double luminance(const Rgba& c) {
   return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
 }
 
-double contrast(const Rgba& a, const Rgba& b) {
-  const double la = luminance(a), lb = luminance(b);
-  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
-}
-
 bool is_neutral(const Rgba& c) { return std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) < 0.08f; }
 
 Rgba mix(const Rgba& a, const Rgba& b, double t) {
@@ -104,6 +99,11 @@ Rgba okabe_ito(const Rgba& c) {
 
 }  // namespace
 
+double contrast_ratio(const Rgba& a, const Rgba& b) {
+  const double la = luminance(a), lb = luminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
 Rgba themed_paper(scene::Theme theme, const Rgba& paper) {
   if (theme == scene::Theme::dark && paper == draw::kWhite) return kDarkPaper;
   return paper;
@@ -113,11 +113,11 @@ Rgba themed_ink(scene::Theme theme, const Rgba& ink, const Rgba& paper) {
   switch (theme) {
     case scene::Theme::lecture: return ink;
     case scene::Theme::dark: {
-      // Greys turn over (black ink to near white, a mid grey stays mid);
-      // a colour keeps its hue, mixed with white until it reads on the paper.
-      if (is_neutral(ink)) return grey(0.93 - 0.8 * (ink.r + ink.g + ink.b) / 3.0, ink.a);
-      Rgba c = ink;
-      for (int step = 1; step <= 20 && contrast(c, paper) < 4.5; ++step) c = mix(ink, draw::kWhite, 0.05 * step);
+      // Greys turn over (black ink to near white); a colour keeps its hue;
+      // either is then mixed with white until it reads on the paper.
+      const Rgba start = is_neutral(ink) ? grey(0.93 - 0.8 * (ink.r + ink.g + ink.b) / 3.0, ink.a) : ink;
+      Rgba c = start;
+      for (int step = 1; step <= 20 && contrast_ratio(c, paper) < 4.5; ++step) c = mix(start, draw::kWhite, 0.05 * step);
       return c;
     }
     case scene::Theme::print:

@@ -1,9 +1,10 @@
 // Themes: one figure recoloured for where it is shown, applied to its
 // DrawList after everything else, so the sheets and every item alike take it.
 //   dark        a dark paper; ink (strokes, points, labels) lightened to the
-//               paper's contrast: black ink becomes near white, a colour is
-//               mixed with white until it reads at 4.5:1 (WCAG AA for text)
-//               on the paper; fills keep their colour; halos are the paper's.
+//               paper's contrast: greys turn over (black ink becomes near
+//               white), and any ink is mixed with white until it reads at
+//               4.5:1 (WCAG AA for text) on the paper; fills keep their
+//               colour; halos are the paper's.
 //   print       for a grey-scale printer: all line art and labels black,
 //               fills grey by their lightness within a band that neither
 //               vanishes on paper nor hides the lines drawn over it.
@@ -24,6 +25,9 @@ draw::Rgba themed_paper(scene::Theme theme, const draw::Rgba& paper);
 draw::Rgba themed_ink(scene::Theme theme, const draw::Rgba& ink, const draw::Rgba& paper);
 // A surface's fill in the theme.
 draw::Rgba themed_fill(scene::Theme theme, const draw::Rgba& fill);
+
+// WCAG 2's contrast ratio of two colours, 1 to 21 (their alpha aside).
+double contrast_ratio(const draw::Rgba& a, const draw::Rgba& b);
 
 // Recolours every colour of the list (lecture: leaves it as it is).
 void apply_theme(scene::Theme theme, draw::DrawList& list);
