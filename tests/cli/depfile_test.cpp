@@ -24,6 +24,16 @@ TEST(Depfile, NamesTheOutputsTheSceneAndTheFilesItLoaded) {
                              "/dual-basis.png: \\\n  " + dual + "\n");
 }
 
+TEST(Depfile, NamesTheStyleFileASceneReads) {
+  const fs::path dir = scratch("depfile-style");
+  const fs::path scene = dir / "fig.yaml", style = dir / "course.yaml", deps = dir / "fig.d";
+  std::ofstream(style) << "font: pagella\nlabel: 10\n";
+  std::ofstream(scene) << "figure: {style: course.yaml}\ndraw:\n  - {vector: [1, 0, 0], label: 'v'}\n";
+  const Outcome o = geofig("render " + scene.string() + " --dpi 60 -o " + (dir / "out").string() + " --depfile " + deps.string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(bytes(deps), (dir / "out" / "fig.png").string() + ": \\\n  " + scene.string() + " \\\n  " + style.string() + "\n");
+}
+
 TEST(Depfile, NotWrittenWhenAFigureFailsNorFromStandardInput) {
   const fs::path dir = scratch("depfile-bad");
   const fs::path bad = dir / "bad.yaml", deps = dir / "figs.d";
