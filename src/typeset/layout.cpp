@@ -257,8 +257,8 @@ Box Layout::scripts(const Node& n, Style s, bool cramped) {
   if (n.has_sub) sub = node(n.kids[next++], ss, true, ignored);
   if (n.has_sup) {
     // Leading primes at text size are set at the base's size on its baseline:
-    // Latin Modern Math draws U+2032 already small and raised, as TeX's
-    // ^\prime looks. One, two or three primes are one glyph (′ ″ ‴), kerned by the font.
+    // OpenType math fonts (Latin Modern Math, TeX Gyre's) draw U+2032 already
+    // small and raised, as TeX's ^\prime looks. One, two or three primes are one glyph (′ ″ ‴), kerned by the font.
     // In a script (x_{\beta'}) a prime is what TeX makes it, ^\prime: the
     // script-size prime ('ssty'), which Latin Modern Math draws unraised, set
     // as a superscript; only at text size is the raised glyph itself used.

@@ -73,7 +73,7 @@ class Parser {
     if (!error_) error_ = ParseError{col, std::move(message)};
   }
 
-  // Text outside $…$: words in Latin Modern Roman, math between dollars.
+  // Text outside $…$: words in the text face (Latin Modern Roman by default), math between dollars.
   void parse_text(Node& out) {
     Node run;
     run.kind = Node::Kind::text;
