@@ -17,6 +17,8 @@ uniform int u_has_opaque;         // 0: no opaque surface in the panel, nothing 
 uniform sampler2D u_prev_depth;   // the layer behind the interval (the opaque depth at first)
 uniform int u_prev_is_opaque;     // then the occluder test alone decides
 uniform sampler2D u_layer_depth;  // pass 1: the layer in front of the interval
+uniform sampler2D u_nearest_depth;  // the nearest translucent surface (1 where none), when u_has_nearest
+uniform int u_has_nearest;
 uniform vec4 u_hidden_dash;    // the dash of hidden strokes, px
 uniform float u_hidden_fade;   // opacity factor of faded hidden parts
 uniform vec3 u_paper;          // the inside of hollow points
@@ -58,6 +60,19 @@ float occluder_depth(ivec2 px) {
   return d;
 }
 
+// A translucent layer's depth as ink is held against it: its farthest
+// within one pixel, as the occluder's, so ink lying on a surface seen at a
+// slant, whose depth changes by more than the bias across a pixel, is in
+// front of it wherever it is decided, not in front at one pixel and behind at
+// the next (a vector in a glass plane striped along its length).
+float layer_depth_at(sampler2D layer, ivec2 px) {
+  float d = 0.0;
+  ivec2 size = textureSize(layer, 0) - 1;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) d = max(d, texelFetch(layer, clamp(px + ivec2(i, j), ivec2(0), size), 0).r);
+  return d;
+}
+
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
   vec2 d = normalize(b - a);
   return (p - a).x * d.y - (p - a).y * d.x;
@@ -72,10 +87,11 @@ void main() {
   float coverage;
   float z_ndc;
   float along = 0.0;   // arc length for dashes (strokes only)
-  // Where the surfaces are asked whether this ink is hidden (target pixels):
-  // a point is decided as a whole at its centre, so a dot lying on a tilted
-  // surface is not cut in two tones by it (draw/look.h); strokes and heads
-  // fragment by fragment.
+  // Where the surfaces are asked whether this ink is hidden (target pixels),
+  // and at what depth: never fragment by fragment, so ink lying on a tilted
+  // surface is not cut by it (draw/look.h, "ink on a surface"). A point as a
+  // whole at its centre; a stroke across its width at its centre line; a
+  // head as a whole at its centroid.
   vec2 decided_at = p;
   if (kind == KIND_STROKE) {
     vec2 a = v_geom0.xy, b = v_geom0.zw;
@@ -86,6 +102,7 @@ void main() {
     coverage = clamp(v_style.y + 0.5 - d, 0.0, 1.0);
     along = v_geom1.x + t * sqrt(len2);
     z_ndc = mix(v_geom1.y, v_geom1.z, t);
+    decided_at = a + t * ab;
   } else if (kind == KIND_POINT) {
     float d = length(p - v_geom0.xy);
     coverage = clamp(v_geom0.z + 0.5 - d, 0.0, 1.0);
@@ -96,11 +113,12 @@ void main() {
     float s = sign(edge(a, b, c));
     float d = min(min(s * edge(a, b, p), s * edge(b, c, p)), s * edge(c, a, p));
     coverage = clamp(d + 0.5, 0.0, 1.0);
-    z_ndc = v_geom1.z;
+    z_ndc = v_geom1.z;  // the depth at the centroid
+    decided_at = (a + b + c) / 3.0;
   }
   if (coverage <= 0.0) discard;
 
-  // A relative eye-depth bias of 1e-3 towards the camera.
+  // A relative eye-depth bias of 1e-3 towards the camera (draw::look::kInkDepthBias).
   float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3));
 
   // Target pixels are y down and window pixels y up: the same offset from this
@@ -120,8 +138,15 @@ void main() {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
   } else {
     if (u_has_opaque == 1 && z >= occluder_depth(px)) discard;
-    if (u_prev_is_opaque == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
-    if (u_pass == INK_PASS_BETWEEN_LAYERS && z <= texelFetch(u_layer_depth, px, 0).r) discard;
+    // Ink in front of every translucent surface where it is decided goes
+    // after every layer (the front pass), not into the first pass whose layer
+    // has no surface there: its other pixels may lie inside a layer's
+    // silhouette, which would then be composited over them.
+    bool in_front_of_all = u_has_nearest == 1 && z < layer_depth_at(u_nearest_depth, px);
+    if (u_pass == INK_PASS_BETWEEN_LAYERS && in_front_of_all) discard;
+    if (u_prev_is_opaque == 0 && z >= layer_depth_at(u_prev_depth, px) && !(u_pass == INK_PASS_FRONT && in_front_of_all))
+      discard;
+    if (u_pass == INK_PASS_BETWEEN_LAYERS && z <= layer_depth_at(u_layer_depth, px)) discard;
     // Behind a translucent layer, in the hidden style when the stroke asks for
     // it. Where a layer has no surface its depth is the cleared 0: the ink
     // there is in front of every surface of the pixel, drawn as it is.

@@ -21,6 +21,20 @@ inline constexpr double kHiddenDashOffPt = 1.8;
 // item (which have no length to dash), keep this share of their opacity.
 inline constexpr float kHiddenFade = 0.3f;
 
+// Ink on a surface (docs/decisions.md, "Ink on glass"). Ink is decided
+// hidden, behind glass or in front at one place per part, never fragment by
+// fragment, so a surface tilted under it cannot cut it in two tones: a point
+// as a whole at its centre (taken as a ball of its radius,
+// draw::point_decision_depth), a head as a whole at its centroid
+// (draw::FlatArrowShape::head_centroid), a stroke across its whole width at
+// its centre line. Ink lies on a surface, and is drawn in front of it, when
+// its eye depth there is at most kInkDepthBias of itself behind the
+// surface's (and an opaque surface counts at its farthest within one pixel,
+// so a silhouette drawn on its own body stays seen). Ink in front of every
+// surface where it is decided is drawn after every translucent layer, so a
+// layer whose silhouette crosses it does not dim the part of it inside.
+inline constexpr double kInkDepthBias = 1e-3;
+
 // A label's halo: the paper at this opacity, as wide as the label's halo_pt
 // all round its glyphs. Almost opaque: lines fade out under a label rather
 // than stop at a hard edge.

@@ -38,6 +38,7 @@ std::optional<FlatArrowShape> flat_arrow_shape(const Arrow& a, const ViewTransfo
   s.shaft_end = at(std::min(1.0, t_base + 0.3 * head_len / len));
   s.base_left = base.xy + n * head_half;
   s.base_right = base.xy - n * head_half;
+  s.head_centroid = at(1.0 - (2.0 / 3.0) * head_len / len);
   s.has_shaft = !a.head_only;
   return s;
 }

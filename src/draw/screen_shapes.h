@@ -33,6 +33,11 @@ double point_decision_depth(const Point& p, const Camera& camera, const ViewTran
 struct FlatArrowShape {
   ScreenPoint from, shaft_end, tip;
   Vec2 base_left, base_right;
+  // Where the head is decided hidden or seen, as a whole: its centroid, on
+  // the arrow's line, at the depth of the arrow there. A head lying on a
+  // surface is then one colour, and one whose tip just touches a surface's
+  // silhouette is decided where most of it is (draw/look.h).
+  ScreenPoint head_centroid;
   bool has_shaft = true;  // false for a curve's head-only arrow
 };
 

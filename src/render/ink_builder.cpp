@@ -129,7 +129,8 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   const Vec2 p0 = shape->tip.xy, p1 = shape->base_left, p2 = shape->base_right;
   InkVertex v{};
   set4(v.geom0, p0.x(), p0.y(), p1.x(), p1.y());
-  set4(v.geom1, p2.x(), p2.y(), shape->tip.z, 0);
+  // The hidden test reads geom1.z: the depth the head is decided at, as a whole at its centroid.
+  set4(v.geom1, p2.x(), p2.y(), shape->head_centroid.z, 0);
   set4(v.style, double(InkKind::triangle), 0, hidden_style(a.hidden, a.hidden_behind_translucent), a.object_id);
   set_color(v.color, a.color);
   const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);

@@ -94,6 +94,10 @@ void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, 
   u.prev_depth.set(1);
   u.prev_is_opaque.set(prev_depth == t_.opaque_depth.id() ? 1 : 0);
   u.layer_depth.set(2);
+  u.nearest_depth.set(3);
+  u.has_nearest.set(has_nearest_ ? 1 : 0);
+  gl_.ActiveTexture(GL_TEXTURE3);
+  gl_.BindTexture(GL_TEXTURE_2D, has_nearest_ ? t_.nearest_depth.id() : t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE1);
@@ -220,9 +224,32 @@ bool PanelPasses::convex_and_apart() const {
   return true;
 }
 
+// The nearest translucent surface in front of the opaque ones at each pixel
+// (1 where there is none): ink is decided at one place for a whole part of it
+// (a point at its centre, a stroke along its centre line, a head at its
+// centroid: draw/look.h), and where it is in front of every surface there it
+// goes after every layer, so a layer whose silhouette crosses the dot or the
+// stroke's width does not dim the part of it inside (docs/decisions.md, "Ink
+// on glass").
+void PanelPasses::nearest_translucent() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_nearest.id());
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.DepthFunc(GL_LESS);
+  gl_.Disable(GL_BLEND);
+  use_mesh_program({MeshPass::peel, /*first_layer=*/true, prev_depth_, /*depth_only=*/true, Faces::all});
+  draw_meshes(work_.translucent);
+  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  has_nearest_ = true;
+}
+
 int PanelPasses::translucent(int max_layers) {
   if (work_.translucent.empty()) return 0;
   ensure_peeling(gl_, t_);
+  if (!work_.ink.empty()) nearest_translucent();
   if (convex_and_apart()) {
     // Back faces: cleared to 1 so that where there is none, no ink lies behind one.
     peel_layer(0, 1.0, GL_LESS, true, Faces::facing_away);

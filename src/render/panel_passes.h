@@ -65,6 +65,7 @@ class PanelPasses {
   void draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode = IdMode::color);
   bool peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces);
   bool convex_and_apart() const;
+  void nearest_translucent();
 
   GpuResources& r_;
   const GlApi& gl_;
@@ -79,6 +80,7 @@ class PanelPasses {
   draw::Vec3 key_, fill_;  // towards the two soft lights near the camera
   LayerHooks hooks_;
   GLuint prev_depth_ = 0;  // the layer behind the next one (opaque depth at first)
+  bool has_nearest_ = false;  // t_.nearest_depth holds this panel's nearest translucent depth
   const MeshUniforms* mesh_u_ = nullptr;  // of the mesh program in use
 };
 

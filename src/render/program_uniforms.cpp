@@ -14,7 +14,8 @@ InkUniforms::InkUniforms(const Program& p)
     : id_mode(p, "u_id_mode"), viewport(p, "u_viewport"), pass(p, "u_pass"), near(p, "u_near"), far(p, "u_far"),
       ortho(p, "u_ortho"), hidden_dash(p, "u_hidden_dash"), hidden_fade(p, "u_hidden_fade"), paper(p, "u_paper"),
       opaque_depth(p, "u_opaque_depth"), prev_depth(p, "u_prev_depth"), layer_depth(p, "u_layer_depth"),
-      has_opaque(p, "u_has_opaque"), prev_is_opaque(p, "u_prev_is_opaque") {}
+      nearest_depth(p, "u_nearest_depth"), has_opaque(p, "u_has_opaque"), prev_is_opaque(p, "u_prev_is_opaque"),
+      has_nearest(p, "u_has_nearest") {}
 
 ResolveUniforms::ResolveUniforms(const Program& p)
     : color(p, "u_color"), depth(p, "u_depth"), origin(p, "u_origin"), samples(p, "u_samples") {}

@@ -41,8 +41,8 @@ struct InkUniforms {
   Uniform<Eigen::Vector4f> hidden_dash;
   Uniform<float> hidden_fade;
   Uniform<Eigen::Vector3f> paper;
-  Uniform<int> opaque_depth, prev_depth, layer_depth;  // texture units
-  Uniform<int> has_opaque, prev_is_opaque;
+  Uniform<int> opaque_depth, prev_depth, layer_depth, nearest_depth;  // texture units
+  Uniform<int> has_opaque, prev_is_opaque, has_nearest;
 };
 
 // shaders/resolve.frag

@@ -104,6 +104,8 @@ void ensure_peeling(const GlApi& gl, RenderTargets& t) {
     t.peel_depth[i] = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
     t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
   }
+  t.nearest_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+  t.fbo_nearest = framebuffer(gl, &t.color, &t.nearest_depth, "nearest");
 }
 
 void ensure_downsampled(const GlApi& gl, RenderTargets& t) {

@@ -6,7 +6,8 @@
 // The colour and opaque depth every figure needs are made by ensure_targets;
 // the rest only when a figure has what they serve, since llvmpipe clears each
 // new buffer: multisampling only for opaque surfaces, and only as large as
-// their screen rectangle; the two peel depths only for translucent surfaces;
+// their screen rectangle; the two peel depths (and the nearest translucent depth) only for translucent
+// surfaces;
 // the final colour only when supersampling.
 #pragma once
 
@@ -20,6 +21,7 @@ struct RenderTargets {
   GlObject msaa_color, msaa_depth, fbo_msaa;             // opaque surfaces, multisampled
   int msaa_width = 0, msaa_height = 0;                   // as large as the largest opaque rectangle so far
   GlObject peel_depth[2], fbo_peel[2];                   // translucent layers, alternating
+  GlObject nearest_depth, fbo_nearest;                   // the nearest translucent surface, for ink decided whole
   GlObject final_color, fbo_final;                       // the downsampled image
   bool with_ids = false;
   GlObject ids_color, ids_depth, fbo_ids;                // the object-id pass

@@ -118,10 +118,11 @@ class Builder {
       shaft.stroke_screen(shape->from, shape->shaft_end, a.shaft_width_pt, look);
       for (auto& p : shaft.primitives_) prim.pieces.insert(prim.pieces.end(), p.pieces.begin(), p.pieces.end());
     }
-    // The head is tested pixel by pixel at its tip's depth, as the PNG tests it.
+    // The head is decided as a whole at its centroid, as the PNG decides it.
     const Vec2 lo = shape->tip.xy.cwiseMin(shape->base_left).cwiseMin(shape->base_right);
     const Vec2 hi = shape->tip.xy.cwiseMax(shape->base_left).cwiseMax(shape->base_right);
-    add_area(prim, look, Triangle{shape->tip.xy, shape->base_left, shape->base_right}, lo, hi, shape->tip.z);
+    add_area(prim, look, Triangle{shape->tip.xy, shape->base_left, shape->base_right}, lo, hi, shape->head_centroid.z,
+             shape->head_centroid.xy);
     // The mean depth of the PNG's quads: the shaft's ends once, the head's tip twice as often.
     prim.depth = shape->has_shaft ? (shape->from.z + shape->shaft_end.z + 2 * shape->tip.z) / 4 : shape->tip.z;
     add(std::move(prim));

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draw/look.h"
+
 namespace geofig::vector {
 
 // Window depth <-> eye depth as shaders/common.glsl has them.
 double DepthOracle::biased_window_depth(double z_ndc) const {
   const double n = d_.near, f = d_.far, window = 0.5 * z_ndc + 0.5, z = 2.0 * window - 1.0;
   const double eye = d_.orthographic ? 0.5 * ((f - n) * z + (f + n)) : 2.0 * n * f / (f + n - z * (f - n));
-  const double biased = eye * (1.0 - 1e-3);  // ink on a surface is not hidden by it (shaders/ink.frag)
+  const double biased = eye * (1.0 - draw::look::kInkDepthBias);  // ink on a surface is not hidden by it
   const double zz = d_.orthographic ? (2.0 * biased - (f + n)) / (f - n) : (f + n - 2.0 * n * f / biased) / (f - n);
   return 0.5 * zz + 0.5;
 }
@@ -25,25 +27,36 @@ Sight DepthOracle::classify(const draw::Vec2& px, double z_ndc) const {
   if ((!d_.has_opaque && layers == 0) || d_.viewport.width <= 0 || d_.viewport.height <= 0) return {Seen::front, layers};
   const double z = biased_window_depth(z_ndc);
   const int x = int(std::floor(px.x())) - d_.viewport.x, y = int(std::floor(px.y())) - d_.viewport.y;
-  if (d_.has_opaque) {
-    float occluder = 0;  // the farthest opaque depth within one pixel
-    for (int j = -1; j <= 1; ++j) {
-      for (int i = -1; i <= 1; ++i) occluder = std::max(occluder, at(d_.opaque, x + i, y + j));
-    }
-    if (z >= occluder) return {Seen::hidden, -1};
-  }
+  // The farthest opaque depth within one pixel.
+  if (d_.has_opaque && z >= far_within_a_pixel(x, y, [&](int i, int j) { return at(d_.opaque, i, j); }))
+    return {Seen::hidden, -1};
   // The PNG draws ink between the layers, back to front: in the first pass
-  // whose layer is in front of it. A layer without a surface at the pixel
-  // holds 0: the ink there is in front of the pixel's surfaces, and goes
-  // after every layer, not into that pass as the PNG's does, since a vector
-  // run is decided along its centre line for its whole width: the run of a
-  // rim on its own translucent surface would go under that surface's layer
-  // where the centre line leaves it, and be dimmed there on its inner half.
+  // whose layer is in front of it, each layer taken at its farthest within
+  // one pixel (so ink lying on a surface seen at a slant is in front of it
+  // all along). Ink in front of the nearest translucent surface, taken so,
+  // goes after every layer, and so does ink behind a layer that has no
+  // surface at the pixel itself: ink is decided at one place for a whole
+  // part of it (draw/look.h), and a layer whose silhouette crosses that part
+  // would otherwise be composited over the pixels of it inside.
+  if (layers > 0 && z < far_within_a_pixel(x, y, [&](int i, int j) { return nearest_translucent(i, j); }))
+    return {Seen::front, layers};
   for (int k = 0; k < layers; ++k) {
-    const float layer = at(d_.layer_depths[size_t(k)], x, y);
-    if (z > layer) return layer > 0 ? Sight{Seen::behind_translucent, k} : Sight{Seen::front, layers};
+    const std::vector<float>& depth = d_.layer_depths[size_t(k)];
+    if (z > far_within_a_pixel(x, y, [&](int i, int j) { return at(depth, i, j); })) {
+      const float here = at(depth, x, y);
+      return here > 0 && here < 1 ? Sight{Seen::behind_translucent, k} : Sight{Seen::front, layers};
+    }
   }
   return {Seen::front, layers};
+}
+
+float DepthOracle::nearest_translucent(int x, int y) const {
+  float nearest = 1;  // none: the clear value of the PNG's nearest-layer depth
+  for (const std::vector<float>& depth : d_.layer_depths) {
+    const float d = at(depth, x, y);
+    if (d > 0 && d < 1) nearest = std::min(nearest, d);  // 0 and 1: the peels' clear values
+  }
+  return nearest;
 }
 
 std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b) {

@@ -9,6 +9,7 @@
 // Methods for High-Quality Line Visibility", IEEE TVCG 2010).
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "draw/screen_shapes.h"
@@ -48,6 +49,17 @@ class DepthOracle {
  private:
   double biased_window_depth(double z_ndc) const;
   float at(const std::vector<float>& depth, int x, int y) const;  // clamped to the viewport
+  // The nearest translucent surface at a pixel, 1 where none (the PNG's nearest-layer depth).
+  float nearest_translucent(int x, int y) const;
+  // The farthest of depth(i, j) over the pixel x, y and its eight neighbours.
+  template <class Depth>
+  static float far_within_a_pixel(int x, int y, Depth depth) {
+    float d = 0;
+    for (int j = -1; j <= 1; ++j) {
+      for (int i = -1; i <= 1; ++i) d = std::max(d, depth(x + i, y + j));
+    }
+    return d;
+  }
   const render::PanelDepth& d_;
 };
 

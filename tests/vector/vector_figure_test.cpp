@@ -170,21 +170,30 @@ draw::DrawList dot_on_tilted_glass() {
   return list;
 }
 
-// The spread of colour over the pixels well inside the dot (its radius less 1.5 px).
+// The spread of colour (the largest range of one channel) over the pixels
+// whose centres `inside` accepts; -1 when it accepts none.
+template <class Inside>
+int colour_spread(const golden::Pixels& img, Inside inside) {
+  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
+  int count = 0;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      if (!inside(Vec2(x + 0.5, y + 0.5))) continue;
+      ++count;
+      const uint8_t* p = &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], int(p[k])), hi[k] = std::max(hi[k], int(p[k]));
+    }
+  }
+  return count ? std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}) : -1;
+}
+
+// The spread of colour over the pixels well inside the panel's first dot (its radius less 1.5 px).
 int colour_spread_inside_dot(const golden::Pixels& img, const draw::DrawList& list) {
   const draw::SeenFigure seen = draw::see_figure(list);
   const draw::Point& dot = list.panels[0].points[0];
   const Vec2 c = seen.views[0].view.world_to_pixel(dot.position).head<2>();
   const double r = dot.radius_pt * seen.px_per_pt() - 1.5;
-  int lo[3] = {255, 255, 255}, hi[3] = {0, 0, 0};
-  for (int y = int(c.y() - r); y <= int(c.y() + r); ++y) {
-    for (int x = int(c.x() - r); x <= int(c.x() + r); ++x) {
-      if ((Vec2(x + 0.5, y + 0.5) - c).norm() > r) continue;
-      const uint8_t* p = &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4];
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], int(p[k])), hi[k] = std::max(hi[k], int(p[k]));
-    }
-  }
-  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  return colour_spread(img, [&](const Vec2& p) { return (p - c).norm() <= r; });
 }
 
 // A point is decided as a whole (draw::point_decision_depth): one colour
@@ -198,6 +207,87 @@ TEST(VectorFigure, ADotOnATiltedGlassPlaneIsOneColourInPngAndPdf) {
   const auto pdf = pdf_raster(list, renderer);
   if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
   EXPECT_LE(colour_spread_inside_dot(*pdf, list), 3) << "PDF";
+}
+
+// The dot of dot_on_tilted_glass moved to just beyond the plane's far edge
+// (y = 1), on the plane's extension, 3 px beyond it on screen: the edge
+// crosses the dot, its centre is in front of no surface, a part of it lies
+// over the glass.
+draw::DrawList dot_across_a_glass_edge() {
+  draw::DrawList list = dot_on_tilted_glass();
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const Vec3 edge(0.2, 1, 0.08);
+  const Vec2 on_edge = view.world_to_pixel(edge).head<2>();
+  double beyond = 0;
+  while ((view.world_to_pixel(edge + Vec3(0, beyond, 0)).head<2>() - on_edge).norm() < 3) beyond += 1e-4;
+  list.panels[0].points[0].position = edge + Vec3(0, beyond, 0);
+  return list;
+}
+
+// A vector lying in the tilted glass plane (z = 0.4 x), its shaft wide
+// enough for the plane's depth to change across it.
+draw::DrawList vector_in_tilted_glass() {
+  draw::DrawList list = dot_on_tilted_glass();
+  draw::Panel& p = list.panels[0];
+  p.points.clear();
+  draw::Arrow a;
+  a.from = Vec3(-0.7, -0.6, -0.28);
+  a.to = Vec3(0.6, 0.5, 0.24);
+  a.shaft_width_pt = 3;
+  a.head_length_pt = 14;
+  a.head_width_pt = 10;
+  p.arrows.push_back(a);
+  return list;
+}
+
+// The spread of colour over the pixels well inside the panel's first arrow:
+// within its shaft's width less 1.5 px from its centre line (from 10 % to
+// 80 % of the shaft), and 1.5 px inside its head's edges.
+int colour_spread_inside_arrow(const golden::Pixels& img, const draw::DrawList& list) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::Arrow& arrow = list.panels[0].arrows[0];
+  const auto shape = draw::flat_arrow_shape(arrow, seen.views[0].view, seen.px_per_pt());
+  if (!shape) return -1;
+  const Vec2 a = shape->from.xy, b = shape->shaft_end.xy;
+  const double hw = 0.5 * arrow.shaft_width_pt * seen.px_per_pt() - 1.5;
+  const Vec2 t = shape->tip.xy, l = shape->base_left, r = shape->base_right;
+  const auto inside_by = [](const Vec2& p, const Vec2& u, const Vec2& v, const Vec2& w, double margin) {
+    const auto side = [](const Vec2& o, const Vec2& d, const Vec2& q) { return (d - o).x() * (q - o).y() - (d - o).y() * (q - o).x(); };
+    const double s = side(u, v, w) > 0 ? 1 : -1;
+    for (const auto& [o, d] : {std::pair{u, v}, std::pair{v, w}, std::pair{w, u}}) {
+      if (s * side(o, d, p) / (d - o).norm() < margin) return false;
+    }
+    return true;
+  };
+  return colour_spread(img, [&](const Vec2& p) {
+    const double s = (p - a).dot(b - a) / (b - a).squaredNorm();
+    const bool in_shaft = s > 0.1 && s < 0.8 && (p - (a + (b - a) * s)).norm() <= hw;
+    return in_shaft || inside_by(p, t, l, r, 1.5);
+  });
+}
+
+// Ink lying on a surface is decided where it lies, never fragment by
+// fragment (draw/look.h): a vector in a glass plane is one colour along its
+// shaft and its head, in the PNG and the rasterised PDF; a dot that the
+// plane's silhouette crosses, decided in front of every surface at its
+// centre, is one colour too (the layer is not composited over the part of
+// it inside the silhouette).
+TEST(VectorFigure, InkLyingOnGlassIsOneColourInPngAndPdf) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList vector = vector_in_tilted_glass();
+  const draw::DrawList dot = dot_across_a_glass_edge();
+  const render::Image vector_png = renderer.render(vector).image;
+  const render::Image dot_png = renderer.render(dot).image;
+  EXPECT_LE(colour_spread_inside_arrow(golden::Pixels{vector_png.width, vector_png.height, vector_png.rgba}, vector), 3)
+      << "PNG, the vector";
+  EXPECT_LE(colour_spread_inside_dot(golden::Pixels{dot_png.width, dot_png.height, dot_png.rgba}, dot), 3) << "PNG, the dot";
+  const auto vector_pdf = pdf_raster(vector, renderer);
+  if (!vector_pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  EXPECT_LE(colour_spread_inside_arrow(*vector_pdf, vector), 3) << "PDF, the vector";
+  const auto dot_pdf = pdf_raster(dot, renderer);
+  ASSERT_TRUE(dot_pdf);
+  EXPECT_LE(colour_spread_inside_dot(*dot_pdf, dot), 3) << "PDF, the dot";
 }
 
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
