@@ -44,12 +44,14 @@ TEST(StrokeVisibility, SwitchesAtTheBlocksEdgesWithinABisectedHair) {
   EXPECT_EQ(runs[4].sight, (Sight{Seen::front, 1}));
   // The occluder is the farthest depth within one pixel (as the PNG's ink
   // shader takes it), so the hidden run starts a pixel inside the block's
-  // columns 50..70 of the image and ends a pixel before its end; the
-  // translucent block is tested at its own pixel.
+  // columns 50..70 of the image and ends a pixel before its end; so is the
+  // translucent layer and the nearest translucent surface (ink lying on a
+  // surface seen at a slant is in front of it all along, draw/look.h), so
+  // the run behind the translucent block is a pixel inside it too.
   EXPECT_NEAR(x_at(runs[1].t0), 10 + 41, 1.0 / 128);
   EXPECT_NEAR(x_at(runs[1].t1), 10 + 59, 1.0 / 128);
-  EXPECT_NEAR(x_at(runs[3].t0), 10 + 70, 1.0 / 128);
-  EXPECT_NEAR(x_at(runs[3].t1), 10 + 80, 1.0 / 128);
+  EXPECT_NEAR(x_at(runs[3].t0), 10 + 71, 1.0 / 128);
+  EXPECT_NEAR(x_at(runs[3].t1), 10 + 79, 1.0 / 128);
   EXPECT_DOUBLE_EQ(runs.front().t0, 0);
   EXPECT_DOUBLE_EQ(runs.back().t1, 1);
   for (size_t i = 1; i < runs.size(); ++i) EXPECT_DOUBLE_EQ(runs[i].t0, runs[i - 1].t1);
