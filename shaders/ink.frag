@@ -72,6 +72,15 @@ float layer_depth_at(sampler2D layer, ivec2 px) {
     for (int i = -1; i <= 1; ++i) d = max(d, texelFetch(layer, clamp(px + ivec2(i, j), ivec2(0), size), 0).r);
   return d;
 }
+// z < layer_depth_at(layer, px) and z > layer_depth_at(layer, px), the pixel
+// itself read first: the farthest within one pixel is never nearer than it,
+// so most fragments are decided by one fetch instead of nine.
+bool nearer_than_layer(float z, sampler2D layer, ivec2 px) {
+  return z < texelFetch(layer, px, 0).r || z < layer_depth_at(layer, px);
+}
+bool farther_than_layer(float z, sampler2D layer, ivec2 px) {
+  return z > texelFetch(layer, px, 0).r && z > layer_depth_at(layer, px);
+}
 
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
   vec2 d = normalize(b - a);
@@ -142,11 +151,11 @@ void main() {
     // after every layer (the front pass), not into the first pass whose layer
     // has no surface there: its other pixels may lie inside a layer's
     // silhouette, which would then be composited over them.
-    bool in_front_of_all = u_has_nearest == 1 && z < layer_depth_at(u_nearest_depth, px);
+    bool in_front_of_all = u_has_nearest == 1 && nearer_than_layer(z, u_nearest_depth, px);
     if (u_pass == INK_PASS_BETWEEN_LAYERS && in_front_of_all) discard;
-    if (u_prev_is_opaque == 0 && z >= layer_depth_at(u_prev_depth, px) && !(u_pass == INK_PASS_FRONT && in_front_of_all))
+    if (u_prev_is_opaque == 0 && !(u_pass == INK_PASS_FRONT && in_front_of_all) && !nearer_than_layer(z, u_prev_depth, px))
       discard;
-    if (u_pass == INK_PASS_BETWEEN_LAYERS && z <= layer_depth_at(u_layer_depth, px)) discard;
+    if (u_pass == INK_PASS_BETWEEN_LAYERS && !farther_than_layer(z, u_layer_depth, px)) discard;
     // Behind a translucent layer, in the hidden style when the stroke asks for
     // it. Where a layer has no surface its depth is the cleared 0: the ink
     // there is in front of every surface of the pixel, drawn as it is.

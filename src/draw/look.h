@@ -29,8 +29,9 @@ inline constexpr float kHiddenFade = 0.3f;
 // (draw::FlatArrowShape::head_centroid), a stroke across its whole width at
 // its centre line. Ink lies on a surface, and is drawn in front of it, when
 // its eye depth there is at most kInkDepthBias of itself behind the
-// surface's (and an opaque surface counts at its farthest within one pixel,
-// so a silhouette drawn on its own body stays seen). Ink in front of every
+// surface's (and a surface, opaque or translucent, counts at its farthest
+// within one pixel, so a silhouette drawn on its own body stays seen and a
+// surface seen at a slant does not stripe the ink lying on it). Ink in front of every
 // surface where it is decided is drawn after every translucent layer, so a
 // layer whose silhouette crosses it does not dim the part of it inside.
 inline constexpr double kInkDepthBias = 1e-3;
