@@ -6,9 +6,8 @@
 // The colour and opaque depth every figure needs are made by ensure_targets;
 // the rest only when a figure has what they serve, since llvmpipe clears each
 // new buffer: multisampling only for opaque surfaces, and only as large as
-// their screen rectangle; the two peel depths (and the nearest translucent depth) only for translucent
-// surfaces;
-// the final colour only when supersampling.
+// their screen rectangle; the two peel depths and the nearest translucent
+// depth only for translucent surfaces; the final colour only when supersampling.
 #pragma once
 
 #include "render/gl_object.h"
