@@ -16,7 +16,7 @@ draw:
     color: sand
   - vector: ex
     color: blue
-    label: '\vec{b}_1'
+    label: {text: '\vec{b}_1', placement: below}  # on the front face by its hidden tip: to the right of it runs the face's edge
   - vector: ey
     color: blue
     label: '\vec{b}_2'

@@ -70,7 +70,7 @@ Color from_hsv(double h, double s, double v) {
 
 }  // namespace
 
-Color color_expression(const std::string& text, const Environment& env, const Position& at, NamedColor named) {
+Color color_expression(const std::string& text, const Environment& env, const Position& at, const NamedColor& named) {
   const size_t open = text.find('(');
   const std::string f = text.substr(0, open);
   if (text.back() != ')') throw SceneError(at, "a colour expression is hsv(h, s, v), mix(c1, c2, t) or palette(k), ending in ')'");

@@ -5,6 +5,7 @@
 // `color: 'palette(k)'`. Internal to geofig::scene.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "scene/expression.h"
@@ -12,11 +13,12 @@
 
 namespace geofig::scene {
 
-// The colour of a name of the palette or #rrggbb[aa]; throws SceneError at `at`.
-using NamedColor = Color (*)(const std::string& word, const Position& at);
+// The colour of a name (the figure style's own colours, then the lecture
+// palette's) or #rrggbb[aa]; throws SceneError at `at`.
+using NamedColor = std::function<Color(const std::string& word, const Position& at)>;
 
 // The colour `text` (which contains a call) stands for; `at` is where the
 // text's first character stands. Throws SceneError at the argument's column.
-Color color_expression(const std::string& text, const Environment& env, const Position& at, NamedColor named);
+Color color_expression(const std::string& text, const Environment& env, const Position& at, const NamedColor& named);
 
 }  // namespace geofig::scene

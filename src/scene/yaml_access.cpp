@@ -101,16 +101,17 @@ bool Reader::boolean(const YAML::Node& n) const {
 
 namespace {
 
-// A palette name or #rrggbb[aa], refused at `at`.
-Color named_color(const std::string& w, const Position& at) {
+// A name of the figure style's own colours (`own`, may be null) or of the
+// lecture palette, or #rrggbb[aa], refused at `at`.
+Color named_color(const std::string& w, const Position& at, const std::vector<std::pair<std::string, Color>>* own) {
   if (!w.empty() && w[0] == '#') {
     const auto c = base::parse_hex_color(w);
     if (!c) throw SceneError(at, "'" + w + "' is not a colour (#rrggbb or #rrggbbaa)");
     return Color{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
   }
   std::vector<std::string> names;
-  if (palette) {
-    for (const auto& [k, c] : *palette) {
+  if (own) {
+    for (const auto& [k, c] : *own) {
       if (k == w) return c;
       names.push_back(k);
     }
@@ -127,10 +128,11 @@ Color named_color(const std::string& w, const Position& at) {
 
 Color Reader::color(const YAML::Node& n) const {
   const std::string w = word(n);
-  if (w.find('(') == std::string::npos) return named_color(w, at(n));
+  const auto named = [own = palette](const std::string& name, const Position& where) { return named_color(name, where, own); };
+  if (w.find('(') == std::string::npos) return named(w, at(n));
   Position p = at(n);
   if (n.Tag() == "!") p.column += 1;  // a quoted scalar starts after its quote
-  return color_expression(w, env_, p, named_color);
+  return color_expression(w, env_, p, named);
 }
 
 Placement Reader::placement(const YAML::Node& n) const {

@@ -243,17 +243,17 @@ TEST(LabelsAsText, PdftotextFindsTheLabelsAndTheTextPdfLooksAsTheOutlineOne) {
   const std::string none = command_output("pdftotext -raw " + (dir / "outlines.pdf").string() + " -");
   for (const char* w : {"b1", "x", "θ", "p"}) EXPECT_NE(words.find(w), std::string::npos) << w << " in:\n" << words;
   EXPECT_EQ(none.find('x'), std::string::npos) << "the outline PDF has no text:\n" << none;
-    expect_same_look(raster(dir / "text.pdf", 300), raster(dir / "outlines.pdf", 300), 24);
+  expect_same_look(raster(dir / "text.pdf", 300), raster(dir / "outlines.pdf", 300), 24);
   // The same glyphs at the same places: at 1200 dpi each label's ink box is
   // the outline one's within a pixel (0.06 pt), the viewer's rounding.
   const auto fine_text = raster(dir / "text.pdf", 1200), fine_outlines = raster(dir / "outlines.pdf", 1200);
   for (const LabelColor& c : label_colors()) {
-    const Box t = ink_of(fine_text, c), o = ink_of(fine_outlines, c);
-    ASSERT_FALSE(t.empty()) << c.name;
-    EXPECT_LE(std::abs(t.x0 - o.x0), 1) << c.name;
-    EXPECT_LE(std::abs(t.x1 - o.x1), 1) << c.name;
-    EXPECT_LE(std::abs(t.y0 - o.y0), 1) << c.name;
-    EXPECT_LE(std::abs(t.y1 - o.y1), 1) << c.name;
+    const Box tb = ink_of(fine_text, c), o = ink_of(fine_outlines, c);
+    ASSERT_FALSE(tb.empty()) << c.name;
+    EXPECT_LE(std::abs(tb.x0 - o.x0), 1) << c.name;
+    EXPECT_LE(std::abs(tb.x1 - o.x1), 1) << c.name;
+    EXPECT_LE(std::abs(tb.y0 - o.y0), 1) << c.name;
+    EXPECT_LE(std::abs(tb.y1 - o.y1), 1) << c.name;
   }
 }
 

@@ -77,7 +77,8 @@ TEST(LabelAnchors, PlaneAndDiscAtTheCentreOrACorner) {
 TEST(LabelAnchors, OptionsAnItemCannotUseAreRefusedWhereTheyStand) {
   EXPECT_EQ(refusal("draw:\n  - sphere: {radius: 1}\n    label: S\n"),
             kFile + ":3:5: error: a sphere cannot use 'label' (it is for vector, arrow, point, segment, polyline, "
-                    "line, right_angle, arc, free_vector, ruler, curve, plane, parallelogram, disc, trail, screw)");
+                    "line, right_angle, arc, free_vector, ruler, curve, plane, parallelogram, disc, trail, screw, box, angle, "
+                    "dimension)");
   const std::string hollow = refusal("draw:\n  - segment: [[0, 0, 0], [1, 0, 0]]\n    hollow: true\n");
   EXPECT_EQ(hollow.rfind(kFile + ":3:5: error: a segment cannot use 'hollow' (it is for point)", 0), 0u) << hollow;
   const std::string at = refusal("draw:\n  - point: [0, 0, 0]\n    label_at: middle\n    label: p\n");

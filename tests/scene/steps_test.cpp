@@ -76,6 +76,25 @@ TEST(Steps, StepIsAVariableOfEveryExpression) {
   EXPECT_EQ(last.panels[0].points.size(), 1u);
 }
 
+// `when:` is an item's condition on any value the scene knows, the step among
+// them: beside show:, a build can draw an item in the steps a formula picks.
+TEST(Steps, WhenTakesTheStepAsEveryExpressionDoes) {
+  const auto steps = steps_of(
+      "figure: {steps: 4}\n"
+      "draw:\n"
+      "  - {point: [0, 0, 0], when: 'step % 2 == 0'}\n"
+      "  - {point: [1, 0, 0], when: 'step >= 3', show: -3}\n");
+  const auto drawn = [&](int k) {
+    std::string xs;
+    for (const PointMark& p : steps[size_t(k - 1)].panels[0].points) xs += std::to_string(int(p.at.x()));
+    return xs;
+  };
+  EXPECT_EQ(drawn(1), "");
+  EXPECT_EQ(drawn(2), "0");
+  EXPECT_EQ(drawn(3), "1");
+  EXPECT_EQ(drawn(4), "0");
+}
+
 TEST(Steps, RefusalsSayWhereAndWhy) {
   const std::pair<const char*, const char*> cases[] = {
       {"figure: {steps: 3}\ndraw:\n  - {point: [0, 0, 0], show: 2-4}\n",
