@@ -163,6 +163,9 @@ struct StyleSpec {
   // before the lecture palette's: added, or in place of one of its names.
   std::vector<std::pair<std::string, Color>> palette;
   Theme theme = Theme::lecture;  // style: {theme: dark}
+  // The hidden style of every item that gives none of its own (style:
+  // {hidden: faded}), as if each wrote it; none: each kind's own default.
+  std::optional<HiddenStyle> hidden;
 };
 
 struct Figure {

@@ -59,7 +59,7 @@ void draw_frame(const Motion& f, double scale, std::optional<LabelSpec> label, c
     ac.color = palette_color(colours[k]);
     ac.width = c.width.value_or(0.9f);
     std::optional<LabelSpec> letter;
-    if (s.theme == Theme::colorblind) letter = LabelSpec{letters[k], Placement::automatic, {}};
+    if (s.theme == Theme::colorblind) letter = LabelSpec{letters[k], Placement::automatic, {}, std::nullopt};
     panel.arrows.push_back(arrow(f.o_prime, f.o_prime + scale * f.R.col(k), ac, s, letter));
   }
   PointMark p;

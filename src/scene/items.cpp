@@ -61,7 +61,7 @@ bool listed(const std::string& key, const std::vector<const char*>& keys) {
   r.fail(key, std::string(vowel ? "an " : "a ") + kind + " cannot use '" + key.Scalar() + "' (it is for " + takers + ")");
 }
 
-Common read_common(Reader& r, const YAML::Node& item) {
+Common read_common(Reader& r, const YAML::Node& item, const StyleSpec& s) {
   Common c;
   if (item["color"]) {
     c.color = r.color(item["color"]);
@@ -74,6 +74,7 @@ Common read_common(Reader& r, const YAML::Node& item) {
     for (const auto& l : item["labels"]) c.labels.push_back(r.label(l, c.placement));
   }
   if (item["hidden"]) c.hidden = r.hidden(item["hidden"]);
+  else c.hidden = s.hidden;  // the style's, for every item that gives none
   if (item["hidden_behind"]) {
     const std::string w = r.word(item["hidden_behind"]);
     if (w != "opaque" && w != "all") {
@@ -85,9 +86,9 @@ Common read_common(Reader& r, const YAML::Node& item) {
   if (item["width"]) c.width = float(r.number(item["width"]));
   if (item["dashed"]) c.dashed = r.boolean(item["dashed"]);
   if (item["style"]) {
-    const std::string s = r.word(item["style"]);
-    if (s != "flat" && s != "cone") r.fail(item["style"], "style must be flat (line art) or cone (shaded 3D)");
-    c.cone = s == "cone";
+    const std::string look = r.word(item["style"]);
+    if (look != "flat" && look != "cone") r.fail(item["style"], "style must be flat (line art) or cone (shaded 3D)");
+    c.cone = look == "cone";
   }
   if (item["opacity"]) {
     c.opacity = r.number(item["opacity"]);
@@ -220,7 +221,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
   if (kind.empty()) r.fail(item, "the item names no kind (vector, point, basis, …)");
   kind_out = kind;
   Common& c = c_out;
-  c = read_common(r, item);
+  c = read_common(r, item, s);
   auto keys = [&](const std::vector<const char*>& extra) {
     std::vector<const char*> all(kCommonKeys);
     all.push_back(kind.c_str());

@@ -196,10 +196,12 @@ void read_style_keys(Reader& r, const YAML::Node& st, Figure& f) {
   if (st["arrow"]) f.style.arrow_pt = r.number(st["arrow"]);
   if (st["head_length"]) f.style.head_length_pt = r.number(st["head_length"]);
   if (st["head_width"]) f.style.head_width_pt = r.number(st["head_width"]);
+  if (st["hidden"]) f.style.hidden = r.hidden(st["hidden"]);
 }
 
 #define GEOFIG_STYLE_KEYS \
-  "label", "halo", "stroke", "arrow", "head_length", "head_width", "macros", "font", "theme", "palette", "background"
+  "label", "halo", "stroke", "arrow", "head_length", "head_width", "hidden", "macros", "font", "theme", "palette", \
+      "background"
 
 // style: FILE (or style: {file: FILE, …}): a course's style, a YAML map of
 // the keys a style: map takes, found relative to the scene. Its mistakes are

@@ -99,6 +99,26 @@ TEST(StyleFile, TheScenesKeysOverrideTheFiles) {
   EXPECT_NO_THROW(load_scene(uses));
 }
 
+// A course that shows hidden lines faded, not dashed, says so once: every
+// item without a hidden: of its own takes the style's, one with one keeps it.
+TEST(StyleFile, ItsHiddenStyleIsEveryItemsThatGivesNone) {
+  write("faded.yaml", "hidden: faded\n");
+  const Figure f = load_scene(write("hidden.yaml", "figure: {style: faded.yaml}\n"
+                                                   "draw:\n"
+                                                   "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
+                                                   "  - segment: [[0, 1, 0], [1, 1, 0]]\n"
+                                                   "    hidden: dashed\n"
+                                                   "  - vector: [0, 0, 1]\n"));
+  ASSERT_EQ(f.style.hidden, HiddenStyle::faded);
+  const PanelSpec& p = f.panels.at(0);
+  EXPECT_EQ(p.lines.at(0).hidden, HiddenStyle::faded);
+  EXPECT_EQ(p.lines.at(1).hidden, HiddenStyle::dashed);
+  EXPECT_EQ(p.arrows.at(0).hidden, HiddenStyle::faded);
+  // Without it, each kind keeps its own: a segment dashed.
+  EXPECT_EQ(load_scene(write("plain.yaml", "draw:\n  - segment: [[0, 0, 0], [1, 0, 0]]\n")).panels.at(0).lines.at(0).hidden,
+            HiddenStyle::dashed);
+}
+
 TEST(StyleFile, ItsMistakesAreReportedInIt) {
   const std::string scene = (kDir / "uses-bad.yaml").string();
   const auto refused = [&](const std::string& style) {
