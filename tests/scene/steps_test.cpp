@@ -31,6 +31,13 @@ std::string error_of(const std::string& text) {
   return "(no error)";
 }
 
+// The x coordinates of the points step k draws, in order: which items it drew.
+std::string xs_drawn(const std::vector<Figure>& steps, int k) {
+  std::string xs;
+  for (const PointMark& p : steps[size_t(k - 1)].panels[0].points) xs += std::to_string(int(p.at.x()));
+  return xs;
+}
+
 TEST(Steps, ShowAndHideChooseTheStepsAnItemIsDrawnIn) {
   const auto steps = steps_of(
       "figure: {steps: 4}\n"
@@ -43,11 +50,7 @@ TEST(Steps, ShowAndHideChooseTheStepsAnItemIsDrawnIn) {
       "  - {point: [5, 0, 0], show: -2}\n"
       "  - {point: [6, 0, 0], show: 2-, hide: 3}\n");
   ASSERT_EQ(steps.size(), 4u);
-  const auto drawn = [&](int k) {
-    std::string xs;
-    for (const PointMark& p : steps[size_t(k - 1)].panels[0].points) xs += std::to_string(int(p.at.x()));
-    return xs;
-  };
+  const auto drawn = [&](int k) { return xs_drawn(steps, k); };
   EXPECT_EQ(drawn(1), "02345");
   EXPECT_EQ(drawn(2), "012456");
   EXPECT_EQ(drawn(3), "01234");
@@ -84,11 +87,7 @@ TEST(Steps, WhenTakesTheStepAsEveryExpressionDoes) {
       "draw:\n"
       "  - {point: [0, 0, 0], when: 'step % 2 == 0'}\n"
       "  - {point: [1, 0, 0], when: 'step >= 3', show: -3}\n");
-  const auto drawn = [&](int k) {
-    std::string xs;
-    for (const PointMark& p : steps[size_t(k - 1)].panels[0].points) xs += std::to_string(int(p.at.x()));
-    return xs;
-  };
+  const auto drawn = [&](int k) { return xs_drawn(steps, k); };
   EXPECT_EQ(drawn(1), "");
   EXPECT_EQ(drawn(2), "0");
   EXPECT_EQ(drawn(3), "1");
