@@ -9,7 +9,8 @@ namespace geofig::vector {
 
 namespace {
 
-std::string number(double v) {
+// A number as the overlay writes it: five decimals, no "-0.00000".
+std::string tex_number(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.5f", std::abs(v) < 5e-6 ? 0.0 : v);
   return b;
@@ -44,7 +45,7 @@ double alignment_fraction(draw::Anchor placement) {
 // see-through paper leaves the colour as it is).
 std::string latex_color(const draw::Rgba& c, const draw::Rgba& paper) {
   const double a = paper.a > 0 ? std::clamp(double(c.a), 0.0, 1.0) : 1.0;
-  const auto mix = [&](double ink, double under) { return number(a * ink + (1 - a) * under); };
+  const auto mix = [&](double ink, double under) { return tex_number(a * ink + (1 - a) * under); };
   return "\\color[rgb]{" + mix(c.r, paper.r) + "," + mix(c.g, paper.g) + "," + mix(c.b, paper.b) + "}";
 }
 
@@ -70,15 +71,15 @@ std::string latex_overlay(const draw::DrawList& list, const render::SurfaceLayer
   out += "    \\errmessage{(geofig) the labels' colours need xcolor: \\string\\usepackage{xcolor}}%\n";
   out += "    \\renewcommand\\color[2][]{}}%\n";
   out += "  \\ifx\\geofigwidth\\undefined%\n";
-  out += "    \\setlength{\\unitlength}{" + number(width_bp) + "bp}%\n";
+  out += "    \\setlength{\\unitlength}{" + tex_number(width_bp) + "bp}%\n";
   out += "  \\else%\n";
   out += "    \\setlength{\\unitlength}{\\geofigwidth}%\n";
   out += "  \\fi%\n";
   out += "  \\global\\let\\geofigwidth\\undefined%\n";
   // Lengths in units of the figure's width, y up from its bottom edge.
-  const auto x_of = [&](double x_px) { return number((x_px - page.x) / page.width); };
-  const auto y_of = [&](double y_px) { return number((page.y + page.height - y_px) / page.width); };
-  out += "  \\begin{picture}(1," + number(double(page.height) / page.width) + ")%\n";
+  const auto x_of = [&](double x_px) { return tex_number((x_px - page.x) / page.width); };
+  const auto y_of = [&](double y_px) { return tex_number((page.y + page.height - y_px) / page.width); };
+  out += "  \\begin{picture}(1," + tex_number(double(page.height) / page.width) + ")%\n";
   out += "    \\put(0,0){\\includegraphics[width=\\unitlength,page=1]{" + pdf_name + "}}%\n";
   for (size_t i = 0; i < list.panels.size(); ++i) {
     for (const draw::Label& l : list.panels[i].labels) {

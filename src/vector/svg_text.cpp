@@ -10,7 +10,8 @@ namespace geofig::vector {
 
 namespace {
 
-std::string number(double v) {
+// An SVG coordinate or size, to a thousandth of a pixel.
+std::string svg_number(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3f", v);
   return b;
@@ -28,8 +29,8 @@ std::vector<uint8_t> with_svg_label_words(const std::vector<uint8_t>& svg, const
   std::string layer = "<g style=\"fill:#000000;fill-opacity:0;stroke:none;font-family:serif\">\n";
   for (const LabelWords& w : words) {
     if (w.text.empty()) continue;
-    layer += "<text x=\"" + number(w.x) + "\" y=\"" + number(w.baseline) + "\" font-size=\"" + number(w.size) + "\"";
-    if (w.width > 0) layer += " textLength=\"" + number(w.width) + "\" lengthAdjust=\"spacingAndGlyphs\"";
+    layer += "<text x=\"" + svg_number(w.x) + "\" y=\"" + svg_number(w.baseline) + "\" font-size=\"" + svg_number(w.size) + "\"";
+    if (w.width > 0) layer += " textLength=\"" + svg_number(w.width) + "\" lengthAdjust=\"spacingAndGlyphs\"";
     layer += ">" + xml_escaped(w.text) + "</text>\n";
   }
   layer += "</g>\n";
