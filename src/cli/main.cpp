@@ -68,7 +68,7 @@ int run_command(const std::string& name, const geofig::cli::Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  geofig::render::relaunch_with_huge_pages(argv);
+  geofig::render::back_the_heap_with_huge_pages();
   const std::vector<std::string> args(argv + 1, argv + argc);
   // `geofig help` is the overview, `geofig help CMD` is `geofig CMD --help`, as git's.
   const bool help = !args.empty() && args[0] == "help";
