@@ -30,6 +30,10 @@ void back_the_heap_with_huge_pages() {
   // next frame); the heap never trimmed below the reserve.
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 0x7fffffff);
+  // One arena, the main one, for every thread: the PNG writer's rows and
+  // llvmpipe's threads then come from the reserve too (a thread's own arena
+  // is mapped apart, in ordinary pages: W1's PNG rows were 30 % of its faults).
+  mallopt(M_ARENA_MAX, 1);
   char* const before = static_cast<char*>(sbrk(0));
   // volatile: a malloc whose block is only freed may be left out by the compiler.
   char* volatile block = static_cast<char*>(std::malloc(kReserve));
