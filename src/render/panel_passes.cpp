@@ -241,6 +241,7 @@ bool PanelPasses::convex_and_apart() const {
 // stroke's width does not dim the part of it inside (docs/decisions.md, "Ink
 // on glass").
 void PanelPasses::nearest_translucent() {
+  ensure_nearest(gl_, t_);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_nearest.id());
   gl_.Enable(GL_DEPTH_TEST);
   gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);

@@ -104,6 +104,11 @@ void ensure_peeling(const GlApi& gl, RenderTargets& t) {
     t.peel_depth[i] = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
     t.fbo_peel[i] = framebuffer(gl, &t.color, &t.peel_depth[i], "peel");
   }
+}
+
+void ensure_nearest(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_nearest) return;
+  const int W = t.width * t.factor, H = t.height * t.factor;
   t.nearest_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
   t.fbo_nearest = framebuffer(gl, &t.color, &t.nearest_depth, "nearest");
 }

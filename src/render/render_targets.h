@@ -6,8 +6,10 @@
 // The colour and opaque depth every figure needs are made by ensure_targets;
 // the rest only when a figure has what they serve, since llvmpipe clears each
 // new buffer: multisampling only for opaque surfaces, and only as large as
-// their screen rectangle; the two peel depths and the nearest translucent
-// depth only for translucent surfaces; the final colour only when supersampling.
+// their screen rectangle; the two peel depths only for translucent surfaces,
+// and the nearest translucent depth only when ink lies among them (not for the
+// surface layers of vector output, drawn without ink); the final colour only
+// when supersampling.
 #pragma once
 
 #include "render/gl_object.h"
@@ -34,6 +36,7 @@ void ensure_targets(const GlApi& gl, RenderTargets& t, int w, int h, int factor,
 void ensure_multisampled(const GlApi& gl, RenderTargets& t, int w, int h);
 
 void ensure_peeling(const GlApi& gl, RenderTargets& t);
+void ensure_nearest(const GlApi& gl, RenderTargets& t);
 void ensure_downsampled(const GlApi& gl, RenderTargets& t);
 
 }  // namespace geofig::render
