@@ -73,7 +73,7 @@ geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
 
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/page_size_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp
-  scene/robot_items_test.cpp scene/style_macros_test.cpp scene/measure_items_test.cpp scene/values_test.cpp
+  scene/robot_items_test.cpp scene/style_macros_test.cpp scene/measure_items_test.cpp scene/values_test.cpp scene/plane_values_test.cpp
   scene/label_anchors_test.cpp scene/panel_tags_test.cpp scene/style_file_test.cpp scene/theme_test.cpp)
 target_link_libraries(scene_tests PRIVATE geofig::scene geofig::figure GTest::gtest_main)
 target_compile_definitions(scene_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")

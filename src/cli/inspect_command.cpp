@@ -11,22 +11,31 @@ namespace geofig::cli {
 
 namespace {
 
+// A list of as many numbers as the vector has: 2 of the plane, 3 of space, 4 of a quaternion.
+template <class Vector>
+std::string json_list(const Vector& x) {
+  std::string s = "[";
+  for (Eigen::Index k = 0; k < x.size(); ++k) s += (k ? ", " : "") + json_number(x(k));
+  return s + "]";
+}
+
+// A matrix as its rows, 2x2 of the plane or 3x3 of space.
+template <class Matrix>
+std::string json_rows(const Matrix& m) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) s += (i ? ", " : "") + json_list(m.row(i));
+  return s + "]";
+}
+
 std::string json(const scene::Value& v) {
   if (auto* d = std::get_if<double>(&v)) return json_number(*d);
-  if (auto* x = std::get_if<scene::Vec3>(&v)) return "[" + json_number(x->x()) + ", " + json_number(x->y()) + ", " + json_number(x->z()) + "]";
-  if (auto* m = std::get_if<scene::Mat3>(&v)) {
-    std::string s = "[";
-    for (int i = 0; i < 3; ++i) {
-      s += i ? ", [" : "[";
-      for (int j = 0; j < 3; ++j) s += (j ? ", " : "") + json_number((*m)(i, j));
-      s += "]";
-    }
-    return s + "]";
-  }
-  if (auto* q = std::get_if<scene::Quaternion>(&v)) {
-    return "[" + json_number((*q)(0)) + ", " + json_number((*q)(1)) + ", " + json_number((*q)(2)) + ", " + json_number((*q)(3)) + "]";
-  }
-  if (auto* m = std::get_if<scene::Motion>(&v)) return "{\"R\": " + json(m->R) + ", \"o_prime\": " + json(m->o_prime) + "}";
+  if (auto* x = std::get_if<scene::Vec3>(&v)) return json_list(*x);
+  if (auto* x2 = std::get_if<scene::Vec2>(&v)) return json_list(*x2);
+  if (auto* m = std::get_if<scene::Mat3>(&v)) return json_rows(*m);
+  if (auto* m2 = std::get_if<scene::Mat2>(&v)) return json_rows(*m2);
+  if (auto* q = std::get_if<scene::Quaternion>(&v)) return json_list(*q);
+  if (auto* m = std::get_if<scene::Motion>(&v)) return "{\"R\": " + json_rows(m->R) + ", \"o_prime\": " + json_list(m->o_prime) + "}";
+  if (auto* p = std::get_if<scene::PlaneMotion>(&v)) return "{\"R\": " + json_rows(p->R) + ", \"o_prime\": " + json_list(p->o_prime) + "}";
   return json_string(std::get<std::string>(v));
 }
 

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,11 +86,12 @@ class Evaluator {
   // the operation stands: 1e308*10 and 2^5000 overflow, they are not drawn.
   Value finite(Value v, size_t at) const {
     bool ok = true;
-    if (auto* d = std::get_if<double>(&v)) ok = std::isfinite(*d);
-    else if (auto* x = std::get_if<Vec3>(&v)) ok = x->allFinite();
-    else if (auto* m = std::get_if<Mat3>(&v)) ok = m->allFinite();
-    else if (auto* mo = std::get_if<Motion>(&v)) ok = mo->R.allFinite() && mo->o_prime.allFinite();
-    else if (auto* q = std::get_if<Quaternion>(&v)) ok = q->allFinite();
+    const Value in_space = embedded(v);
+    if (auto* d = std::get_if<double>(&in_space)) ok = std::isfinite(*d);
+    else if (auto* x = std::get_if<Vec3>(&in_space)) ok = x->allFinite();
+    else if (auto* m = std::get_if<Mat3>(&in_space)) ok = m->allFinite();
+    else if (auto* mo = std::get_if<Motion>(&in_space)) ok = mo->R.allFinite() && mo->o_prime.allFinite();
+    else if (auto* q = std::get_if<Quaternion>(&in_space)) ok = q->allFinite();
     if (!ok) fail("the result is not a finite number (it overflows, or is undefined)", at);
     return v;
   }
@@ -176,15 +178,31 @@ class Evaluator {
     }
   }
 
-  Value add(const Value& a, const Value& b, double sign, size_t at) const {
+  Value add(const Value& a_given, const Value& b_given, double sign, size_t at) const {
+    const auto [a, b, plane] = in_common_space(a_given, b_given);
     const bool addable = a.index() <= 2 || std::holds_alternative<Quaternion>(a);
     if (a.index() != b.index() || !addable) {
-      fail(std::string("cannot add ") + type_name(b) + " to " + type_name(a), at);
+      fail(std::string("cannot add ") + type_name(b_given) + " to " + type_name(a_given), at);
     }
+    if (plane) return in_plane(add(a, b, sign, at));
     if (auto* x = std::get_if<double>(&a)) return *x + sign * std::get<double>(b);
     if (auto* x = std::get_if<Vec3>(&a)) return Vec3(*x + sign * std::get<Vec3>(b));
     if (auto* q = std::get_if<Quaternion>(&a)) return Quaternion(*q + sign * std::get<Quaternion>(b));
     return Mat3(std::get<Mat3>(a) + sign * std::get<Mat3>(b));
+  }
+
+  // Two operands as values of one space: both of the plane, computed as
+  // their embeddings in z = 0 and brought back (plane = true), or one of
+  // space, the other embedded (a plane vector is (x, y, 0), eq. 4.10's R is
+  // the rotation about ez). The embedding is exact, so the plane's results
+  // are the plane's own arithmetic, digit for digit.
+  struct CommonSpace {
+    Value a, b;
+    bool plane;
+  };
+  static CommonSpace in_common_space(const Value& a, const Value& b) {
+    const int dim = std::max(dimension_of_value(a), dimension_of_value(b));
+    return {embedded(a), embedded(b), dim == 2};
   }
 
   Value term() {
@@ -202,6 +220,8 @@ class Evaluator {
         if (den == 0.0) fail("division by zero", at);
         if (auto* x = std::get_if<double>(&v)) v = *x / den;
         else if (auto* u = std::get_if<Vec3>(&v)) v = Vec3(*u / den);
+        else if (auto* u2 = std::get_if<Vec2>(&v)) v = Vec2(*u2 / den);
+        else if (auto* m2 = std::get_if<Mat2>(&v)) v = Mat2(*m2 / den);
         else if (auto* m = std::get_if<Mat3>(&v)) v = Mat3(*m / den);
         else if (auto* q = std::get_if<Quaternion>(&v)) v = Quaternion(*q / den);
         else fail(std::string("cannot divide ") + type_name(v), at);
@@ -220,7 +240,15 @@ class Evaluator {
     return r == b ? 0.0 : r;  // a tiny negative a rounds up to b
   }
 
-  Value multiply(const Value& a, const Value& b, size_t at) const {
+  Value multiply(const Value& a_given, const Value& b_given, size_t at) const {
+    const auto [a, b, plane] = in_common_space(a_given, b_given);
+    const std::optional<Value> v = product(a, b);
+    if (!v) fail(std::string("cannot multiply ") + type_name(a_given) + " by " + type_name(b_given) + " (use dot or cross for vectors)", at);
+    return plane ? in_plane(*v) : *v;
+  }
+
+  // a b of two values of space (or numbers, quaternions); none where they do not multiply.
+  static std::optional<Value> product(const Value& a, const Value& b) {
     const double* x = std::get_if<double>(&a);
     const double* y = std::get_if<double>(&b);
     if (x && y) return *x * *y;
@@ -241,7 +269,7 @@ class Evaluator {
       if (auto* m1 = std::get_if<Motion>(&b)) return geometry::compose(*m, *m1);
       if (auto* point = std::get_if<Vec3>(&b)) return Vec3(geometry::alibi(*m, *point));
     }
-    fail(std::string("cannot multiply ") + type_name(a) + " by " + type_name(b) + " (use dot or cross for vectors)", at);
+    return std::nullopt;
   }
 
   // Every level of nesting — a parenthesis, a bracket, a call, a sign, an
@@ -270,32 +298,39 @@ class Evaluator {
   }
 
   Value power() {
-    Value base = postfix();
+    Value given = postfix();
     const size_t at = (skip(), i_);
     if (eat('^')) {
       const size_t eat_at = (skip(), i_);
       const double e = number_of(unary(), eat_at);
-      // m^k: k times m (k whole, negative: the inverse); m^t for real t: the
-      // screw along m's axis of motion (§ 29-31), t -> m^t x a helix.
-      if (auto* m = std::get_if<Motion>(&base)) {
-        if (std::abs(e) > double(base::kMaxLoopValues) * 1e3) fail("the power of a motion is too large", eat_at);
-        if (e == std::floor(e)) return finite(geometry::power(*m, long(e)), at);
-        return finite(geometry::screw_power(*m, e), at);
-      }
-      if (auto* R = std::get_if<Mat3>(&base)) {
-        if (e != std::floor(e) || std::abs(e) > 1e6) fail("a matrix takes whole powers (up to a million)", eat_at);
-        Mat3 b = *R;
-        if (e < 0) b = inverse_of(b, "a negative power", at);
-        Mat3 p = Mat3::Identity();
-        for (long n = long(std::abs(e)); n > 0; n >>= 1) {
-          if (n & 1) p = p * b;
-          b = (b * b).eval();
-        }
-        return finite(p, at);
-      }
-      return finite(std::pow(number_of(base, at), e), at);
+      // A plane matrix or motion: the power of its embedding, brought back
+      // (a plane motion's screw axis is parallel to ez, § 29-31: m^t keeps z = 0).
+      if (dimension_of_value(given) == 2) return in_plane(power_of(embedded(given), e, at, eat_at));
+      return power_of(given, e, at, eat_at);
     }
-    return base;
+    return given;
+  }
+
+  Value power_of(const Value& base, double e, size_t at, size_t eat_at) const {
+    // m^k: k times m (k whole, negative: the inverse); m^t for real t: the
+    // screw along m's axis of motion (§ 29-31), t -> m^t x a helix.
+    if (auto* m = std::get_if<Motion>(&base)) {
+      if (std::abs(e) > double(base::kMaxLoopValues) * 1e3) fail("the power of a motion is too large", eat_at);
+      if (e == std::floor(e)) return finite(geometry::power(*m, long(e)), at);
+      return finite(geometry::screw_power(*m, e), at);
+    }
+    if (auto* R = std::get_if<Mat3>(&base)) {
+      if (e != std::floor(e) || std::abs(e) > 1e6) fail("a matrix takes whole powers (up to a million)", eat_at);
+      Mat3 b = *R;
+      if (e < 0) b = inverse_of(b, "a negative power", at);
+      Mat3 p = Mat3::Identity();
+      for (long n = long(std::abs(e)); n > 0; n >>= 1) {
+        if (n & 1) p = p * b;
+        b = (b * b).eval();
+      }
+      return finite(p, at);
+    }
+    return finite(std::pow(number_of(base, at), e), at);
   }
 
   std::string identifier() {
@@ -343,21 +378,11 @@ class Evaluator {
         elements.push_back(expression());
       } while (eat(','));
       expect(']');
-      // [[a, b, c], [d, e, f], [g, h, i]]: a matrix, row by row (2x2 rows fill its top left)
-      if (std::holds_alternative<Vec3>(elements[0])) {
-        if (elements.size() != 2 && elements.size() != 3) fail("a matrix has 2 or 3 rows", at);
-        Mat3 M = Mat3::Identity();
-        for (size_t row = 0; row < elements.size(); ++row) {
-          const Vec3* v = std::get_if<Vec3>(&elements[row]);
-          if (!v) fail("every row of a matrix is a vector", where[row]);
-          M.row(Eigen::Index(row)) = v->transpose();
-        }
-        if (elements.size() == 2) M(2, 2) = 1;
-        return M;
-      }
+      // [[a, b, c], [d, e, f], [g, h, i]]: a matrix, row by row; [[a, b], [c, d]] one of the plane
+      if (const int dim = dimension_of_value(elements[0]); dim > 0) return matrix_literal(elements, where, dim, at);
       std::vector<double> xs;
       for (size_t k = 0; k < elements.size(); ++k) xs.push_back(number_of(elements[k], where[k]));
-      if (xs.size() == 2) xs.push_back(0.0);  // a 2D figure's vectors lie in z = 0
+      if (xs.size() == 2) return Vec2(xs[0], xs[1]);  // a vector of the plane (§ 3-4)
       if (xs.size() != 3) fail("a vector has 2 or 3 coordinates, this one has " + std::to_string(xs.size()), at);
       return Vec3(xs[0], xs[1], xs[2]);
     }
@@ -368,6 +393,23 @@ class Evaluator {
       return path(name, at);
     }
     fail("unexpected '" + std::string(1, c) + "'");
+  }
+
+  // A square matrix from its rows, all vectors of one dimension, as many as
+  // they have coordinates: two of the plane, or three of space.
+  Value matrix_literal(const std::vector<Value>& rows, const std::vector<size_t>& where, int dim, size_t at) const {
+    const char* shape = "a matrix is square: two rows of two numbers, or three rows of three";
+    if (int(rows.size()) != dim) fail(shape, at);
+    Mat3 M = Mat3::Identity();
+    for (size_t row = 0; row < rows.size(); ++row) {
+      const int row_dim = dimension_of_value(rows[row]);
+      if (row_dim == 0 || rows[row].index() != rows[0].index()) {
+        fail(row_dim == 0 ? "every row of a matrix is a vector" : shape, where[row]);
+      }
+      M.row(Eigen::Index(row)) = std::get<Vec3>(embedded(rows[row])).transpose();
+    }
+    if (dim == 2) return in_plane(M);
+    return M;
   }
 
   Value path(const std::string& name, size_t at) {
@@ -412,6 +454,7 @@ class Evaluator {
       }
     }
     if (!have_field && r.kind == "motion") {  // a motion's name stands for the motion itself
+      if (auto* R = std::get_if<Mat2>(r.field("R"))) return PlaneMotion{*R, std::get<Vec2>(*r.field("o_prime"))};
       return Motion{std::get<Mat3>(*r.field("R")), std::get<Vec3>(*r.field("o_prime"))};
     }
     if (!have_field) {
@@ -433,6 +476,11 @@ class Evaluator {
       }
       if (!eat('.')) break;
       const std::string c = identifier();
+      if (const auto* flat = std::get_if<Vec2>(&v)) {
+        if (c != "x" && c != "y") fail("a 2D vector has components x and y", here);
+        v = (*flat)(c == "x" ? 0 : 1);
+        continue;
+      }
       const auto* vec = std::get_if<Vec3>(&v);
       if (!vec || (c != "x" && c != "y" && c != "z")) fail("only a vector has components x, y and z", here);
       v = (*vec)(c == "x" ? 0 : c == "y" ? 1 : 2);
@@ -441,20 +489,23 @@ class Evaluator {
   }
 
   // After the '[' of v[i] or M[i, j].
-  Value element(const Value& v, size_t at) {
+  Value element(const Value& given, size_t at) {
+    // A plane vector or matrix indexes as its embedding does, within its 2 rows and columns.
+    const int dim = dimension_of_value(given);
+    const Value v = embedded(given);
     const Vec3* x = std::get_if<Vec3>(&v);
     const Mat3* M = std::get_if<Mat3>(&v);
     const Quaternion* q = std::get_if<Quaternion>(&v);
-    if (!x && !M && !q) fail(std::string("only a vector, a quaternion or a matrix has elements; this is ") + type_name(v), at);
-    const int count = q ? 4 : 3;
+    if (!x && !M && !q) fail(std::string("only a vector, a quaternion or a matrix has elements; this is ") + type_name(given), at);
+    const int count = q ? 4 : dim;
     const int i = index(count);
     if (M && eat(',')) {
-      const int j = index(3);
+      const int j = index(count);
       expect(']');
       return (*M)(i, j);
     }
     expect(']');
-    if (M) return Vec3(M->row(i).transpose());
+    if (M) return dim == 2 ? Value(in_plane(Vec3(M->row(i).transpose()))) : Value(Vec3(M->row(i).transpose()));
     return x ? (*x)(i) : (*q)(i);
   }
 
@@ -468,6 +519,13 @@ class Evaluator {
     return int(k);
   }
 
+  // A built-in function of plane values: computed on their embeddings in
+  // z = 0. Where all its vectors, matrices and motions are of the plane and
+  // the function maps the plane to itself (an inverse, a normalised vector,
+  // a motion), the result is brought back into the plane; the others give
+  // what they give in space (axis(R) of a plane rotation is ez). The cross
+  // product of two plane vectors is the number a1 b2 - a2 b1, the z of
+  // theirs in space: the signed area of the parallelogram they span.
   Value call(const std::string& f, size_t at) {
     std::vector<Value> args;
     if (!eat(')')) {
@@ -476,6 +534,21 @@ class Evaluator {
       expect(')');
     }
     if (auto u = env_.functions.find(f); u != env_.functions.end()) return call_user(u->second, f, args, at);
+    int dim = 0;
+    for (Value& a : args) {
+      dim = std::max(dim, dimension_of_value(a));
+      a = embedded(a);
+    }
+    const Value v = call_builtin(f, args, at);
+    if (dim != 2) return v;
+    if (f == "cross") return std::get<Vec3>(v).z();
+    static const std::vector<std::string> plane_to_plane{"normalize", "inverse", "transpose", "motion", "translation",
+                                                          "slerp", "screw_between", "decoupled_between"};
+    if (std::find(plane_to_plane.begin(), plane_to_plane.end(), f) != plane_to_plane.end()) return in_plane(v);
+    return v;
+  }
+
+  Value call_builtin(const std::string& f, std::vector<Value>& args, size_t at) {
     auto num = [&](size_t k) { return number_of(args[k], at); };
     auto vec = [&](size_t k) -> Vec3 {
       if (auto* v = std::get_if<Vec3>(&args[k])) return *v;
@@ -632,12 +705,7 @@ class Evaluator {
       arity(2);
       return geometry::exp_twist({vec(0), vec(1)});
     }
-    if (f == "rotation2d") {  // eq. 4.10, in the plane z = 0
-      arity(1);
-      Mat3 R = Mat3::Identity();
-      R.topLeftCorner<2, 2>() = geometry::rotation_2d(num(0));
-      return R;
-    }
+    if (f == "rotation2d") { arity(1); return Mat2(geometry::rotation_2d(num(0))); }  // eq. 4.10, a 2x2 matrix
     if (f == "eigenvalues") {
       // Rows (Re, Im, 0) of lambda1 = 1, lambda2,3 = cos(theta) +- i sin(theta) (§ 5.1.2).
       arity(1);

@@ -20,11 +20,11 @@ void build_basis(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   const Record b = named_or_inline(x, {"basis", "dual basis", "frame"});
   const int dim = int(std::get<double>(*b.field("dimension")));
-  const Vec3 o = b.kind == "frame" && !item["at"] ? std::get<Vec3>(*b.field("origin")) : at;
+  const Vec3 o = b.kind == "frame" && !item["at"] ? vector_field(b, "origin") : at;
   if (!c.labels.empty() && int(c.labels.size()) != dim) r.fail(item["labels"], "give one label per basis vector");
   std::vector<Vec3> vs;
   for (int i = 0; i < dim; ++i) {
-    vs.push_back(std::get<Vec3>(*b.field("b" + std::to_string(i + 1))));
+    vs.push_back(vector_field(b, "b" + std::to_string(i + 1)));
     std::optional<LabelSpec> l;
     if (!c.labels.empty()) l = c.labels[size_t(i)];
     panel.arrows.push_back(arrow(o, o + vs.back(), c, s, l));
@@ -62,11 +62,11 @@ void build_frame(ItemContext& x) {
   const Motion m = item["motion"] ? motion_of(r, item["motion"]) : Motion{Mat3::Identity(), Vec3::Zero()};
   const double scale = item["scale"] ? r.number(item["scale"]) : 1.0;
   if (!(scale > 0)) r.fail(item["scale"], "the scale of a frame is a positive number");
-  const Vec3 o = m.R * std::get<Vec3>(*f.field("origin")) + m.o_prime;
+  const Vec3 o = m.R * vector_field(f, "origin") + m.o_prime;
   for (int i = 0; i < dim; ++i) {
     std::optional<LabelSpec> l;
     if (!c.labels.empty() && size_t(i) < c.labels.size()) l = c.labels[size_t(i)];
-    const Vec3 b = m.R * std::get<Vec3>(*f.field("b" + std::to_string(i + 1)));
+    const Vec3 b = m.R * vector_field(f, "b" + std::to_string(i + 1));
     panel.arrows.push_back(arrow(o, o + scale * b, c, s, l));
     panel.arrows.back().label_anchor = arrow_label_anchor(r, c, o, o + scale * b);
   }

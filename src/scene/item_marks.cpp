@@ -169,6 +169,7 @@ std::vector<Vec3> vectors_of(const Reader& r, const YAML::Node& n, size_t count,
 Motion motion_of(const Reader& r, const YAML::Node& n) {
   const Value v = r.value(n);
   if (const Motion* m = std::get_if<Motion>(&v)) return *m;
+  if (const PlaneMotion* m = std::get_if<PlaneMotion>(&v)) return embedded(*m);  // drawn in z = 0
   r.fail(n, std::string("expected a motion, found ") + type_name(v));
 }
 

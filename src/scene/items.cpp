@@ -162,7 +162,8 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
   }
   auto field_at = [&](const Vec3& v) -> std::string {
     for (const auto& [field, value] : object->fields) {
-      if (const Vec3* f = std::get_if<Vec3>(&value); f && (*f - v).norm() <= 1e-12 * std::max(1.0, f->norm())) return field;
+      const Value in_space = embedded(value);
+      if (const Vec3* f = std::get_if<Vec3>(&in_space); f && (*f - v).norm() <= 1e-12 * std::max(1.0, f->norm())) return field;
     }
     return "";
   };

@@ -96,19 +96,32 @@ std::string with_numbers(const std::string& text, const Environment& env, const 
       if (!std::isfinite(d)) throw SceneError(expr_at, "the value is not a finite number");
       return formatted(d, format, format_at);
     };
+    // A tuple of as many numbers as the value has: (x, y) of the plane, (x, y, z), (q1, q2, q3, q4).
+    auto tuple = [&](const auto& x) {
+      std::string t = "(";
+      for (Eigen::Index k = 0; k < x.size(); ++k) t += (k ? ", " : "") + show(x(k));
+      return t + ")";
+    };
+    auto matrix = [&](const auto& m) {
+      std::string t = "\\begin{bmatrix}";
+      for (Eigen::Index row = 0; row < m.rows(); ++row) {
+        for (Eigen::Index col = 0; col < m.cols(); ++col) t += (col ? " & " : " ") + show(m(row, col));
+        t += row + 1 < m.rows() ? " \\\\" : " ";
+      }
+      return t + "\\end{bmatrix}";
+    };
     if (const double* d = std::get_if<double>(&v)) {
       out += show(*d);
     } else if (const Vec3* x = std::get_if<Vec3>(&v)) {
-      out += "(" + show(x->x()) + ", " + show(x->y()) + ", " + show(x->z()) + ")";
+      out += tuple(*x);
+    } else if (const Vec2* x2 = std::get_if<Vec2>(&v)) {
+      out += tuple(*x2);
     } else if (const Quaternion* q = std::get_if<Quaternion>(&v)) {
-      out += "(" + show((*q)(0)) + ", " + show((*q)(1)) + ", " + show((*q)(2)) + ", " + show((*q)(3)) + ")";
+      out += tuple(*q);
     } else if (const Mat3* m = std::get_if<Mat3>(&v)) {
-      out += "\\begin{bmatrix}";
-      for (int row = 0; row < 3; ++row) {
-        for (int col = 0; col < 3; ++col) out += (col ? " & " : " ") + show((*m)(row, col));
-        out += row < 2 ? " \\\\" : " ";
-      }
-      out += "\\end{bmatrix}";
+      out += matrix(*m);
+    } else if (const Mat2* m2 = std::get_if<Mat2>(&v)) {
+      out += matrix(*m2);
     } else {
       throw SceneError(expr_at, "a label shows numbers, vectors, quaternions and matrices; this is " + std::string(type_name(v)));
     }

@@ -61,9 +61,10 @@ double rotation_tolerance(const Reader& r, const YAML::Node& n) {
 
 Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
   if (n.IsScalar()) {  // a rotation's name, or an expression of rotations: 'R2 * R1', 'rotation(ez, 1)^3'
-    const Value v = r.value(n);
+    const Value given = r.value(n);
+    const Value v = embedded(given);  // a rotation object is one of space: rotation2d(t) turns about ez
     const Mat3* M = std::get_if<Mat3>(&v);
-    if (!M) r.fail(n, std::string("a rotation's expression gives a matrix, this gives ") + type_name(v));
+    if (!M) r.fail(n, std::string("a rotation's expression gives a matrix, this gives ") + type_name(given));
     if (auto ok = g::check_rotation(*M); !ok) r.fail(n, ok.error().message);
     return *M;
   }
@@ -101,9 +102,22 @@ Mat3 rotation_from_spec(const Reader& r, const YAML::Node& n) {
   r.fail(n, "a rotation needs a matrix, an axis and angle, an euler_vector, a quaternion or euler angles");
 }
 
+// A motion object as a motion of space (a plane one in z = 0, as it is drawn).
 g::Motion motion_named(const Reader& r, const YAML::Node& n) {
   const Record& mr = object_of(r, n, "motion");
-  return {std::get<Mat3>(*mr.field("R")), std::get<Vec3>(*mr.field("o_prime"))};
+  return {std::get<Mat3>(embedded(*mr.field("R"))), vector_field(mr, "o_prime")};
+}
+
+// The record of a motion: R, o' and the moved basis vectors b_i' (the
+// columns of R, eq. 4.3), of the plane or of space as the motion is.
+template <class Rotation, class Vector>
+Record motion_record(const Rotation& R, const Vector& o) {
+  Record rec;
+  rec.kind = "motion";
+  rec.set("R", R);
+  rec.set("o_prime", o);  // the moved origin O' in (O, beta), eq. 4.4
+  for (Eigen::Index i = 0; i < R.cols(); ++i) rec.set("b" + std::to_string(i + 1) + "_prime", Vector(R.col(i)));
+  return rec;
 }
 
 Definition rotation_object(const Reader& r, const YAML::Node& a) { return rotation_record(rotation_from_spec(r, a)); }
@@ -114,6 +128,8 @@ Definition motion_object(const Reader& r, const YAML::Node& a) {
   Vec3 o;
   if (a.IsScalar()) {
     const Value v = r.value(a);
+    // A plane motion (of plane values: motion(rotation2d(t), [1, 2])) stays one (eq. 4.7, 4.10).
+    if (const PlaneMotion* pm = std::get_if<PlaneMotion>(&v)) return motion_record(pm->R, pm->o_prime);
     const Motion* mv = std::get_if<Motion>(&v);
     if (!mv) r.fail(a, std::string("a motion's expression gives a motion, this gives ") + type_name(v));
     R = mv->R;
@@ -126,15 +142,7 @@ Definition motion_object(const Reader& r, const YAML::Node& a) {
   }
   auto m = g::make_motion(R, o);
   if (!m) r.fail(a, m.error().message);
-  Record rec;
-  rec.kind = "motion";
-  rec.set("R", R);
-  rec.set("o_prime", o);  // the moved origin O' in (O, beta), eq. 4.4
-  const g::MovedFrame f = g::moved_frame(*m);
-  rec.set("b1_prime", Vec3(f.basis.col(0)));
-  rec.set("b2_prime", Vec3(f.basis.col(1)));
-  rec.set("b3_prime", Vec3(f.basis.col(2)));
-  return rec;
+  return motion_record(R, o);
 }
 
 Definition axis_of_motion_object(const Reader& r, const YAML::Node& a) {
@@ -160,13 +168,18 @@ Definition moved_object(const Reader& r, const YAML::Node& a) {
   if (!a["point"] || !a["by"]) r.fail(a, "moved needs a point and the motion it is moved by");
   const g::Motion m = motion_named(r, a["by"]);
   const std::string how = a["as"] ? r.word(a["as"]) : "alibi";
-  const Vec3 x = r.vector(a["point"]);
+  const Value given = r.plane_or_space_vector(a["point"]);
+  const Vec3 x = std::get<Vec3>(embedded(given));
+  Vec3 y;
+  if (how == "alibi") y = g::alibi(m, x);                // eq. 4.7
+  else if (how == "alias") y = g::alias_to_beta(m, x);   // eq. 4.4
+  else r.fail(a["as"], "as must be alibi or alias");
+  // A point of the plane moved by a motion of the plane stays in it.
+  const bool plane = std::holds_alternative<Vec2>(given) && std::holds_alternative<Mat2>(*object_of(r, a["by"], "motion").field("R"));
   Record rec;
   rec.kind = "point";
   rec.main = "value";
-  if (how == "alibi") rec.set("value", g::alibi(m, x));                // eq. 4.7
-  else if (how == "alias") rec.set("value", g::alias_to_beta(m, x));   // eq. 4.4
-  else r.fail(a["as"], "as must be alibi or alias");
+  rec.set("value", plane ? Value(in_plane(y)) : Value(y));
   return rec;
 }
 

@@ -34,7 +34,15 @@ double determinant_of(const Reader& r, const YAML::Node& n, const g::MatX& m, co
                 ", is beyond the range of a number (1e-308 to 1e308); scale its vectors");
 }
 
+// Coordinates in a space of `dim` dimensions as the value of that space: a
+// plane's vectors stay 2D in the records that show them (§ 3).
+Value in_dimension(const g::VecX& x, int dim) {
+  if (dim == 2) return Vec2(x(0), x(1));
+  return Vec3(x(0), x(1), x(2));
+}
+
 // A basis from its vectors; 2D bases are checked in the plane.
+
 Record make_basis(const Reader& r, const YAML::Node& n) {
   if (!n.IsSequence() || (n.size() != 2 && n.size() != 3)) r.fail(n, "a basis is a list of 2 or 3 vectors");
   Record b;
@@ -44,8 +52,8 @@ Record make_basis(const Reader& r, const YAML::Node& n) {
   for (int i = 0; i < dim; ++i) {
     const Vec3 v = r.vector(n[size_t(i)]);
     if (dim == 2 && v.z() != 0.0) r.fail(n[size_t(i)], "a basis of two vectors lies in the plane z = 0");
-    b.set("b" + std::to_string(i + 1), v);
     m.col(i) = v.head(dim);
+    b.set("b" + std::to_string(i + 1), in_dimension(m.col(i), dim));
   }
   if (auto ok = g::check_basis(m, "the basis"); !ok) r.fail(n, ok.error().message);
   b.set("dimension", double(dim));
@@ -53,8 +61,8 @@ Record make_basis(const Reader& r, const YAML::Node& n) {
   return b;
 }
 
-// A record whose bare name stands for one vector.
-Record vector_record(const char* kind, const Vec3& v) {
+// A record whose bare name stands for one vector (2D or 3D).
+Record vector_record(const char* kind, const Value& v) {
   Record rec;
   rec.kind = kind;
   rec.main = "value";
@@ -65,14 +73,14 @@ Record vector_record(const char* kind, const Vec3& v) {
 // A frame's origin and basis in its own dimension.
 g::AffineFrame affine_frame(const Record& f) {
   const int dim = dimension_of(f);
-  return {std::get<Vec3>(*f.field("origin")).head(dim), basis_matrix(f).topRows(dim)};
+  return {vector_field(f, "origin").head(dim), basis_matrix(f).topRows(dim)};
 }
 
 Definition number_object(const Reader& r, const YAML::Node& a) { return r.number(a); }
 
-Definition point_object(const Reader& r, const YAML::Node& a) { return vector_record("point", r.vector(a)); }
+Definition point_object(const Reader& r, const YAML::Node& a) { return vector_record("point", r.plane_or_space_vector(a)); }
 
-Definition vector_object(const Reader& r, const YAML::Node& a) { return vector_record("vector", r.vector(a)); }
+Definition vector_object(const Reader& r, const YAML::Node& a) { return vector_record("vector", r.plane_or_space_vector(a)); }
 
 Definition basis_object(const Reader& r, const YAML::Node& a) { return make_basis(r, a); }
 
@@ -84,11 +92,7 @@ Definition dual_of_object(const Reader& r, const YAML::Node& a) {
   if (!dual) r.fail(a, dual.error().message);
   Record rec;
   rec.kind = "dual basis";
-  for (int i = 0; i < dim; ++i) {
-    Vec3 v = Vec3::Zero();
-    v.head(dim) = dual->col(i);
-    rec.set("b" + std::to_string(i + 1), v);
-  }
+  for (int i = 0; i < dim; ++i) rec.set("b" + std::to_string(i + 1), in_dimension(dual->col(i), dim));
   rec.set("dimension", double(dim));
   rec.set("determinant", determinant_of(r, a, *dual, "the dual basis"));
   return rec;
@@ -104,7 +108,7 @@ Definition frame_object(const Reader& r, const YAML::Node& a) {
   if (dimension_of(rec) == 2 && origin.z() != 0.0) {
     r.fail(a["origin"], "a frame of two vectors lies in the plane z = 0, its origin too");
   }
-  rec.fields.insert(rec.fields.begin(), {"origin", origin});
+  rec.fields.insert(rec.fields.begin(), {"origin", in_dimension(origin, dimension_of(rec))});
   return rec;
 }
 
@@ -115,9 +119,7 @@ Definition coordinates_object(const Reader& r, const YAML::Node& a) {
   const int dim = dimension_of(f);
   const Vec3 x = r.vector(a["of"]);
   if (dim == 2 && x.z() != 0.0) r.fail(a["of"], "the point is off the plane z = 0 of the two-vector frame: it has no coordinates in it");
-  Vec3 c = Vec3::Zero();
-  c.head(dim) = g::coordinates_in(affine_frame(f), x.head(dim));  // eq. 3.15
-  return vector_record("coordinates", c);
+  return vector_record("coordinates", in_dimension(g::coordinates_in(affine_frame(f), x.head(dim)), dim));  // eq. 3.15
 }
 
 // h in L* by its coordinates h_beta* in the dual basis of beta (§ 10): as a
@@ -134,13 +136,11 @@ Definition linear_function_object(const Reader& r, const YAML::Node& a) {
   if (!dual) r.fail(a["in"], dual.error().message);
   const Vec3 h = r.vector(a["coordinates"]);
   if (dim == 2 && h.z() != 0) r.fail(a["coordinates"], "the dual of a plane basis has two coordinates");
-  Vec3 covector = Vec3::Zero();
-  covector.head(dim) = *dual * h.head(dim);
   Record rec;
   rec.kind = "linear function";
   rec.main = "covector";
-  rec.set("covector", covector);
-  rec.set("coordinates", h);
+  rec.set("covector", in_dimension(*dual * h.head(dim), dim));
+  rec.set("coordinates", in_dimension(h, dim));
   return rec;
 }
 
@@ -153,14 +153,11 @@ Definition change_of_frame_object(const Reader& r, const YAML::Node& a) {
   const int dim = dimension_of(to);
   if (dimension_of(from) != dim) r.fail(a, "the two frames have different dimensions");
   const g::AffineChange c = g::affine_change(affine_frame(from), affine_frame(to));
-  Mat3 A = Mat3::Identity();
-  A.topLeftCorner(dim, dim) = c.A;
-  Vec3 o = Vec3::Zero();
-  o.head(dim) = c.o_prime_in_beta;
   Record rec;
   rec.kind = "change of frame";
-  rec.set("A", A);
-  rec.set("o_prime", o);
+  if (dim == 2) rec.set("A", Mat2(c.A));
+  else rec.set("A", Mat3(c.A));
+  rec.set("o_prime", in_dimension(c.o_prime_in_beta, dim));
   return rec;
 }
 
@@ -168,9 +165,12 @@ Definition change_of_frame_object(const Reader& r, const YAML::Node& a) {
 Definition along_object(const Reader& r, const YAML::Node& a) {
   r.check_keys(a, {"from", "toward", "distance"}, "along");
   if (!a["from"] || !a["toward"] || !a["distance"]) r.fail(a, "along needs from, toward and distance");
-  const Vec3 u = r.vector(a["from"]), v = r.vector(a["toward"]);
+  const Value from = r.plane_or_space_vector(a["from"]), toward = r.plane_or_space_vector(a["toward"]);
+  const Vec3 u = std::get<Vec3>(embedded(from)), v = std::get<Vec3>(embedded(toward));
   if ((v - u).norm() < geometry::kZeroLength) r.fail(a["toward"], "from and toward are the same point: no line to align with");
-  return vector_record("point", Vec3(u + r.number(a["distance"]) * (v - u).normalized()));
+  const Vec3 p = u + r.number(a["distance"]) * (v - u).normalized();
+  const bool plane = std::holds_alternative<Vec2>(from) && std::holds_alternative<Vec2>(toward);
+  return vector_record("point", plane ? Value(in_plane(p)) : Value(p));
 }
 
 // Where two lines meet: how the ruler constructions of § 3.1 find a point
@@ -178,16 +178,19 @@ Definition along_object(const Reader& r, const YAML::Node& a) {
 Definition intersection_object(const Reader& r, const YAML::Node& a) {
   if (!a.IsSequence() || a.size() != 2) r.fail(a, "intersection takes two lines, [{through, direction}, {through, direction}]");
   g::Line lines[2];
+  bool plane = true;  // the lines of a plane meet in it
   for (size_t i = 0; i < 2; ++i) {
     const YAML::Node l = a[i];
     if (!l.IsMap()) r.fail(l, "a line is {through: point, direction: vector}");
     r.check_keys(l, {"through", "direction"}, "line");
     if (!l["through"] || !l["direction"]) r.fail(l, "a line needs a point it goes through and a direction");
-    lines[i] = g::Line{r.vector(l["through"]), r.vector(l["direction"])};
+    const Value through = r.plane_or_space_vector(l["through"]), direction = r.plane_or_space_vector(l["direction"]);
+    plane = plane && std::holds_alternative<Vec2>(through) && std::holds_alternative<Vec2>(direction);
+    lines[i] = g::Line{std::get<Vec3>(embedded(through)), std::get<Vec3>(embedded(direction))};
   }
   const auto m = g::intersect(lines[0], lines[1]);
   if (!m) r.fail(a, m.error().message);
-  Record rec = vector_record("point", m->point);
+  Record rec = vector_record("point", plane ? Value(in_plane(m->point)) : Value(m->point));
   rec.set("s", m->s);
   rec.set("t", m->t);
   return rec;
@@ -207,14 +210,8 @@ Definition solution_space_object(const Reader& r, const YAML::Node& a) {
   if (!s) r.fail(a, s.error().message);
   Record rec;
   rec.kind = "solution space";
-  Vec3 p = Vec3::Zero();
-  p.head(2) = s->particular;
-  rec.set("particular", p);
-  if (s->homogeneous.cols() > 0) {
-    Vec3 d = Vec3::Zero();
-    d.head(2) = s->homogeneous.col(0);
-    rec.set("direction", d);
-  }
+  rec.set("particular", in_dimension(s->particular, 2));  // the system is of the plane
+  if (s->homogeneous.cols() > 0) rec.set("direction", in_dimension(s->homogeneous.col(0), 2));
   return rec;
 }
 

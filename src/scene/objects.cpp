@@ -38,7 +38,7 @@ const Record& object_of(const Reader& r, const YAML::Node& n, const char* kind) 
 geometry::MatX basis_matrix(const Record& b) {
   const int n = b.field("b3") ? 3 : 2;
   geometry::MatX m(3, n);
-  for (int i = 0; i < n; ++i) m.col(i) = std::get<Vec3>(*b.field("b" + std::to_string(i + 1)));
+  for (int i = 0; i < n; ++i) m.col(i) = vector_field(b, "b" + std::to_string(i + 1));
   return m;
 }
 
@@ -130,14 +130,16 @@ void define_object(Reader& r, const std::string& name, const YAML::Node& spec) {
       env.params[name] = *d;
       return;
     }
-    if (std::holds_alternative<Motion>(v)) {  // `L: 'n * m'`: a motion like {motion: ...}
+    if (std::holds_alternative<Motion>(v) || std::holds_alternative<PlaneMotion>(v)) {  // `L: 'n * m'`: a motion like {motion: ...}
       YAML::Node as_motion(YAML::NodeType::Map);
       as_motion["motion"] = spec;
       define_object(r, name, as_motion);
       return;
     }
     Record rec;
-    rec.kind = std::holds_alternative<Vec3>(v) ? "vector" : std::holds_alternative<Quaternion>(v) ? "quaternion" : "matrix";
+    rec.kind = std::holds_alternative<Vec3>(v) || std::holds_alternative<Vec2>(v) ? "vector"
+               : std::holds_alternative<Quaternion>(v)                            ? "quaternion"
+                                                                                  : "matrix";
     rec.main = "value";
     rec.set("value", v);
     env.objects[name] = rec;

@@ -34,7 +34,7 @@ Value Reader::value(const YAML::Node& n) const {
   if (n.IsSequence()) {
     std::vector<double> xs;
     for (const auto& e : n) xs.push_back(number(e));
-    if (xs.size() == 2) xs.push_back(0.0);
+    if (xs.size() == 2) return Vec2(xs[0], xs[1]);  // a vector of the plane
     if (xs.size() != 3) fail(n, "a vector has 2 or 3 coordinates, this one has " + std::to_string(xs.size()));
     return Vec3(xs[0], xs[1], xs[2]);
   }
@@ -66,17 +66,19 @@ int Reader::whole(const YAML::Node& n, int lo, int hi, const std::string& what) 
   return int(v);
 }
 
-Vec3 Reader::vector(const YAML::Node& n) const {
+Value Reader::plane_or_space_vector(const YAML::Node& n) const {
   const Value v = value(n);
-  if (auto* x = std::get_if<Vec3>(&v)) return *x;
+  if (std::holds_alternative<Vec2>(v) || std::holds_alternative<Vec3>(v)) return v;
   fail(n, std::string("expected a vector, found ") + type_name(v));
 }
 
+Vec3 Reader::vector(const YAML::Node& n) const { return std::get<Vec3>(embedded(plane_or_space_vector(n))); }
+
 Mat3 Reader::matrix(const YAML::Node& n) const {
   if (n.IsScalar()) {
-    const Value v = value(n);
+    const Value v = embedded(value(n));
     if (auto* m = std::get_if<Mat3>(&v)) return *m;
-    fail(n, std::string("expected a 3x3 matrix, found ") + type_name(v));
+    fail(n, std::string("expected a 3x3 matrix, found ") + type_name(value(n)));
   }
   if (!n.IsSequence() || n.size() != 3) fail(n, "a matrix is three rows of three numbers");
   Mat3 m;

@@ -29,7 +29,8 @@ class Reader {
   double number(const YAML::Node& n) const;
   // A whole number in [lo, hi]; "WHAT is a whole number from LO to HI" otherwise.
   int whole(const YAML::Node& n, int lo, int hi, const std::string& what) const;
-  Vec3 vector(const YAML::Node& n) const;
+  Vec3 vector(const YAML::Node& n) const;  // a vector of space; one of the plane at z = 0
+  Value plane_or_space_vector(const YAML::Node& n) const;  // a Vec2 or a Vec3, as written
   Mat3 matrix(const YAML::Node& n) const;  // rows
   std::string word(const YAML::Node& n) const;
   bool boolean(const YAML::Node& n) const;

@@ -56,6 +56,32 @@ TEST(Cli, InspectPrintsNumbersThatReadBackToTheSameDouble) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }
 
+// A scene of the plane prints its values as the plane's: two coordinates, 2x2
+// matrices, plane motions (R 2x2, o' in R^2), no trailing 0 or 1 of space.
+TEST(Cli, InspectPrintsPlaneValuesIn2D) {
+  const fs::path d = scratch("inspect-plane");
+  std::ofstream(d / "plane.yaml") << "let:\n"
+                                     "  F: {frame: {origin: [1, 2], basis: [[2, 0], [1, 1]]}}\n"
+                                     "  c: {coordinates: {of: [4, 3], in: F}}\n"
+                                     "  R: '[[0, -1], [1, 0]]'\n"
+                                     "  m: {motion: 'motion(R, [1, 0])'}\n"
+                                     "  y: 'm * [1, 1]'\n"
+                                     "  s: {vector: 'transpose(R) * [0, 2]'}\n"
+                                     "  t: 'rotation2d(0)'\n";
+  const Outcome r = geofig("inspect " + (d / "plane.yaml").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string expected[] = {
+      "\"F\": {\"kind\": \"frame\", \"origin\": [1, 2], \"b1\": [2, 0], \"b2\": [1, 1], \"dimension\": 2, \"determinant\": 2}",
+      "\"c\": {\"kind\": \"coordinates\", \"value\": [1, 1]}",  // eq. 3.15: [1, 2] + 1 [2, 0] + 1 [1, 1]
+      "\"R\": {\"kind\": \"matrix\", \"value\": [[0, -1], [1, 0]]}",
+      "\"m\": {\"kind\": \"motion\", \"R\": [[0, -1], [1, 0]], \"o_prime\": [1, 0], \"b1_prime\": [0, 1], \"b2_prime\": [-1, 0]}",
+      "\"y\": {\"kind\": \"vector\", \"value\": [0, 1]}",  // eq. 4.7: R [1, 1] + o' = [-1, 1] + [1, 0]
+      "\"s\": {\"kind\": \"vector\", \"value\": [2, 0]}",
+      "\"t\": {\"kind\": \"matrix\", \"value\": [[1, -0], [0, 1]]}",
+  };
+  for (const std::string& e : expected) EXPECT_NE(r.out.find(e), std::string::npos) << e << "\n" << r.out;
+}
+
 TEST(Cli, UsageErrorsAndHelp) {
   EXPECT_EQ(geofig("render --help").status, 0);
   EXPECT_EQ(geofig("inspect --help").status, 0);

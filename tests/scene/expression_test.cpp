@@ -55,7 +55,8 @@ TEST(Expression, Numbers) {
 }
 
 TEST(Expression, VectorsAndPaths) {
-  EXPECT_EQ(vec("[1, 2]"), Vec3(1, 2, 0));
+  EXPECT_EQ(std::get<Vec2>(eval("[1, 2]")), Vec2(1, 2));  // a vector of the plane
+  EXPECT_EQ(vec("[1, 2] + ez"), Vec3(1, 2, 1));             // in space: z = 0
   EXPECT_EQ(vec("beta.b1 + 0.5*beta.b2"), Vec3(1.5, 0.5, 0));
   EXPECT_EQ(vec("x"), Vec3(1, 2, 3));  // a point stands for its position
   EXPECT_DOUBLE_EQ(num("x.y"), 2);     // and has components
@@ -67,7 +68,7 @@ TEST(Expression, VectorsAndPaths) {
   EXPECT_DOUBLE_EQ(num("(x - beta.b2).y"), 1);
   EXPECT_DOUBLE_EQ(num("cross(ex, ey).z"), 1);
   EXPECT_DOUBLE_EQ(num("[4, 5, 6].z + 1"), 7);
-  EXPECT_EQ(vec("[-(x - beta.b1).y, (x - beta.b1).x]"), Vec3(-2, 0, 0));
+  EXPECT_EQ(std::get<Vec2>(eval("[-(x - beta.b1).y, (x - beta.b1).x]")), Vec2(-2, 0));
   EXPECT_DOUBLE_EQ(num("(2 * x).z^2"), 36);
 }
 
@@ -168,7 +169,7 @@ TEST(Expression, ComparisonsAndConditions) {
          {"if(1, 2, 3, 4)", "if takes 3 arguments"},
          {"if(ex, 2, 3)", "expected a number, found a vector"},
          {"ex < 1", "expected a number, found a vector"}});
-  EXPECT_EQ(vec("if(t == 0.5, [1, 2], ex)"), Vec3(1, 2, 0)) << "branches are any values";
+  EXPECT_EQ(std::get<Vec2>(eval("if(t == 0.5, [1, 2], ex)")), Vec2(1, 2)) << "branches are any values";
 }
 
 TEST(Expression, TranslationIsAMotion) {

@@ -24,7 +24,7 @@ const Record& object(const Figure& f, const std::string& name) {
   }
   throw std::runtime_error("no object " + name);
 }
-Vec3 vec(const Record& r, const char* field) { return std::get<Vec3>(*r.field(field)); }
+Vec3 vec(const Record& r, const char* field) { return vector_field(r, field); }  // a plane vector at z = 0
 
 TEST(Figures, DualBasisAgreesWithTheInverseTranspose) {
   const Figure f = load_scene(scene_path("dual-basis"));
