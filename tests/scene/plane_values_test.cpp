@@ -180,7 +180,8 @@ TEST(PlaneValues, Refusals) {
   EXPECT_EQ(message("[1, 2] * [3, 4]"),
             "f.yaml:3:17: error: cannot multiply a 2D vector by a 2D vector (use dot or cross for vectors) in '[1, 2] * [3, 4]'");
   EXPECT_EQ(message("[1, 2] + 1"), "f.yaml:3:17: error: cannot add a number to a 2D vector in '[1, 2] + 1'");
-  EXPECT_EQ(message("motion([[1, 1], [0, 1]], [0, 0])").substr(0, 21), "f.yaml:3:10: error: R");
+  EXPECT_EQ(message("motion([[1, 1], [0, 1]], [0, 0])"),
+            "f.yaml:3:10: error: not a rotation: R^T R differs from I by 1.73 (tolerance 1e-06) in 'motion([[1, 1], [0, 1]], [0, 0])'");
 }
 
 TEST(PlaneValues, LabelsShowTwoCoordinates) {
@@ -196,7 +197,8 @@ TEST(PlaneValues, ObjectsOfAPlaneSceneAreOfThePlane) {
   const Figure f = load_scene_text(
       "let:\n"
       "  F: {frame: {origin: [1, 2], basis: [[2, 0], [1, 1]]}}\n"
-      "  Fs: {dual_of: F}\n"
+      "  B: {basis: [[2, 0], [1, 1]]}\n"
+      "  Fs: {dual_of: B}\n"
       "  c: {coordinates: {of: [4, 3], in: F}}\n"
       "  G: {frame: {origin: [0, 0], basis: [[1, 0], [0, 1]]}}\n"
       "  C: {change_of_frame: {from: F, to: G}}\n"
@@ -209,7 +211,13 @@ TEST(PlaneValues, ObjectsOfAPlaneSceneAreOfThePlane) {
       "  - point: y\n"
       "    label: 'y = {= y : .1f}'\n",
       kFile);
-  auto field = [&](const char* object, const char* name) { return *f.objects.at(object).field(name); };
+  auto field = [&](const std::string& object, const char* name) {
+    for (const auto& [n, rec] : f.objects) {
+      if (n == object) return *rec.field(name);
+    }
+    ADD_FAILURE() << "no object " << object;
+    return Value(0.0);
+  };
   EXPECT_EQ(std::get<Vec2>(field("F", "origin")), Vec2(1, 2));
   EXPECT_EQ(std::get<Vec2>(field("F", "b2")), Vec2(1, 1));
   EXPECT_EQ(std::get<Vec2>(field("Fs", "b1")), Vec2(0.5, -0.5));  // eq. 2.79: b1* . b1 = 1, b1* . b2 = 0
@@ -226,7 +234,7 @@ TEST(PlaneValues, ObjectsOfAPlaneSceneAreOfThePlane) {
 
 TEST(PlaneValues, PlaneObjectsRefuseWhatIsOffThePlane) {
   EXPECT_EQ(test::refusal("let:\n  F: {frame: {origin: [1, 2, 5], basis: [[1, 0], [0, 1]]}}\ndraw: []\n", kFile),
-            kFile + ":2:22: error: a frame of two vectors lies in the plane z = 0, its origin too");
+            kFile + ":2:23: error: a frame of two vectors lies in the plane z = 0, its origin too");
 }
 
 }  // namespace
