@@ -13,10 +13,11 @@
 
 namespace geofig::draw {
 
-Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt) {
+std::optional<ConeArrowParts> cone_arrow_parts(const Arrow& a, const Camera& cam, const ViewTransform& vt,
+                                               double px_per_pt) {
   const Vec3 d = a.to - a.from;
   const double len = d.norm();
-  if (len < 1e-12) return {};
+  if (len < 1e-12) return std::nullopt;
   double shaft_r = 0.5 * a.shaft_width_pt, head_len = a.head_length_pt, head_r = 0.5 * a.head_width_pt;
   if (!a.world_units) {
     const double to_world = px_per_pt / vt.pixels_per_unit_at(cam, a.to);
@@ -26,9 +27,22 @@ Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt,
   }
   head_len = std::min(head_len, 0.6 * len);
   const Vec3 dir = d / len, base = a.to - dir * head_len;
-  const int segs = segments_for_radius(head_r * vt.pixels_per_unit_at(cam, a.to));
-  Mesh m = cylinder(a.from, base + dir * (0.1 * head_len), shaft_r, std::max(12, segs / 2), true);
-  append(m, cone(base, a.to, head_r, segs, true));
+  ConeArrowParts p;
+  p.from = a.from;
+  p.shaft_end = base + dir * (0.1 * head_len);
+  p.base = base;
+  p.tip = a.to;
+  p.shaft_radius = shaft_r;
+  p.head_radius = head_r;
+  p.segments = segments_for_radius(head_r * vt.pixels_per_unit_at(cam, a.to));
+  return p;
+}
+
+Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt) {
+  const auto p = cone_arrow_parts(a, cam, vt, px_per_pt);
+  if (!p) return {};
+  Mesh m = cylinder(p->from, p->shaft_end, p->shaft_radius, std::max(12, p->segments / 2), true);
+  append(m, cone(p->base, p->tip, p->head_radius, p->segments, true));
   m.color = a.color;
   m.shading = Shading::lit;
   m.object_id = a.object_id;

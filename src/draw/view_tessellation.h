@@ -6,6 +6,7 @@
 // and rims as the camera sees them, as polylines.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "draw/draw_list.h"
@@ -67,8 +68,20 @@ Mesh surface_mesh(const Surface& s, const Camera& camera, const Viewport& viewpo
 // An arc as a polyline: `segments` samples along it, or as many as its size on screen needs.
 Polyline arc_polyline(const Arc& a, const Camera& camera, const Viewport& viewport);
 
-// A cone arrow as a mesh: a cylinder shaft and a cone head with its tip exactly
-// at `to`; sizes in points are measured in `view` (the 1x view).
+// A cone arrow's parts in the world: a cylinder shaft from `from` to
+// `shaft_end` (a little inside the head, so no gap shows at its base) and a
+// cone head from the disc at `base` to its tip exactly at the arrow's `to`;
+// sizes in points are measured in `view` (the 1x view). `segments`: around
+// the head, as fine as its size on screen needs. Nullopt for an arrow of no length.
+struct ConeArrowParts {
+  Vec3 from, shaft_end, base, tip;
+  double shaft_radius = 0, head_radius = 0;
+  int segments = 12;
+};
+std::optional<ConeArrowParts> cone_arrow_parts(const Arrow& a, const Camera& camera, const ViewTransform& view,
+                                               double px_per_pt);
+
+// A cone arrow as a mesh of those parts, both capped.
 Mesh cone_arrow_mesh(const Arrow& a, const Camera& camera, const ViewTransform& view, double px_per_pt);
 
 }  // namespace geofig::draw

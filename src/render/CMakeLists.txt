@@ -25,6 +25,7 @@ add_library(geofig_render STATIC
   pixel_rect.cpp
   opaque_tiles.cpp
   panel_work.cpp
+  mesh_lighting.cpp
   panel_passes.cpp
   renderer.cpp
   canvas.cpp

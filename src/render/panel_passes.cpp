@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "draw/look.h"
+#include "render/mesh_lighting.h"
 
 namespace geofig::render {
 
@@ -15,11 +16,9 @@ PanelPasses::PanelPasses(GpuResources& r, const PanelWork& work, const draw::Pan
     : r_(r), gl_(r.gl), t_(r.targets), work_(work), cam_(panel.camera), vp_(work.view.viewport),
       gl_y_(target_height - vp_.y - vp_.height), target_height_(target_height), factor_(factor),
       px_per_pt_(px_per_pt), paper_(paper), prev_depth_(r.targets.opaque_depth.id()) {
-  const Vec3 back = (cam_.eye - cam_.target).normalized();
-  const Vec3 right = cam_.up.cross(back).normalized();
-  const Vec3 up = back.cross(right);
-  key_ = (back + 0.55 * up - 0.35 * right).normalized();
-  fill_ = (back - 0.25 * up + 0.6 * right).normalized();
+  const MeshLights lights = mesh_lights(cam_);
+  key_ = lights.key;
+  fill_ = lights.fill;
 }
 
 void PanelPasses::upload() {
@@ -70,8 +69,10 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
                                     float((id >> 16) & 255u) / 255.0f, 1.0f));
     mesh_u_->color.set(Eigen::Vector4f(d.color.r, d.color.g, d.color.b, d.color.a));
     mesh_u_->shading.set(d.shading);
+    if (d.depth_only) gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl_.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
+    if (d.depth_only) gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   }
 }
 

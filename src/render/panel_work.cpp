@@ -41,7 +41,7 @@ PixelRect bounds(const Points& points, const draw::Viewport& viewport) {
                    clampi(std::ceil(y1)) + 2}.clipped(viewport);
 }
 
-void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
+void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_only = false) {
   if (m.indices.empty()) return;
   MeshDraw d;
   d.object_id = m.object_id;
@@ -67,6 +67,7 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
     w.translucent_rects.push_back(rect);
     return;
   }
+  d.depth_only = depth_only;
   w.opaque.push_back(d);
   w.opaque_rect.add(rect);
   if (!px) {
@@ -81,7 +82,8 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
 
 }  // namespace
 
-PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt) {
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt,
+                        bool cone_arrows_depth_only) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
@@ -92,7 +94,7 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   OpaqueTiles tiles(work.view.viewport);
   for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
   for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
-  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m);
+  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m, cone_arrows_depth_only);
   // Whole tiles may reach past the rectangle, which is all the multisampled
   // target holds.
   for (const PixelRect& tile : tiles.rectangles()) work.opaque_tiles.push_back(tile.clipped(work.opaque_rect));

@@ -33,6 +33,7 @@ struct MeshDraw {
   draw::Shading shading;
   bool convex;
   int object_id;
+  bool depth_only = false;  // an opaque cone arrow a vector page paints itself: its depth, no colour
 };
 
 struct PanelWork {
@@ -50,7 +51,9 @@ struct PanelWork {
 
 // The panel as `seen` (its view geometry, draw/seen_figure.h), prepared for a
 // target supersampled by `factor` (its viewport there is the panel's scaled by
-// factor); px_per_pt is at 1x.
-PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt);
+// factor); px_per_pt is at 1x. `cone_arrows_depth_only`: the opaque cone
+// arrows are drawn into the depth alone (vector output paints them as shapes).
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt,
+                        bool cone_arrows_depth_only = false);
 
 }  // namespace geofig::render

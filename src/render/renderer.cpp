@@ -235,7 +235,7 @@ RenderResult Renderer::render_on_paper(const draw::SeenFigure& figure, const dra
   return result;
 }
 
-SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure) {
+SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure, bool cone_arrows_depth_only) {
   const draw::DrawList& list = figure.list;
   if (auto why = check_limits(list, settings_)) throw RenderError(*why);
   ++surface_passes;
@@ -254,7 +254,7 @@ SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure) {
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    works[i] = prepare_panel(panel, figure.views[i], 1, px_per_pt);
+    works[i] = prepare_panel(panel, figure.views[i], 1, px_per_pt, cone_arrows_depth_only);
     works[i].ink.clear();  // the surfaces alone
     PanelPasses passes(r, works[i], panel, t.height, 1, px_per_pt, clear);
     passes.upload();

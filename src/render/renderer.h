@@ -113,7 +113,9 @@ class Renderer {
 
   // For vector output: the surfaces and the depth of every panel, rendered
   // with these settings at 1x (supersampling does not apply). Throws as render.
-  SurfaceLayers render_surface_layers(const draw::SeenFigure& figure);
+  // `cone_arrows_depth_only`: the opaque cone arrows are in the depth but not
+  // in the opaque image (the page paints them as shaded shapes).
+  SurfaceLayers render_surface_layers(const draw::SeenFigure& figure, bool cone_arrows_depth_only = false);
 
   const ContextInfo& info() const { return context_->info(); }
   const RenderSettings& settings() const { return settings_; }

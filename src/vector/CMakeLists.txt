@@ -1,6 +1,6 @@
 # geofig::vector — a DrawList as vector PDF or SVG through Cairo: line art as
 # paths split into visible and hidden runs by the GL renderer's own depth,
-# surfaces as its images, labels as glyph outlines.
+# surfaces as its images (cone arrows as shaded shapes), labels as glyph outlines.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft freetype2)
 add_library(geofig_vector STATIC
@@ -10,6 +10,7 @@ add_library(geofig_vector STATIC
   svg_alt.cpp
   svg_text.cpp
   flat_fills.cpp
+  cone_arrows.cpp
   label_fonts.cpp
   latex_overlay.cpp
   vector_figure.cpp

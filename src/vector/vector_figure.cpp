@@ -347,14 +347,22 @@ LabelWords label_words(const draw::Label& l, double x0, double y0, const render:
   return w;
 }
 
-void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
-                 const std::vector<std::vector<Piece>>& pieces, const std::vector<std::vector<FlatFill>>& fills,
-                 std::vector<std::string>* warnings, const LabelDrawing& labels) {
+void draw_figure(cairo_t* cr, const draw::DrawList& list, const VectorPlan& plan, std::vector<std::string>* warnings,
+                 const LabelDrawing& labels) {
+  const render::SurfaceLayers& layers = plan.layers;
+  const auto& pieces = plan.pieces;
+  const auto& fills = plan.fills;
   const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
   const draw::Rgba& paper = list.background;
-  // The opaque surfaces; then, pass by pass, each panel's ink of the pass and
-  // its translucent layer of that number; the ink in front comes last.
+  // The opaque surfaces and the cone arrows among them; then, pass by pass,
+  // each panel's ink of the pass and its translucent layer of that number;
+  // the ink in front comes last.
   paint_image(cr, layers.opaque, 0, 0);
+  for (size_t i = 0; i < plan.cone_arrows.size(); ++i) {
+    clip_to(cr, list.panels[i].viewport);
+    draw_cone_arrows(cr, plan.cone_arrows[i]);
+  }
+  cairo_reset_clip(cr);
   int passes = 0;
   for (const auto& d : layers.panels) passes = std::max(passes, int(d.layers.size()));
   for (int pass = -1; pass <= passes; ++pass) {
@@ -438,10 +446,13 @@ VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& 
   plan.page = *page;
   plan.fills = plan_flat_fills(figure);
   const bool any = std::any_of(plan.fills.begin(), plan.fills.end(), [](const auto& f) { return !f.empty(); });
+  const bool cone_shapes = cone_arrows_as_shapes(figure);
+  if (cone_shapes) plan.cone_arrows = plan_cone_arrows(figure);
   mark("plan");
-  plan.layers = renderer.render_surface_layers(any ? without_fill_colours(figure, plan.fills) : figure);
+  plan.layers = renderer.render_surface_layers(any ? without_fill_colours(figure, plan.fills) : figure, cone_shapes);
   mark("surfaces");
   place_flat_fills(plan.fills, plan.layers);
+  if (cone_shapes) clip_cone_arrows(plan.cone_arrows, figure, plan.layers);
   const double px_per_pt = figure.px_per_pt();
   plan.pieces.resize(list.panels.size());
   for (size_t i = 0; i < list.panels.size(); ++i) {
@@ -483,7 +494,7 @@ void draw_page(cairo_surface_t* surface, const draw::SeenFigure& figure, const V
   paint_paper(c, figure.list.background);
   cairo_scale(c, 1.0 / px_per_pt, 1.0 / px_per_pt);
   cairo_translate(c, -plan.page.x, -plan.page.y);
-  draw_figure(c, figure.list, plan.layers, plan.pieces, plan.fills, warnings, labels);
+  draw_figure(c, figure.list, plan, warnings, labels);
   if (show_page) cairo_show_page(c);
 }
 

@@ -16,6 +16,7 @@
 #include "draw/draw_list.h"
 #include "draw/seen_figure.h"
 #include "render/renderer.h"
+#include "vector/cone_arrows.h"
 #include "vector/flat_fills.h"
 #include "vector/ink_pieces.h"
 
@@ -48,12 +49,14 @@ struct VectorResult {
 // them: the page (pixels of the image: the PNG's crop box, or the whole
 // image), the surfaces and depth from one set of GL passes
 // (render::SurfaceLayers), the flat fills (flat_fills.h) placed, and each
-// panel's ink cut into the runs its surfaces hide (ink_pieces.h).
+// panel's ink cut into the runs its surfaces hide (ink_pieces.h), and the
+// opaque cone arrows as shaded shapes (cone_arrows.h).
 struct VectorPlan {
   render::PixelBox page;
   render::SurfaceLayers layers;
   std::vector<std::vector<FlatFill>> fills;
   std::vector<std::vector<Piece>> pieces;
+  std::vector<std::vector<ConeArrowShape>> cone_arrows;  // per panel, as shapes (cone_arrows.h); none: in the images
   std::vector<std::pair<std::string, double>> timings;
 };
 

@@ -21,6 +21,7 @@
 #include "render/renderer.h"
 #include "vector/ink_pieces.h"
 #include "vector/vector_figure.h"
+#include "pdf_raster.h"
 
 namespace geofig::vector {
 namespace {
@@ -93,23 +94,6 @@ TEST(VectorFigure, AHiddenLineSwitchesWithinAPixelOfWhereThePngsInkStops) {
   const std::vector<double> png_switches = ink_switches(png, a, b);
   ASSERT_EQ(png_switches.size(), 4u);
   for (int i : {1, 2}) EXPECT_NEAR(vector_switches[size_t(i)], png_switches[size_t(i)], 1.0) << "switch " << i;
-}
-
-// The figure's PDF rasterised by pdftocairo (as `geofig check` does) at its
-// dpi; nullopt where pdftocairo is missing.
-std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("geofig-vector-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto v = render_vector_figure(list, renderer, Format::pdf);
-  std::ofstream(dir / "page.pdf", std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
-  const std::string cmd = "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " +
-                          std::to_string(v.width_px) + " -scale-to-y " + std::to_string(v.height_px) + " " +
-                          (dir / "page.pdf").string() + " " + (dir / "page").string() + " 2>/dev/null";
-  std::optional<golden::Pixels> out;
-  if (std::system(cmd.c_str()) == 0) out = golden::read_png(dir / "page.png");
-  fs::remove_all(dir);
-  return out;
 }
 
 // A dash-dot line (6 pt on, 2 off, 1 on, 2 off) whose middle is hidden,
