@@ -71,6 +71,10 @@ add_executable(vector_tests vector/vector_figure_test.cpp vector/pdf_raster.cpp 
 target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure geofig::golden GTest::gtest_main)
 geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")
+# The dual basis figures' PDFs: no raster image, under 150 kB; images again with `surfaces: image`.
+add_test(NAME vector.cone_arrows_pdf COMMAND bash ${PROJECT_SOURCE_DIR}/tests/vector/cone_arrows_pdf.sh
+         $<TARGET_FILE:geofig> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-output/cone-arrows-pdf)
+set_tests_properties(vector.cone_arrows_pdf PROPERTIES LABELS "gl;vector" SKIP_RETURN_CODE 77)
 
 add_executable(scene_tests scene/expression_test.cpp scene/refusals_test.cpp scene/page_size_test.cpp scene/hostile_input_test.cpp scene/repetition_test.cpp
   scene/robot_items_test.cpp scene/style_macros_test.cpp scene/measure_items_test.cpp scene/values_test.cpp

@@ -241,9 +241,9 @@ bool in_front_of_eye(const draw::Mesh& m, const draw::ViewTransform& view) {
 bool shape_of(const draw::Arrow& a) { return a.head == draw::ArrowHead::cone && a.color.a >= 1; }
 
 // The arrow's mesh rasterised on the CPU at pixel centres: per pixel of its
-// box the nearest window depth it can have within that pixel (its plane at
-// the pixel's corners, as a multisample anywhere in it could see it), +inf
-// where it does not cover the centre.
+// box (and one around it) the nearest window depth it can have within that
+// pixel (its planes at the pixel's corners, as a multisample anywhere in it
+// could see them), +inf where it comes within a pixel of no centre.
 struct ArrowDepth {
   int x0 = 0, y0 = 0, w = 0, h = 0;
   std::vector<double> z;
@@ -262,10 +262,10 @@ ArrowDepth rasterise(const draw::Mesh& m, const draw::ViewTransform& view, const
     bx1 = std::max(bx1, q.back().x()); by1 = std::max(by1, q.back().y());
   }
   ArrowDepth d;
-  d.x0 = std::max(vp.x, int(std::floor(bx0)));
-  d.y0 = std::max(vp.y, int(std::floor(by0)));
-  d.w = std::max(0, std::min(vp.x + vp.width, int(std::ceil(bx1)) + 1) - d.x0);
-  d.h = std::max(0, std::min(vp.y + vp.height, int(std::ceil(by1)) + 1) - d.y0);
+  d.x0 = std::max(vp.x, int(std::floor(bx0)) - 1);
+  d.y0 = std::max(vp.y, int(std::floor(by0)) - 1);
+  d.w = std::max(0, std::min(vp.x + vp.width, int(std::ceil(bx1)) + 2) - d.x0);
+  d.h = std::max(0, std::min(vp.y + vp.height, int(std::ceil(by1)) + 2) - d.y0);
   d.z.assign(size_t(d.w) * size_t(d.h), std::numeric_limits<double>::infinity());
   for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
     const Vec3 &a = q[m.indices[t]], &b = q[m.indices[t + 1]], &c = q[m.indices[t + 2]];
@@ -293,6 +293,20 @@ ArrowDepth rasterise(const draw::Mesh& m, const draw::ViewTransform& view, const
       }
     }
   }
+  // An arrow is no convex body: where the shaft stands in front of the head's
+  // base, a sample of a pixel can see the shaft while its centre sees the
+  // base; and its edge covers pixels whose centres it misses. Each pixel
+  // takes the nearest depth of its neighbours too.
+  std::vector<double> near = d.z;
+  for (int y = 0; y < d.h; ++y) {
+    for (int x = 0; x < d.w; ++x) {
+      double& z = near[size_t(y) * size_t(d.w) + size_t(x)];
+      for (int j = -1; j <= 1; ++j) {
+        for (int i = -1; i <= 1; ++i) z = std::min(z, d.at(d.x0 + x + i, d.y0 + y + j));
+      }
+    }
+  }
+  d.z = std::move(near);
   return d;
 }
 

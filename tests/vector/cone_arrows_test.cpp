@@ -59,21 +59,24 @@ draw::DrawList cone_arrows(draw::VectorSurfaces surfaces = draw::VectorSurfaces:
   glass.color = draw::Rgba{0.43f, 0.66f, 0.86f, 0.35f};
   glass.shading = draw::Shading::unlit;
   p.meshes.push_back(glass);
+  int id = 0;  // each its own object, for the edges between them
+  for (draw::Arrow& a : p.arrows) a.object_id = ++id;
+  for (draw::Mesh& m : p.meshes) m.object_id = ++id;
   return list;
 }
 
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
-// The PDF draws its cone arrows as paths with gradients: no image at all
-// (the sphere is the only other opaque surface, and it goes in the opaque
-// image: so here without it), shadings instead.
+// The PDF draws its cone arrows as paths with mesh gradients, the SVG with
+// linear ones: no image at all (the sphere is the only other opaque
+// surface, and it goes in the opaque image: so here without it).
 TEST(ConeArrows, APdfOfConeArrowsHoldsNoImage) {
   draw::DrawList list = cone_arrows();
   list.panels[0].meshes.erase(list.panels[0].meshes.begin());  // the sphere, an image
   render::Renderer renderer(render::Backend::osmesa);
   const std::string pdf = as_text(render_vector_figure(list, renderer, Format::pdf).bytes);
   EXPECT_EQ(pdf.find("/Subtype /Image"), std::string::npos);
-  EXPECT_NE(pdf.find("/ShadingType 2"), std::string::npos);  // axial: the linear gradients
+  EXPECT_NE(pdf.find("/ShadingType 7"), std::string::npos);  // the mesh gradients
   const std::string svg = as_text(render_vector_figure(list, renderer, Format::svg).bytes);
   EXPECT_EQ(svg.find("<image"), std::string::npos);
   EXPECT_NE(svg.find("<linearGradient"), std::string::npos);
@@ -84,7 +87,7 @@ TEST(ConeArrows, SurfacesAsImagesStillPutThemInAnImage) {
   render::Renderer renderer(render::Backend::osmesa);
   const std::string pdf = as_text(render_vector_figure(list, renderer, Format::pdf).bytes);
   EXPECT_NE(pdf.find("/Subtype /Image"), std::string::npos);
-  EXPECT_EQ(pdf.find("/ShadingType 2"), std::string::npos);
+  EXPECT_EQ(pdf.find("/ShadingType"), std::string::npos);
 }
 
 // The rasterised PDF against the PNG: within the vector tier over the whole
@@ -93,13 +96,16 @@ TEST(ConeArrows, SurfacesAsImagesStillPutThemInAnImage) {
 // the sphere cut away, the part behind the glass dimmed by it.
 TEST(ConeArrows, TheRasterisedPdfIsThePngsWithinTheVectorTier) {
   const draw::DrawList list = cone_arrows();
-  render::Renderer renderer(render::Backend::osmesa);
-  const render::Image png = renderer.render(list).image;
+  render::RenderSettings settings;
+  settings.object_ids = true;  // the edges, as the golden tests find them
+  render::Renderer renderer(render::Backend::osmesa, settings);
+  const render::RenderResult result = renderer.render(list);
+  const render::Image& png = result.image;
   const auto pdf = pdf_raster(list, renderer);
   if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
   const golden::Pixels expected{png.width, png.height, png.rgba};
   const golden::Thresholds tier = golden::vector_thresholds({});
-  const golden::Comparison c = golden::compare(*pdf, expected, tier);
+  const golden::Comparison c = golden::compare_vector(*pdf, expected, {}, result.object_ids, tier);
   ASSERT_TRUE(c.size_matches);
   EXPECT_LE(c.real, tier.max_real_pixels);
   EXPECT_TRUE(c.passes(tier, long(png.width) * png.height)) << c.real << " real, " << c.shift << " shift";
