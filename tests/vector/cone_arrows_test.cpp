@@ -40,12 +40,8 @@ draw::DrawList cone_arrows(draw::VectorSurfaces surfaces = draw::VectorSurfaces:
   list.height_px = 280;
   list.dpi = 150;
   list.vector_surfaces = surfaces;
-  draw::Camera c;
-  c.eye = Vec3(4, -5, 3);
-  c.target = Vec3(0, 0, 0.3);
-  c.up = Vec3(0, 0, 1);
-  c.fov_y_deg = 32;
-  list.panels.push_back(draw::full_image_panel(list, c));
+  const draw::Camera camera{draw::Projection::perspective, Vec3(4, -5, 3), Vec3(0, 0, 0.3), Vec3(0, 0, 1), 32};
+  list.panels.push_back(draw::full_image_panel(list, camera));
   draw::Panel& p = list.panels[0];
   const draw::Rgba blue{0.12f, 0.37f, 0.75f, 1}, red{0.84f, 0.25f, 0.17f, 1}, green{0.2f, 0.6f, 0.3f, 1};
   p.arrows.push_back(cone_arrow(Vec3(-1.5, 0, 0), Vec3(1.2, 0, 0), blue));        // from the side
