@@ -282,8 +282,19 @@ ArrowDepth rasterise(const draw::Mesh& m, const draw::ViewTransform& view, const
     const int y0 = std::max(d.y0, int(std::floor(std::min({a.y(), b.y(), c.y()}))));
     const int y1 = std::min(d.y0 + d.h - 1, int(std::ceil(std::max({a.y(), b.y(), c.y()}))));
     for (int y = y0; y <= y1; ++y) {
-      for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
+      // The row's centre line crosses the triangle between these x (a long
+      // thin triangle of a shaft covers little of its box).
+      const double py = y + 0.5;
+      double lo = 1e300, hi = -1e300;
+      for (const auto& [u, v] : {std::pair{&a, &b}, std::pair{&b, &c}, std::pair{&c, &a}}) {
+        if ((u->y() - py) * (v->y() - py) > 0 || u->y() == v->y()) continue;
+        const double x = u->x() + (py - u->y()) / (v->y() - u->y()) * (v->x() - u->x());
+        lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+      if (lo > hi) continue;
+      const int row_x0 = std::max(x0, int(std::floor(lo - 0.5))), row_x1 = std::min(x1, int(std::ceil(hi - 0.5)));
+      for (int x = row_x0; x <= row_x1; ++x) {
+        const double px = x + 0.5;
         const double wb = ((px - a.x()) * (c.y() - a.y()) - (py - a.y()) * (c.x() - a.x())) / area;
         const double wc = ((b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x())) / area;
         if (wb < 0 || wc < 0 || wb + wc > 1) continue;
