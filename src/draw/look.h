@@ -36,9 +36,12 @@ inline constexpr float kHiddenFade = 0.3f;
 // layer whose silhouette crosses it does not dim the part of it inside.
 inline constexpr double kInkDepthBias = 1e-3;
 
-// A label's halo: the paper at this opacity, as wide as the label's halo_pt
-// all round its glyphs. Almost opaque: lines fade out under a label rather
-// than stop at a hard edge.
+// A label's halo: as wide as the label's halo_pt all round its glyphs, it
+// knocks out the ink under them at this opacity and leaves the surfaces as
+// they are (over paper, the paper; over a tinted plane, the tint), in the
+// PNG and the vector pages alike (docs/decisions.md, "Halos knock out ink,
+// not surfaces"). Almost opaque: lines fade out under a label rather than
+// stop at a hard edge.
 inline constexpr float kHaloOpacity = 0.85f;
 
 // The most dash lengths a pattern keeps (on, off, on, off): the GL ink reads

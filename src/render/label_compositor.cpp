@@ -48,11 +48,24 @@ void blend(uint8_t* px, const draw::Rgba& c, double alpha) {
   for (int i = 0; i < 3; ++i) px[i] = uint8_t(std::lround(px[i] * (1 - alpha) + 255.0 * rgb[i] * alpha));
 }
 
+// The halo's knock-out: the pixel towards what lies under the ink there.
+void blend_towards(uint8_t* px, const uint8_t* under, double alpha) {
+  for (int i = 0; i < 3; ++i) px[i] = uint8_t(std::lround(px[i] * (1 - alpha) + under[i] * alpha));
+}
+
+int halo_px(const draw::Label& l, double px_per_pt) { return std::max(0, int(std::lround(l.halo_pt * px_per_pt))); }
+
 }  // namespace
+
+PixelRect label_halo_rect(const draw::Label& l, const Vec2& anchor_px, double px_per_pt) {
+  const Vec2 o = draw::label_origin(l, anchor_px, px_per_pt);
+  const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y())), r = halo_px(l, px_per_pt);
+  return PixelRect{x0 - r, y0 - r, x0 + l.bitmap.width + r, y0 + l.bitmap.height + r};
+}
 
 void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& l, const Vec2& anchor_px,
                      double px_per_pt, const draw::Rgba& paper, std::vector<std::string>& warnings,
-                     std::vector<uint32_t>* ids) {
+                     std::vector<uint32_t>* ids, const Image* surfaces) {
   const auto& b = l.bitmap;
   if (b.width <= 0 || b.height <= 0) return;
   const Vec2 o = draw::label_origin(l, anchor_px, px_per_pt);
@@ -60,7 +73,7 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
   const int vx0 = std::max(0, vp.x), vy0 = std::max(0, vp.y);
   const int vx1 = std::min(image.width, vp.x + vp.width), vy1 = std::min(image.height, vp.y + vp.height);
   if (!label_fits(vp, image.width, image.height, l, o)) warnings.push_back(clipped_label_warning(l));
-  const int r = std::max(0, int(std::lround(l.halo_pt * px_per_pt)));
+  const int r = halo_px(l, px_per_pt);
   const int W = b.width + 2 * r, H = b.height + 2 * r;
   const std::vector<uint8_t> halo = dilate(b, r, W, H);
   for (int y = 0; y < H; ++y) {
@@ -69,7 +82,10 @@ void composite_label(Image& image, const draw::Viewport& vp, const draw::Label& 
       if (ix < vx0 || iy < vy0 || ix >= vx1 || iy >= vy1) continue;
       uint8_t* px = image.pixel(ix, iy);
       const double h = halo[size_t(y) * size_t(W) + size_t(x)] / 255.0;
-      if (h > 0) blend(px, paper, h * draw::look::kHaloOpacity);
+      if (h > 0) {
+        if (surfaces) blend_towards(px, surfaces->pixel(ix, iy), h * draw::look::kHaloOpacity);
+        else blend(px, paper, h * draw::look::kHaloOpacity);
+      }
       const int bx = x - r, by = y - r;
       if (bx < 0 || by < 0 || bx >= b.width || by >= b.height) continue;
       const double c = b.coverage[size_t(by) * size_t(b.width) + size_t(bx)] / 255.0 * l.color.a;

@@ -79,9 +79,9 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
   }
 }
 
-}  // namespace
-
-PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt) {
+// The panel's view and its surfaces (with `arrows`, its cone arrows too) as
+// mesh draws; no ink yet.
+PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, bool arrows) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
@@ -92,10 +92,19 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   OpaqueTiles tiles(work.view.viewport);
   for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
   for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
-  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m);
+  if (arrows) {
+    for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m);
+  }
   // Whole tiles may reach past the rectangle, which is all the multisampled
   // target holds.
   for (const PixelRect& tile : tiles.rectangles()) work.opaque_tiles.push_back(tile.clipped(work.opaque_rect));
+  return work;
+}
+
+}  // namespace
+
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt) {
+  PanelWork work = prepare_meshes(panel, seen, factor, /*arrows=*/true);
   InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
@@ -103,6 +112,10 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   for (const draw::Point* p : art.points) ink.point(*p);
   work.ink = ink.sorted_vertices();
   return work;
+}
+
+PanelWork prepare_surfaces(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor) {
+  return prepare_meshes(panel, seen, factor, /*arrows=*/false);
 }
 
 }  // namespace geofig::render

@@ -52,5 +52,9 @@ struct PanelWork {
 // target supersampled by `factor` (its viewport there is the panel's scaled by
 // factor); px_per_pt is at 1x.
 PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt);
+// The panel's surfaces alone, as prepare_panel prepares them: no ink and no
+// cone arrows (which are ink too). What a label's halo shows through
+// (docs/decisions.md, "Halos knock out ink, not surfaces").
+PanelWork prepare_surfaces(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor);
 
 }  // namespace geofig::render

@@ -149,12 +149,12 @@ RenderResult Renderer::render_uncropped(const draw::SeenFigure& figure) {
   return result;
 }
 
-void Renderer::begin(const draw::DrawList& list, int S, const draw::Rgba& paper) {
+void Renderer::begin(const draw::DrawList& list, int S, const draw::Rgba& paper, bool clear_ids) {
   GpuResources& r = *resources_;
   const GlApi& gl = r.gl;
   ensure_targets(gl, r.targets, list.width_px, list.height_px, S, settings_.msaa, settings_.object_ids);
   RenderTargets& t = r.targets;
-  if (settings_.object_ids) {
+  if (settings_.object_ids && clear_ids) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_ids.id());
     gl.Disable(GL_SCISSOR_TEST);
     gl.ClearColor(0, 0, 0, 0);
@@ -222,17 +222,67 @@ RenderResult Renderer::render_on_paper(const draw::SeenFigure& figure, const dra
   timer.mark("read back");
   if (settings_.object_ids) result.object_ids = read_object_ids(gl, t);
 
-  // Labels, on top, at the final resolution.
+  // Labels, on top, at the final resolution; their halos knock out the ink
+  // under them, showing the surfaces there.
+  const std::optional<Image> surfaces = halo_surfaces(figure, label_views, paper);
+  if (surfaces) timer.mark("surfaces under halos");
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     const draw::ViewTransform& vt = label_views[i];
     for (const auto& l : panel.labels) {
       composite_label(result.image, panel.viewport, l, draw::label_anchor_px(l, vt), px_per_pt_1x, paper, result.warnings,
-                      settings_.object_ids ? &result.object_ids : nullptr);
+                      settings_.object_ids ? &result.object_ids : nullptr, surfaces ? &*surfaces : nullptr);
     }
   }
   timer.mark("labels");
   return result;
+}
+
+// What the labels' halos show (docs/decisions.md, "Halos knock out ink, not
+// surfaces"): the figure's surfaces alone, composited as the raster passes
+// composite them, so that where no ink is the image and this agree byte for
+// byte. Only panels whose surfaces reach under a halo are drawn (the rest stay
+// paper); nullopt when no halo lies on a surface, where the paper is what the
+// halos show, as it always was.
+std::optional<Image> Renderer::halo_surfaces(const draw::SeenFigure& figure,
+                                             const std::vector<draw::ViewTransform>& label_views,
+                                             const draw::Rgba& paper) {
+  const draw::DrawList& list = figure.list;
+  const int S = settings_.supersample;
+  const double px_per_pt = draw::points_to_pixels(1.0, list.dpi);
+  std::vector<std::optional<PanelWork>> works(list.panels.size());
+  bool any = false;
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const draw::Panel& panel = list.panels[i];
+    if (panel.viewport.width <= 0 || panel.viewport.height <= 0 || panel.labels.empty()) continue;
+    PanelWork work = prepare_surfaces(panel, figure.views[i], S);
+    PixelRect reach = work.opaque_rect;
+    for (const PixelRect& r : work.translucent_rects) reach.add(r);
+    bool under = false;
+    for (const auto& l : panel.labels) {
+      const PixelRect h = label_halo_rect(l, draw::label_anchor_px(l, label_views[i]), px_per_pt);
+      under = under || reach.overlaps(PixelRect{h.x0 * S, h.y0 * S, h.x1 * S, h.y1 * S});
+    }
+    if (!under) continue;
+    works[i] = std::move(work);
+    any = true;
+  }
+  if (!any) return std::nullopt;
+  GpuResources& r = *resources_;
+  const GlApi& gl = r.gl;
+  begin(list, S, paper, /*clear_ids=*/false);
+  const int H = r.targets.height * S;
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    if (!works[i]) continue;
+    PanelPasses passes(r, *works[i], list.panels[i], H, S, px_per_pt, paper);
+    passes.upload();
+    passes.opaque(settings_.msaa);
+    passes.translucent(settings_.max_layers);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Disable(GL_BLEND);
+  }
+  downsample(r, S);
+  return read_image(gl, r.targets.width, r.targets.height);
 }
 
 SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure) {

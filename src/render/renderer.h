@@ -121,8 +121,13 @@ class Renderer {
  private:
   RenderResult render_uncropped(const draw::SeenFigure& figure);
   RenderResult render_on_paper(const draw::SeenFigure& figure, const draw::Rgba& paper);  // an opaque paper
-  // The targets made to fit and cleared to `paper`, with the fixed GL state every render starts from.
-  void begin(const draw::DrawList& list, int supersample, const draw::Rgba& paper);
+  // The targets made to fit and cleared to `paper` (the object ids too, with
+  // `clear_ids`), with the fixed GL state every render starts from.
+  void begin(const draw::DrawList& list, int supersample, const draw::Rgba& paper, bool clear_ids = true);
+  // The surfaces alone under the labels' halos, at the final resolution;
+  // nullopt where every halo lies on paper.
+  std::optional<Image> halo_surfaces(const draw::SeenFigure& figure, const std::vector<draw::ViewTransform>& label_views,
+                                     const draw::Rgba& paper);
 
   std::unique_ptr<GlContext> context_;       // declared first: destroyed last
   std::unique_ptr<GpuResources> resources_;  // every GL object, destroyed before the context

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -42,9 +43,18 @@ void check(cairo_status_t status, const char* what) {
 
 void set_color(cairo_t* cr, const draw::Rgba& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
+// Cairo images made from the figure's surface images, once each: the halos
+// paint the surfaces again (halo_source), and a PDF holds an image once when
+// it is the same Cairo surface.
+struct ImageSource {
+  SurfacePtr surface;
+  int x0 = 0, y0 = 0;  // where the image's first non-clear pixel box starts
+};
+using ImageSources = std::map<const render::Image*, ImageSource>;
+
 // A premultiplied RGBA image (render::Image) cut to where it is not clear, as
-// a Cairo image (premultiplied ARGB in native words), its corner at (at_x, at_y).
-void paint_image(cairo_t* cr, const render::Image& image, int at_x, int at_y) {
+// a Cairo image (premultiplied ARGB in native words); no surface when it is clear throughout.
+ImageSource image_source(const render::Image& image) {
   int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -52,7 +62,7 @@ void paint_image(cairo_t* cr, const render::Image& image, int at_x, int at_y) {
       x0 = std::min(x0, x); x1 = std::max(x1, x); y0 = std::min(y0, y); y1 = std::max(y1, y);
     }
   }
-  if (x1 < 0) return;
+  if (x1 < 0) return {};
   const int w = x1 - x0 + 1, h = y1 - y0 + 1;
   SurfacePtr s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
   check(cairo_surface_status(s.get()), "image");
@@ -67,7 +77,22 @@ void paint_image(cairo_t* cr, const render::Image& image, int at_x, int at_y) {
     }
   }
   cairo_surface_mark_dirty(s.get());
-  cairo_set_source_surface(cr, s.get(), at_x + x0, at_y + y0);
+  return {std::move(s), x0, y0};
+}
+
+// The image, its corner at (at_x, at_y); made once per image with `sources`.
+void paint_image(cairo_t* cr, const render::Image& image, int at_x, int at_y, ImageSources* sources = nullptr) {
+  ImageSource made;
+  const ImageSource* src = &made;
+  if (sources) {
+    auto it = sources->find(&image);
+    if (it == sources->end()) it = sources->emplace(&image, image_source(image)).first;
+    src = &it->second;
+  } else {
+    made = image_source(image);
+  }
+  if (!src->surface) return;
+  cairo_set_source_surface(cr, src->surface.get(), at_x + src->x0, at_y + src->y0);
   cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
   cairo_paint(cr);
 }
@@ -247,8 +272,10 @@ void show_label_text(cairo_t* cr, const draw::Label& l, double x0, double y0) {
 // in the fonts (LabelGlyphs). On a see-through paper there is no halo: a PDF
 // cannot knock out what lies under it, as the PNG's does, without turning the
 // page into pixels.
+// `under`: what the halo shows where it reaches a surface (the surfaces
+// alone, halo_source); the paper without it.
 void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px_per_pt, const draw::Rgba& paper,
-                LabelGlyphs glyphs) {
+                LabelGlyphs glyphs, cairo_pattern_t* under = nullptr) {
   const double x0 = std::round(origin.x()), y0 = std::round(origin.y());
   if (l.bitmap.outline.empty()) {
     // A label given as coverage alone (made by a program, not typeset): its
@@ -272,12 +299,33 @@ void draw_label(cairo_t* cr, const draw::Label& l, const Vec2& origin, double px
     // The halo: the glyphs' outline stroked 2r wide. It covers the glyphs'
     // strokes (never wider than 2r) and the paper around them; no group, so
     // every renderer lays it down alike.
+    // Over a surface, the stroke is a mask through which the surfaces alone
+    // are painted again (a soft mask: every PDF and SVG renderer has them,
+    // where a pattern as a stroke's colour was drawn wrongly by one).
+    if (under) {
+      cairo_push_group(cr);
+      // Two specks, all but clear, at the corners of the halo's box: an SVG
+      // renderer takes a mask's filter region from its content's geometry, a
+      // stroke's outline without its width, and would cut off the halo's rim.
+      cairo_set_source_rgba(cr, 0, 0, 0, 1.0 / 256);
+      for (const auto& [cx, cy] : {std::pair{x0 - r, y0 - r}, std::pair{x0 + l.bitmap.width + r, y0 + l.bitmap.height + r}}) {
+        cairo_rectangle(cr, cx, cy, 1.0 / 64, 1.0 / 64);
+      }
+      cairo_fill(cr);
+    }
     outline_path(cr, l.bitmap.outline, x0, y0);
-    cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, double(draw::look::kHaloOpacity) * paper.a);
+    if (under) cairo_set_source_rgba(cr, 0, 0, 0, double(draw::look::kHaloOpacity));
+    else cairo_set_source_rgba(cr, paper.r, paper.g, paper.b, double(draw::look::kHaloOpacity) * paper.a);
     cairo_set_line_width(cr, 2 * r);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_stroke(cr);
+    if (under) {
+      cairo_pattern_t* mask = cairo_pop_group(cr);
+      cairo_set_source(cr, under);
+      cairo_mask(cr, mask);
+      cairo_pattern_destroy(mask);
+    }
   }
   set_color(cr, l.color);
   if (glyphs == LabelGlyphs::text && !l.bitmap.glyphs.empty()) {
@@ -347,6 +395,95 @@ LabelWords label_words(const draw::Label& l, double x0, double y0, const render:
   return w;
 }
 
+// Each panel's translucent layer `pass` and the flat fills that go with it
+// (the forced fills after a panel's last layer, back to front).
+void draw_layer_surfaces(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
+                         const std::vector<std::vector<FlatFill>>& fills, int pass, ImageSources& images) {
+  for (size_t i = 0; i < list.panels.size(); ++i) {
+    const auto& d = layers.panels[i];
+    const int count = int(d.layers.size());
+    if (pass >= count) continue;
+    paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y, &images);
+    if (i >= fills.size()) continue;
+    clip_to(cr, d.viewport);
+    for (const FlatFill& f : fills[i]) {
+      if (f.pass == pass) draw_fill(cr, f);
+    }
+    if (pass == count - 1) {
+      std::vector<const FlatFill*> late;
+      for (const FlatFill& f : fills[i]) {
+        if (f.pass == kAfterLayers) late.push_back(&f);
+      }
+      std::stable_sort(late.begin(), late.end(), [](const FlatFill* a, const FlatFill* b) { return a->depth > b->depth; });
+      for (const FlatFill* f : late) draw_fill(cr, *f);
+    }
+    cairo_reset_clip(cr);
+  }
+}
+
+// What the labels' halos show (docs/decisions.md, "Halos knock out ink, not
+// surfaces"): the figure's surfaces alone over the paper (the same images and
+// fills the page drew, so the PDF holds each image once), painted through the
+// halo at its opacity: a halo knocks out the ink under a label and leaves the
+// surfaces as they are. Over paper alone it is the paper, and a halo that
+// reaches no surface is stroked in the paper's colour as ever.
+struct HaloSource {
+  std::unique_ptr<cairo_pattern_t, decltype(&cairo_pattern_destroy)> pattern{nullptr, cairo_pattern_destroy};
+  std::vector<render::PixelRect> surfaces;  // where the surfaces are, image pixels
+  bool reaches(const render::PixelRect& halo) const {
+    return std::any_of(surfaces.begin(), surfaces.end(), [&](const render::PixelRect& s) { return s.overlaps(halo); });
+  }
+};
+
+// The pixels of a premultiplied image that are not clear, offset by (x, y).
+render::PixelRect covered_rect(const render::Image& image, int x, int y) {
+  render::PixelRect r;
+  for (int j = 0; j < image.height; ++j) {
+    for (int i = 0; i < image.width; ++i) {
+      if (image.pixel(i, j)[3] != 0) r.add(render::PixelRect{x + i, y + j, x + i + 1, y + j + 1});
+    }
+  }
+  return r;
+}
+
+HaloSource halo_source(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
+                       const std::vector<std::vector<FlatFill>>& fills, ImageSources& images) {
+  HaloSource h;
+  if (list.background.a <= 0) return h;  // no halo on a transparent paper
+  bool labels = false;
+  for (const draw::Panel& p : list.panels) labels = labels || !p.labels.empty();
+  if (!labels) return h;
+  h.surfaces.push_back(covered_rect(layers.opaque, 0, 0));
+  int passes = 0;
+  for (const auto& d : layers.panels) {
+    passes = std::max(passes, int(d.layers.size()));
+    for (const render::Image& layer : d.layers) h.surfaces.push_back(covered_rect(layer, d.viewport.x, d.viewport.y));
+  }
+  for (const auto& panel_fills : fills) {
+    for (const FlatFill& f : panel_fills) {
+      render::PixelRect r;
+      for (const auto& t : f.triangles) {
+        for (const Vec2& v : t) {
+          const int x = int(std::floor(v.x())), y = int(std::floor(v.y()));
+          r.add(render::PixelRect{x - 1, y - 1, x + 2, y + 2});
+        }
+      }
+      h.surfaces.push_back(r);
+    }
+  }
+  std::erase_if(h.surfaces, [](const render::PixelRect& r) { return r.empty(); });
+  if (h.surfaces.empty()) return h;
+  cairo_save(cr);
+  cairo_reset_clip(cr);
+  cairo_push_group(cr);
+  paint_paper(cr, list.background);
+  paint_image(cr, layers.opaque, 0, 0, &images);
+  for (int pass = 0; pass < passes; ++pass) draw_layer_surfaces(cr, list, layers, fills, pass, images);
+  h.pattern.reset(cairo_pop_group(cr));
+  cairo_restore(cr);
+  return h;
+}
+
 void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
                  const std::vector<std::vector<Piece>>& pieces, const std::vector<std::vector<FlatFill>>& fills,
                  std::vector<std::string>* warnings, const LabelDrawing& labels) {
@@ -354,7 +491,8 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
   const draw::Rgba& paper = list.background;
   // The opaque surfaces; then, pass by pass, each panel's ink of the pass and
   // its translucent layer of that number; the ink in front comes last.
-  paint_image(cr, layers.opaque, 0, 0);
+  ImageSources images;
+  paint_image(cr, layers.opaque, 0, 0, &images);
   int passes = 0;
   for (const auto& d : layers.panels) passes = std::max(passes, int(d.layers.size()));
   for (int pass = -1; pass <= passes; ++pass) {
@@ -366,28 +504,9 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;
-    for (size_t i = 0; i < list.panels.size(); ++i) {
-      const auto& d = layers.panels[i];
-      const int count = int(d.layers.size());
-      if (pass >= count) continue;
-      paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y);
-      if (i >= fills.size()) continue;
-      clip_to(cr, d.viewport);
-      for (const FlatFill& f : fills[i]) {
-        if (f.pass == pass) draw_fill(cr, f);
-      }
-      if (pass == count - 1) {
-        // The forced fills, after the panel's last layer, back to front.
-        std::vector<const FlatFill*> late;
-        for (const FlatFill& f : fills[i]) {
-          if (f.pass == kAfterLayers) late.push_back(&f);
-        }
-        std::stable_sort(late.begin(), late.end(), [](const FlatFill* a, const FlatFill* b) { return a->depth > b->depth; });
-        for (const FlatFill* f : late) draw_fill(cr, *f);
-      }
-      cairo_reset_clip(cr);
-    }
+    draw_layer_surfaces(cr, list, layers, fills, pass, images);
   }
+  const HaloSource halo = halo_source(cr, list, layers, fills, images);
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     clip_to(cr, panel.viewport);
@@ -399,7 +518,8 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const render::SurfaceL
         warnings->push_back(render::clipped_label_warning(l));
       }
       if (labels.typeset_by_latex && label_set_by_latex(l)) continue;
-      draw_label(cr, l, o, px_per_pt, paper, labels.glyphs);
+      draw_label(cr, l, o, px_per_pt, paper, labels.glyphs,
+                 halo.reaches(render::label_halo_rect(l, a, px_per_pt)) ? halo.pattern.get() : nullptr);
       if (labels.words && labels.glyphs == LabelGlyphs::text && !l.bitmap.glyphs.empty()) {
         labels.words->push_back(label_words(l, std::round(o.x()), std::round(o.y()), *labels.page, px_per_pt));
       }

@@ -17,7 +17,10 @@
 #include "draw/view_tessellation.h"
 #include "golden/compare.h"
 #include "golden/image.h"
+#include "draw/look.h"
+#include "draw/screen_ink.h"
 #include "figure/label_sheet.h"
+#include "figure/typeset_label.h"
 #include "render/renderer.h"
 #include "vector/ink_pieces.h"
 #include "vector/vector_figure.h"
@@ -335,6 +338,126 @@ TEST(VectorFigure, LabelsAreOutlinesNotPixels) {
   }
   EXPECT_GT(outlined, 10u);
   EXPECT_LT(v.bytes.size(), 150u * 1024);
+}
+
+// A label over a tinted glass plane and an opaque ball, a line running under
+// it; with `label` false, the surfaces alone (no label, no line).
+draw::DrawList label_over_tinted_plane(bool label) {
+  draw::DrawList list;
+  list.width_px = 260;
+  list.height_px = 200;
+  list.dpi = 150;
+  draw::Camera c;
+  c.eye = Vec3(0, -6, 0);
+  c.target = Vec3::Zero();
+  c.fov_y_deg = 30;
+  list.panels.push_back(draw::full_image_panel(list, c));
+  draw::Panel& p = list.panels[0];
+  draw::Mesh plane = draw::parallelogram(Vec3(-1.2, 0, -0.9), Vec3(2.4, 0, 0), Vec3(0, 0, 1.8));
+  plane.color = draw::Rgba{0.2f, 0.45f, 0.85f, 0.4f};
+  plane.shading = draw::Shading::unlit;
+  p.meshes.push_back(plane);
+  draw::Mesh ball = draw::sphere(Vec3(0.35, 0.5, 0), 0.35, 32);
+  ball.color = draw::Rgba{0.85f, 0.6f, 0.3f, 1};
+  p.meshes.push_back(ball);
+  if (!label) return list;
+  draw::Polyline line;
+  line.points = {Vec3(-1, -0.1, 0.02), Vec3(1, -0.1, 0.02)};
+  line.width_pt = 1.5f;
+  p.polylines.push_back(line);
+  draw::Label l;
+  l.text = "Wx";
+  l.anchor = Vec3(0.1, -0.1, 0);
+  l.placement = draw::Anchor::center;
+  l.halo_pt = 3;
+  l.bitmap = std::get<draw::LabelBitmap>(figure::typeset_label(typeset::Typesetter(), "W_{x}", 20, list.dpi));
+  p.labels.push_back(l);
+  return list;
+}
+
+// Where the halo of label_over_tinted_plane's label lies, off its glyphs (2 px
+// clear of any glyph pixel): `on_line` picks the pixels on the line's centre
+// row, or those 3 px or more off it.
+std::vector<std::pair<int, int>> halo_pixels(const draw::DrawList& list, bool on_line) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::Label& l = list.panels[0].labels[0];
+  const double px_per_pt = seen.px_per_pt();
+  const Vec2 o = draw::label_origin(l, draw::label_anchor_px(l, seen.views[0].view), px_per_pt);
+  const int x0 = int(std::lround(o.x())), y0 = int(std::lround(o.y()));
+  const int r = int(std::lround(l.halo_pt * px_per_pt));
+  const auto& b = l.bitmap;
+  const auto glyph = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < b.width && y < b.height && b.coverage[size_t(y) * size_t(b.width) + size_t(x)] > 0;
+  };
+  const double line_y = seen.views[0].view.world_to_pixel(list.panels[0].polylines[0].points[0]).y();
+  std::vector<std::pair<int, int>> out;
+  for (int y = -r; y < b.height + r; ++y) {
+    for (int x = -r; x < b.width + r; ++x) {
+      bool near_glyph = false, in_halo = false;
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if (!glyph(x + dx, y + dy)) continue;
+          const int d2 = dx * dx + dy * dy;
+          near_glyph = near_glyph || d2 <= 4;
+          in_halo = in_halo || d2 <= (r - 1) * (r - 1);
+        }
+      }
+      if (near_glyph || !in_halo) continue;
+      const double off = std::abs(y0 + y + 0.5 - line_y);
+      if (on_line ? off < 0.5 : off >= 3) out.push_back({x0 + x, y0 + y});
+    }
+  }
+  return out;
+}
+
+// The largest difference of one channel between two images over `pixels`.
+int largest_difference(const golden::Pixels& a, const golden::Pixels& b, const std::vector<std::pair<int, int>>& pixels) {
+  int d = 0;
+  for (const auto& [x, y] : pixels) {
+    const size_t i = (size_t(y) * size_t(a.width) + size_t(x)) * 4;
+    for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(a.rgba[i + size_t(k)]) - int(b.rgba[i + size_t(k)])));
+  }
+  return d;
+}
+
+// A label's halo knocks out the ink under it and leaves the surfaces as they
+// are (draw/look.h): around its glyphs over a tinted plane and a ball, the
+// pixels are the surfaces' own (as the figure without label or line has
+// them), not a white patch; the line under the halo keeps a sixth of its ink
+// at most. In the PNG and the rasterised PDF alike.
+TEST(VectorFigure, AHaloOverATintedPlaneKeepsThePlanesColour) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList with = label_over_tinted_plane(true);
+  const draw::DrawList without = label_over_tinted_plane(false);
+  const auto ring = halo_pixels(with, false), on_line = halo_pixels(with, true);
+  ASSERT_GT(ring.size(), 200u);
+  ASSERT_GT(on_line.size(), 6u);
+  const auto pixels = [](const render::Image& i) { return golden::Pixels{i.width, i.height, i.rgba}; };
+  const golden::Pixels png = pixels(renderer.render(with).image), bare = pixels(renderer.render(without).image);
+  // The line drawn without its label: how much ink the halo had to take away.
+  draw::DrawList line_alone = with;
+  line_alone.panels[0].labels.clear();
+  const golden::Pixels line_png = pixels(renderer.render(line_alone).image);
+  const int ink = largest_difference(line_png, bare, on_line);
+  ASSERT_GT(ink, 100) << "the line is dark ink over the plane";
+  const int left = int(std::ceil((1 - double(draw::look::kHaloOpacity)) * ink));  // what the halo leaves of it
+  EXPECT_LE(largest_difference(png, bare, ring), 1) << "PNG: the surfaces around the glyphs";
+  EXPECT_LE(largest_difference(png, bare, on_line), left + 2)
+      << "PNG: the line under the halo";
+  const auto pdf = pdf_raster(with, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const auto bare_pdf = pdf_raster(without, renderer);
+  ASSERT_TRUE(bare_pdf);
+  EXPECT_LE(largest_difference(*pdf, *bare_pdf, ring), 4) << "PDF: the surfaces around the glyphs";
+  EXPECT_LE(largest_difference(*pdf, *bare_pdf, on_line), left + 6)
+      << "PDF: the line under the halo";
+  const auto images = [&](const draw::DrawList& l) {
+    const std::string bytes = as_text(render_vector_figure(l, renderer, Format::pdf).bytes);
+    size_t n = 0;
+    for (size_t at = bytes.find("/Subtype /Image"); at != std::string::npos; at = bytes.find("/Subtype /Image", at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(images(with), images(without)) << "the ball's image once, though the halo paints it again";
 }
 
 }  // namespace
