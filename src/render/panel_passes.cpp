@@ -139,7 +139,11 @@ void PanelPasses::opaque(int msaa_samples) {
       gl_.Scissor(w.x0 - ox0, w.y0 - oy0, w.x1 - w.x0, w.y1 - w.y0);
       gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
-    gl_.Scissor(0, 0, ow, oh);
+    // Drawn within the tiles' box alone: only the tiles are resolved.
+    PixelRect box;
+    for (const PixelRect& tile : work_.opaque_tiles) box.add(tile);
+    const PixelRect w = window(box);
+    gl_.Scissor(w.x0 - ox0, w.y0 - oy0, w.x1 - w.x0, w.y1 - w.y0);
   }
   use_mesh_program({});  // the opaque pass
   draw_meshes(work_.opaque);

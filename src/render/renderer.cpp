@@ -258,12 +258,16 @@ std::optional<Image> Renderer::halo_surfaces(const draw::SeenFigure& figure,
     PanelWork work = prepare_surfaces(panel, figure.views[i], S);
     PixelRect reach = work.opaque_rect;
     for (const PixelRect& r : work.translucent_rects) reach.add(r);
-    bool under = false;
+    std::vector<PixelRect> halos;
     for (const auto& l : panel.labels) {
       const PixelRect h = label_halo_rect(l, draw::label_anchor_px(l, label_views[i]), px_per_pt);
-      under = under || reach.overlaps(PixelRect{h.x0 * S, h.y0 * S, h.x1 * S, h.y1 * S});
+      if (reach.overlaps(PixelRect{h.x0 * S, h.y0 * S, h.x1 * S, h.y1 * S})) halos.push_back({h.x0 * S, h.y0 * S, h.x1 * S, h.y1 * S});
     }
-    if (!under) continue;
+    if (halos.empty()) continue;
+    // The opaque surfaces are multisampled and resolved in the tiles under a halo alone.
+    std::erase_if(work.opaque_tiles, [&](const PixelRect& tile) {
+      return std::none_of(halos.begin(), halos.end(), [&](const PixelRect& h) { return h.overlaps(tile); });
+    });
     works[i] = std::move(work);
     any = true;
   }
