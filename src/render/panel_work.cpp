@@ -80,10 +80,14 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_
   }
 }
 
-}  // namespace
+// How a panel's cone arrows go into its mesh draws: drawn, into the depth
+// alone (vector output paints them as shapes), or left out (what a label's
+// halo shows through: they are ink too).
+enum class ConeArrows { drawn, depth_only, left_out };
 
-PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt,
-                        bool cone_arrows_depth_only) {
+// The panel's view and its surfaces as mesh draws, its cone arrows as asked;
+// no ink yet.
+PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, ConeArrows arrows) {
   const draw::Viewport& vp = panel.viewport;
   const draw::Viewport vp_hi{vp.x * factor, vp.y * factor, vp.width * factor, vp.height * factor};
   PanelWork work;
@@ -94,10 +98,21 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   OpaqueTiles tiles(work.view.viewport);
   for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
   for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
-  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m, cone_arrows_depth_only);
+  if (arrows != ConeArrows::left_out) {
+    for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m, arrows == ConeArrows::depth_only);
+  }
   // Whole tiles may reach past the rectangle, which is all the multisampled
   // target holds.
   for (const PixelRect& tile : tiles.rectangles()) work.opaque_tiles.push_back(tile.clipped(work.opaque_rect));
+  return work;
+}
+
+}  // namespace
+
+PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt,
+                        bool cone_arrows_depth_only) {
+  PanelWork work =
+      prepare_meshes(panel, seen, factor, cone_arrows_depth_only ? ConeArrows::depth_only : ConeArrows::drawn);
   InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
@@ -105,6 +120,10 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   for (const draw::Point* p : art.points) ink.point(*p);
   work.ink = ink.sorted_vertices();
   return work;
+}
+
+PanelWork prepare_surfaces(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor) {
+  return prepare_meshes(panel, seen, factor, ConeArrows::left_out);
 }
 
 }  // namespace geofig::render

@@ -55,5 +55,9 @@ struct PanelWork {
 // arrows are drawn into the depth alone (vector output paints them as shapes).
 PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt,
                         bool cone_arrows_depth_only = false);
+// The panel's surfaces alone, as prepare_panel prepares them: no ink and no
+// cone arrows (which are ink too). What a label's halo shows through
+// (docs/decisions.md, "Halos knock out ink, not surfaces").
+PanelWork prepare_surfaces(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor);
 
 }  // namespace geofig::render
