@@ -5,6 +5,8 @@
 #include <set>
 
 #include "base/limits.h"
+#include "cli/lint_faces.h"
+#include "cli/lint_halo.h"
 #include "draw/screen_ink.h"
 #include "render/label_compositor.h"
 
@@ -25,7 +27,11 @@ class PanelLint {
   PanelLint(const draw::DrawList& list, const draw::Panel& panel, const draw::ViewGeometry& seen,
             std::vector<LintFinding>& out)
       : list_(list), panel_(panel), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)), seen_(seen),
-        ink_(draw::panel_ink(panel, seen_, px_per_pt_)) {}
+        ink_(draw::panel_ink(panel, seen_, px_per_pt_)), halo_hidden_px_(halo_hidden_threshold_px(px_per_pt_)),
+        faces_(panel, seen, [this](int id) {
+          const std::string* item = item_of(id);
+          return item ? *item : "#" + std::to_string(id);
+        }) {}
 
   void run() {
     for (int id : ink_.cut) report(id, name(id) + " is cut at the edge of its panel");
@@ -39,6 +45,7 @@ class PanelLint {
   struct PlacedLabel {
     const draw::Label* label;
     draw::LabelInk ink;
+    LabelHalo halo;  // of its glyphs, as painted
   };
 
   // What the scene calls the object: its name, or, for an item with none, the
@@ -58,9 +65,16 @@ class PanelLint {
   void report(int id, std::string message) {
     if (reported_.insert({id, message}).second) out_.push_back({id, std::move(message)});
   }
+  // Where the item that drew the object stands: a label's own place is its
+  // string's, its item the one it labels.
+  const std::string* item_of(int id) const {
+    if (const auto i = list_.label_items.find(id); i != list_.label_items.end()) return &i->second;
+    const auto i = list_.object_at.find(id);
+    return i == list_.object_at.end() ? nullptr : &i->second;
+  }
   bool same_item(int a, int b) const {
-    const auto i = list_.object_at.find(a), j = list_.object_at.find(b);
-    return i != list_.object_at.end() && j != list_.object_at.end() && i->second == j->second;
+    const std::string *i = item_of(a), *j = item_of(b);
+    return i && j && *i == *j;
   }
 
   void collect_labels() {
@@ -71,7 +85,7 @@ class PanelLint {
       }
       // The label as a reader sees it, one region: a stroke between two of its glyphs is on it.
       draw::LabelInk ink = draw::label_region(l, o);
-      if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink)});
+      if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink), LabelHalo(l, draw::label_ink(l, o), px_per_pt_)});
     }
   }
 
@@ -82,11 +96,13 @@ class PanelLint {
       const PlacedLabel& l = labels_[i];
       for (const draw::InkStroke& s : ink_.strokes) {
         if (s.band) continue;  // legible over it
-        if (s.x1 < l.ink.x0 || s.x0 > l.ink.x1 + 1 || s.y1 < l.ink.y0 || s.y0 > l.ink.y1 + 1) continue;
-        for (const auto& [x, y] : l.ink.pixels) {
-          if (s.distance(Vec2(x + 0.5, y + 0.5)) <= s.half_width) {
-            report(l.label->object_id, "label " + base::quoted(l.label->text) + " lies on " + name(s.object_id));
-            break;
+        if (lies_on(l.ink, s)) {
+          report(l.label->object_id, "label " + base::quoted(l.label->text) + " lies on " + name(s.object_id));
+        } else if (s.object_id != l.label->object_id && !same_item(s.object_id, l.label->object_id)) {
+          // Its own item's ink under its halo is how a label sits by what it names.
+          const int hidden = l.halo.hidden_pixels(s);
+          if (hidden > halo_hidden_px_) {
+            report(l.label->object_id, "the halo of label " + base::quoted(l.label->text) + " hides part of " + name(s.object_id));
           }
         }
       }
@@ -106,6 +122,13 @@ class PanelLint {
         }
       }
     }
+  }
+
+  // A glyph pixel of the label within the stroke's width (its centre inside).
+  static bool lies_on(const draw::LabelInk& ink, const draw::InkStroke& s) {
+    if (s.x1 < ink.x0 || s.x0 > ink.x1 + 1 || s.y1 < ink.y0 || s.y0 > ink.y1 + 1) return false;
+    return std::any_of(ink.pixels.begin(), ink.pixels.end(),
+                       [&](const auto& p) { return s.distance(Vec2(p.first + 0.5, p.second + 0.5)) <= s.half_width; });
   }
 
   // Some pixel of `a` within `radius` of one of `b`'s (not on it).
@@ -137,16 +160,32 @@ class PanelLint {
         if (a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0) continue;
         const double tolerance = std::max(0.75, 0.5 * a.half_width);
         double run = 0, best = 0;
+        Vec2 run_start = Vec2::Zero(), best_start = Vec2::Zero(), best_end = Vec2::Zero();  // the longest run along b
         for (const auto& [p, q] : a.segments) {
           const double len = (q - p).norm();
           const int n = std::max(1, int(std::ceil(len)));
           for (int k = 0; k < n; ++k) {
             const Vec2 x = p + (q - p) * ((k + 0.5) / n);
-            run = b.distance(x) <= tolerance ? run + len / n : 0;
-            best = std::max(best, run);
+            if (b.distance(x) > tolerance) {
+              run = 0;
+              continue;
+            }
+            if (run == 0) run_start = x;
+            run += len / n;
+            if (run > best) {
+              best = run;
+              best_start = run_start;
+              best_end = x;
+            }
           }
         }
-        if (best >= 12) report(a.object_id, name(a.object_id) + " is drawn on top of " + name(b.object_id) + ", which looks the same");
+        if (best < 12) continue;
+        // Two faces' outlines along the edge they share: drawn twice, read once.
+        const Vec2 middle = 0.5 * (best_start + best_end);
+        if (faces_.only_share_an_edge(a.object_id, b.object_id, middle, best_end - best_start, std::max(a.half_width, b.half_width))) {
+          continue;
+        }
+        report(a.object_id, name(a.object_id) + " is drawn on top of " + name(b.object_id) + ", which looks the same");
       }
     }
   }
@@ -165,6 +204,8 @@ class PanelLint {
   double px_per_pt_;
   const draw::ViewGeometry& seen_;
   draw::PanelInk ink_;
+  double halo_hidden_px_;
+  PanelFaces faces_;
   std::vector<PlacedLabel> labels_;
   std::set<std::pair<int, std::string>> reported_;
 };

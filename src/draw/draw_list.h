@@ -50,6 +50,9 @@ struct DrawList {
   // Where each object's item (a label's string) stands in its scene file,
   // "file:line:col", for findings that point the author at it (geofig lint).
   std::map<int, std::string> object_at;
+  // A label of an item (a vector's, a frame's origin label): where that item
+  // stands, "file:line:col", so lint can tell the item's own ink from others'.
+  std::map<int, std::string> label_items;
 };
 
 // Points -> pixels at the list's dpi.

@@ -57,8 +57,8 @@ typeset::Macros style_macros(const scene::Figure& f) {
 class Builder {
  public:
   Builder(const scene::Figure& f, const typeset::Typesetter& t, std::map<int, std::string>& names,
-          std::map<int, std::string>& at)
-      : f_(f), t_(t), names_(names), at_(at), macros_(style_macros(f)) {}
+          std::map<int, std::string>& at, std::map<int, std::string>& label_items)
+      : f_(f), t_(t), names_(names), at_(at), label_items_(label_items), macros_(style_macros(f)) {}
 
   // A fresh object id, named for reports: a key that survives edits of the
   // scene elsewhere (the item's kind and its ordinal among items of that
@@ -88,6 +88,13 @@ class Builder {
 
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
     return label(spec, at, color, spec.text);
+  }
+  // The label of the item `source` names ("vector at file:line:col"): lint
+  // lets a label's halo cover its own item's ink.
+  Label label_of(const std::string& source, const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color) const {
+    Label l = label(spec, at, color);
+    if (const auto p = source.find(" at "); p != std::string::npos) label_items_[l.object_id] = source.substr(p + 4);
+    return l;
   }
   // The label named and reported by its text as written, set as `tex`.
   Label label(const scene::LabelSpec& spec, const Vec3& at, const scene::Color& color, const std::string& tex) const {
@@ -196,7 +203,7 @@ class Builder {
         if (l.points.empty()) continue;
         middle = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];
       }
-      if (l.label) p.labels.push_back(label(*l.label, l.label_anchor.value_or(middle), l.color));
+      if (l.label) p.labels.push_back(label_of(l.source, *l.label, l.label_anchor.value_or(middle), l.color));
     }
     // A label at an arrow's tip goes beyond it, on the side the arrow points to on screen.
     auto beyond = [&](const Vec3& from, const Vec3& to) {
@@ -224,7 +231,7 @@ class Builder {
       ar.object_id = id(a);
       p.arrows.push_back(ar);
       if (a.label) {
-        Label l = label(*a.label, a.label_anchor.value_or(a.to), a.color);
+        Label l = label_of(a.source, *a.label, a.label_anchor.value_or(a.to), a.color);
         if (a.label->placement == scene::Placement::automatic && !a.label_anchor) {
           l.placement = beyond(a.from, a.to);
           l.offset_pt = 3.5f;
@@ -242,9 +249,9 @@ class Builder {
       pt.hidden_behind_translucent = q.hidden_behind_translucent;
       pt.object_id = id(q);
       p.points.push_back(pt);
-      if (q.label) p.labels.push_back(label(*q.label, q.at, q.color));
+      if (q.label) p.labels.push_back(label_of(q.source, *q.label, q.at, q.color));
     }
-    for (const auto& t : s.texts) p.labels.push_back(label(t.label, t.at, t.color));
+    for (const auto& t : s.texts) p.labels.push_back(label_of(t.source, t.label, t.at, t.color));
     if (!s.tag.empty()) {
       scene::LabelSpec tag;
       // Text, upright as the notes' tags, not math italic (math inside $…$).
@@ -265,6 +272,7 @@ class Builder {
   const typeset::Typesetter& t_;
   std::map<int, std::string>& names_;
   std::map<int, std::string>& at_;
+  std::map<int, std::string>& label_items_;
   const typeset::Macros macros_;
   mutable std::map<std::string, int> ordinal_;
   mutable int id_ = 0;
@@ -293,7 +301,7 @@ DrawList unfitted_drawlist(const scene::Figure& f, const typeset::Typesetter& t)
   std::vector<double> widths;
   for (const auto& p : f.panels) widths.push_back(p.width);
   const auto vps = panel_grid(f.width_px, f.height_px, n, f.columns > 0 ? f.columns : n, widths);
-  Builder b(f, t, list.object_names, list.object_at);
+  Builder b(f, t, list.object_names, list.object_at, list.label_items);
   for (size_t i = 0; i < f.panels.size(); ++i) list.panels.push_back(b.panel(f.panels[i], vps[i]));
   apply_theme(f.style.theme, list);
   return list;

@@ -1,0 +1,47 @@
+#include "cli/lint_halo.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace geofig::cli {
+
+LabelHalo::LabelHalo(const draw::Label& label, const draw::LabelInk& glyphs, double px_per_pt) {
+  // render/label_compositor.cpp: the coverage dilated by a disc of this radius.
+  const int r = std::max(0, int(std::lround(label.halo_pt * px_per_pt)));
+  if (glyphs.pixels.empty() || r == 0) return;
+  x0_ = glyphs.x0 - r, y0_ = glyphs.y0 - r;
+  width_ = glyphs.x1 - glyphs.x0 + 1 + 2 * r, height_ = glyphs.y1 - glyphs.y0 + 1 + 2 * r;
+  mask_.assign(size_t(width_) * size_t(height_), 0);
+  const auto at = [&](int x, int y) -> unsigned char& { return mask_[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)]; };
+  for (const auto& [x, y] : glyphs.pixels) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx * dx + dy * dy <= r * r) at(x + dx, y + dy) = std::max<unsigned char>(at(x + dx, y + dy), 1);
+      }
+    }
+  }
+  for (const auto& [x, y] : glyphs.pixels) at(x, y) = 2;
+}
+
+bool LabelHalo::covers(int x, int y) const {
+  if (x < x0_ || y < y0_ || x >= x0_ + width_ || y >= y0_ + height_) return false;
+  return mask_[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)] == 1;
+}
+
+int LabelHalo::hidden_pixels(const draw::InkStroke& s) const {
+  if (mask_.empty()) return 0;
+  const int xa = std::max(x0_, int(std::floor(s.x0))), xb = std::min(x0_ + width_ - 1, int(std::ceil(s.x1)));
+  const int ya = std::max(y0_, int(std::floor(s.y0))), yb = std::min(y0_ + height_ - 1, int(std::ceil(s.y1)));
+  const double reach = std::max(0.5, s.half_width);
+  int hidden = 0;
+  for (int y = ya; y <= yb; ++y) {
+    for (int x = xa; x <= xb; ++x) {
+      if (covers(x, y) && s.distance(draw::Vec2(x + 0.5, y + 0.5)) <= reach) ++hidden;
+    }
+  }
+  return hidden;
+}
+
+double halo_hidden_threshold_px(double px_per_pt) { return px_per_pt * px_per_pt; }
+
+}  // namespace geofig::cli
