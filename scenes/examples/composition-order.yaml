@@ -36,4 +36,9 @@ panels:
         motion: m * n
         scale: 0.7
         color: red
-        origin_label: {text: 'm\,n', placement: above_left}
+      # Beside its origin the identity's x-arrow ends under the label's halo:
+      # the label stands in the wedge between this frame's arrows.
+      - label: 'm\,n'
+        at: [0.9, 0.2, 0.55]
+        color: red
+        placement: center

@@ -1,9 +1,10 @@
 // What `geofig lint` finds in a figure without rendering it: the flaws a
 // lecturer would otherwise tune away by hand, found on the DrawList's screen
 // geometry (the very views the renderers draw: draw/seen_figure.h):
-// a label on a stroke or on another label, a label or an object cut at the
-// edge of its panel, two strokes of one look drawn on top of each other, an
-// arc of no length.
+// a label on a stroke or on another label, a label's halo cutting a piece out
+// of another item's ink, a label or an object cut at the edge of its panel,
+// two strokes of one look drawn on top of each other (not two faces' outlines
+// along the edge they share), an arc of no length.
 #pragma once
 
 #include <string>

@@ -564,6 +564,66 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   EXPECT_NE(bad.err.find("bad.yaml:2:"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find(": error:"), std::string::npos) << bad.err;
 }
+
+// A label's halo (the paper painted round its glyphs, after every stroke)
+// over another item's line cuts a gap in it: a finding; the same label moved
+// off, or over its own item's ink, none.
+TEST(Lint, AHaloHidingAnotherItemsInkIsAFinding) {
+  const fs::path d = scratch("lint-halo");
+  const auto lint = [&](const std::string& name, const std::string& draw) {
+    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 200}\n"
+                                        << "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n"
+                                        << "draw:\n  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n" << draw;
+    return geofig("lint " + (d / (name + ".yaml")).string());
+  };
+  // The M's feet 3 px above the rod's ink: no glyph on it, the halo (4 px at 200 dpi) cuts into it.
+  const Outcome over = lint("over", "  - label: 'M'\n    at: [0, 0.145, 0]\n    placement: center\n");
+  EXPECT_EQ(over.status, 1);
+  EXPECT_NE(over.out.find("over.yaml:6:12: warning: the halo of label 'M' hides part of rod (segment at "), std::string::npos)
+      << over.out;
+  EXPECT_EQ(over.out.find("lies on"), std::string::npos) << over.out;
+  const Outcome off = lint("off", "  - label: 'M'\n    at: [0, 0.5, 0]\n    placement: center\n");
+  EXPECT_EQ(off.status, 0) << off.out;
+  // Grazing: the halo thins the rod's edge by a pixel row but cuts no gap.
+  const Outcome grazing = lint("grazing", "  - label: 'M'\n    at: [0, 0.175, 0]\n    placement: center\n");
+  EXPECT_EQ(grazing.status, 0) << grazing.out;
+  // A segment's own label in the same place hides only its own ink.
+  std::ofstream(d / "own.yaml") << "figure: {size: [400, 300], dpi: 200}\n"
+                                << "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n"
+                                << "draw:\n  - segment: [[-1, 0, 0], [1, 0, 0]]\n    label: {text: 'M', placement: center}\n"
+                                << "    label_at: 0.5\n";
+  EXPECT_EQ(geofig("lint " + (d / "own.yaml").string()).out.find("halo"), std::string::npos);
+}
+
+// Faces that meet along an edge draw it twice, and it reads as one edge:
+// not "drawn on top". Two patches in one plane covering each other are.
+TEST(Lint, FacesSharingOnlyAnEdgeAreNotDrawnOnTop) {
+  const fs::path d = scratch("lint-faces");
+  const auto lint = [&](const std::string& name, const std::string& draw) {
+    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 100}\n"
+                                        << "camera: {projection: orthographic, target: [0.5, 0.5, 0.5], height: 3, elevation: 25, azimuth: -60}\n"
+                                        << "draw:\n" << draw;
+    return geofig("lint " + (d / (name + ".yaml")).string());
+  };
+  const Outcome box = lint("box", "  - box: {span: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n");
+  EXPECT_EQ(box.status, 0) << box.out;
+  // Two planes meeting at a right angle along the x axis, folded (both on one side of it on screen).
+  const Outcome fold = lint("fold", "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n  - plane: {span: [[1, 0, 0], [0, 0, 1]]}\n");
+  EXPECT_EQ(fold.status, 0) << fold.out;
+  // Side by side in one plane, on either side of their common side.
+  const Outcome side = lint("side", "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    at: [1, 0, 0]\n");
+  EXPECT_EQ(side.status, 0) << side.out;
+  // One patch over part of the other, a side in common: drawn on top, as before.
+  const Outcome nested = lint("nested", "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n  - plane: {span: [[1, 0, 0], [0, 0.5, 0]]}\n");
+  EXPECT_NE(nested.out.find("nested.yaml:5:5: warning: plane at "), std::string::npos) << nested.out;
+  EXPECT_NE(nested.out.find("is drawn on top of plane at "), std::string::npos) << nested.out;
+  const Outcome sides = lint("sides", "  - parallelogram: {span: [[1, 0, 0], [0, 1, 0]]}\n  - parallelogram: {span: [[0.5, 0, 0], [0, 1, 0]]}\n");
+  EXPECT_NE(sides.out.find("is drawn on top of parallelogram at "), std::string::npos) << sides.out;
+  // Two translucent planes overlapping with no side along another's: not reported, as before.
+  const Outcome apart = lint("apart", "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    opacity: 0.3\n"
+                                      "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    at: [0.3, 0.3, 0]\n    opacity: 0.3\n");
+  EXPECT_EQ(apart.status, 0) << apart.out;
+}
 }  // namespace
 
 // What -o names, and what a command says when it cannot write there: no file
