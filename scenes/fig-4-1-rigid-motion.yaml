@@ -16,7 +16,12 @@ draw:
     color: sand
   - vector: ex
     color: blue
-    label: {text: '\vec{b}_1', placement: below}  # on the front face by its hidden tip: to the right of it runs the face's edge
+  # b1's and b1''s tips lie on the bodies' front faces, where any place by them
+  # has a face's edge under the label's halo: the labels stand below the bodies.
+  - label: '\vec{b}_1'
+    at: [1.0, 0, -0.3]
+    color: blue
+    placement: center
   - vector: ey
     color: blue
     label: '\vec{b}_2'
@@ -26,7 +31,10 @@ draw:
   - vector: m.b1_prime
     at: m.o_prime
     color: red
-    label: "\\vec{b}'_1"
+  - label: "\\vec{b}'_1"
+    at: 'm.o_prime + 1.15 * m.b1_prime - 0.35 * m.b3_prime'
+    color: red
+    placement: center
   - vector: m.b2_prime
     at: m.o_prime
     color: red
