@@ -503,13 +503,16 @@ TEST(Output, FlatSurfacesAreVectorFillsWhereTheyLookTheSame) {
   EXPECT_NE(bad.err.find("bad.yaml:1:20: error: surfaces is auto, image or vector"), std::string::npos) << bad.err;
 }
 
+// geofig lint on d/NAME.yaml: the figure and camera lines `head`, then the items.
+Outcome lint_scene(const fs::path& d, const std::string& name, const std::string& head, const std::string& draw) {
+  std::ofstream(d / (name + ".yaml")) << head << "draw:\n" << draw;
+  return geofig("lint " + (d / (name + ".yaml")).string());
+}
+
 TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
   const fs::path d = scratch("lint");
   const auto lint = [&](const std::string& name, const std::string& draw) {
-    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 100}\n"
-                                        << "camera: {projection: orthographic, target: [0, 0], height: 3}\n"
-                                        << "draw:\n" << draw;
-    return geofig("lint " + (d / (name + ".yaml")).string());
+    return lint_scene(d, name, "figure: {size: [400, 300], dpi: 100}\ncamera: {projection: orthographic, target: [0, 0], height: 3}\n", draw);
   };
   const Outcome clean = lint("clean", "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    label: {text: 'x', placement: above}\n");
   EXPECT_EQ(clean.status, 0) << clean.out << clean.err;
@@ -570,11 +573,10 @@ TEST(Lint, EachWarningFiresOnASceneMadeToTriggerIt) {
 // off, or over its own item's ink, none.
 TEST(Lint, AHaloHidingAnotherItemsInkIsAFinding) {
   const fs::path d = scratch("lint-halo");
+  const std::string head = "figure: {size: [400, 300], dpi: 200}\n"
+                           "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n";
   const auto lint = [&](const std::string& name, const std::string& draw) {
-    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 200}\n"
-                                        << "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n"
-                                        << "draw:\n  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n" << draw;
-    return geofig("lint " + (d / (name + ".yaml")).string());
+    return lint_scene(d, name, head, "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n" + draw);
   };
   // The M's feet 3 px above the rod's ink: no glyph on it, the halo (4 px at 200 dpi) cuts into it.
   const Outcome over = lint("over", "  - label: 'M'\n    at: [0, 0.145, 0]\n    placement: center\n");
@@ -588,11 +590,8 @@ TEST(Lint, AHaloHidingAnotherItemsInkIsAFinding) {
   const Outcome grazing = lint("grazing", "  - label: 'M'\n    at: [0, 0.175, 0]\n    placement: center\n");
   EXPECT_EQ(grazing.status, 0) << grazing.out;
   // A segment's own label in the same place hides only its own ink.
-  std::ofstream(d / "own.yaml") << "figure: {size: [400, 300], dpi: 200}\n"
-                                << "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n"
-                                << "draw:\n  - segment: [[-1, 0, 0], [1, 0, 0]]\n    label: {text: 'M', placement: center}\n"
-                                << "    label_at: 0.5\n";
-  EXPECT_EQ(geofig("lint " + (d / "own.yaml").string()).out.find("halo"), std::string::npos);
+  const Outcome own = lint_scene(d, "own", head, "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    label: {text: 'M', placement: center}\n");
+  EXPECT_EQ(own.out.find("warning: the halo of"), std::string::npos) << own.out;
 }
 
 // Faces that meet along an edge draw it twice, and it reads as one edge:
@@ -600,10 +599,8 @@ TEST(Lint, AHaloHidingAnotherItemsInkIsAFinding) {
 TEST(Lint, FacesSharingOnlyAnEdgeAreNotDrawnOnTop) {
   const fs::path d = scratch("lint-faces");
   const auto lint = [&](const std::string& name, const std::string& draw) {
-    std::ofstream(d / (name + ".yaml")) << "figure: {size: [400, 300], dpi: 100}\n"
-                                        << "camera: {projection: orthographic, target: [0.5, 0.5, 0.5], height: 3, elevation: 25, azimuth: -60}\n"
-                                        << "draw:\n" << draw;
-    return geofig("lint " + (d / (name + ".yaml")).string());
+    return lint_scene(d, name, "figure: {size: [400, 300], dpi: 100}\n"
+                      "camera: {projection: orthographic, target: [0.5, 0.5, 0.5], height: 3, elevation: 25, azimuth: -60}\n", draw);
   };
   const Outcome box = lint("box", "  - box: {span: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n");
   EXPECT_EQ(box.status, 0) << box.out;
