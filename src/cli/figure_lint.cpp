@@ -173,6 +173,8 @@ class PanelLint {
 
 std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure) {
   std::vector<LintFinding> out;
+  // What no framing shows, as the fit found it (draw/camera_fit_loop.h).
+  for (const draw::FramingNote& n : figure.framing) out.push_back({n.object_id, n.message});
   for (size_t i = 0; i < figure.list.panels.size(); ++i) {
     const draw::Panel& panel = figure.list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;

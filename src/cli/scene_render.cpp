@@ -230,6 +230,12 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
   const auto warn = [&](const std::vector<std::string>& warnings) {
     for (const auto& w : warnings) std::fprintf(messages, "%s: warning: %s\n", scene.c_str(), w.c_str());
   };
+  // A label no framing shows whole, at the place of its item.
+  for (const draw::FramingNote& n : seen.framing) {
+    const auto at = seen.list.object_at.find(n.object_id);
+    std::fprintf(messages, "%s: warning: %s%s\n", at == seen.list.object_at.end() ? scene.c_str() : at->second.c_str(),
+                 n.message.c_str(), context.c_str());
+  }
   std::vector<std::pair<std::string, double>> phases;
   try {
     std::optional<render::PixelBox> crop;

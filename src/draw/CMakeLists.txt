@@ -4,6 +4,7 @@ add_library(geofig_draw STATIC
   color.cpp
   camera.cpp
   camera_fit.cpp
+  camera_fit_loop.cpp
   panel_view.cpp
   draw_list.cpp
   tessellate.cpp

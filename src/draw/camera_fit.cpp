@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "draw/screen_ink.h"
 #include "draw/view_tessellation.h"
@@ -54,13 +55,6 @@ struct Axis {
     }
     return v;
   }
-  // Larger sigma shrinks the content, so the bounds only part as it grows,
-  // as long as every mark's extents leave room on its side.
-  bool monotone() const {
-    return std::all_of(marks.begin(), marks.end(), [&](const AxisMark& m) {
-      return 0.5 * span - margin_plus - m.plus > 0 && 0.5 * span - margin_minus - m.minus > 0;
-    });
-  }
 };
 
 }  // namespace
@@ -87,67 +81,147 @@ std::vector<ContentMark> panel_content(const Panel& panel, double px_per_pt) {
     if (l.in_pixels) continue;
     // The bitmap's box round the anchor at its side; a pixel more for the rounding of its place.
     const Vec2 o = label_origin(l, Vec2::Zero(), px_per_pt);
-    out.push_back({l.anchor, 1 - o.x(), o.x() + l.bitmap.width + 1, 1 - o.y(), o.y() + l.bitmap.height + 1});
+    out.push_back({l.anchor, 1 - o.x(), o.x() + l.bitmap.width + 1, 1 - o.y(), o.y() + l.bitmap.height + 1, &l});
   }
   std::erase_if(out, [](const ContentMark& m) { return !m.at.allFinite(); });
   return out;
 }
 
+namespace {
+
+// The marks of a panel seen along the camera's axes, and the one unknown,
+// lambda, that sets every mark's sigma: ortho, sigma = lambda; perspective,
+// lambda is the eye's coordinate along back and sigma = (lambda - depth) /
+// focal (the pinhole's projection).
+class Framing {
+  bool ortho() const { return camera_.projection == Projection::orthographic; }
+  double middle() const { return 0.5 * (nearest_ + farthest_); }
+  auto sigma(double lambda) const {
+    return [this, lambda](size_t i) { return ortho() ? lambda : (lambda - depth_[i]) / focal_; };
+  }
+  double gap(double lambda) const {
+    const Axis::Interval u = x_.interval(sigma(lambda)), v = y_.interval(sigma(lambda));
+    return std::max(u.lo - u.hi, v.lo - v.hi);
+  }
+
+
+ public:
+  Framing(const Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks, const FitMargins& margins)
+      : camera_(camera), x_{{}, double(viewport.width), margins.left, margins.right},
+        y_{{}, double(viewport.height), margins.bottom, margins.top} {  // y up: minus is down
+    // The eye frame, as view_matrix's rows: right, up, and back (from the target to the eye).
+    const Mat4 eye_frame = view_matrix(camera);
+    right_ = eye_frame.block<1, 3>(0, 0).transpose();
+    up_ = eye_frame.block<1, 3>(1, 0).transpose();
+    back_ = eye_frame.block<1, 3>(2, 0).transpose();
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (const ContentMark& m : marks) {
+      x_.marks.push_back({m.at.dot(right_), m.left, m.right});
+      y_.marks.push_back({m.at.dot(up_), m.down, m.up});
+      depth_.push_back(m.at.dot(back_));  // the eye is in front of a mark when its coordinate is larger
+      lo = lo.cwiseMin(m.at);
+      hi = hi.cwiseMax(m.at);
+    }
+    extent_ = marks.empty() ? 0 : (hi - lo).norm();
+    valid_ = !marks.empty() && viewport.width > 0 && viewport.height > 0 &&
+             extent_ > 1e-9 * (1 + lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff());
+    if (!valid_) return;
+    nearest_ = *std::max_element(depth_.begin(), depth_.end());
+    farthest_ = *std::min_element(depth_.begin(), depth_.end());
+    focal_ = 0.5 * viewport.height / std::tan(camera.fov_y_deg * std::numbers::pi / 360.0);
+  }
+
+  // The smallest lambda at which everything fits: the content as large as the
+  // panel allows. Each bound on the eye's place is linear in lambda, so the
+  // gap (the most a lower bound exceeds an upper one) is convex and the
+  // lambdas where it fits are one interval: walk out until it fits or the gap
+  // stops shrinking, find the least gap in between, then its left end.
+  std::optional<double> smallest() const {
+    if (!valid_) return std::nullopt;
+    double below = ortho() ? 0 : nearest_ + 1e-6 * extent_;
+    double above = ortho() ? extent_ / y_.span : nearest_ + extent_;
+    double bracket = above;
+    for (int i = 0; i < 200 && !fits(above); ++i) {
+      bracket = below + 2 * (above - below);
+      if (gap(bracket) >= gap(above)) break;
+      above = bracket;
+    }
+    if (!fits(above)) {
+      double a = below, b = bracket;
+      for (int i = 0; i < 200; ++i) {
+        const double m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+        if (gap(m1) <= gap(m2)) {
+          b = m2;
+        } else {
+          a = m1;
+        }
+      }
+      above = 0.5 * (a + b);
+      if (!fits(above)) return std::nullopt;
+    }
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (below + above);
+      (fits(mid) ? above : below) = mid;
+    }
+    return above;
+  }
+  // World units per pixel at the target (between the nearest and the farthest mark).
+  double scale_at(double lambda) const { return ortho() ? lambda : (lambda - middle()) / focal_; }
+  double lambda_for(double scale) const { return ortho() ? scale : middle() + scale * focal_; }
+  bool fits(double lambda) const {
+    return valid_ && !x_.interval(sigma(lambda)).empty() && !y_.interval(sigma(lambda)).empty();
+  }
+
+  void apply(Camera& camera, double lambda) const {
+    const double a = x_.interval(sigma(lambda)).centre(), b = y_.interval(sigma(lambda)).centre();
+    if (ortho()) {
+      // The eye anywhere in front of everything: the depth range is fitted to what is drawn.
+      const double ahead = nearest_ + std::max(1.0, extent_);
+      camera.eye = a * right_ + b * up_ + ahead * back_;
+      camera.target = camera.eye - (ahead - middle()) * back_;
+      camera.ortho_height = lambda * y_.span;
+    } else {
+      camera.eye = a * right_ + b * up_ + lambda * back_;
+      camera.target = camera.eye - (lambda - middle()) * back_;
+    }
+  }
+
+ private:
+  const Camera& camera_;
+  Axis x_, y_;
+  Vec3 right_, up_, back_;
+  std::vector<double> depth_;
+  double extent_ = 0, nearest_ = 0, farthest_ = 0, focal_ = 1;
+  bool valid_ = false;
+};
+
+}  // namespace
+
+std::optional<double> fit_scale(const Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks,
+                                const FitMargins& margins) {
+  const Framing f(camera, viewport, marks, margins);
+  const std::optional<double> lambda = f.smallest();
+  if (!lambda) return std::nullopt;
+  return f.scale_at(*lambda);
+}
+
 bool fit_camera(Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks,
-                const FitMargins& margins) {
-  if (marks.empty() || viewport.width <= 0 || viewport.height <= 0) return false;
-  // The eye frame, as view_matrix's rows: right, up, and back (from the target to the eye).
-  const Mat4 eye_frame = view_matrix(camera);
-  const Vec3 right = eye_frame.block<1, 3>(0, 0).transpose();
-  const Vec3 up = eye_frame.block<1, 3>(1, 0).transpose();
-  const Vec3 back = eye_frame.block<1, 3>(2, 0).transpose();
-
-  Axis x{{}, double(viewport.width), margins.left, margins.right};
-  Axis y{{}, double(viewport.height), margins.bottom, margins.top};  // y up: minus is down
-  std::vector<double> depth;  // along back: the eye is in front of a mark when its coordinate is larger
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (const ContentMark& m : marks) {
-    x.marks.push_back({m.at.dot(right), m.left, m.right});
-    y.marks.push_back({m.at.dot(up), m.down, m.up});
-    depth.push_back(m.at.dot(back));
-    lo = lo.cwiseMin(m.at);
-    hi = hi.cwiseMax(m.at);
-  }
-  const double extent = (hi - lo).norm();
-  if (!(extent > 1e-9 * (1 + lo.cwiseAbs().maxCoeff() + hi.cwiseAbs().maxCoeff()))) return false;
-  if (!x.monotone() || !y.monotone()) return false;
-  const double nearest = *std::max_element(depth.begin(), depth.end());
-  const double farthest = *std::min_element(depth.begin(), depth.end());
-
-  // One unknown, lambda, sets every mark's sigma: ortho, sigma = lambda; perspective, lambda is
-  // the eye's coordinate along back and sigma = (lambda - depth) / focal (eq. of the pinhole).
-  const bool ortho = camera.projection == Projection::orthographic;
-  const double focal = 0.5 * viewport.height / std::tan(camera.fov_y_deg * std::numbers::pi / 360.0);
-  const auto sigma = [&](double lambda) {
-    return [&, lambda](size_t i) { return ortho ? lambda : (lambda - depth[i]) / focal; };
-  };
-  const auto fits = [&](double lambda) { return !x.interval(sigma(lambda)).empty() && !y.interval(sigma(lambda)).empty(); };
-  // Below: too close (or too small a view) to hold it; above: it fits.
-  double below = ortho ? 0 : nearest + 1e-6 * extent;
-  double above = ortho ? extent / viewport.height : nearest + extent;
-  for (int i = 0; i < 200 && !fits(above); ++i) above = below + 2 * (above - below);
-  if (!fits(above)) return false;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (below + above);
-    (fits(mid) ? above : below) = mid;
-  }
-  const double a = x.interval(sigma(above)).centre(), b = y.interval(sigma(above)).centre();
-  if (ortho) {
-    // The eye anywhere in front of everything: the depth range is fitted to what is drawn.
-    const double ahead = nearest + std::max(1.0, extent);
-    camera.eye = a * right + b * up + ahead * back;
-    camera.target = camera.eye - (ahead - 0.5 * (nearest + farthest)) * back;
-    camera.ortho_height = above * viewport.height;
-  } else {
-    camera.eye = a * right + b * up + above * back;
-    camera.target = camera.eye - (above - 0.5 * (nearest + farthest)) * back;
-  }
+                const FitMargins& margins, std::optional<double> scale) {
+  const Framing f(camera, viewport, marks, margins);
+  const std::optional<double> lambda = scale ? std::optional<double>(f.lambda_for(*scale)) : f.smallest();
+  if (!lambda || !f.fits(*lambda)) return false;
+  f.apply(camera, *lambda);
   return true;
+}
+
+FitMargins panel_margins(const Panel& panel, double px_per_pt, double margin_px) {
+  FitMargins m{margin_px, margin_px, margin_px, margin_px};
+  for (const Label& l : panel.labels) {
+    if (!l.in_pixels) continue;  // the tag: the content starts below it
+    const Vec2 o = label_origin(l, label_anchor_px(l, ViewTransform{}), px_per_pt);
+    m.top = std::max(m.top, o.y() - panel.viewport.y + l.bitmap.height + 0.5 * margin_px);
+  }
+  return m;
 }
 
 bool fit_panel_to_content(Panel& panel, double px_per_pt, double margin_px) {
@@ -157,12 +231,7 @@ bool fit_panel_to_content(Panel& panel, double px_per_pt, double margin_px) {
 bool fit_panels_to_content(const std::vector<Panel*>& steps, double px_per_pt, double margin_px) {
   if (steps.empty()) return false;
   Panel& first = *steps.front();
-  FitMargins m{margin_px, margin_px, margin_px, margin_px};
-  for (const Label& l : first.labels) {
-    if (!l.in_pixels) continue;  // the tag: the content starts below it
-    const Vec2 o = label_origin(l, label_anchor_px(l, ViewTransform{}), px_per_pt);
-    m.top = std::max(m.top, o.y() - first.viewport.y + l.bitmap.height + 0.5 * margin_px);
-  }
+  const FitMargins m = panel_margins(first, px_per_pt, margin_px);
   std::vector<ContentMark> all;
   for (const Panel* p : steps) {
     const std::vector<ContentMark> marks = panel_content(*p, px_per_pt);

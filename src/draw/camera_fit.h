@@ -5,6 +5,8 @@
 // on every side, centred on the axis with room to spare.
 #pragma once
 
+#include <optional>
+
 #include "draw/draw_list.h"
 
 namespace geofig::draw {
@@ -20,14 +22,27 @@ struct FitMargins {
 struct ContentMark {
   Vec3 at;
   double left = 0, right = 0, up = 0, down = 0;  // pixels from the point's projection
+  const Label* label = nullptr;                  // the label whose box it is, if any (into the panel)
 };
 std::vector<ContentMark> panel_content(const Panel& panel, double px_per_pt);
 
-// Sets panel.camera to frame the marks within the margins. False, and the
-// camera unchanged, when they cannot be framed: nothing drawn, all of it at
-// one point, or a label too large for the panel.
+// The smallest scale (world units per pixel at the fitted target) at which
+// the marks fit within the margins; none when they cannot be framed: nothing
+// drawn, all of it at one point, or labels too large for the panel (one wider
+// than it, or two reaching out on opposite sides farther than it is wide).
+std::optional<double> fit_scale(const Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks,
+                                const FitMargins& margins);
+
+// Sets the camera to frame the marks within the margins, as large as they fit
+// or, given a scale, at that scale (panels compared side by side). False, and
+// the camera unchanged, when they cannot be framed (at that scale).
 bool fit_camera(Camera& camera, const Viewport& viewport, const std::vector<ContentMark>& marks,
-                const FitMargins& margins);
+                const FitMargins& margins, std::optional<double> scale = std::nullopt);
+
+// The margins of a panel: `margin_px` at every edge, the top one raised below
+// the panel's tag (a label in pixels at its top-left corner), so the content
+// does not run under it.
+FitMargins panel_margins(const Panel& panel, double px_per_pt, double margin_px);
 
 // The two together, the top margin raised below the panel's tag (a label in
 // pixels at its top-left corner), so the content does not run under it.

@@ -227,9 +227,11 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
 }  // namespace
 
 void place_labels(SeenFigure& figure) {
-  for (size_t i = 0; i < figure.list.panels.size(); ++i) {
-    place_panel(figure.list.panels[i], figure.views[i], figure.px_per_pt());
-  }
+  for (size_t i = 0; i < figure.list.panels.size(); ++i) place_panel_labels(figure, i);
+}
+
+void place_panel_labels(SeenFigure& figure, size_t panel) {
+  place_panel(figure.list.panels[panel], figure.views[panel], figure.px_per_pt());
 }
 
 }  // namespace geofig::draw

@@ -17,4 +17,8 @@ namespace geofig::draw {
 // views, seen before placement, stay its views after it.
 void place_labels(SeenFigure& figure);
 
+// The labels of one panel only, from the sides they prefer (the fit's loop
+// places a panel again after its camera moved).
+void place_panel_labels(SeenFigure& figure, size_t panel);
+
 }  // namespace geofig::draw

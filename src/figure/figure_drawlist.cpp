@@ -5,8 +5,7 @@
 #include <stdexcept>
 
 #include "base/limits.h"
-#include "draw/camera_fit.h"
-#include "draw/label_placement.h"
+#include "draw/camera_fit_loop.h"
 #include "figure/mesh_file.h"
 #include "figure/theme.h"
 #include "figure/typeset_label.h"
@@ -299,26 +298,30 @@ DrawList unfitted_drawlist(const scene::Figure& f, const typeset::Typesetter& t)
   return list;
 }
 
-// The steps seen together: panels asked to fit their content are fitted once
-// over what every step draws (the steps share the scene's panels and cameras).
+// The steps seen together: panels asked to fit their content are fitted over
+// what every step draws (the steps share the scene's panels and cameras), with
+// their labels where placement puts them (draw/camera_fit_loop.h); where that
+// cannot be done (nothing drawn, or all at one point) the view stays as given.
 std::vector<draw::SeenFigure> see_steps(const std::vector<const scene::Figure*>& steps, const typeset::Typesetter& t) {
   std::vector<DrawList> lists;
   for (const scene::Figure* f : steps) lists.push_back(unfitted_drawlist(*f, t));
-  // Framed by what it draws, labels at their preferred sides; where that
-  // cannot be done (nothing drawn, or all at one point) the view stays as given.
-  for (size_t i = 0; !steps.empty() && i < steps.front()->panels.size(); ++i) {
-    const scene::CameraSpec& c = steps.front()->panels[i].camera;
-    if (!c.fit_margin_px) continue;
-    std::vector<Panel*> panels;
-    for (DrawList& list : lists) panels.push_back(&list.panels[i]);
-    fit_panels_to_content(panels, points_to_pixels(1.0, steps.front()->dpi), *c.fit_margin_px);
+  std::vector<std::optional<PanelFit>> fits;
+  if (!steps.empty()) {
+    const scene::Figure& first = *steps.front();
+    const size_t columns = first.columns > 0 ? size_t(first.columns) : std::max<size_t>(1, first.panels.size());
+    for (size_t i = 0; i < first.panels.size(); ++i) {
+      const scene::CameraSpec& c = first.panels[i].camera;
+      if (!c.fit_margin_px) {
+        fits.emplace_back();
+        continue;
+      }
+      const FitShare share = c.fit_share == scene::FitShare::row      ? FitShare::row
+                             : c.fit_share == scene::FitShare::figure ? FitShare::figure
+                                                                      : FitShare::none;
+      fits.push_back(PanelFit{*c.fit_margin_px, share, int(i / columns)});
+    }
   }
-  std::vector<draw::SeenFigure> seen;
-  for (DrawList& list : lists) {
-    seen.push_back(draw::see_figure(std::move(list)));
-    place_labels(seen.back());  // each step against what it draws
-  }
-  return seen;
+  return fit_and_place(std::move(lists), fits);
 }
 }  // namespace
 

@@ -120,6 +120,10 @@ struct TextMark {
 
 enum class ProjectionKind { perspective, orthographic };
 
+// Which fitted panels take one scale (camera: {fit: {content, share: …}}):
+// each its own, those of its row, or those of the whole figure that ask for it.
+enum class FitShare { none, row, figure };
+
 struct CameraSpec {
   ProjectionKind projection = ProjectionKind::perspective;
   Vec3 eye{4.5, -6, 3.2}, target{0, 0, 0}, up{0, 0, 1};
@@ -128,6 +132,7 @@ struct CameraSpec {
   // Set: the camera is fitted to what its panel draws (camera: {fit: content}),
   // keeping this much free at the panel's edges; eye and target then give only the direction.
   std::optional<double> fit_margin_px;
+  FitShare fit_share = FitShare::none;
 };
 
 struct PanelSpec {

@@ -292,7 +292,21 @@ CameraSpec read_camera(Reader& r, const YAML::Node& n, double dpi, bool animated
                "camera");
   CameraSpec c;
   if (const YAML::Node fit = n["fit"]) {
-    if (r.word(fit) != "content") r.fail(fit, "fit is 'content': the view fitted to what the panel draws");
+    if (fit.IsMap()) {
+      // fit: {content, share: row}: YAML reads a bare key as one with no value.
+      r.check_keys(fit, {"content", "share"}, "fit");
+      if (!fit["content"] || !fit["content"].IsNull()) {
+        r.fail(fit, "fit is 'content', or {content, share: row} (or figure): the views of panels compared at one scale");
+      }
+      if (const YAML::Node share = fit["share"]) {
+        const std::string w = r.word(share);
+        if (w == "row") c.fit_share = FitShare::row;
+        else if (w == "figure") c.fit_share = FitShare::figure;
+        else if (w != "none") r.fail(share, "share is row (the panels of its row at one scale), figure (all of the figure's) or none");
+      }
+    } else if (r.word(fit) != "content") {
+      r.fail(fit, "fit is 'content' (the view fitted to what the panel draws), or {content, share: row} (or figure)");
+    }
     if (animated) r.fail(fit, "fit: content would move the camera from frame to frame of the animation; give the view by hand");
     // What fit chooses cannot be given too: the old value would be silently overridden.
     for (const char* key : {"distance", "height"}) {

@@ -1,8 +1,9 @@
 // camera: {fit: content}, without GL: after the fit every mark of the panel,
 // labels' boxes included, lies within the margins; on one axis it touches
 // both (as large as the panel allows), on the other it is centred; a
-// perspective camera keeps its direction and field of view; what cannot be
-// framed leaves the camera as it was.
+// perspective camera keeps its direction and field of view; a label wider
+// than half the panel goes beside the drawing; what cannot be framed leaves
+// the camera as it was.
 #include <gtest/gtest.h>
 
 #include "draw/camera_fit.h"
@@ -107,6 +108,17 @@ TEST(CameraFit, ATagKeepsTheContentBelowIt) {
   p.labels.push_back(tag);
   ASSERT_TRUE(fit_panel_to_content(p, 1.0, kMargin));
   EXPECT_GE(content_box(p).y0, 10 + tag.bitmap.height + 0.5 * kMargin - 1e-6);
+}
+
+TEST(CameraFit, ALabelMoreThanHalfThePanelWideIsFramedBesideTheDrawing) {
+  for (const Projection projection : {Projection::orthographic, Projection::perspective}) {
+    Panel p = panel_with(projection);
+    p.labels[0].bitmap = test_label_bitmap("x = 1.23 b1 + 4.56 b2 + 7.89 b3", 12);
+    ASSERT_GT(p.labels[0].bitmap.width, 0.5 * p.viewport.width) << "wider than the half right of the centre";
+    ASSERT_LT(p.labels[0].bitmap.width, p.viewport.width - 2 * kMargin - 20);
+    ASSERT_TRUE(fit_panel_to_content(p, 1.0, kMargin));
+    expect_framed(p);
+  }
 }
 
 TEST(CameraFit, WhatCannotBeFramedLeavesTheCamera) {
