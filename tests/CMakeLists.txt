@@ -87,7 +87,7 @@ target_compile_definitions(figure_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOU
 geofig_warnings(figure_tests)
 gtest_discover_tests(figure_tests PROPERTIES LABELS "gl")
 
-add_executable(cli_tests cli/cli_test.cpp cli/reliability_test.cpp cli/views_test.cpp cli/page_test.cpp cli/alt_text_test.cpp cli/animation_formats_test.cpp cli/depfile_test.cpp cli/build_steps_test.cpp)
+add_executable(cli_tests cli/cli_test.cpp cli/reliability_test.cpp cli/views_test.cpp cli/page_test.cpp cli/alt_text_test.cpp cli/animation_formats_test.cpp cli/depfile_test.cpp cli/build_steps_test.cpp cli/fit_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")

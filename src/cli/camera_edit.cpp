@@ -162,7 +162,12 @@ std::vector<std::pair<std::string, std::string>> camera_entries(const CameraView
   out.emplace_back("fov", number(v.fov, 1));
   keep("up");
   if (v.fit) {
-    out.emplace_back("fit", "content");
+    // As written: fit: {content, share: row} keeps its share.
+    if (has_original && original["fit"]) {
+      keep("fit");
+    } else {
+      out.emplace_back("fit", "content");
+    }
     keep("margin");
   }
   return out;
