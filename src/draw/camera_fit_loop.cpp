@@ -88,8 +88,11 @@ void frame(std::vector<Job>& jobs) {
     if (!j.scale) continue;
     // At the shared scale, or, where even that is too large a view for its
     // widest labels to stay in (the rest would shrink past them), its own.
-    if (!fit_camera(j.camera, j.viewport, j.marks, j.margins, shared[key(j)])) {
-      fit_camera(j.camera, j.viewport, j.marks, j.margins, j.scale);
+    // The panel that sets the share's scale is framed as it is alone (its
+    // scale, taken back to a view, could miss the fit by a rounding).
+    const double scale = shared[key(j)];
+    if (scale <= *j.scale || !fit_camera(j.camera, j.viewport, j.marks, j.margins, scale)) {
+      fit_camera(j.camera, j.viewport, j.marks, j.margins);
     }
   }
 }
