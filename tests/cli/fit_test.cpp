@@ -37,7 +37,7 @@ TEST(Fit, APrintedLabelMoreThanHalfThePanelWideIsFramedBesideTheDrawing) {
 
 TEST(Fit, ALabelNoFramingShowsIsNamedWithWhatWouldFit) {
   const fs::path d = scratch("fit-none");
-  std::ofstream(d / "none.yaml") << "figure: {size: [400, 300], dpi: 100}\n"
+  std::ofstream(d / "none.yaml") << "figure: {size: [250, 200], dpi: 100}\n"
                                     "camera: {projection: orthographic, fit: content}\n"
                                     "draw:\n"
                                     "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
@@ -69,5 +69,5 @@ TEST(Fit, ShareIsRowOrFigureAndAnythingElseIsRefusedAtItsPlace) {
   EXPECT_EQ(scene("figure", "{content, share: figure}").status, 0);
   const Outcome bad = scene("bad", "{content, share: page}");
   EXPECT_NE(bad.status, 0);
-  EXPECT_NE(bad.err.find("bad.yaml:3:60: error: share is row"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("bad.yaml:3:62: error: share is row"), std::string::npos) << bad.err;
 }
