@@ -9,7 +9,7 @@ let:
   y: {point: [-0.65, 0.35]}
 panels:
   - tag: '(a)'
-    camera: {projection: orthographic, target: [0, 0], height: 2.05}
+    camera: {projection: orthographic, fit: {content, share: figure}}
     draw:
       - arrow: {from: [-0.9, -0.6], to: [-0.2, -0.25]}
       - arrow: {from: [-0.2, -0.25], to: [0.35, 0.55]}
@@ -25,7 +25,7 @@ panels:
       - {point: [0.95, 0.25], radius: 1.4}
       - {point: [0.2, -0.75], radius: 1.4}
   - tag: '(b)'
-    camera: {projection: orthographic, target: [0, 0], height: 2.05}
+    camera: {projection: orthographic, fit: {content, share: figure}}
     draw:
       - free_vector: x - o
         anchors: [o, [-0.55, 0.45], [0.2, -0.8]]

@@ -13,7 +13,7 @@ let:
   a2: {coordinates: {of: b2p, in: F}}
 panels:
   - tag: '(a)'
-    camera: {projection: orthographic, target: [0.5, 0.5], height: 1.62}
+    camera: {projection: orthographic, fit: {content, share: figure}}
     draw:
       - polyline: [origin, 0.62 * F.b1, 0.62 * F.b2]
         closed: true
@@ -25,7 +25,7 @@ panels:
         origin_label: {text: 'O', placement: below_left}
       - right_angle: {between: [F.b1, F.b2], size: 0.1}
   - tag: '(b)'
-    camera: {projection: orthographic, target: [0.24, 0.5], height: 1.62}
+    camera: {projection: orthographic, fit: {content, share: figure}}
     draw:
       - polyline: [origin, 0.62 * b1p, 0.62 * b2p]
         closed: true
