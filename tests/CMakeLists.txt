@@ -103,6 +103,16 @@ geofig_warnings(labels_by_latex_tests)
 add_dependencies(labels_by_latex_tests geofig)
 gtest_discover_tests(labels_by_latex_tests PROPERTIES LABELS "gl;vector")
 
+# The notes' figures in an 11 pt A4 article and on beamer 16:9 frames, by
+# pdflatex (label `latex`; skipped without it): no overfull box.
+add_executable(notes_on_the_page_tests cli/notes_on_the_page_test.cpp)
+target_compile_definitions(notes_on_the_page_tests PRIVATE
+  GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")
+target_link_libraries(notes_on_the_page_tests PRIVATE GTest::gtest_main)
+geofig_warnings(notes_on_the_page_tests)
+add_dependencies(notes_on_the_page_tests geofig)
+gtest_discover_tests(notes_on_the_page_tests PROPERTIES LABELS gl LABELS latex)
+
 # geofig serve: its camera edit byte for byte, and its refusals over loopback.
 add_executable(serve_tests cli/serve_test.cpp)
 target_link_libraries(serve_tests PRIVATE geofig_serve_checks PkgConfig::CPP_HTTPLIB GTest::gtest_main)

@@ -8,7 +8,7 @@
 #include <vector>
 #include <sys/stat.h>
 
-#include "run_geofig.h"
+#include "run_pdflatex.h"
 
 namespace {
 
@@ -89,7 +89,7 @@ TEST(AnimationFormats, PdfFramesAreThePagesOfOneFile) {
 
 // LaTeX's animate package takes the file as it is: \animategraphics, as animate prints it, compiles.
 TEST(AnimationFormats, PdfFramesCompileWithLatexsAnimatePackage) {
-  if (std::system("command -v pdflatex >/dev/null 2>&1 && kpsewhich animate.sty >/dev/null 2>&1") != 0) {
+  if (!have("pdflatex") || !tex_has("animate.sty")) {
     GTEST_SKIP() << "pdflatex with the animate package is not installed (texlive-latex-extra): the document is not compiled";
   }
   const fs::path dir = scratch("animate-pdf-latex");
@@ -98,8 +98,8 @@ TEST(AnimationFormats, PdfFramesCompileWithLatexsAnimatePackage) {
   const std::string line = o.out.substr(o.out.find("\\animategraphics"));
   std::ofstream(dir / "doc.tex") << "\\documentclass{article}\n\\usepackage{graphicx}\n\\usepackage{animate}\n\\begin{document}\n"
                                  << line << "\\end{document}\n";
-  EXPECT_EQ(std::system(("cd " + dir.string() + " && pdflatex -interaction=nonstopmode -halt-on-error doc.tex >/dev/null").c_str()), 0)
-      << bytes(dir / "doc.log");
+  std::string console;
+  EXPECT_TRUE(pdflatex(dir, "doc.tex", console)) << console;
   EXPECT_EQ(page_sizes(dir / "doc.pdf").size(), 1u);
   // Every frame went into the document: animate reads the pages of the file one by one.
   const std::string log = bytes(dir / "doc.log");

@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
-#include "run_geofig.h"
+#include "run_pdflatex.h"
 
 namespace {
 
@@ -33,7 +34,7 @@ TEST(BuildSteps, FiveStepsAreFivePagesOfOneBoxInOnePdf) {
 
 // The lines render prints, pasted into a beamer frame, make a slide per step.
 TEST(BuildSteps, ThePrintedLinesBuildABeamerFrameSlideBySlide) {
-  if (std::system("command -v pdflatex >/dev/null 2>&1 && kpsewhich beamer.cls >/dev/null 2>&1") != 0) {
+  if (!have("pdflatex") || !tex_has("beamer.cls")) {
     GTEST_SKIP() << "pdflatex with beamer is not installed (texlive-latex-recommended): the frame is not compiled";
   }
   const fs::path dir = scratch("steps-beamer");
@@ -42,10 +43,10 @@ TEST(BuildSteps, ThePrintedLinesBuildABeamerFrameSlideBySlide) {
   const std::string lines = o.out.substr(o.out.find("\\includegraphics<1>"));
   std::ofstream(dir / "slides.tex") << "\\documentclass{beamer}\n\\begin{document}\n\\begin{frame}\n" << lines
                                     << "\\end{frame}\n\\end{document}\n";
-  ASSERT_EQ(std::system(("cd " + dir.string() + " && pdflatex -interaction=nonstopmode -halt-on-error slides.tex >/dev/null").c_str()), 0)
-      << bytes(dir / "slides.log");
+  std::string console;
+  ASSERT_TRUE(pdflatex(dir, "slides.tex", console)) << console;
   EXPECT_EQ(page_sizes(dir / "slides.pdf").size(), 5u) << "a slide per step";
-  EXPECT_EQ(bytes(dir / "slides.log").find("Overfull \\hbox"), std::string::npos) << "a beamer-43 build fits the frame";
+  EXPECT_EQ(overfull_boxes(bytes(dir / "slides.log")), std::vector<std::string>{}) << "a beamer-43 build fits the frame";
 }
 
 TEST(BuildSteps, PngAndSvgAreAFilePerStepNamedByItsNumber) {

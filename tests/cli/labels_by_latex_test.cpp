@@ -15,7 +15,7 @@
 
 #include "golden/compare.h"
 #include "golden/image.h"
-#include "run_geofig.h"
+#include "run_pdflatex.h"
 
 namespace {
 
@@ -99,22 +99,12 @@ Outcome render(const fs::path& dir, const std::string& out, const std::string& o
   return run("render " + (dir / "labels.yaml").string() + " -o " + (dir / out).string() + options);
 }
 
-bool have(const std::string& tools) { return std::system(("command -v " + tools + " >/dev/null 2>&1").c_str()) == 0; }
-
 // A document that ships out the overlay alone on a page of the figure's
 // size, its top-left corner at the page's: the page is the figure.
 void write_document(const fs::path& tex, const std::string& before_input, double width_bp, double height_bp) {
   std::ofstream(tex) << "\\documentclass{article}\n\\usepackage{graphicx}\n\\usepackage{xcolor}\n\\begin{document}\n"
                      << "\\hoffset=-1in \\voffset=-1in \\pdfpagewidth=" << width_bp << "bp \\pdfpageheight=" << height_bp
                      << "bp\n" << before_input << "\\shipout\\hbox{\\input{fig.pdf_tex}}\n\\end{document}\n";
-}
-
-bool pdflatex(const fs::path& dir, const std::string& name, std::string& log) {
-  const std::string cmd = "cd " + dir.string() + " && pdflatex -interaction=nonstopmode -halt-on-error " + name +
-                          " >" + name + ".out 2>&1";
-  const bool ok = std::system(cmd.c_str()) == 0;
-  log = bytes(dir / (name + ".out"));
-  return ok;
 }
 
 TEST(LabelsByLatex, PdflatexSetsEachLabelWithinAPointOfGeofigsOwn) {
