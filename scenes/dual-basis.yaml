@@ -2,7 +2,7 @@
 # vector b*_i is perpendicular to the plane of the other two basis vectors,
 # and b*_i . b_i = 1. The right-angle marks show b*_3 perpendicular to b_1
 # and b_2, which span the translucent plane.
-figure: {size: [1600, 1200], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {elevation: 16, azimuth: 132, fit: content, fov: 28}
 let:
   beta: {basis: [[1, 0, 0], [1, 1, 0], [0, 1, 1]]}

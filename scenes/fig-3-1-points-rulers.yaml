@@ -2,7 +2,7 @@
 # marked ruler aligned with two points u, v: its mark gives the point z on
 # the line uv; (c) the same ruler translated elsewhere. Rulers transfer
 # distances, they do not measure them.
-figure: {size: [2400, 900], dpi: 300}
+figure: {width: a4-article, height: 4.75 cm, dpi: 300}
 let:
   u: {point: [-1.2, -0.6]}
   v: {point: [0.4, 0.5]}

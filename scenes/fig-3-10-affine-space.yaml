@@ -3,7 +3,7 @@
 # free vector, and # attaches a free vector to a point (y = x # u). Right,
 # the free vectors of L drawn bound at a point o: the free sum u [+] v = w of
 # Fig. 3.9 realised by the bound sum (o, u) (+) (o, v) (eq. 3.12).
-figure: {size: [2400, 1100], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   x: {point: [-0.45, -0.4]}
@@ -67,5 +67,5 @@ draw:
   - point: o
     label: {text: 'o', placement: below_left}
   - label: '(o, \vec{w}) = (o, \vec{u}) \oplus (o, \vec{v})'
-    at: [2.35, -0.72]
+    at: [2.35, -1.1]
     placement: center

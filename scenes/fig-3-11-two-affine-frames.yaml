@@ -3,7 +3,7 @@
 # and the vector o' from o to o', satisfy x = o' + x' (eq. 3.17); in
 # coordinates x_beta = A x'_beta' + o'_beta (eq. 3.19), computed here by the
 # core and printed by `geofig inspect`.
-figure: {size: [1600, 1100], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   F: {frame: {origin: [0, 0], basis: [[1, 0], [0.3, 0.9]]}}

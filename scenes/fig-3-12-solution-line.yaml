@@ -3,7 +3,7 @@
 # solution o = [2, 0] and the solutions of the homogeneous system (eq. 3.22),
 # the line V through the origin parallel to p (eq. 3.21). With o as origin
 # and u = x - o as basis of V, the point x has coordinate 1.
-figure: {size: [1500, 1200], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   s: {solution_space: {matrix: [[1, 1], [-1, -1]], rhs: [2, -2]}}

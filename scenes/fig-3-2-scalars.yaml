@@ -5,7 +5,7 @@
 # a on a line through 0 at an acute angle, b laid along 1. The parallel to
 # (1, a) through the end of b meets the line of a at the end of ab (similar
 # triangles), found by the core as the intersection of the two lines.
-figure: {size: [2400, 1000], dpi: 300}
+figure: {width: a4-article, height: 5.3 cm, dpi: 300}
 let:
   a_len: 1.25
   b_len: 0.8

@@ -4,7 +4,7 @@
 # ruler's mark falls, computed by the core), (d) x (+) y = (o, z). The lower
 # row adds y to x the same way (e-h) and reaches the same z: addition of
 # bound vectors is commutative.
-figure: {size: [2400, 1250], dpi: 300, columns: 4}
+figure: {width: a4-article, height: 6.6 cm, dpi: 300, columns: 4}
 let:
   x: {point: [0.95, 0.2]}
   y: {point: [0.3, 0.85]}
@@ -13,7 +13,7 @@ let:
   z_yx: {along: {from: x, toward: x + y, distance: norm(y)}}
 panels:
   - tag: '(a)'
-    camera: &cam {projection: orthographic, target: [0.61, 0.55], height: 1.6}
+    camera: &cam {projection: orthographic, target: [0.64, 0.52], height: 1.9}
     draw:
       - vector: x
         color: blue
@@ -75,7 +75,7 @@ panels:
       - vector: z
         color: black
         width: 1.3
-        label_at: middle
+        label_at: 0.7
         label: {text: '\vec{x}\oplus\vec{y}', placement: above_left}
       - label: 'z'
         at: z

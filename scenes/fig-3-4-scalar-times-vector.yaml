@@ -2,7 +2,7 @@
 # scalar a. The ruler b reaches from o to x; the product ab of the scalars
 # (Fig. 3.2(b)) is laid along the line of x from o, and its end is the point
 # y of y = a (.) x.
-figure: {size: [1700, 1000], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   a_len: 1.6

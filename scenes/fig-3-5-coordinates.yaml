@@ -2,7 +2,7 @@
 # combine the independent basic vectors b1, b2 into x, x = x1 b1 + x2 b2
 # (eq. 3.11). The core solves for x1, x2 (`geofig inspect` prints them);
 # the dashed parallelogram with sides x1 b1 and x2 b2 has x as its diagonal.
-figure: {size: [1400, 1100], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   F: {frame: {origin: [0, 0], basis: [[1, 0.15], [0.35, 0.8]]}}

@@ -2,7 +2,7 @@
 # b1', b2', x' at o', all moved by the same translation t. The coordinates of
 # x in [b1, b2] equal those of x' in [b1', b2'] (computed by the core, both
 # printed by `geofig inspect`): the two dashed parallelograms are congruent.
-figure: {size: [1800, 1100], dpi: 300}
+figure: {width: a4-article, height: 7.73 cm, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   t: {vector: [2.0, -0.75]}

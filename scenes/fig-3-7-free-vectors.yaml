@@ -2,7 +2,7 @@
 # arrows between pairs of them. (b) A is partitioned into free vectors, the
 # classes of arrows related by a translation: two free vectors A(o,x) and
 # A(o,y), each drawn as several equal parallel arrows in its own colour.
-figure: {size: [2400, 1050], dpi: 300}
+figure: {width: a4-article, height: 5.55 cm, dpi: 300}
 let:
   o: {point: [-0.9, -0.55]}
   x: {point: [-0.15, -0.2]}

@@ -2,7 +2,7 @@
 # translating (o,x) to (q,x') and (p,y) to (q,y'), adding the bound vectors
 # (q,z) = (q,x') + (q,y') (the parallelogram of their sum), and taking
 # A(o,x) [+] A(p,y) = A(q,z).
-figure: {size: [1700, 1150], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   o: {point: [-0.1, 1.55]}

@@ -2,7 +2,7 @@
 # u = phi(x, y), v = phi(y, z) and w = phi(x, z). Bound at x, v is
 # represented by (x, t), a translate of (y, z); (x, y) + (x, t) = (x, z),
 # so u [+] v = w, the triangle identity (axiom A1, eq. 3.12).
-figure: {size: [1600, 1150], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {projection: orthographic, fit: content}
 let:
   x: {point: [0, 0]}

@@ -3,7 +3,7 @@
 # vector x from O and x' from O' (alias: x_beta = R x'_beta' + o'_beta,
 # eq. 4.4); moving X with the body gives Y (alibi: y_beta = R x_beta + o'_beta,
 # eq. 4.7). The body is the mesh scenes/meshes/bracket.obj.
-figure: {size: [1600, 1200], dpi: 300, crop: content}  # the wide view fitted, the band above and below cut
+figure: {width: a4-article, dpi: 300, crop: content}  # the wide view fitted, the band above and below cut
 camera: {elevation: 26, azimuth: -64, fit: content, fov: 30}
 let:
   m: {motion: {rotation: {axis: [0.15, 0.2, 1], angle: 55 deg}, translation: [2.4, 1.0, 0.35]}}
@@ -16,7 +16,8 @@ draw:
     color: sand
   - vector: ex
     color: blue
-    label: {text: '\vec{b}_1', placement: below}  # on the front face by its hidden tip: to the right of it runs the face's edge
+    label: {text: '\vec{b}_1', placement: below}  # on the front face by its hidden head: to the right of it runs the face's edge
+    label_at: 0.9
   - vector: ey
     color: blue
     label: '\vec{b}_2'

@@ -3,7 +3,7 @@
 # rotated basis b1', b2' and the rectangle through the tip of b1' along b1
 # and b2 that measures its coordinates a11, a21, the first column of the
 # rotation matrix (eq. 4.10); b2' gives the second column the same way.
-figure: {size: [2400, 1000], dpi: 300}
+figure: {width: a4-article, height: 5.3 cm, dpi: 300}
 let:
   R: {rotation: {axis: [0, 0, 1], angle: 35 deg}}
   F: {frame: {origin: [0, 0], basis: [[1, 0], [0, 1]]}}

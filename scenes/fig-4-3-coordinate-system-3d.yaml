@@ -2,7 +2,7 @@
 # the rectangular box of its coordinates x, y, z. The coordinates come from
 # the core (x_beta, eq. 3.15); the faces of the box are rectangles, so
 # |x|^2 = x^2 + y^2 + z^2, Pythagoras in three dimensions.
-figure: {size: [1500, 1150], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {elevation: 22, azimuth: -35, fit: content, fov: 21}
 let:
   F: {frame: {origin: [0, 0, 0], basis: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}}

@@ -4,7 +4,7 @@
 # copy), followed by a translation along a (to the red copy, m of the body).
 # (b) A point x on a, y = m(x) and z = m(y) stay on a, with z - y = y - x
 # (eq. 6.1).
-figure: {size: [1700, 1300], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 let:
   m: {motion: {rotation: {axis: [0, 0, 1], angle: 80 deg}, translation: [1.6, 0.4, 1.2]}}
   a: {axis_of_motion: m}

@@ -2,7 +2,7 @@
 # parallel to the rotation axis r and meets the plane sigma through O
 # perpendicular to r at P. P is rotated in sigma to P' and translated by o'
 # to P'' on a; o' = o'_r + o'_sigma, along r and in sigma.
-figure: {size: [1600, 1300], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {elevation: 20, azimuth: -35, fit: content, fov: 30}
 let:
   m: {motion: {rotation: {axis: [0, 0, 1], angle: 80 deg}, translation: [1.6, 0.4, 1.2]}}

@@ -1,7 +1,7 @@
 # Fig. 7.1: x rotated by theta about the unit vector v into y (eq. 7.12-7.17).
 # The orthogonal basis [x_perp, v x x, x_par] of the construction, and the arc
 # of theta in the plane perpendicular to v through the tip of x_par.
-figure: {size: [1600, 1300], dpi: 300}
+figure: {width: a4-article, dpi: 300}
 camera: {elevation: 30, azimuth: -62, fit: content, fov: 25}
 let:
   theta: 70 deg

@@ -7,10 +7,10 @@
 # points are one rotation. Right: unit quaternions: both halves of the cone
 # land on the upper (blue) hemisphere; the lower (green) one holds -q, the
 # same rotation as q.
-figure: {size: [2400, 1000], dpi: 300, style: {label: 10}}
+figure: {width: a4-article, height: 5.3 cm, dpi: 300, style: {label: 10}}
 panels:
   - tag: '(a)'
-    width: 0.6  # a tall cylinder: a narrower panel
+    width: 0.8  # a tall cylinder: a narrower panel
     camera: {elevation: 16, azimuth: -60, fit: content, fov: 36}
     draw:
       - rotation_space: {diagram: cylinder, samples: 8}
