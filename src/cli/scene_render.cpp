@@ -28,6 +28,8 @@ void apply_overrides(scene::Figure& f, const RenderOptions& o) {
     f.height = cut ? scene::PageLength{aspect * f.width.value, f.width.physical} : o.size->height;
     f.height_from_content = cut;
     if (cut && !f.crop_margin_px) f.crop_margin_px = 2.0 / 25.4 * f.dpi;
+    // --size: both sides as given; a scene's width alone no longer cuts its rows, its crop: content still cuts.
+    if (!cut && !f.crop_asked) f.crop_margin_px.reset();
   }
   const std::string option = o.size ? (o.size->height_from_content ? "--width " : "--size ") + o.size->given : "--dpi";
   const auto fail = [&](const std::string& why) {

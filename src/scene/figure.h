@@ -185,6 +185,7 @@ struct Figure {
   Color background{1, 1, 1, 1};     // the paper; alpha 0: transparent
   std::string alt;                  // figure: {alt: …}, what the figure shows in words; empty: none
   std::optional<double> crop_margin_px;  // set: the canvas is cut to the content, with this margin
+  bool crop_asked = false;          // crop: content in the scene, not only a width without a height
   // figure: {steps: N}: a build of N pages, each the scene evaluated at its
   // step (items' show:/hide:, the expression variable `step`); 0: none.
   int steps = 0;

@@ -277,6 +277,7 @@ void read_figure(Reader& r, const YAML::Node& n, Figure& f) {
   if (n["alt"]) f.alt = alt_text(r, n["alt"]);
   const YAML::Node crop = n["crop"];
   if (crop && r.word(crop) != "content") r.fail(crop, "crop is 'content': the canvas cut to what the figure draws");
+  f.crop_asked = bool(crop);
   if (crop || f.height_from_content) {
     f.crop_margin_px = n["margin"] ? length_in_pixels(r, n["margin"], f.dpi) : 2.0 / 25.4 * f.dpi;
     if (!(*f.crop_margin_px >= 0 && *f.crop_margin_px <= base::kMaxImageSide)) r.fail(n["margin"], "the margin is a length from 0 to the image's size");
