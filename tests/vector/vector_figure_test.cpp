@@ -99,20 +99,28 @@ TEST(VectorFigure, AHiddenLineSwitchesWithinAPixelOfWhereThePngsInkStops) {
 }
 
 // The figure's PDF rasterised by pdftocairo (as `geofig check` does) at its
-// dpi; nullopt where pdftocairo is missing.
-std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
+// dpi, or its SVG by rsvg-convert; nullopt where the rasterizer is missing.
+std::optional<golden::Pixels> vector_raster(const draw::DrawList& list, render::Renderer& renderer, Format format) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("geofig-vector-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const auto v = render_vector_figure(list, renderer, Format::pdf);
-  std::ofstream(dir / "page.pdf", std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
-  const std::string cmd = "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " +
-                          std::to_string(v.width_px) + " -scale-to-y " + std::to_string(v.height_px) + " " +
-                          (dir / "page.pdf").string() + " " + (dir / "page").string() + " 2>/dev/null";
+  const bool pdf = format == Format::pdf;
+  const auto v = render_vector_figure(list, renderer, format);
+  const fs::path page = dir / (pdf ? "page.pdf" : "page.svg");
+  std::ofstream(page, std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
+  const std::string cmd =
+      pdf ? "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " + std::to_string(v.width_px) +
+                " -scale-to-y " + std::to_string(v.height_px) + " " + page.string() + " " + (dir / "page").string() + " 2>/dev/null"
+          : "rsvg-convert -w " + std::to_string(v.width_px) + " -h " + std::to_string(v.height_px) + " -o " +
+                (dir / "page.png").string() + " " + page.string() + " 2>/dev/null";
   std::optional<golden::Pixels> out;
   if (std::system(cmd.c_str()) == 0) out = golden::read_png(dir / "page.png");
   fs::remove_all(dir);
   return out;
+}
+
+std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
+  return vector_raster(list, renderer, Format::pdf);
 }
 
 // A dash-dot line (6 pt on, 2 off, 1 on, 2 off) whose middle is hidden,
@@ -444,13 +452,18 @@ TEST(VectorFigure, AHaloOverATintedPlaneKeepsThePlanesColour) {
   EXPECT_LE(largest_difference(png, bare, ring), 1) << "PNG: the surfaces around the glyphs";
   EXPECT_LE(largest_difference(png, bare, on_line), left + 2)
       << "PNG: the line under the halo";
-  const auto pdf = pdf_raster(with, renderer);
-  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-  const auto bare_pdf = pdf_raster(without, renderer);
-  ASSERT_TRUE(bare_pdf);
-  EXPECT_LE(largest_difference(*pdf, *bare_pdf, ring), 4) << "PDF: the surfaces around the glyphs";
-  EXPECT_LE(largest_difference(*pdf, *bare_pdf, on_line), left + 6)
-      << "PDF: the line under the halo";
+  for (const Format f : {Format::pdf, Format::svg}) {
+    const char* name = f == Format::pdf ? "PDF" : "SVG";
+    const auto page = vector_raster(with, renderer, f);
+    if (!page) {
+      std::printf("%s not checked: its rasterizer (pdftocairo, rsvg-convert) is not installed\n", name);
+      continue;
+    }
+    const auto bare_page = vector_raster(without, renderer, f);
+    ASSERT_TRUE(bare_page);
+    EXPECT_LE(largest_difference(*page, *bare_page, ring), 4) << name << ": the surfaces around the glyphs";
+    EXPECT_LE(largest_difference(*page, *bare_page, on_line), left + 6) << name << ": the line under the halo";
+  }
   const auto images = [&](const draw::DrawList& l) {
     const std::string bytes = as_text(render_vector_figure(l, renderer, Format::pdf).bytes);
     size_t n = 0;
