@@ -157,19 +157,26 @@ TEST(VectorFigure, ADashedLineLooksTheSameInPngAndPdfWhereItIsHidden) {
   }
 }
 
+// A figure of w x h px at 150 dpi, one panel seen from `eye` towards the
+// origin, 30 degrees high.
+draw::DrawList one_panel(int w, int h, const Vec3& eye, const Vec3& up) {
+  draw::DrawList list;
+  list.width_px = w;
+  list.height_px = h;
+  list.dpi = 150;
+  draw::Camera c;
+  c.eye = eye;
+  c.target = Vec3::Zero();
+  c.up = up;
+  c.fov_y_deg = 30;
+  list.panels.push_back(draw::full_image_panel(list, c));
+  return list;
+}
+
 // A dot lying on a tilted glass plane, seen at a slant: the plane's depth
 // changes across the dot, which must not cut it in two tones.
 draw::DrawList dot_on_tilted_glass() {
-  draw::DrawList list;
-  list.width_px = 300;
-  list.height_px = 240;
-  list.dpi = 150;
-  draw::Camera c;
-  c.eye = Vec3(3, -4, 2.5);
-  c.target = Vec3(0, 0, 0);
-  c.up = Vec3(0, 0, 1);
-  c.fov_y_deg = 30;
-  list.panels.push_back(draw::full_image_panel(list, c));
+  draw::DrawList list = one_panel(300, 240, Vec3(3, -4, 2.5), Vec3(0, 0, 1));
   draw::Mesh glass = draw::parallelogram(Vec3(-1, -1, -0.4), Vec3(2, 0, 0.8), Vec3(0, 2, 0));
   glass.color = draw::Rgba{0.43f, 0.66f, 0.86f, 0.35f};
   glass.shading = draw::Shading::unlit;
@@ -351,15 +358,7 @@ TEST(VectorFigure, LabelsAreOutlinesNotPixels) {
 // A label over a tinted glass plane and an opaque ball, a line running under
 // it; with `label` false, the surfaces alone (no label, no line).
 draw::DrawList label_over_tinted_plane(bool label) {
-  draw::DrawList list;
-  list.width_px = 260;
-  list.height_px = 200;
-  list.dpi = 150;
-  draw::Camera c;
-  c.eye = Vec3(0, -6, 0);
-  c.target = Vec3::Zero();
-  c.fov_y_deg = 30;
-  list.panels.push_back(draw::full_image_panel(list, c));
+  draw::DrawList list = one_panel(260, 200, Vec3(0, -6, 0), draw::Camera().up);
   draw::Panel& p = list.panels[0];
   draw::Mesh plane = draw::parallelogram(Vec3(-1.2, 0, -0.9), Vec3(2.4, 0, 0), Vec3(0, 0, 1.8));
   plane.color = draw::Rgba{0.2f, 0.45f, 0.85f, 0.4f};
