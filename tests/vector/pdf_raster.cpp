@@ -7,23 +7,29 @@
 #include <fstream>
 #include <string>
 
-#include "vector/vector_figure.h"
-
 namespace geofig::vector {
 
-std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
+std::optional<golden::Pixels> vector_raster(const draw::DrawList& list, render::Renderer& renderer, Format format) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("geofig-vector-test-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const auto v = render_vector_figure(list, renderer, Format::pdf);
-  std::ofstream(dir / "page.pdf", std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
-  const std::string cmd = "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " +
-                          std::to_string(v.width_px) + " -scale-to-y " + std::to_string(v.height_px) + " " +
-                          (dir / "page.pdf").string() + " " + (dir / "page").string() + " 2>/dev/null";
+  const bool pdf = format == Format::pdf;
+  const auto v = render_vector_figure(list, renderer, format);
+  const fs::path page = dir / (pdf ? "page.pdf" : "page.svg");
+  std::ofstream(page, std::ios::binary).write(reinterpret_cast<const char*>(v.bytes.data()), std::streamsize(v.bytes.size()));
+  const std::string cmd =
+      pdf ? "pdftocairo -png -singlefile -r " + std::to_string(int(list.dpi)) + " -scale-to-x " + std::to_string(v.width_px) +
+                " -scale-to-y " + std::to_string(v.height_px) + " " + page.string() + " " + (dir / "page").string() + " 2>/dev/null"
+          : "rsvg-convert -w " + std::to_string(v.width_px) + " -h " + std::to_string(v.height_px) + " -o " +
+                (dir / "page.png").string() + " " + page.string() + " 2>/dev/null";
   std::optional<golden::Pixels> out;
   if (std::system(cmd.c_str()) == 0) out = golden::read_png(dir / "page.png");
   fs::remove_all(dir);
   return out;
+}
+
+std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer) {
+  return vector_raster(list, renderer, Format::pdf);
 }
 
 }  // namespace geofig::vector

@@ -1,5 +1,6 @@
 // A figure's PDF rasterised by pdftocairo, as `geofig check` rasterises it,
-// for the tests that measure the PDF's pixels against the PNG's.
+// or its SVG by rsvg-convert, for the tests that measure the vector pages'
+// pixels against the PNG's.
 #pragma once
 
 #include <optional>
@@ -7,10 +8,15 @@
 #include "draw/draw_list.h"
 #include "golden/image.h"
 #include "render/renderer.h"
+#include "vector/vector_figure.h"
 
 namespace geofig::vector {
 
-// The figure's PDF at its dpi, the PNG's size; nullopt where pdftocairo is missing.
+// The figure's PDF or SVG (`format`) at its dpi, the PNG's size; nullopt where
+// the rasterizer is missing.
+std::optional<golden::Pixels> vector_raster(const draw::DrawList& list, render::Renderer& renderer, Format format);
+
+// The figure's PDF, as vector_raster rasterises it.
 std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer);
 
 }  // namespace geofig::vector
