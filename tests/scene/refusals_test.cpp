@@ -113,7 +113,11 @@ TEST(Refusal, StyleMacrosAreCheckedWhereTheyStand) {
 
 TEST(Refusal, CameraFitIsContentAndChoosesWhatItFits) {
   const std::string draw = "draw:\n  - vector: [1, 0, 0]\n";
-  EXPECT_EQ(refusal("camera: {fit: all}\n" + draw), kFile + ":1:15: error: fit is 'content': the view fitted to what the panel draws");
+  EXPECT_EQ(refusal("camera: {fit: all}\n" + draw), kFile + ":1:15: error: fit is 'content' (the view fitted to what the panel draws), or {content, share: row} (or figure)");
+  EXPECT_EQ(refusal("camera: {fit: {content, share: page}}\n" + draw),
+            kFile + ":1:32: error: share is row (the panels of its row at one scale), figure (all of the figure's) or none");
+  EXPECT_EQ(refusal("camera: {fit: {share: row}}\n" + draw),
+            kFile + ":1:15: error: fit is 'content', or {content, share: row} (or figure): the views of panels compared at one scale");
   EXPECT_EQ(refusal("camera: {fit: content, distance: 7}\n" + draw),
             kFile + ":1:34: error: fit: content chooses the camera's distance; leave it out");
   EXPECT_EQ(refusal("camera: {projection: orthographic, fit: content, height: 3}\n" + draw),
