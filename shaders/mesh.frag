@@ -19,6 +19,8 @@ uniform sampler2D u_prev_depth;
 uniform int u_first_layer;
 uniform int u_depth_only;     // a peel depth pass: the colour is masked, skip shading
 uniform int u_face;           // 0: every fragment; 1: only those facing away; 2: only those facing the eye
+uniform sampler2D u_decided_depth;  // below 1: a cone head's depth decided whole (decided_depth.frag), held instead of the opaque
+uniform int u_has_decided;
 #endif
 uniform int u_id_mode;        // 1: write u_id instead of the colour
 uniform vec4 u_id;
@@ -34,7 +36,12 @@ void main() {
   if (u_peel == MESH_PASS_PEEL) {
     ivec2 px = ivec2(gl_FragCoord.xy);
     float z = gl_FragCoord.z;
-    if (u_has_opaque == 1 && z >= texelFetch(u_opaque_depth, px, 0).r) discard;
+    float occluder = texelFetch(u_opaque_depth, px, 0).r;
+    if (u_has_decided == 1) {
+      float decided = texelFetch(u_decided_depth, px, 0).r;
+      if (decided < 1.0) occluder = decided;
+    }
+    if (u_has_opaque == 1 && z >= occluder) discard;
     if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
     if (u_depth_only == 1) {
       o_color = vec4(0.0);

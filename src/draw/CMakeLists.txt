@@ -12,6 +12,7 @@ add_library(geofig_draw STATIC
   seen_figure.cpp
   screen_shapes.cpp
   screen_ink.cpp
+  whole_head.cpp
   label_placement.cpp
   dump.cpp
   test_bitmap.cpp

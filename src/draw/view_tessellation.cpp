@@ -13,7 +13,7 @@
 
 namespace geofig::draw {
 
-Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt) {
+Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt, ConeHead* head) {
   const Vec3 d = a.to - a.from;
   const double len = d.norm();
   if (len < 1e-12) return {};
@@ -28,6 +28,12 @@ Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt,
   const Vec3 dir = d / len, base = a.to - dir * head_len;
   const int segs = segments_for_radius(head_r * vt.pixels_per_unit_at(cam, a.to));
   Mesh m = cylinder(a.from, base + dir * (0.1 * head_len), shaft_r, std::max(12, segs / 2), true);
+  if (head) {
+    head->first_index = m.indices.size();
+    head->anchor = base + dir * (head_len / 3);
+    // The farthest of the head from its anchor: its tip or its base's rim.
+    head->radius = std::max(2 * head_len / 3, std::hypot(head_len / 3, head_r));
+  }
   append(m, cone(base, a.to, head_r, segs, true));
   m.color = a.color;
   m.shading = Shading::lit;
@@ -171,7 +177,10 @@ ViewGeometry tessellate(const Panel& panel, double px_per_pt) {
   g.depth = fit_depth_range(panel, g.surfaces, g.arcs);
   g.view = panel_view(panel.camera, g.depth, panel.viewport);
   for (const auto& a : panel.arrows) {
-    if (a.head == ArrowHead::cone) g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt));
+    if (a.head != ArrowHead::cone) continue;
+    ConeHead head;
+    g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt, &head));
+    g.cone_heads.push_back(head);
   }
   for (auto& l : g.arcs) put_head_on(l, g.view, px_per_pt, g.heads);
   for (const auto& l : panel.polylines) {

@@ -13,12 +13,24 @@
 
 namespace geofig::draw {
 
+// Where a cone arrow's head lies in its mesh, for deciding it as a whole
+// (draw/whole_head.h): its triangles are the mesh's indices from
+// `first_index` on; `anchor` is the point on the arrow's line a third of the
+// head's length from its base (where a flat head of its sizes has its
+// centroid), and a ball of `radius` about it holds the whole head.
+struct ConeHead {
+  size_t first_index = 0;
+  Vec3 anchor = Vec3::Zero();
+  double radius = 0;
+};
+
 struct ViewGeometry {
   std::vector<Mesh> surfaces;      // one per panel surface, in the panel's order
   std::vector<Polyline> arcs;      // one per panel arc, in the panel's order
   DepthRange depth{1, 10};         // holds everything the panel draws
   ViewTransform view;              // the panel's own (1x) viewport
   std::vector<Mesh> arrow_meshes;  // one per cone arrow, in the panel's order
+  std::vector<ConeHead> cone_heads;  // the head of each, as arrow_meshes
   std::vector<Polyline> outlines;  // of the surfaces, then the meshes, with `outline`
   // The panel's polylines with a head, their strokes ending under it (drawn
   // instead of those polylines), and the heads of these and of the arcs.
@@ -69,6 +81,8 @@ Polyline arc_polyline(const Arc& a, const Camera& camera, const Viewport& viewpo
 
 // A cone arrow as a mesh: a cylinder shaft and a cone head with its tip exactly
 // at `to`; sizes in points are measured in `view` (the 1x view).
-Mesh cone_arrow_mesh(const Arrow& a, const Camera& camera, const ViewTransform& view, double px_per_pt);
+// `head`, when given, is told where the head is in it.
+Mesh cone_arrow_mesh(const Arrow& a, const Camera& camera, const ViewTransform& view, double px_per_pt,
+                     ConeHead* head = nullptr);
 
 }  // namespace geofig::draw

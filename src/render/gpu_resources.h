@@ -13,8 +13,10 @@ namespace geofig::render {
 struct GpuResources {
   const GlApi& gl;
   Program opaque_mesh, mesh, ink, resolve, downsample;  // mesh.frag twice: the opaque pass's, the peeling passes'
+  Program decided_depth;  // mesh.vert with decided_depth.frag
   MeshUniforms opaque_mesh_u, mesh_u;  // each program's uniforms, resolved as it is made
   PeelUniforms peel_u;
+  DecidedDepthUniforms decided_depth_u;
   InkUniforms ink_u;
   ResolveUniforms resolve_u;
   DownsampleUniforms downsample_u;

@@ -56,6 +56,10 @@ void PanelPasses::use_mesh_program(const MeshPassState& state) {
   p.opaque_depth.set(0);
   p.has_opaque.set(work_.opaque.empty() ? 0 : 1);
   p.prev_depth.set(1);
+  p.decided_depth.set(4);
+  p.has_decided.set(has_decided_ ? 1 : 0);
+  gl_.ActiveTexture(GL_TEXTURE4);
+  gl_.BindTexture(GL_TEXTURE_2D, has_decided_ ? t_.decided_depth.id() : t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE0);
   gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE1);
@@ -255,9 +259,42 @@ void PanelPasses::nearest_translucent() {
   has_nearest_ = true;
 }
 
+// Over the pixels of each cone head that a translucent surface cuts, the one
+// depth the translucent surfaces are held against there instead of the
+// opaque depth (shaders/decided_depth.frag, draw/whole_head.h): the surface
+// is then over the whole head or none of it, as it stands at the head's
+// anchor, never cutting it in two tones. 1 elsewhere: the opaque depth holds.
+void PanelPasses::decided_heads() {
+  ensure_decided_depth(gl_, t_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_decided.id());
+  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  gl_.DepthFunc(GL_ALWAYS);
+  gl_.Disable(GL_BLEND);
+  r_.decided_depth.use();
+  const DecidedDepthUniforms& u = r_.decided_depth_u;
+  u.world_to_clip.set(work_.view.world_to_clip.cast<float>());
+  u.opaque_depth.set(0);
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindTexture(GL_TEXTURE_2D, t_.opaque_depth.id());
+  gl_.BindVertexArray(r_.mesh_vao.id());
+  for (const DecidedHead& h : work_.decided_heads) {
+    u.decided_depth.set(h.depth);
+    gl_.DrawElementsBaseVertex(GL_TRIANGLES, h.index_count, GL_UNSIGNED_INT,
+                               reinterpret_cast<void*>(h.index_offset * sizeof(uint32_t)), h.base_vertex);
+  }
+  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.DepthFunc(GL_LESS);
+  has_decided_ = true;
+}
+
 int PanelPasses::translucent(int max_layers) {
   if (work_.translucent.empty()) return 0;
   ensure_peeling(gl_, t_);
+  if (!work_.decided_heads.empty()) decided_heads();
   if (!work_.ink.empty()) nearest_translucent();
   if (convex_and_apart()) {
     // Back faces: cleared to 1 so that where there is none, no ink lies behind one.

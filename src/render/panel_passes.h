@@ -66,6 +66,7 @@ class PanelPasses {
   bool peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces);
   bool convex_and_apart() const;
   void nearest_translucent();
+  void decided_heads();
 
   GpuResources& r_;
   const GlApi& gl_;
@@ -81,6 +82,7 @@ class PanelPasses {
   LayerHooks hooks_;
   GLuint prev_depth_ = 0;  // the layer behind the next one (opaque depth at first)
   bool has_nearest_ = false;  // t_.nearest_depth holds this panel's nearest translucent depth
+  bool has_decided_ = false;  // t_.decided_depth holds this panel's cone heads decided whole
   const MeshUniforms* mesh_u_ = nullptr;  // of the mesh program in use
 };
 

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "draw/view_tessellation.h"
+#include "draw/whole_head.h"
 #include "render/opaque_tiles.h"
 
 namespace geofig::render {
@@ -79,6 +80,25 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m) {
   }
 }
 
+// The window depth of a world point.
+float window_depth(const draw::ViewTransform& view, const Vec3& p) {
+  const draw::Vec4 c = view.world_to_clip * draw::Vec4(p.x(), p.y(), p.z(), 1.0);
+  return float(std::clamp(0.5 * c.z() / c.w() + 0.5, 0.0, 1.0));
+}
+
+// The opaque cone arrow just added as the last opaque draw: its head, when a
+// translucent surface passes through it, decided whole.
+void decide_head(PanelWork& w, const draw::ConeHead& head, const draw::Camera& camera,
+                 const std::vector<const draw::Mesh*>& translucent) {
+  const draw::HeadAcrossGlass across = draw::cone_head_across_glass(head, camera, translucent);
+  if (across == draw::HeadAcrossGlass::uncut) return;
+  const MeshDraw& arrow = w.opaque.back();
+  const Vec3 toward_far = draw::view_direction(camera) * head.radius;
+  const float nearest = window_depth(w.view, head.anchor - toward_far), farthest = window_depth(w.view, head.anchor + toward_far);
+  w.decided_heads.push_back({GLsizei(arrow.index_count - GLsizei(head.first_index)), arrow.index_offset + head.first_index,
+                             arrow.base_vertex, across == draw::HeadAcrossGlass::in_front ? nearest : farthest});
+}
+
 }  // namespace
 
 PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, double px_per_pt) {
@@ -92,7 +112,18 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   OpaqueTiles tiles(work.view.viewport);
   for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
   for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
-  for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m);
+  std::vector<const draw::Mesh*> translucent;
+  for (const auto* meshes : {&seen.surfaces, &panel.meshes}) {
+    for (const draw::Mesh& m : *meshes) {
+      if (m.color.a < 1.0f) translucent.push_back(&m);
+    }
+  }
+  for (size_t i = 0; i < seen.arrow_meshes.size(); ++i) {
+    const draw::Mesh& m = seen.arrow_meshes[i];
+    add_mesh(work, tiles, m);
+    if (!translucent.empty() && !m.indices.empty() && m.color.a >= 1.0f && i < seen.cone_heads.size())
+      decide_head(work, seen.cone_heads[i], panel.camera, translucent);
+  }
   // Whole tiles may reach past the rectangle, which is all the multisampled
   // target holds.
   for (const PixelRect& tile : tiles.rectangles()) work.opaque_tiles.push_back(tile.clipped(work.opaque_rect));

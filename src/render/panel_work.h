@@ -35,6 +35,16 @@ struct MeshDraw {
   int object_id;
 };
 
+// An opaque cone head that a translucent surface cuts, decided whole
+// (draw/whole_head.h): its triangles, and the one window depth the
+// translucent surfaces are held against over its pixels.
+struct DecidedHead {
+  GLsizei index_count;
+  size_t index_offset;  // in indices
+  GLint base_vertex;
+  float depth;  // its ball's nearest (in front of the glass) or farthest (behind it)
+};
+
 struct PanelWork {
   std::vector<MeshVertex> mesh_vertices;
   std::vector<uint32_t> mesh_indices;
@@ -43,6 +53,7 @@ struct PanelWork {
   PixelRect opaque_rect;                     // on screen, all opaque draws
   std::vector<PixelRect> opaque_tiles;       // within it, the tiles their triangles touch (render/opaque_tiles.h)
   std::vector<InkVertex> ink;
+  std::vector<DecidedHead> decided_heads;
   double near = 0.1, far = 100;
   draw::ViewTransform view;  // into the supersampled target
   draw::ViewTransform view_1x;  // into the panel's own viewport (the labels)

@@ -8,7 +8,11 @@ MeshUniforms::MeshUniforms(const Program& p)
 
 PeelUniforms::PeelUniforms(const Program& p)
     : peel(p, "u_peel"), first_layer(p, "u_first_layer"), depth_only(p, "u_depth_only"), face(p, "u_face"),
-      opaque_depth(p, "u_opaque_depth"), prev_depth(p, "u_prev_depth"), has_opaque(p, "u_has_opaque") {}
+      opaque_depth(p, "u_opaque_depth"), prev_depth(p, "u_prev_depth"), has_opaque(p, "u_has_opaque"),
+      decided_depth(p, "u_decided_depth"), has_decided(p, "u_has_decided") {}
+
+DecidedDepthUniforms::DecidedDepthUniforms(const Program& p)
+    : world_to_clip(p, "u_world_to_clip"), opaque_depth(p, "u_opaque_depth"), decided_depth(p, "u_decided_depth") {}
 
 InkUniforms::InkUniforms(const Program& p)
     : id_mode(p, "u_id_mode"), viewport(p, "u_viewport"), pass(p, "u_pass"), near(p, "u_near"), far(p, "u_far"),

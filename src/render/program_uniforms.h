@@ -29,6 +29,16 @@ struct PeelUniforms {
   Uniform<Faces> face;
   Uniform<int> opaque_depth, prev_depth;  // texture units
   Uniform<int> has_opaque;
+  Uniform<int> decided_depth;  // a texture unit: the depth cone heads decided whole put in the opaque one's place
+  Uniform<int> has_decided;
+};
+
+// shaders/decided_depth.frag (with mesh.vert): a cone head's depth decided whole.
+struct DecidedDepthUniforms {
+  explicit DecidedDepthUniforms(const Program& p);
+  Uniform<Eigen::Matrix4f> world_to_clip;
+  Uniform<int> opaque_depth;  // a texture unit
+  Uniform<float> decided_depth;
 };
 
 struct InkUniforms {

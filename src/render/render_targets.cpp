@@ -108,6 +108,12 @@ void ensure_peeling(const GlApi& gl, RenderTargets& t) {
   t.fbo_nearest = framebuffer(gl, &t.color, &t.nearest_depth, "nearest");
 }
 
+void ensure_decided_depth(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_decided) return;
+  t.decided_depth = texture(gl, GL_DEPTH_COMPONENT32F, t.width * t.factor, t.height * t.factor, GL_DEPTH_COMPONENT, GL_FLOAT);
+  t.fbo_decided = framebuffer(gl, &t.color, &t.decided_depth, "decided depth");
+}
+
 void ensure_downsampled(const GlApi& gl, RenderTargets& t) {
   if (t.fbo_final) return;
   t.final_color = texture(gl, GL_RGBA8, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE);

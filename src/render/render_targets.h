@@ -21,6 +21,7 @@ struct RenderTargets {
   int msaa_width = 0, msaa_height = 0;                   // as large as the largest opaque rectangle so far
   GlObject peel_depth[2], fbo_peel[2];                   // translucent layers, alternating
   GlObject nearest_depth, fbo_nearest;                   // the nearest translucent surface, for ink decided whole
+  GlObject decided_depth, fbo_decided;                   // cone heads decided whole against glass (only where a panel has one)
   GlObject final_color, fbo_final;                       // the downsampled image
   bool with_ids = false;
   GlObject ids_color, ids_depth, fbo_ids;                // the object-id pass
@@ -34,6 +35,7 @@ void ensure_targets(const GlApi& gl, RenderTargets& t, int w, int h, int factor,
 void ensure_multisampled(const GlApi& gl, RenderTargets& t, int w, int h);
 
 void ensure_peeling(const GlApi& gl, RenderTargets& t);
+void ensure_decided_depth(const GlApi& gl, RenderTargets& t);
 void ensure_downsampled(const GlApi& gl, RenderTargets& t);
 
 }  // namespace geofig::render

@@ -5,6 +5,7 @@ namespace geofig::render::shader_sources {
 extern const char* const common_glsl;
 extern const char* const mesh_vert;
 extern const char* const mesh_frag;
+extern const char* const decided_depth_frag;
 extern const char* const ink_vert;
 extern const char* const ink_frag;
 extern const char* const fullscreen_vert;

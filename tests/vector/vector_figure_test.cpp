@@ -290,6 +290,85 @@ TEST(VectorFigure, InkLyingOnGlassIsOneColourInPngAndPdf) {
   EXPECT_LE(colour_spread_inside_dot(*dot_pdf, dot), 3) << "PDF, the dot";
 }
 
+// A shaded cone arrow in the tilted glass plane of dot_on_tilted_glass,
+// `lift` above it along the plane's normal (0: lying in it), its head wide
+// enough for the plane to cut it well inside.
+draw::DrawList cone_arrow_at_tilted_glass(double lift) {
+  draw::DrawList list = dot_on_tilted_glass();
+  draw::Panel& p = list.panels[0];
+  p.points.clear();
+  const Vec3 up = Vec3(-0.4, 0, 1).normalized() * lift;
+  draw::Arrow a;
+  a.head = draw::ArrowHead::cone;
+  a.from = Vec3(-0.7, -0.6, -0.28) + up;
+  a.to = Vec3(0.6, 0.5, 0.24) + up;
+  a.shaft_width_pt = 4;
+  a.head_length_pt = 22;
+  a.head_width_pt = 16;
+  a.color = draw::Rgba{0.8f, 0.2f, 0.1f, 1.0f};
+  p.arrows.push_back(a);
+  return list;
+}
+
+// Over the pixels of a disc about the cone head's anchor well inside the
+// head (draw::ConeHead: the head's section there has two thirds of its base's
+// radius, and the base is half the anchor's distance to the tip behind it),
+// the largest difference between `img` and what the glass plane of `list`
+// would give composited over every one of them (`over`) or over none
+// (`none`, the figure without the plane): a head decided as a whole is within
+// a few levels of one of the two, a head cut in two tones of neither.
+int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const draw::Arrow& arrow = list.panels[0].arrows[0];
+  const draw::ConeHead& head = seen.views[0].cone_heads.at(0);
+  const Vec3 dir = (arrow.to - arrow.from).normalized();
+  const Vec3 base = head.anchor - dir * (0.5 * (arrow.to - head.anchor).norm());
+  const Vec2 anchor_px = view.world_to_pixel(head.anchor).head<2>(), base_px = view.world_to_pixel(base).head<2>();
+  const double section_px = (2.0 / 3.0) * 0.5 * arrow.head_width_pt * seen.px_per_pt();
+  const double r = 0.8 * std::min((base_px - anchor_px).norm(), section_px) - 1;
+  const draw::Rgba glass = list.panels[0].meshes[0].color;
+  int worst = -1;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      if ((Vec2(x + 0.5, y + 0.5) - anchor_px).norm() > r) continue;
+      const size_t i = (size_t(y) * size_t(img.width) + size_t(x)) * 4;
+      for (int k = 0; k < 3; ++k) {
+        const double under = none.rgba[i + size_t(k)];
+        const double g = k == 0 ? glass.r : k == 1 ? glass.g : glass.b;
+        const double want = over ? 255.0 * glass.a * g + (1 - glass.a) * under : under;
+        worst = std::max(worst, int(std::lround(std::abs(img.rgba[i + size_t(k)] - want))));
+      }
+    }
+  }
+  return worst;
+}
+
+// A shaded cone head is decided as a whole against the glass that cuts it
+// (draw/whole_head.h), in the PNG and in the rasterised PDF (whose surface
+// layers the same passes give): lying in a glass plane, the plane is over
+// none of it; sunk a little behind the plane, over all of it. Decided
+// fragment by fragment, the plane cut the head in two tones along its axis.
+TEST(VectorFigure, AConeHeadThroughAGlassPlaneIsOneTone) {
+  render::Renderer renderer(render::Backend::osmesa);
+  for (const double lift : {0.0, -0.02}) {
+    const draw::DrawList list = cone_arrow_at_tilted_glass(lift);
+    draw::DrawList bare = list;
+    bare.panels[0].meshes.clear();
+    const bool over = lift < 0;
+    const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+    EXPECT_LE(cone_head_off_one_tone(golden::Pixels{png.width, png.height, png.rgba},
+                                     golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list, over),
+              4)
+        << "PNG, lift " << lift;
+    const auto pdf = pdf_raster(list, renderer);
+    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+    const auto bare_pdf = pdf_raster(bare, renderer);
+    ASSERT_TRUE(bare_pdf);
+    EXPECT_LE(cone_head_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
+  }
+}
+
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
 TEST(VectorFigure, IdenticalFiguresGiveIdenticalBytes) {

@@ -1,0 +1,19 @@
+// A cone head decided as a whole against the glass it lies in
+// (draw/whole_head.h): over the pixels where the head is the nearest opaque
+// surface, the depth the translucent surfaces are held against there becomes
+// one depth for the whole head, its ball's nearest (in front of every surface
+// that cuts it) or its farthest (behind them), so a surface through the head
+// is over all of it or over none of it. Nothing else reads this depth: ink is
+// still decided against the surfaces themselves.
+uniform sampler2D u_opaque_depth;
+uniform float u_decided_depth;  // window depth
+out vec4 o_color;
+
+void main() {
+  // Another surface in front: the head's own depth, resolved from sample 0
+  // of the multisampled pass, lies within its change across a pixel.
+  float z = gl_FragCoord.z;
+  if (z > texelFetch(u_opaque_depth, ivec2(gl_FragCoord.xy), 0).r + 1.5 * fwidth(z) + 1e-7) discard;
+  gl_FragDepth = u_decided_depth;
+  o_color = vec4(0.0);
+}
