@@ -1,8 +1,8 @@
 // A cone head decided as a whole against the glass it lies in
 // (draw/whole_head.h): over the pixels where the head is the nearest opaque
 // surface, the depth the translucent surfaces are held against there becomes
-// one depth for the whole head, its ball's nearest (in front of every surface
-// that cuts it) or its farthest (behind them), so a surface through the head
+// one depth for the whole head, in front of every surface that cuts it or
+// behind them (render/panel_work.cpp), so a surface through the head
 // is over all of it or over none of it. Nothing else reads this depth: ink is
 // still decided against the surfaces themselves.
 uniform sampler2D u_opaque_depth;

@@ -127,8 +127,10 @@ void main() {
   }
   if (coverage <= 0.0) discard;
 
-  // A relative eye-depth bias of 1e-3 towards the camera (draw::look::kInkDepthBias).
-  float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3));
+  // A relative eye-depth bias of 1e-3 towards the camera (draw::look::kInkDepthBias),
+  // and a stroke's segment also its chord's sagitta (geom1.w, draw/chord_sag.h).
+  float lies_within = kind == KIND_STROKE ? v_geom1.w : 0.0;
+  float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3) - lies_within);
 
   // Target pixels are y down and window pixels y up: the same offset from this
   // fragment, mirrored in y.

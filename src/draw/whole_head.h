@@ -20,13 +20,25 @@ enum class HeadAcrossGlass {
   behind,    // the surface is in front of the anchor: all of the head behind it
 };
 
+// How the glass through a head stands to it, and how far the glass that does
+// not cut it lies, along the line of sight through its anchor: by parameters
+// along that line (unit length, growing away from the eye, 0 at the anchor),
+// the nearest surface met beyond the head's ball (infinity: none) and the
+// nearest before it (minus infinity: none). A depth for the whole head
+// between these keeps that glass as it is (in front of it or behind it).
+struct HeadDecision {
+  HeadAcrossGlass across = HeadAcrossGlass::uncut;
+  Vec3 sight = Vec3::UnitZ();  // the line of sight's direction at the anchor
+  double clear_behind = 0, clear_in_front = 0;
+};
+
 // Along the line of sight through the head's anchor, the translucent surface
 // met nearest the anchor within the head's ball decides: in front of the
 // anchor by more than draw::look::kInkDepthBias of its eye depth, the head is
 // behind it; else the head lies on it or in front (the rule points and flat
 // heads follow, draw/look.h).
-HeadAcrossGlass cone_head_across_glass(const ConeHead& head, const Camera& camera,
-                                       const std::vector<const Mesh*>& translucent);
+HeadDecision cone_head_across_glass(const ConeHead& head, const Camera& camera,
+                                    const std::vector<const Mesh*>& translucent);
 
 // The direction the camera looks, along which eye depth is measured.
 Vec3 view_direction(const Camera& camera);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draw/chord_sag.h"
 #include "draw/look.h"
 
 namespace geofig::render {
@@ -49,10 +50,12 @@ void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex&
 }
 
 void InkBuilder::segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double hw, double arc0, const float style[4],
-                              const float color[4], const float dash[4]) {
+                              const float color[4], const float dash[4], double lies_within) {
   InkVertex proto{};
   set4(proto.geom0, a.xy.x(), a.xy.y(), b.xy.x(), b.xy.y());
-  set4(proto.geom1, arc0, a.z, b.z, 0);
+  // geom1.w: how much farther than the relative bias the segment may lie
+  // behind a surface and still be on it (draw/chord_sag.h), in eye depth.
+  set4(proto.geom1, arc0, a.z, b.z, lies_within);
   std::copy(style, style + 4, proto.style);
   std::copy(color, color + 4, proto.color);
   std::copy(dash, dash + 4, proto.dash);
@@ -84,10 +87,11 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
   set_dash(dsh, dash, px_per_pt_);
   double arc = 0;
   const size_t n = closed ? pts.size() : pts.size() - 1;
+  const std::vector<double> sags = draw::chord_sags(pts, closed);
   for (size_t i = 0; i < n; ++i) {
     draw::ScreenPoint a, b;
     if (!draw::project_segment(view_, pts[i], pts[(i + 1) % pts.size()], a, b)) continue;
-    segment_quad(a, b, hw, arc, style, col, dsh);
+    segment_quad(a, b, hw, arc, style, col, dsh, sags[i]);
     arc += (b.xy - a.xy).norm();
   }
   close_primitive(start);

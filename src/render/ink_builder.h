@@ -44,7 +44,7 @@ class InkBuilder {
 
  private:
   void segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double half_width, double arc0,
-                    const float style[4], const float color[4], const float dash[4]);
+                    const float style[4], const float color[4], const float dash[4], double lies_within = 0);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                    const draw::DashPattern& dash, double hidden, int object_id);
   void quad(const draw::Vec2& lo, const draw::Vec2& hi, double z, const InkVertex& proto);

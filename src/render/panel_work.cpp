@@ -90,13 +90,22 @@ float window_depth(const draw::ViewTransform& view, const Vec3& p) {
 // translucent surface passes through it, decided whole.
 void decide_head(PanelWork& w, const draw::ConeHead& head, const draw::Camera& camera,
                  const std::vector<const draw::Mesh*>& translucent) {
-  const draw::HeadAcrossGlass across = draw::cone_head_across_glass(head, camera, translucent);
-  if (across == draw::HeadAcrossGlass::uncut) return;
+  const draw::HeadDecision d = draw::cone_head_across_glass(head, camera, translucent);
+  if (d.across == draw::HeadAcrossGlass::uncut) return;
   const MeshDraw& arrow = w.opaque.back();
-  const Vec3 toward_far = draw::view_direction(camera) * head.radius;
-  const float nearest = window_depth(w.view, head.anchor - toward_far), farthest = window_depth(w.view, head.anchor + toward_far);
+  // Halfway between the head's ball and the nearest glass beyond it on that
+  // side (the glass that does not cut the head stays in front of it or
+  // behind it, however steeply the cutting surface is seen); with none, in
+  // front of or behind everything.
+  float depth = 0;
+  if (d.across == draw::HeadAcrossGlass::in_front) {
+    if (std::isfinite(d.clear_in_front)) depth = window_depth(w.view, head.anchor + d.sight * (0.5 * (d.clear_in_front - head.radius)));
+  } else {
+    depth = std::isfinite(d.clear_behind) ? window_depth(w.view, head.anchor + d.sight * (0.5 * (d.clear_behind + head.radius)))
+                                          : std::nextafter(1.0f, 0.0f);
+  }
   w.decided_heads.push_back({GLsizei(arrow.index_count - GLsizei(head.first_index)), arrow.index_offset + head.first_index,
-                             arrow.base_vertex, across == draw::HeadAcrossGlass::in_front ? nearest : farthest});
+                             arrow.base_vertex, depth});
 }
 
 }  // namespace

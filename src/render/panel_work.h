@@ -42,7 +42,7 @@ struct DecidedHead {
   GLsizei index_count;
   size_t index_offset;  // in indices
   GLint base_vertex;
-  float depth;  // its ball's nearest (in front of the glass) or farthest (behind it)
+  float depth;  // in front of the glass through it or behind it, and of no other glass at its anchor
 };
 
 struct PanelWork {

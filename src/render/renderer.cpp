@@ -286,6 +286,10 @@ SurfaceLayers Renderer::render_surface_layers(const draw::SeenFigure& figure) {
                               d.layers.push_back(passes.read_colour());
                             }});
     passes.translucent(settings_.max_layers);
+    if (!works[i].decided_heads.empty()) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.fbo_decided.id());
+      d.decided = passes.read_depth();
+    }
   }
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_BLEND);

@@ -82,6 +82,10 @@ struct PanelDepth {
   // Window depth per pixel of the viewport, rows top down, of the opaque
   // surfaces (1 where there is none).
   std::vector<float> opaque;
+  // Where a cone head that glass cuts is decided whole (draw/whole_head.h),
+  // the one depth the translucent surfaces are held against over its pixels
+  // instead of `opaque` (below 1 there, 1 elsewhere); empty when none is.
+  std::vector<float> decided;
   // The translucent layers as the PNG peels them, back to front: each its
   // depth (per pixel as above; where a layer has no surface it holds the
   // peel's clear value, 0, or 1 for the back faces of convex bodies) and its

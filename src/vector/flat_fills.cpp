@@ -171,6 +171,12 @@ void place_flat_fills(std::vector<std::vector<FlatFill>>& fills, const render::S
     const auto depth_at = [&](const std::vector<float>& buffer, int x, int y) {
       return buffer[size_t(y - vp.y) * size_t(vp.width) + size_t(x - vp.x)];
     };
+    // The depth the PNG's peel holds a translucent surface against: the
+    // opaque one's, or a cone head's decided as a whole.
+    const auto occluder_at = [&](int x, int y) {
+      const float decided = d.decided.empty() ? 1.0f : depth_at(d.decided, x, y);
+      return decided < 1.0f ? decided : depth_at(d.opaque, x, y);
+    };
     for (FlatFill& f : fills[i]) {
       const PlaneDepth plane(f.plane);
       // An opaque surface in front of the fill hides it on whole pixels, as
@@ -184,7 +190,7 @@ void place_flat_fills(std::vector<std::vector<FlatFill>>& fills, const render::S
       for (int y = y0; y < y1; ++y) {
         int start = -1;
         for (int x = x0; x <= x1; ++x) {
-          const bool shown = x < x1 && !(d.has_opaque && depth_at(d.opaque, x, y) <= plane.window_at(x + 0.5, y + 0.5));
+          const bool shown = x < x1 && !(d.has_opaque && occluder_at(x, y) <= plane.window_at(x + 0.5, y + 0.5));
           if (x < x1 && !shown) hidden_somewhere = true;
           if (shown && start < 0) start = x;
           if (!shown && start >= 0) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "draw/chord_sag.h"
 #include "draw/look.h"
 #include "draw/screen_shapes.h"
 
@@ -83,6 +84,7 @@ class Builder {
       run.reset();
     };
     const size_t n = closed ? pts.size() : pts.size() - 1;
+    const std::vector<double> sags = draw::chord_sags(pts, closed);  // as the PNG's ink builder
     for (size_t i = 0; i < n; ++i) {
       draw::ScreenPoint a, b;
       if (!draw::project_segment(view_, pts[i], pts[(i + 1) % pts.size()], a, b)) {
@@ -92,7 +94,7 @@ class Builder {
       z_sum += a.z + b.z;
       z_count += 2;
       const double len = (b.xy - a.xy).norm();
-      for (const Run& r : runs_along(oracle_, a, b)) {
+      for (const Run& r : runs_along(oracle_, a, b, sags[i])) {
         const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
         if (run && !(run_sight == r.sight)) finish(false);
         if (!run) {

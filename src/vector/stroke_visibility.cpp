@@ -8,10 +8,10 @@
 namespace geofig::vector {
 
 // Window depth <-> eye depth as shaders/common.glsl has them.
-double DepthOracle::biased_window_depth(double z_ndc) const {
+double DepthOracle::biased_window_depth(double z_ndc, double lies_within) const {
   const double n = d_.near, f = d_.far, window = 0.5 * z_ndc + 0.5, z = 2.0 * window - 1.0;
   const double eye = d_.orthographic ? 0.5 * ((f - n) * z + (f + n)) : 2.0 * n * f / (f + n - z * (f - n));
-  const double biased = eye * (1.0 - draw::look::kInkDepthBias);  // ink on a surface is not hidden by it
+  const double biased = eye * (1.0 - draw::look::kInkDepthBias) - lies_within;  // ink on a surface is not hidden by it
   const double zz = d_.orthographic ? (2.0 * biased - (f + n)) / (f - n) : (f + n - 2.0 * n * f / biased) / (f - n);
   return 0.5 * zz + 0.5;
 }
@@ -22,10 +22,10 @@ float DepthOracle::at(const std::vector<float>& depth, int x, int y) const {
   return depth[size_t(y) * size_t(d_.viewport.width) + size_t(x)];
 }
 
-Sight DepthOracle::classify(const draw::Vec2& px, double z_ndc) const {
+Sight DepthOracle::classify(const draw::Vec2& px, double z_ndc, double lies_within) const {
   const int layers = int(d_.layers.size());
   if ((!d_.has_opaque && layers == 0) || d_.viewport.width <= 0 || d_.viewport.height <= 0) return {Seen::front, layers};
-  const double z = biased_window_depth(z_ndc);
+  const double z = biased_window_depth(z_ndc, lies_within);
   const int x = int(std::floor(px.x())) - d_.viewport.x, y = int(std::floor(px.y())) - d_.viewport.y;
   // The farthest opaque depth within one pixel.
   if (d_.has_opaque && z >= far_within_a_pixel(x, y, [&](int i, int j) { return at(d_.opaque, i, j); }))
@@ -59,9 +59,10 @@ float DepthOracle::nearest_translucent(int x, int y) const {
   return nearest;
 }
 
-std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b) {
+std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b,
+                            double lies_within) {
   const auto seen_at = [&](double t) {
-    return oracle.classify(a.xy + (b.xy - a.xy) * t, a.z + (b.z - a.z) * t);
+    return oracle.classify(a.xy + (b.xy - a.xy) * t, a.z + (b.z - a.z) * t, lies_within);
   };
   const double length = (b.xy - a.xy).norm();
   const int steps = std::max(1, int(std::ceil(length / 0.5)));

@@ -43,11 +43,13 @@ class DepthOracle {
  public:
   explicit DepthOracle(const render::PanelDepth& depth) : d_(depth) {}
   // The point at image pixel `px` with NDC depth `z_ndc`.
-  Sight classify(const draw::Vec2& px, double z_ndc) const;
+  // `lies_within`: eye depth it may lie behind a surface beyond the relative
+  // bias and still be on it (a chord's sagitta, draw/chord_sag.h).
+  Sight classify(const draw::Vec2& px, double z_ndc, double lies_within = 0) const;
   int layers() const { return int(d_.layers.size()); }
 
  private:
-  double biased_window_depth(double z_ndc) const;
+  double biased_window_depth(double z_ndc, double lies_within) const;
   float at(const std::vector<float>& depth, int x, int y) const;  // clamped to the viewport
   // The nearest translucent surface at a pixel, 1 where none (the PNG's nearest-layer depth).
   float nearest_translucent(int x, int y) const;
@@ -64,6 +66,7 @@ class DepthOracle {
 };
 
 // The runs of the segment a-b, in order, covering [0, 1]; adjacent runs differ.
-std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b);
+std::vector<Run> runs_along(const DepthOracle& oracle, const draw::ScreenPoint& a, const draw::ScreenPoint& b,
+                            double lies_within = 0);
 
 }  // namespace geofig::vector

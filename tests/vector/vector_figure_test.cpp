@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <regex>
 #include <string>
 
@@ -367,6 +368,64 @@ TEST(VectorFigure, AConeHeadThroughAGlassPlaneIsOneTone) {
     ASSERT_TRUE(bare_pdf);
     EXPECT_LE(cone_head_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
   }
+}
+
+// A closed curve on the front of a glass sphere, sampled coarsely (14
+// chords, each passing up to 0.02 inside the sphere, four times the relative
+// bias there), drawn dashed where it is behind glass.
+draw::DrawList curve_on_glass_sphere() {
+  draw::DrawList list = dot_on_tilted_glass();
+  draw::Panel& p = list.panels[0];
+  p.points.clear();
+  p.meshes = {draw::sphere(Vec3::Zero(), 1, 48)};
+  p.meshes[0].color = draw::Rgba{0.43f, 0.66f, 0.86f, 0.3f};
+  p.meshes[0].convex = true;
+  const Vec3 front = (p.camera.eye - p.camera.target).normalized();
+  const Vec3 u = front.cross(Vec3::UnitZ()).normalized(), v = front.cross(u);
+  draw::Polyline l;
+  for (int i = 0; i < 14; ++i) {
+    const double s = 2 * std::numbers::pi * i / 14;
+    l.points.push_back((0.6 * front + 0.8 * (std::cos(s) * u + std::sin(s) * v)).normalized());
+  }
+  l.closed = true;
+  l.width_pt = 1.5;
+  l.hidden = draw::HiddenStyle::dashed;
+  l.hidden_behind_translucent = true;
+  p.polylines.push_back(l);
+  return list;
+}
+
+// Along the middle 80 % of each chord of the panel's first polyline, the
+// samples of its centre line (every half pixel) that are not dark ink.
+int light_samples_along_curve(const golden::Pixels& img, const draw::DrawList& list) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::Polyline& l = list.panels[0].polylines[0];
+  int light = 0;
+  for (size_t i = 0; i < l.points.size(); ++i) {
+    const Vec2 a = seen.views[0].view.world_to_pixel(l.points[i]).head<2>();
+    const Vec2 b = seen.views[0].view.world_to_pixel(l.points[(i + 1) % l.points.size()]).head<2>();
+    const int steps = int(std::ceil((b - a).norm() / 0.5));
+    for (int k = 0; k <= steps; ++k) {
+      const double t = 0.1 + 0.8 * k / steps;
+      const Vec2 q = a + (b - a) * t;
+      const uint8_t* px = &img.rgba[(size_t(std::floor(q.y())) * size_t(img.width) + size_t(std::floor(q.x()))) * 4];
+      if (std::max({px[0], px[1], px[2]}) > 100) ++light;
+    }
+  }
+  return light;
+}
+
+// A curve lying on a glass sphere's front is on it, its chords' sagitta
+// allowed (draw/chord_sag.h): solid all along in the PNG and the rasterised
+// PDF, no ghost dashes between its samples.
+TEST(VectorFigure, ACurveOnAGlassSpheresFrontHasNoDashes) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList list = curve_on_glass_sphere();
+  const render::Image png = renderer.render(list).image;
+  EXPECT_EQ(light_samples_along_curve(golden::Pixels{png.width, png.height, png.rgba}, list), 0) << "PNG";
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  EXPECT_EQ(light_samples_along_curve(*pdf, list), 0) << "PDF";
 }
 
 std::string as_text(const std::vector<uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
