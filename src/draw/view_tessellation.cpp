@@ -38,10 +38,17 @@ std::optional<ConeArrowParts> cone_arrow_parts(const Arrow& a, const Camera& cam
   return p;
 }
 
-Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt) {
+Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt, double px_per_pt, ConeHead* head) {
   const auto p = cone_arrow_parts(a, cam, vt, px_per_pt);
   if (!p) return {};
   Mesh m = cylinder(p->from, p->shaft_end, p->shaft_radius, std::max(12, p->segments / 2), true);
+  if (head) {
+    const double head_len = (p->tip - p->base).norm();
+    head->first_index = m.indices.size();
+    head->anchor = p->base + (p->tip - p->base) / 3;
+    // The farthest of the head from its anchor: its tip or its base's rim.
+    head->radius = std::max(2 * head_len / 3, std::hypot(head_len / 3, p->head_radius));
+  }
   append(m, cone(p->base, p->tip, p->head_radius, p->segments, true));
   m.color = a.color;
   m.shading = Shading::lit;
@@ -185,7 +192,10 @@ ViewGeometry tessellate(const Panel& panel, double px_per_pt) {
   g.depth = fit_depth_range(panel, g.surfaces, g.arcs);
   g.view = panel_view(panel.camera, g.depth, panel.viewport);
   for (const auto& a : panel.arrows) {
-    if (a.head == ArrowHead::cone) g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt));
+    if (a.head != ArrowHead::cone) continue;
+    ConeHead head;
+    g.arrow_meshes.push_back(cone_arrow_mesh(a, panel.camera, g.view, px_per_pt, &head));
+    g.cone_heads.push_back(head);
   }
   for (auto& l : g.arcs) put_head_on(l, g.view, px_per_pt, g.heads);
   for (const auto& l : panel.polylines) {

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "draw/view_tessellation.h"
+#include "draw/whole_head.h"
 #include "render/opaque_tiles.h"
 
 namespace geofig::render {
@@ -85,6 +86,34 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_
 // halo shows through: they are ink too).
 enum class ConeArrows { drawn, depth_only, left_out };
 
+// The window depth of a world point.
+float window_depth(const draw::ViewTransform& view, const Vec3& p) {
+  const draw::Vec4 c = view.world_to_clip * draw::Vec4(p.x(), p.y(), p.z(), 1.0);
+  return float(std::clamp(0.5 * c.z() / c.w() + 0.5, 0.0, 1.0));
+}
+
+// The opaque cone arrow just added as the last opaque draw: its head, when a
+// translucent surface passes through it, decided whole.
+void decide_head(PanelWork& w, const draw::ConeHead& head, const draw::Camera& camera,
+                 const std::vector<const draw::Mesh*>& translucent) {
+  const draw::HeadDecision d = draw::cone_head_across_glass(head, camera, translucent);
+  if (d.across == draw::HeadAcrossGlass::uncut) return;
+  const MeshDraw& arrow = w.opaque.back();
+  // Halfway between the head's ball and the nearest glass beyond it on that
+  // side (the glass that does not cut the head stays in front of it or
+  // behind it, however steeply the cutting surface is seen); with none, in
+  // front of or behind everything.
+  float depth = 0;
+  if (d.across == draw::HeadAcrossGlass::in_front) {
+    if (std::isfinite(d.clear_in_front)) depth = window_depth(w.view, head.anchor + d.sight * (0.5 * (d.clear_in_front - head.radius)));
+  } else {
+    depth = std::isfinite(d.clear_behind) ? window_depth(w.view, head.anchor + d.sight * (0.5 * (d.clear_behind + head.radius)))
+                                          : std::nextafter(1.0f, 0.0f);
+  }
+  w.decided_heads.push_back({GLsizei(arrow.index_count - GLsizei(head.first_index)), arrow.index_offset + head.first_index,
+                             arrow.base_vertex, depth});
+}
+
 // The panel's view and its surfaces as mesh draws, its cone arrows as asked;
 // no ink yet.
 PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, ConeArrows arrows) {
@@ -99,7 +128,18 @@ PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& see
   for (const auto& m : seen.surfaces) add_mesh(work, tiles, m);
   for (const auto& m : panel.meshes) add_mesh(work, tiles, m);
   if (arrows != ConeArrows::left_out) {
-    for (const auto& m : seen.arrow_meshes) add_mesh(work, tiles, m, arrows == ConeArrows::depth_only);
+    std::vector<const draw::Mesh*> translucent;
+    for (const auto* meshes : {&seen.surfaces, &panel.meshes}) {
+      for (const draw::Mesh& m : *meshes) {
+        if (m.color.a < 1.0f) translucent.push_back(&m);
+      }
+    }
+    for (size_t i = 0; i < seen.arrow_meshes.size(); ++i) {
+      const draw::Mesh& m = seen.arrow_meshes[i];
+      add_mesh(work, tiles, m, arrows == ConeArrows::depth_only);
+      if (!translucent.empty() && !m.indices.empty() && m.color.a >= 1.0f && i < seen.cone_heads.size())
+        decide_head(work, seen.cone_heads[i], panel.camera, translucent);
+    }
   }
   // Whole tiles may reach past the rectangle, which is all the multisampled
   // target holds.
