@@ -25,7 +25,7 @@ draw:
     color: lightblue
     opacity: 0.35
   - label: 'L'
-    at: [3.05, 0.75]
+    at: [3.2, 0.8]
     color: grey
     placement: center
   - arrow: {from: x, to: y}

@@ -75,7 +75,7 @@ panels:
       - vector: z
         color: black
         width: 1.3
-        label_at: 0.7
+        label_at: 0.8
         label: {text: '\vec{x}\oplus\vec{y}', placement: above_left}
       - label: 'z'
         at: z

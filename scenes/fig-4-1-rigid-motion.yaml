@@ -3,7 +3,7 @@
 # vector x from O and x' from O' (alias: x_beta = R x'_beta' + o'_beta,
 # eq. 4.4); moving X with the body gives Y (alibi: y_beta = R x_beta + o'_beta,
 # eq. 4.7). The body is the mesh scenes/meshes/bracket.obj.
-figure: {size: [1600, 1200], dpi: 300, crop: content}  # the wide view fitted, the band above and below cut
+figure: {width: a4-article, dpi: 300, crop: content}  # the wide view fitted, the band above and below cut
 camera: {elevation: 26, azimuth: -64, fit: content, fov: 30}
 let:
   m: {motion: {rotation: {axis: [0.15, 0.2, 1], angle: 55 deg}, translation: [2.4, 1.0, 0.35]}}
@@ -57,10 +57,16 @@ draw:
     hidden: faded
     label_at: middle
     label: {text: "\\vec{x}'", placement: below}
+  # O and O' stand below-left of their points, in the frame's own axes, off
+  # the axes and the edges that meet there
   - point: origin
-    label: {text: 'O', placement: below_left}
+  - label: 'O'
+    at: '-0.15 * ey - 0.15 * ez'
+    placement: center
   - point: m.o_prime
-    label: {text: "O'", placement: below}
+  - label: "O'"
+    at: 'm.o_prime - 0.15 * m.b2_prime - 0.15 * m.b3_prime'
+    placement: center
   - point: X
     hidden: on_top
     label: {text: 'X', placement: above}

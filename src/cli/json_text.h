@@ -9,8 +9,11 @@ namespace geofig::cli {
 
 // The shortest decimal that reads back to the same double (std::to_chars),
 // so a number printed is the core's number, not a rounding of it. Values are
-// finite: the scene refuses infinities and NaNs before.
+// finite: the scene refuses infinities and NaNs before. A negative zero
+// prints as 0: its sign is the arithmetic's (sin of −0, a product by −1), not
+// a value a reader can use, and `-0` in a rotation2d(0) reads as a mistake.
 inline std::string json_number(double v) {
+  if (v == 0) v = 0;  // -0 == 0: drops the sign
   char b[32];
   const auto r = std::to_chars(b, b + sizeof b, v);
   return std::string(b, r.ptr);

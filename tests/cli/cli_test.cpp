@@ -77,7 +77,7 @@ TEST(Cli, InspectPrintsPlaneValuesIn2D) {
       "\"m\": {\"kind\": \"motion\", \"R\": [[0, -1], [1, 0]], \"o_prime\": [1, 0], \"b1_prime\": [0, 1], \"b2_prime\": [-1, 0]}",
       "\"y\": {\"kind\": \"vector\", \"value\": [0, 1]}",  // eq. 4.7: R [1, 1] + o' = [-1, 1] + [1, 0]
       "\"s\": {\"kind\": \"vector\", \"value\": [2, 0]}",
-      "\"t\": {\"kind\": \"matrix\", \"value\": [[1, -0], [0, 1]]}",
+      "\"t\": {\"kind\": \"matrix\", \"value\": [[1, 0], [0, 1]]}",  // -sin(0) prints as 0
   };
   for (const std::string& e : expected) EXPECT_NE(r.out.find(e), std::string::npos) << e << "\n" << r.out;
 }
