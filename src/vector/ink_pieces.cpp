@@ -21,6 +21,7 @@ struct ItemLook {
   bool hidden_behind_translucent;
   draw::Rgba color;
   std::vector<double> dash_px;  // the item's own dashes
+  int object_id = 0;
 };
 
 struct Styled {
@@ -107,13 +108,13 @@ class Builder {
     }
     finish(!closed);
     prim.depth = z_count ? z_sum / z_count : 0;
-    add(std::move(prim));
+    add(std::move(prim), look.object_id);
   }
 
   void arrow(const draw::Arrow& a) {
     const auto shape = draw::flat_arrow_shape(a, view_, px_per_pt_);
     if (!shape) return;
-    const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, draw::look::dash_px(a.dash, px_per_pt_)};
+    const ItemLook look{a.hidden, a.hidden_behind_translucent, a.color, draw::look::dash_px(a.dash, px_per_pt_), a.object_id};
     Primitive prim;
     if (shape->has_shaft) {
       Builder shaft(view_, camera_, oracle_, px_per_pt_);
@@ -127,21 +128,21 @@ class Builder {
              shape->head_centroid.xy);
     // The mean depth of the PNG's quads: the shaft's ends once, the head's tip twice as often.
     prim.depth = shape->has_shaft ? (shape->from.z + shape->shaft_end.z + 2 * shape->tip.z) / 4 : shape->tip.z;
-    add(std::move(prim));
+    add(std::move(prim), a.object_id);
   }
 
   void point(const draw::Point& p) {
     const draw::Vec4 c = view_.world_to_clip * draw::Vec4(p.position.x(), p.position.y(), p.position.z(), 1.0);
     if (c.z() + c.w() < 0) return;
     const draw::Vec3 q = view_.clip_to_pixel(c);
-    const ItemLook look{p.hidden, p.hidden_behind_translucent, p.color, {}};
+    const ItemLook look{p.hidden, p.hidden_behind_translucent, p.color, {}, p.object_id};
     Primitive prim;
     prim.depth = q.z();
     const double r = p.radius_pt * px_per_pt_;
     add_area(prim, look, Disc{q.head<2>(), r, p.hollow ? (p.radius_pt - p.ring_pt) * px_per_pt_ : 0.0},
              q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r),
              draw::point_decision_depth(p, camera_, view_, px_per_pt_), q.head<2>());
-    add(std::move(prim));
+    add(std::move(prim), p.object_id);
   }
 
   std::vector<Piece> sorted() {
@@ -168,7 +169,7 @@ class Builder {
       const double len = (b.xy - a.xy).norm();
       prim.pieces.push_back({st.pass, st.color, StrokeRun{{p0, p1}, width_pt * px_per_pt_, st.dash_px, r.t0 * len, r.t0 == 0, false}, {}});
     }
-    add(std::move(prim));
+    add(std::move(prim), look.object_id);
   }
 
   // A filled shape over the pixels lo..hi, all at depth z: one piece when
@@ -214,8 +215,13 @@ class Builder {
     }
   }
 
-  void add(Primitive p) {
-    if (!p.pieces.empty()) primitives_.push_back(std::move(p));
+  // Each piece tagged with the item it is ink of (Piece::ink); a primitive
+  // of no item is an item of its own.
+  void add(Primitive p, int object_id) {
+    if (p.pieces.empty()) return;
+    const int ink = object_id != 0 ? object_id : --anonymous_;
+    for (Piece& piece : p.pieces) piece.ink = ink;
+    primitives_.push_back(std::move(p));
   }
 
   const draw::ViewTransform& view_;
@@ -223,6 +229,7 @@ class Builder {
   const DepthOracle& oracle_;
   double px_per_pt_;
   std::vector<Primitive> primitives_;
+  int anonymous_ = 0;
 };
 
 }  // namespace
@@ -242,7 +249,8 @@ std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry
   Builder b(seen.view, panel.camera, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) {
-    b.stroke(l->points, l->closed, l->width_pt, {l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt)});
+    b.stroke(l->points, l->closed, l->width_pt,
+             {l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt), l->object_id});
   }
   for (const draw::Arrow* a : art.arrows) b.arrow(*a);
   for (const draw::Point* p : art.points) b.point(*p);

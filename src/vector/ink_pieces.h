@@ -50,6 +50,10 @@ struct Piece {
   draw::Rgba color;
   std::variant<StrokeRun, Triangle, Disc> shape;
   std::vector<PixelSpan> clip;  // empty: the whole shape
+  // The item the piece is ink of: its object id, or, for ink of no item
+  // (object id 0), one number per primitive, below zero. The pieces of one
+  // item seen alike at an opacity below 1 are composited as one object.
+  int ink = 0;
 };
 
 // The pieces of one panel, by pass, each pass in painter's order (whole

@@ -120,8 +120,8 @@ bool dash_on_at(const std::vector<double>& dash, double s) {
 // path's own ends are round, and a cut where the run goes behind something is
 // square. A solid run has round caps, the one at a cut clipped away; a dashed
 // one is square-capped, with a disc where a path's end falls in a dash (not
-// for a translucent dash, where the disc would darken its overlap). No group
-// is used: SVG renderers do not all lay a group down at an opacity right.
+// for a translucent dash, where the disc would darken its overlap; in a PDF a
+// translucent run is drawn opaque in a group, draw_pass_pieces, and has it).
 void stroke_run(cairo_t* cr, const StrokeRun& s, const draw::Rgba& color) {
   double length = 0;
   for (size_t i = 1; i < s.points.size(); ++i) length += (s.points[i] - s.points[i - 1]).norm();
@@ -208,6 +208,60 @@ void draw_piece(cairo_t* cr, const Piece& piece, const draw::Rgba& paper) {
     }
   }
   if (!piece.clip.empty()) cairo_restore(cr);
+}
+
+// Whether two pieces are ink of one item seen alike: composited together.
+bool same_faint_ink(const Piece& a, const Piece& b) {
+  return a.ink == b.ink && a.pass == b.pass && a.color.r == b.color.r && a.color.g == b.color.g &&
+         a.color.b == b.color.b && a.color.a == b.color.a;
+}
+
+// Whether a faint piece needs a group of its own: a dashed run, which may
+// have a disc where a round end falls in a dash.
+bool draws_several_shapes(const Piece& p) {
+  if (const auto* s = std::get_if<StrokeRun>(&p.shape)) return !s->dash_px.empty() && (s->round_start || s->round_end);
+  return false;
+}
+
+// The pieces of pass `pass`, in their painter's order. An item drawn at an
+// opacity below 1 (its own, or faded where hidden) is composited once, as
+// one object at that opacity, as the PNG composites it: its pieces drawn
+// opaque in a group (the union of shaft and head, of a path's runs, of a
+// mesh outline's segments), laid down with the alpha where its first piece
+// comes. So it is no darker where its parts overlap. A group at an opacity
+// in a PDF is a transparency group under a constant alpha, which every PDF
+// reader composites alike. `groups` false (an SVG): each piece at its own
+// opacity, as before, since Cairo writes a group at an opacity into an SVG as
+// a mask through a filter, which rsvg draws as nothing at all.
+void draw_pass_pieces(cairo_t* cr, const std::vector<Piece>& pieces, int pass, const draw::Rgba& paper, bool groups) {
+  std::vector<bool> done(pieces.size(), false);
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Piece& p = pieces[k];
+    if (p.pass != pass || done[k]) continue;
+    std::vector<size_t> group{k};
+    if (!groups) {
+      draw_piece(cr, p, paper);
+      continue;
+    }
+    if (p.color.a < 1) {
+      for (size_t j = k + 1; j < pieces.size(); ++j) {
+        if (!done[j] && same_faint_ink(p, pieces[j])) group.push_back(j);
+      }
+    }
+    if (group.size() == 1 && !(p.color.a < 1 && draws_several_shapes(p))) {
+      draw_piece(cr, p, paper);
+      continue;
+    }
+    cairo_push_group(cr);
+    for (const size_t j : group) {
+      Piece opaque = pieces[j];
+      opaque.color.a = 1;
+      draw_piece(cr, opaque, paper);
+      done[j] = true;
+    }
+    cairo_pop_group_to_source(cr);
+    cairo_paint_with_alpha(cr, p.color.a);
+  }
 }
 
 void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
@@ -375,12 +429,13 @@ void draw_fill(cairo_t* cr, const FlatFill& f) {
 }
 
 // How a page draws its labels: their glyphs as outlines or text, and whether
-// the typeset ones are left to a LaTeX overlay (pdf_tex).
+// the typeset ones are left to a LaTeX overlay (pdf_tex); and its faint ink.
 struct LabelDrawing {
   LabelGlyphs glyphs = LabelGlyphs::outlines;
   bool typeset_by_latex = false;
   std::vector<LabelWords>* words = nullptr;  // the text labels' words, in page points (an SVG's search layer)
   const render::PixelBox* page = nullptr;    // with `words`: the page's pixels
+  bool faint_groups = true;                  // a faint item as one group (draw_pass_pieces); not in an SVG
 };
 
 // A text label's words for the SVG's search layer: its glyphs' characters,
@@ -506,9 +561,7 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const VectorPlan& plan
   for (int pass = -1; pass <= passes; ++pass) {
     for (size_t i = 0; i < list.panels.size(); ++i) {
       clip_to(cr, list.panels[i].viewport);
-      for (const Piece& p : pieces[i]) {
-        if (p.pass == pass) draw_piece(cr, p, paper);
-      }
+      draw_pass_pieces(cr, pieces[i], pass, paper, labels.faint_groups);
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;
@@ -638,7 +691,8 @@ VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPla
   }
   std::vector<LabelWords> words;
   draw_page(surface.get(), figure, plan, &result.warnings, false,
-            {options.glyphs, format == Format::pdf_tex, format == Format::svg ? &words : nullptr, &plan.page});
+            {options.glyphs, format == Format::pdf_tex, format == Format::svg ? &words : nullptr, &plan.page,
+             format != Format::svg});
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
   if (format == Format::svg) {

@@ -586,5 +586,50 @@ TEST(VectorFigure, AHaloOverATintedPlaneKeepsThePlanesColour) {
   EXPECT_EQ(images(with), images(without)) << "the ball's image once, though the halo paints it again";
 }
 
+// Faint ink over white paper: an arrow at opacity 0.3 (its shaft runs on
+// under its head) and a mesh outline's two crossing segments (two strokes of
+// one item), both of one object each; `two_items`: the segments are two items.
+draw::DrawList faint_ink(bool two_items) {
+  draw::DrawList list = one_panel(300, 240, Vec3(3, -4, 2.5), Vec3(0, 0, 1));
+  draw::Panel& p = list.panels[0];
+  const draw::Rgba faint{0, 0, 0, 0.3f};
+  draw::Arrow a;
+  a.from = Vec3(-0.9, -0.2, 0);
+  a.to = Vec3(0.1, 0.6, 0);
+  a.shaft_width_pt = 3;
+  a.head_length_pt = 12;
+  a.head_width_pt = 9;
+  a.color = faint;
+  a.object_id = 1;
+  p.arrows.push_back(a);
+  for (const auto& [from, to] : {std::pair{Vec3(0.2, -0.9, 0), Vec3(0.9, 0.2, 0)}, std::pair{Vec3(0.2, 0.1, 0), Vec3(0.9, -0.8, 0)}}) {
+    draw::Polyline l;
+    l.points = {from, to};
+    l.width_pt = 3;
+    l.color = faint;
+    l.object_id = two_items ? int(p.polylines.size()) + 2 : 2;
+    p.polylines.push_back(l);
+  }
+  return list;
+}
+
+// The darkest red level of the image: faint black ink at opacity 0.3 once
+// over white is 255 * 0.7, about 178; twice, about 125.
+int darkest(const golden::Pixels& img) {
+  int lo = 255;
+  for (size_t k = 0; k < img.rgba.size(); k += 4) lo = std::min(lo, int(img.rgba[k]));
+  return lo;
+}
+
+TEST(VectorFigure, AFaintItemIsNoDarkerWhereItsPartsOverlapInThePdf) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const auto pdf = pdf_raster(faint_ink(false), renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  EXPECT_GE(darkest(*pdf), 175) << "the arrow's shaft under its head, or the crossing, is darker";
+  EXPECT_LE(darkest(*pdf), 181) << "the faint ink is drawn at its opacity";
+  // Two faint items that cross are two objects: darker where they cross.
+  EXPECT_LE(darkest(*pdf_raster(faint_ink(true), renderer)), 135);
+}
+
 }  // namespace
 }  // namespace geofig::vector
