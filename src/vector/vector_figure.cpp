@@ -120,7 +120,7 @@ bool dash_on_at(const std::vector<double>& dash, double s) {
 // path's own ends are round, and a cut where the run goes behind something is
 // square. A solid run has round caps, the one at a cut clipped away; a dashed
 // one is square-capped, with a disc where a path's end falls in a dash (not
-// for a translucent dash, where the disc would darken its overlap; in a PDF a
+// for a translucent dash, where the disc would darken its overlap: a
 // translucent run is drawn opaque in a group, draw_pass_pieces, and has it).
 void stroke_run(cairo_t* cr, const StrokeRun& s, const draw::Rgba& color) {
   double length = 0;
@@ -229,20 +229,15 @@ bool draws_several_shapes(const Piece& p) {
 // opaque in a group (the union of shaft and head, of a path's runs, of a
 // mesh outline's segments), laid down with the alpha where its first piece
 // comes. So it is no darker where its parts overlap. A group at an opacity
-// in a PDF is a transparency group under a constant alpha, which every PDF
-// reader composites alike. `groups` false (an SVG): each piece at its own
-// opacity, as before, since Cairo writes a group at an opacity into an SVG as
-// a mask through a filter, which rsvg draws as nothing at all.
-void draw_pass_pieces(cairo_t* cr, const std::vector<Piece>& pieces, int pass, const draw::Rgba& paper, bool groups) {
+// is a PDF transparency group under a constant alpha, and in an SVG a <use>
+// of the group through a mask of that alpha (an SVG 1.1 mask with a colour
+// matrix filter, which rsvg and the browsers draw).
+void draw_pass_pieces(cairo_t* cr, const std::vector<Piece>& pieces, int pass, const draw::Rgba& paper) {
   std::vector<bool> done(pieces.size(), false);
   for (size_t k = 0; k < pieces.size(); ++k) {
     const Piece& p = pieces[k];
     if (p.pass != pass || done[k]) continue;
     std::vector<size_t> group{k};
-    if (!groups) {
-      draw_piece(cr, p, paper);
-      continue;
-    }
     if (p.color.a < 1) {
       for (size_t j = k + 1; j < pieces.size(); ++j) {
         if (!done[j] && same_faint_ink(p, pieces[j])) group.push_back(j);
@@ -429,13 +424,12 @@ void draw_fill(cairo_t* cr, const FlatFill& f) {
 }
 
 // How a page draws its labels: their glyphs as outlines or text, and whether
-// the typeset ones are left to a LaTeX overlay (pdf_tex); and its faint ink.
+// the typeset ones are left to a LaTeX overlay (pdf_tex).
 struct LabelDrawing {
   LabelGlyphs glyphs = LabelGlyphs::outlines;
   bool typeset_by_latex = false;
   std::vector<LabelWords>* words = nullptr;  // the text labels' words, in page points (an SVG's search layer)
   const render::PixelBox* page = nullptr;    // with `words`: the page's pixels
-  bool faint_groups = true;                  // a faint item as one group (draw_pass_pieces); not in an SVG
 };
 
 // A text label's words for the SVG's search layer: its glyphs' characters,
@@ -561,7 +555,7 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const VectorPlan& plan
   for (int pass = -1; pass <= passes; ++pass) {
     for (size_t i = 0; i < list.panels.size(); ++i) {
       clip_to(cr, list.panels[i].viewport);
-      draw_pass_pieces(cr, pieces[i], pass, paper, labels.faint_groups);
+      draw_pass_pieces(cr, pieces[i], pass, paper);
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;
@@ -691,8 +685,7 @@ VectorResult write_vector_figure(const draw::SeenFigure& figure, const VectorPla
   }
   std::vector<LabelWords> words;
   draw_page(surface.get(), figure, plan, &result.warnings, false,
-            {options.glyphs, format == Format::pdf_tex, format == Format::svg ? &words : nullptr, &plan.page,
-             format != Format::svg});
+            {options.glyphs, format == Format::pdf_tex, format == Format::svg ? &words : nullptr, &plan.page});
   cairo_surface_finish(surface.get());
   check(cairo_surface_status(surface.get()), "writing");
   if (format == Format::svg) {

@@ -621,12 +621,16 @@ int darkest(const golden::Pixels& img) {
   return lo;
 }
 
-TEST(VectorFigure, AFaintItemIsNoDarkerWhereItsPartsOverlapInThePdf) {
+TEST(VectorFigure, AFaintItemIsNoDarkerWhereItsPartsOverlapInPdfAndSvg) {
   render::Renderer renderer(render::Backend::osmesa);
   const auto pdf = pdf_raster(faint_ink(false), renderer);
   if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-  EXPECT_GE(darkest(*pdf), 175) << "the arrow's shaft under its head, or the crossing, is darker";
-  EXPECT_LE(darkest(*pdf), 181) << "the faint ink is drawn at its opacity";
+  EXPECT_GE(darkest(*pdf), 175) << "PDF: the arrow's shaft under its head, or the crossing, is darker";
+  EXPECT_LE(darkest(*pdf), 181) << "PDF: the faint ink is drawn at its opacity";
+  if (const auto svg = vector_raster(faint_ink(false), renderer, Format::svg)) {
+    EXPECT_GE(darkest(*svg), 175) << "SVG (rsvg-convert): darker where its parts overlap";
+    EXPECT_LE(darkest(*svg), 181) << "SVG (rsvg-convert): the faint ink is drawn at its opacity";
+  }
   // Two faint items that cross are two objects: darker where they cross.
   EXPECT_LE(darkest(*pdf_raster(faint_ink(true), renderer)), 135);
 }
