@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -223,12 +224,36 @@ bool draws_several_shapes(const Piece& p) {
   return false;
 }
 
+// Where a piece can put ink, image pixels, a pixel wider all round for the
+// anti-aliasing: x0, y0, x1, y1.
+std::array<double, 4> piece_box(const Piece& piece) {
+  std::array<double, 4> b{1e300, 1e300, -1e300, -1e300};
+  const auto add = [&](const Vec2& p, double r) {
+    b = {std::min(b[0], p.x() - r), std::min(b[1], p.y() - r), std::max(b[2], p.x() + r), std::max(b[3], p.y() + r)};
+  };
+  if (const auto* s = std::get_if<StrokeRun>(&piece.shape)) {
+    for (const Vec2& p : s->points) add(p, 0.5 * s->width_px + 1);
+  } else if (const auto* t = std::get_if<Triangle>(&piece.shape)) {
+    for (const Vec2& p : {t->a, t->b, t->c}) add(p, 1);
+  } else if (const auto* d = std::get_if<Disc>(&piece.shape)) {
+    add(d->center, d->radius_px + 1);
+  }
+  return b;
+}
+
+bool boxes_meet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
 // The pieces of pass `pass`, in their painter's order. An item drawn at an
 // opacity below 1 (its own, or faded where hidden) is composited once, as
 // one object at that opacity, as the PNG composites it: its pieces drawn
 // opaque in a group (the union of shaft and head, of a path's runs, of a
 // mesh outline's segments), laid down with the alpha where its first piece
-// comes. So it is no darker where its parts overlap. A group at an opacity
+// comes. So it is no darker where its parts overlap. A later piece joins the
+// group only where no other ink drawn between them in painter's order can
+// meet it (their boxes are apart): moving it earlier then changes nothing
+// but the overlap with its own item. A group at an opacity
 // is a PDF transparency group under a constant alpha, and in an SVG a <use>
 // of the group through a mask of that alpha (an SVG 1.1 mask with a colour
 // matrix filter, which rsvg and the browsers draw).
@@ -239,8 +264,14 @@ void draw_pass_pieces(cairo_t* cr, const std::vector<Piece>& pieces, int pass, c
     if (p.pass != pass || done[k]) continue;
     std::vector<size_t> group{k};
     if (p.color.a < 1) {
+      std::vector<std::array<double, 4>> between;  // the boxes of the other pieces passed over
       for (size_t j = k + 1; j < pieces.size(); ++j) {
-        if (!done[j] && same_faint_ink(p, pieces[j])) group.push_back(j);
+        if (done[j] || pieces[j].pass != pass) continue;
+        const std::array<double, 4> box = piece_box(pieces[j]);
+        const bool joins = same_faint_ink(p, pieces[j]) &&
+                           std::none_of(between.begin(), between.end(), [&](const auto& b) { return boxes_meet(b, box); });
+        if (joins) group.push_back(j);
+        else between.push_back(box);
       }
     }
     if (group.size() == 1 && !(p.color.a < 1 && draws_several_shapes(p))) {
