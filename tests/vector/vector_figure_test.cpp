@@ -635,5 +635,38 @@ TEST(VectorFigure, AFaintItemIsNoDarkerWhereItsPartsOverlapInPdfAndSvg) {
   EXPECT_LE(darkest(*pdf_raster(faint_ink(true), renderer)), 135);
 }
 
+// Seen from above: a faint item of two segments, one far (z = 0) and one near
+// (z = 0.2), and between them in depth an opaque red line of another item
+// that crosses the near segment only.
+draw::DrawList faint_item_around_another() {
+  draw::DrawList list = one_panel(300, 240, Vec3(0, 0, 5), Vec3(0, 1, 0));
+  draw::Panel& p = list.panels[0];
+  const auto line = [&](const Vec3& a, const Vec3& b, const draw::Rgba& c, int id) {
+    draw::Polyline l;
+    l.points = {a, b};
+    l.width_pt = 3;
+    l.color = c;
+    l.object_id = id;
+    p.polylines.push_back(l);
+  };
+  line(Vec3(-0.8, -0.5, 0), Vec3(-0.2, -0.5, 0), {0, 0, 0, 0.3f}, 1);
+  line(Vec3(0.5, -0.5, 0.1), Vec3(0.5, 0.5, 0.1), {1, 0, 0, 1}, 2);
+  line(Vec3(0.2, 0, 0.2), Vec3(0.8, 0, 0.2), {0, 0, 0, 0.3f}, 1);
+  return list;
+}
+
+TEST(VectorFigure, AFaintItemsGroupKeepsThePaintersOrderOfOtherInk) {
+  const draw::DrawList list = faint_item_around_another();
+  render::Renderer renderer(render::Backend::osmesa);
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const draw::ViewTransform& view = draw::see_figure(list).views[0].view;
+  const Vec2 at = 0.5 * (view.world_to_pixel(Vec3(0.5, 0, 0.1)).head<2>() + view.world_to_pixel(Vec3(0.5, 0, 0.2)).head<2>());
+  const uint8_t* c = &pdf->rgba[(size_t(at.y()) * size_t(pdf->width) + size_t(at.x())) * 4];
+  // The near faint segment over the red line: 255 * 0.7 red; under it, pure red.
+  EXPECT_NEAR(int(c[0]), 178, 6) << "the near segment went under the red line with its item's far one";
+  EXPECT_LE(int(c[1]), 6);
+}
+
 }  // namespace
 }  // namespace geofig::vector
