@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -120,8 +121,8 @@ bool dash_on_at(const std::vector<double>& dash, double s) {
 // path's own ends are round, and a cut where the run goes behind something is
 // square. A solid run has round caps, the one at a cut clipped away; a dashed
 // one is square-capped, with a disc where a path's end falls in a dash (not
-// for a translucent dash, where the disc would darken its overlap). No group
-// is used: SVG renderers do not all lay a group down at an opacity right.
+// for a translucent dash, where the disc would darken its overlap: a
+// translucent run is drawn opaque in a group, draw_pass_pieces, and has it).
 void stroke_run(cairo_t* cr, const StrokeRun& s, const draw::Rgba& color) {
   double length = 0;
   for (size_t i = 1; i < s.points.size(); ++i) length += (s.points[i] - s.points[i - 1]).norm();
@@ -208,6 +209,85 @@ void draw_piece(cairo_t* cr, const Piece& piece, const draw::Rgba& paper) {
     }
   }
   if (!piece.clip.empty()) cairo_restore(cr);
+}
+
+// Whether two pieces are ink of one item seen alike: composited together.
+bool same_faint_ink(const Piece& a, const Piece& b) {
+  return a.ink == b.ink && a.pass == b.pass && a.color.r == b.color.r && a.color.g == b.color.g &&
+         a.color.b == b.color.b && a.color.a == b.color.a;
+}
+
+// Whether a faint piece needs a group of its own: a dashed run, which may
+// have a disc where a round end falls in a dash.
+bool draws_several_shapes(const Piece& p) {
+  if (const auto* s = std::get_if<StrokeRun>(&p.shape)) return !s->dash_px.empty() && (s->round_start || s->round_end);
+  return false;
+}
+
+// Where a piece can put ink, image pixels, a pixel wider all round for the
+// anti-aliasing: x0, y0, x1, y1.
+std::array<double, 4> piece_box(const Piece& piece) {
+  std::array<double, 4> b{1e300, 1e300, -1e300, -1e300};
+  const auto add = [&](const Vec2& p, double r) {
+    b = {std::min(b[0], p.x() - r), std::min(b[1], p.y() - r), std::max(b[2], p.x() + r), std::max(b[3], p.y() + r)};
+  };
+  if (const auto* s = std::get_if<StrokeRun>(&piece.shape)) {
+    for (const Vec2& p : s->points) add(p, 0.5 * s->width_px + 1);
+  } else if (const auto* t = std::get_if<Triangle>(&piece.shape)) {
+    for (const Vec2& p : {t->a, t->b, t->c}) add(p, 1);
+  } else if (const auto* d = std::get_if<Disc>(&piece.shape)) {
+    add(d->center, d->radius_px + 1);
+  }
+  return b;
+}
+
+bool boxes_meet(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+}
+
+// The pieces of pass `pass`, in their painter's order. An item drawn at an
+// opacity below 1 (its own, or faded where hidden) is composited once, as
+// one object at that opacity, as the PNG composites it: its pieces drawn
+// opaque in a group (the union of shaft and head, of a path's runs, of a
+// mesh outline's segments), laid down with the alpha where its first piece
+// comes. So it is no darker where its parts overlap. A later piece joins the
+// group only where no other ink drawn between them in painter's order can
+// meet it (their boxes are apart): moving it earlier then changes nothing
+// but the overlap with its own item. A group at an opacity
+// is a PDF transparency group under a constant alpha, and in an SVG a <use>
+// of the group through a mask of that alpha (an SVG 1.1 mask with a colour
+// matrix filter, which rsvg and the browsers draw).
+void draw_pass_pieces(cairo_t* cr, const std::vector<Piece>& pieces, int pass, const draw::Rgba& paper) {
+  std::vector<bool> done(pieces.size(), false);
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Piece& p = pieces[k];
+    if (p.pass != pass || done[k]) continue;
+    std::vector<size_t> group{k};
+    if (p.color.a < 1) {
+      std::vector<std::array<double, 4>> between;  // the boxes of the other pieces passed over
+      for (size_t j = k + 1; j < pieces.size(); ++j) {
+        if (done[j] || pieces[j].pass != pass) continue;
+        const std::array<double, 4> box = piece_box(pieces[j]);
+        const bool joins = same_faint_ink(p, pieces[j]) &&
+                           std::none_of(between.begin(), between.end(), [&](const auto& b) { return boxes_meet(b, box); });
+        if (joins) group.push_back(j);
+        else between.push_back(box);
+      }
+    }
+    if (group.size() == 1 && !(p.color.a < 1 && draws_several_shapes(p))) {
+      draw_piece(cr, p, paper);
+      continue;
+    }
+    cairo_push_group(cr);
+    for (const size_t j : group) {
+      Piece opaque = pieces[j];
+      opaque.color.a = 1;
+      draw_piece(cr, opaque, paper);
+      done[j] = true;
+    }
+    cairo_pop_group_to_source(cr);
+    cairo_paint_with_alpha(cr, p.color.a);
+  }
 }
 
 void outline_path(cairo_t* cr, const base::Outline& o, double dx, double dy) {
@@ -506,9 +586,7 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const VectorPlan& plan
   for (int pass = -1; pass <= passes; ++pass) {
     for (size_t i = 0; i < list.panels.size(); ++i) {
       clip_to(cr, list.panels[i].viewport);
-      for (const Piece& p : pieces[i]) {
-        if (p.pass == pass) draw_piece(cr, p, paper);
-      }
+      draw_pass_pieces(cr, pieces[i], pass, paper);
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;

@@ -586,5 +586,87 @@ TEST(VectorFigure, AHaloOverATintedPlaneKeepsThePlanesColour) {
   EXPECT_EQ(images(with), images(without)) << "the ball's image once, though the halo paints it again";
 }
 
+// Faint ink over white paper: an arrow at opacity 0.3 (its shaft runs on
+// under its head) and a mesh outline's two crossing segments (two strokes of
+// one item), both of one object each; `two_items`: the segments are two items.
+draw::DrawList faint_ink(bool two_items) {
+  draw::DrawList list = one_panel(300, 240, Vec3(3, -4, 2.5), Vec3(0, 0, 1));
+  draw::Panel& p = list.panels[0];
+  const draw::Rgba faint{0, 0, 0, 0.3f};
+  draw::Arrow a;
+  a.from = Vec3(-0.9, -0.2, 0);
+  a.to = Vec3(0.1, 0.6, 0);
+  a.shaft_width_pt = 3;
+  a.head_length_pt = 12;
+  a.head_width_pt = 9;
+  a.color = faint;
+  a.object_id = 1;
+  p.arrows.push_back(a);
+  for (const auto& [from, to] : {std::pair{Vec3(0.2, -0.9, 0), Vec3(0.9, 0.2, 0)}, std::pair{Vec3(0.2, 0.1, 0), Vec3(0.9, -0.8, 0)}}) {
+    draw::Polyline l;
+    l.points = {from, to};
+    l.width_pt = 3;
+    l.color = faint;
+    l.object_id = two_items ? int(p.polylines.size()) + 2 : 2;
+    p.polylines.push_back(l);
+  }
+  return list;
+}
+
+// The darkest red level of the image: faint black ink at opacity 0.3 once
+// over white is 255 * 0.7, about 178; twice, about 125.
+int darkest(const golden::Pixels& img) {
+  int lo = 255;
+  for (size_t k = 0; k < img.rgba.size(); k += 4) lo = std::min(lo, int(img.rgba[k]));
+  return lo;
+}
+
+TEST(VectorFigure, AFaintItemIsNoDarkerWhereItsPartsOverlapInPdfAndSvg) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const auto pdf = pdf_raster(faint_ink(false), renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  EXPECT_GE(darkest(*pdf), 175) << "PDF: the arrow's shaft under its head, or the crossing, is darker";
+  EXPECT_LE(darkest(*pdf), 181) << "PDF: the faint ink is drawn at its opacity";
+  if (const auto svg = vector_raster(faint_ink(false), renderer, Format::svg)) {
+    EXPECT_GE(darkest(*svg), 175) << "SVG (rsvg-convert): darker where its parts overlap";
+    EXPECT_LE(darkest(*svg), 181) << "SVG (rsvg-convert): the faint ink is drawn at its opacity";
+  }
+  // Two faint items that cross are two objects: darker where they cross.
+  EXPECT_LE(darkest(*pdf_raster(faint_ink(true), renderer)), 135);
+}
+
+// Seen from above: a faint item of two segments, one far (z = 0) and one near
+// (z = 0.2), and between them in depth an opaque red line of another item
+// that crosses the near segment only.
+draw::DrawList faint_item_around_another() {
+  draw::DrawList list = one_panel(300, 240, Vec3(0, 0, 5), Vec3(0, 1, 0));
+  draw::Panel& p = list.panels[0];
+  const auto line = [&](const Vec3& a, const Vec3& b, const draw::Rgba& c, int id) {
+    draw::Polyline l;
+    l.points = {a, b};
+    l.width_pt = 3;
+    l.color = c;
+    l.object_id = id;
+    p.polylines.push_back(l);
+  };
+  line(Vec3(-0.8, -0.5, 0), Vec3(-0.2, -0.5, 0), {0, 0, 0, 0.3f}, 1);
+  line(Vec3(0.5, -0.5, 0.1), Vec3(0.5, 0.5, 0.1), {1, 0, 0, 1}, 2);
+  line(Vec3(0.2, 0, 0.2), Vec3(0.8, 0, 0.2), {0, 0, 0, 0.3f}, 1);
+  return list;
+}
+
+TEST(VectorFigure, AFaintItemsGroupKeepsThePaintersOrderOfOtherInk) {
+  const draw::DrawList list = faint_item_around_another();
+  render::Renderer renderer(render::Backend::osmesa);
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const draw::ViewTransform& view = draw::see_figure(list).views[0].view;
+  const Vec2 at = 0.5 * (view.world_to_pixel(Vec3(0.5, 0, 0.1)).head<2>() + view.world_to_pixel(Vec3(0.5, 0, 0.2)).head<2>());
+  const uint8_t* c = &pdf->rgba[(size_t(at.y()) * size_t(pdf->width) + size_t(at.x())) * 4];
+  // The near faint segment over the red line: 255 * 0.7 red; under it, pure red.
+  EXPECT_NEAR(int(c[0]), 178, 6) << "the near segment went under the red line with its item's far one";
+  EXPECT_LE(int(c[1]), 6);
+}
+
 }  // namespace
 }  // namespace geofig::vector
