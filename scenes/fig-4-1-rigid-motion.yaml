@@ -16,12 +16,7 @@ draw:
     color: sand
   - vector: ex
     color: blue
-  # b1's and b1''s tips lie on the bodies' front faces, where any place by them
-  # has a face's edge under the label's halo: the labels stand below the bodies.
-  - label: '\vec{b}_1'
-    at: [1.0, 0, -0.3]
-    color: blue
-    placement: center
+    label: {text: '\vec{b}_1', placement: below}  # on the front face by its hidden tip: to the right of it runs the face's edge
   - vector: ey
     color: blue
     label: '\vec{b}_2'
@@ -31,10 +26,7 @@ draw:
   - vector: m.b1_prime
     at: m.o_prime
     color: red
-  - label: "\\vec{b}'_1"
-    at: 'm.o_prime + 1.15 * m.b1_prime - 0.35 * m.b3_prime'
-    color: red
-    placement: center
+    label: "\\vec{b}'_1"
   - vector: m.b2_prime
     at: m.o_prime
     color: red
@@ -57,16 +49,10 @@ draw:
     hidden: faded
     label_at: middle
     label: {text: "\\vec{x}'", placement: below}
-  # O and O' stand below-left of their points, in the frame's own axes, off
-  # the axes and the edges that meet there
   - point: origin
-  - label: 'O'
-    at: '-0.15 * ey - 0.15 * ez'
-    placement: center
+    label: {text: 'O', placement: below_left}
   - point: m.o_prime
-  - label: "O'"
-    at: 'm.o_prime - 0.15 * m.b2_prime - 0.15 * m.b3_prime'
-    placement: center
+    label: {text: "O'", placement: below}
   - point: X
     hidden: on_top
     label: {text: 'X', placement: above}

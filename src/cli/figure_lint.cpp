@@ -6,7 +6,7 @@
 
 #include "base/limits.h"
 #include "cli/lint_faces.h"
-#include "cli/lint_halo.h"
+#include "draw/label_halo.h"
 #include "draw/screen_ink.h"
 #include "render/label_compositor.h"
 
@@ -27,7 +27,7 @@ class PanelLint {
   PanelLint(const draw::DrawList& list, const draw::Panel& panel, const draw::ViewGeometry& seen,
             std::vector<LintFinding>& out)
       : list_(list), panel_(panel), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)), seen_(seen),
-        ink_(draw::panel_ink(panel, seen_, px_per_pt_)), halo_hidden_px_(halo_hidden_threshold_px(px_per_pt_)),
+        ink_(draw::panel_ink(panel, seen_, px_per_pt_)),
         faces_(panel, seen, [this](int id) {
           const std::string* item = item_of(id);
           return item ? *item : "#" + std::to_string(id);
@@ -45,7 +45,7 @@ class PanelLint {
   struct PlacedLabel {
     const draw::Label* label;
     draw::LabelInk ink;
-    LabelHalo halo;  // of its glyphs, as painted
+    draw::LabelHalo halo;  // of its glyphs, as painted
   };
 
   // What the scene calls the object: its name, or, for an item with none, the
@@ -67,11 +67,7 @@ class PanelLint {
   }
   // Where the item that drew the object stands: a label's own place is its
   // string's, its item the one it labels.
-  const std::string* item_of(int id) const {
-    if (const auto i = list_.label_items.find(id); i != list_.label_items.end()) return &i->second;
-    const auto i = list_.object_at.find(id);
-    return i == list_.object_at.end() ? nullptr : &i->second;
-  }
+  const std::string* item_of(int id) const { return draw::drawing_item(list_, id); }
   bool same_item(int a, int b) const {
     const std::string *i = item_of(a), *j = item_of(b);
     return i && j && *i == *j;
@@ -85,7 +81,7 @@ class PanelLint {
       }
       // The label as a reader sees it, one region: a stroke between two of its glyphs is on it.
       draw::LabelInk ink = draw::label_region(l, o);
-      if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink), LabelHalo(l, draw::label_ink(l, o), px_per_pt_)});
+      if (!ink.pixels.empty()) labels_.push_back({&l, std::move(ink), draw::LabelHalo(l, draw::label_ink(l, o), px_per_pt_)});
     }
   }
 
@@ -98,12 +94,10 @@ class PanelLint {
         if (s.band) continue;  // legible over it
         if (lies_on(l.ink, s)) {
           report(l.label->object_id, "label " + base::quoted(l.label->text) + " lies on " + name(s.object_id));
-        } else if (s.object_id != l.label->object_id && !same_item(s.object_id, l.label->object_id)) {
-          // Its own item's ink under its halo is how a label sits by what it names.
-          const int hidden = l.halo.hidden_pixels(s);
-          if (hidden > halo_hidden_px_) {
-            report(l.label->object_id, "the halo of label " + base::quoted(l.label->text) + " hides part of " + name(s.object_id));
-          }
+        } else if (draw::halo_hides_ink(list_, *l.label, l.halo, s, px_per_pt_)) {
+          // The measure placement ranks its places by: a label lint reports here was left there only
+          // where placement found no place without.
+          report(l.label->object_id, "the halo of label " + base::quoted(l.label->text) + " hides part of " + name(s.object_id));
         }
       }
       for (size_t j = 0; j < i; ++j) {
@@ -204,7 +198,6 @@ class PanelLint {
   double px_per_pt_;
   const draw::ViewGeometry& seen_;
   draw::PanelInk ink_;
-  double halo_hidden_px_;
   PanelFaces faces_;
   std::vector<PlacedLabel> labels_;
   std::set<std::pair<int, std::string>> reported_;

@@ -14,6 +14,7 @@ add_library(geofig_draw STATIC
   screen_shapes.cpp
   screen_ink.cpp
   whole_head.cpp
+  label_halo.cpp
   label_placement.cpp
   dump.cpp
   test_bitmap.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "draw/label_halo.h"
 #include "draw/screen_ink.h"
 #include "draw/view_tessellation.h"
 
@@ -30,20 +31,28 @@ int side_index(Anchor a) {
 struct Candidate {
   int step, ring;
 };
-constexpr std::array<Candidate, 24> candidates_nearest_first() {
-  std::array<Candidate, 24> c{};
+template <int kFirstRing, int kLastRing>
+constexpr std::array<Candidate, 8 * (kLastRing - kFirstRing + 1)> candidates_nearest_first() {
+  std::array<Candidate, 8 * (kLastRing - kFirstRing + 1)> c{};
   size_t n = 0;
   for (int twice = 0; n < c.size(); ++twice) {  // twice the distance, in half steps
-    for (int ring = 1; ring <= 3; ++ring) {
+    for (int ring = kFirstRing; ring <= kLastRing; ++ring) {
       for (int k = 0; k < 8; ++k) {
         const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
-        if (2 * (step < 0 ? -step : step) + 3 * (ring - 1) == twice) c[n++] = {step, ring};
+        if (2 * (step < 0 ? -step : step) + 3 * (ring - kFirstRing) == twice) c[n++] = {step, ring};
       }
     }
   }
   return c;
 }
-constexpr std::array<Candidate, 24> kCandidates = candidates_nearest_first();
+constexpr auto kCandidates = candidates_nearest_first<1, 3>();
+// Farther out, for a label crowded where lines meet (a frame's origin, its
+// axes and a body's edges all round it): tried only where every place above
+// puts its glyphs on ink or its halo over another item's, and taken only
+// where neither holds, so a label that sits well near its anchor never moves
+// out this far.
+constexpr int kFarthestRing = 6;
+constexpr auto kFarCandidates = candidates_nearest_first<4, kFarthestRing>();
 
 // Pixels of a panel marked as taken (kOn: by ink with a pixel's clearance, or
 // by a label) or as near ink (kNear: within the halo's width of a stroke).
@@ -51,11 +60,16 @@ constexpr std::array<Candidate, 24> kCandidates = candidates_nearest_first();
 constexpr uint8_t kOn = 1, kNear = 2;
 
 // What a candidate place costs: its glyph pixels on taken pixels (or outside
-// the panel), and then those near ink.
+// the panel), then the strokes of other items its halo hides more of than
+// lint allows (draw/label_halo.h: the one measure lint reports by), and then
+// its glyph pixels near ink.
 struct Cost {
-  long on = 0, near = 0;
-  bool free() const { return on == 0 && near == 0; }
-  bool operator<(const Cost& o) const { return on != o.on ? on < o.on : near < o.near; }
+  long on = 0, hidden = 0, near = 0;
+  bool free() const { return on == 0 && hidden == 0 && near == 0; }
+  bool operator<(const Cost& o) const {
+    if (on != o.on) return on < o.on;
+    return hidden != o.hidden ? hidden < o.hidden : near < o.near;
+  }
 };
 
 class Grid {
@@ -155,7 +169,7 @@ class Grid {
   std::vector<uint8_t> cells_;
 };
 
-void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
+void place_panel(const DrawList& list, Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   if (panel.viewport.width <= 0 || panel.viewport.height <= 0) return;
   if (std::none_of(panel.labels.begin(), panel.labels.end(), [](const Label& l) { return l.movable; })) return;
   // Where any movable label may go: its anchor, its size and three offsets round it.
@@ -163,7 +177,7 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   for (const Label& l : panel.labels) {
     if (!l.movable) continue;
     const Vec2 a = label_anchor_px(l, seen.view);
-    const double reach = 3 * l.offset_pt * px_per_pt + std::max(l.bitmap.width, l.bitmap.height) + 2;
+    const double reach = kFarthestRing * l.offset_pt * px_per_pt + std::max(l.bitmap.width, l.bitmap.height) + 2;
     if (!std::isfinite(a.x()) || !std::isfinite(a.y())) continue;
     x0 = std::min(x0, int(std::floor(std::clamp(a.x() - reach, -1e8, 1e8))));
     y0 = std::min(y0, int(std::floor(std::clamp(a.y() - reach, -1e8, 1e8))));
@@ -176,7 +190,8 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   // cut into a line beside the label.
   float halo_pt = 0;
   for (const Label& l : panel.labels) halo_pt = std::max(halo_pt, l.movable ? l.halo_pt : 0.0f);
-  for (const InkStroke& s : panel_ink(panel, seen, px_per_pt).strokes) {
+  const std::vector<InkStroke> strokes = panel_ink(panel, seen, px_per_pt).strokes;
+  for (const InkStroke& s : strokes) {
     // A faint band (a ruler's bar) leaves a label on it legible: near, never on.
     if (s.band) {
       grid.mark_stroke(s, -s.half_width - 1, 0.0);
@@ -200,14 +215,31 @@ void place_panel(Panel& panel, const ViewGeometry& seen, double px_per_pt) {
     // The label as one region, its glyphs joined: a stroke between two of
     // them is on the label. The same pixels at every candidate, moved.
     const LabelInk glyphs = label_region(l, Vec2::Zero());
-    for (const Candidate& k : kCandidates) {
-      if (best && best->free()) break;
+    const LabelHalo halo(l, label_ink(l, Vec2::Zero()), px_per_pt);
+    const auto cost_at = [&](const Candidate& k) {
       l.placement = kSides[size_t((preferred + k.step + 8) % 8)];
       l.offset_pt = offset * float(k.ring);
       const Vec2 origin = label_origin(l, anchor, px_per_pt);
-      const Cost c = grid.cost(glyphs, int(std::lround(origin.x())), int(std::lround(origin.y())));
+      const int dx = int(std::lround(origin.x())), dy = int(std::lround(origin.y()));
+      Cost c = grid.cost(glyphs, dx, dy);
+      const LabelHalo there = halo.moved(dx, dy);
+      c.hidden = std::count_if(strokes.begin(), strokes.end(),
+                               [&](const InkStroke& s) { return halo_hides_ink(list, l, there, s, px_per_pt); });
+      return c;
+    };
+    for (const Candidate& k : kCandidates) {
+      if (best && best->free()) break;
+      const Cost c = cost_at(k);
       if (!preferred_cost) preferred_cost = c;
       if (!best || c < *best) {
+        best = c;
+        best_side = l.placement;
+        best_offset = l.offset_pt;
+      }
+    }
+    for (size_t i = 0; i < kFarCandidates.size() && (best->on > 0 || best->hidden > 0); ++i) {
+      const Cost c = cost_at(kFarCandidates[i]);
+      if (c.on == 0 && c.hidden == 0) {
         best = c;
         best_side = l.placement;
         best_offset = l.offset_pt;
@@ -231,7 +263,7 @@ void place_labels(SeenFigure& figure) {
 }
 
 void place_panel_labels(SeenFigure& figure, size_t panel) {
-  place_panel(figure.list.panels[panel], figure.views[panel], figure.px_per_pt());
+  place_panel(figure.list, figure.list.panels[panel], figure.views[panel], figure.px_per_pt());
 }
 
 }  // namespace geofig::draw

@@ -1,10 +1,12 @@
 // Labels placed where they touch no ink, without hand-tuning: a
 // movable label (any but a centred one or a panel's tag) keeps its preferred
 // side when its glyphs there, joined into one region (draw/screen_ink.h,
-// label_region), touch no stroke, head, point or other label,
-// and otherwise goes to the nearest side around its anchor where they do not
+// label_region), touch no stroke, head, point or other label and its halo
+// hides no more of another item's ink than lint allows (draw/label_halo.h),
+// and otherwise goes to the nearest side around its anchor where that holds
 // (the eight sides at the label's offset, then at twice it), or, when none is
-// free, where they touch the least. Labels of one anchor so end up side by
+// free, where its glyphs touch the least, and then where its halo hides the
+// fewest other items' strokes. Labels of one anchor so end up side by
 // side. Deterministic: labels are placed in their panel's order, each against
 // the ink and the labels placed before it.
 #pragma once

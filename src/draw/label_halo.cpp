@@ -1,11 +1,11 @@
-#include "cli/lint_halo.h"
+#include "draw/label_halo.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace geofig::cli {
+namespace geofig::draw {
 
-LabelHalo::LabelHalo(const draw::Label& label, const draw::LabelInk& glyphs, double px_per_pt) {
+LabelHalo::LabelHalo(const Label& label, const LabelInk& glyphs, double px_per_pt) {
   // render/label_compositor.cpp: the coverage dilated by a disc of this radius.
   const int r = std::max(0, int(std::lround(label.halo_pt * px_per_pt)));
   if (glyphs.pixels.empty() || r == 0) return;
@@ -28,7 +28,7 @@ bool LabelHalo::covers(int x, int y) const {
   return mask_[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)] == 1;
 }
 
-int LabelHalo::hidden_pixels(const draw::InkStroke& s) const {
+int LabelHalo::hidden_pixels(const InkStroke& s) const {
   if (mask_.empty()) return 0;
   const int xa = std::max(x0_, int(std::floor(s.x0))), xb = std::min(x0_ + width_ - 1, int(std::ceil(s.x1)));
   const int ya = std::max(y0_, int(std::floor(s.y0))), yb = std::min(y0_ + height_ - 1, int(std::ceil(s.y1)));
@@ -36,12 +36,32 @@ int LabelHalo::hidden_pixels(const draw::InkStroke& s) const {
   int hidden = 0;
   for (int y = ya; y <= yb; ++y) {
     for (int x = xa; x <= xb; ++x) {
-      if (covers(x, y) && s.distance(draw::Vec2(x + 0.5, y + 0.5)) <= reach) ++hidden;
+      if (covers(x, y) && s.distance(Vec2(x + 0.5, y + 0.5)) <= reach) ++hidden;
     }
   }
   return hidden;
 }
 
+LabelHalo LabelHalo::moved(int dx, int dy) const {
+  LabelHalo m = *this;
+  m.x0_ += dx, m.y0_ += dy;
+  return m;
+}
+
 double halo_hidden_threshold_px(double px_per_pt) { return px_per_pt * px_per_pt; }
 
-}  // namespace geofig::cli
+const std::string* drawing_item(const DrawList& list, int id) {
+  if (const auto i = list.label_items.find(id); i != list.label_items.end()) return &i->second;
+  const auto i = list.object_at.find(id);
+  return i == list.object_at.end() ? nullptr : &i->second;
+}
+
+bool halo_hides_ink(const DrawList& list, const Label& label, const LabelHalo& halo, const InkStroke& stroke,
+                    double px_per_pt) {
+  if (stroke.band || stroke.object_id == label.object_id) return false;
+  const std::string *mine = drawing_item(list, label.object_id), *its = drawing_item(list, stroke.object_id);
+  if (mine && its && *mine == *its) return false;
+  return halo.hidden_pixels(stroke) > halo_hidden_threshold_px(px_per_pt);
+}
+
+}  // namespace geofig::draw
