@@ -4,9 +4,11 @@
 // label_region), touch no stroke, head, point or other label and its halo
 // hides no more of another item's ink than lint allows (draw/label_halo.h),
 // and otherwise goes to the nearest side around its anchor where that holds
-// (the eight sides at the label's offset, then at twice it), or, when none is
-// free, where its glyphs touch the least, and then where its halo hides the
-// fewest other items' strokes. Labels of one anchor so end up side by
+// (the eight sides at the label's offset, then at twice and three times it;
+// a label with no place there off the ink and its halo clear of other items'
+// ink goes out to six times it, to such a place only), or, when none is free,
+// where its glyphs touch the least, and then where its halo hides the fewest
+// other items' strokes. Labels of one anchor so end up side by
 // side. Deterministic: labels are placed in their panel's order, each against
 // the ink and the labels placed before it.
 #pragma once

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 
+#include "draw/label_halo.h"
 #include "draw/label_placement.h"
 #include "draw/screen_ink.h"
 #include "draw/test_bitmap.h"
@@ -71,6 +74,43 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   SeenFigure placed_again = see_figure(again);
   place_labels(placed_again);
   for (size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(placed_again.list.panels[0].labels[i].placement, ls[i].placement);
+}
+
+// Below the anchor the glyphs clear the line but their halo, painted after
+// it, cuts a gap into it: placement takes another side, by the measure lint
+// reports by (draw/label_halo.h), and there the halo hides none of the line.
+TEST(LabelPlacement, ALabelWhoseHaloWouldCutAnotherItemsLineTakesAnotherSide) {
+  const auto halo_at = [](const Label& l, const SeenFigure& f) {
+    const Vec2 o = label_origin(l, label_anchor_px(l, f.views[0].view), f.px_per_pt());
+    return std::pair(LabelHalo(l, label_ink(l, o), f.px_per_pt()), label_ink(l, o));
+  };
+  // Coming down towards the line, the first height where the halo below the
+  // anchor hides more of it than lint allows.
+  std::optional<double> height;
+  for (double y = 0.4; y > 0 && !height; y -= 0.002) {
+    DrawList list = one_line();
+    list.panels[0].labels = {label_at(Vec3(0, y, 0), Anchor::below, 2)};
+    const SeenFigure f = see_figure(list);
+    const auto [halo, ink] = halo_at(f.list.panels[0].labels[0], f);
+    if (halo_hides_ink(f.list, f.list.panels[0].labels[0], halo, panel_ink(f.list.panels[0], f.views[0], 1.0).strokes[0], 1.0)) {
+      height = y;
+    }
+  }
+  ASSERT_TRUE(height);
+  DrawList list = one_line();
+  list.panels[0].labels = {label_at(Vec3(0, *height, 0), Anchor::below, 2)};
+  SeenFigure figure = see_figure(list);
+  const InkStroke line = panel_ink(figure.list.panels[0], figure.views[0], 1.0).strokes[0];
+  // There no glyph is on the line: only the halo would flaw it.
+  for (const auto& [x, y] : halo_at(figure.list.panels[0].labels[0], figure).second.pixels) {
+    ASSERT_GT(line.distance(Vec2(x + 0.5, y + 0.5)), line.half_width);
+  }
+  place_labels(figure);
+  const Label& placed = figure.list.panels[0].labels[0];
+  EXPECT_NE(placed.placement, Anchor::below);
+  const auto [halo, ink] = halo_at(placed, figure);
+  EXPECT_FALSE(halo_hides_ink(figure.list, placed, halo, line, 1.0)) << "placed " << int(placed.placement);
+  EXPECT_LE(halo.hidden_pixels(line), halo_hidden_threshold_px(1.0));
 }
 
 // Two glyphs with a gap between them, "y =" as a reader sees it: one label.
