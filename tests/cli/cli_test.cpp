@@ -620,6 +620,21 @@ TEST(Lint, AHaloHidingAnotherItemsInkIsAFinding) {
   EXPECT_EQ(own.out.find("warning: the halo of"), std::string::npos) << own.out;
 }
 
+// Placement knows the rule lint reports by: a label whose preferred side
+// below its anchor sets it where the centred 'M' above hides the rod (its
+// feet 3 px above the rod's ink) takes another side, and lints clean.
+TEST(Lint, PlacementMovesALabelWhoseHaloWouldCutAnotherItemsLine) {
+  const fs::path d = scratch("lint-halo-placed");
+  const std::string head = "figure: {size: [400, 300], dpi: 200}\n"
+                           "camera: {projection: orthographic, target: [0, 0, 0], height: 3, elevation: 90, azimuth: -90}\n";
+  const std::string rod = "  - segment: [[-1, 0, 0], [1, 0, 0]]\n    name: rod\n";
+  // 'M' below an anchor at 0.33 is set where the centred one at 0.145 is (its glyphs 0.28 tall below the anchor).
+  const Outcome there = lint_scene(d, "there", head, rod + "  - label: 'M'\n    at: [0, 0.145, 0]\n    placement: center\n");
+  EXPECT_NE(there.out.find("warning: the halo of label 'M' hides part of rod"), std::string::npos) << there.out;
+  const Outcome placed = lint_scene(d, "placed", head, rod + "  - label: 'M'\n    at: [0, 0.33, 0]\n    placement: below\n");
+  EXPECT_EQ(placed.status, 0) << placed.out;
+}
+
 // Faces that meet along an edge draw it twice, and it reads as one edge:
 // not "drawn on top". Two patches in one plane covering each other are.
 TEST(Lint, FacesSharingOnlyAnEdgeAreNotDrawnOnTop) {

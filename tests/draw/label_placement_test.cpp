@@ -76,10 +76,20 @@ TEST(LabelPlacement, ALabelOnALineGoesToTheNearestFreeSideAndASecondToTheNext) {
   for (size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(placed_again.list.panels[0].labels[i].placement, ls[i].placement);
 }
 
-// Below the anchor the glyphs clear the line but their halo, painted after
-// it, cuts a gap into it: placement takes another side, by the measure lint
-// reports by (draw/label_halo.h), and there the halo hides none of the line.
+// Below the anchor the glyphs keep more than their halo's width off the line
+// (free by the glyphs alone), but the halo, a whole number of pixels round
+// them, reaches its ink and cuts a gap into it: placement takes another side,
+// by the measure lint reports by (draw/label_halo.h), and there the halo
+// hides none of the line.
 TEST(LabelPlacement, ALabelWhoseHaloWouldCutAnotherItemsLineTakesAnotherSide) {
+  // The line's centre 0.7 px above a pixel row's edge: 2.8 px from the glyphs'
+  // last row, beyond their halo_pt of 1.5 px from its edge, within the halo's 2 px of its ink.
+  const auto scene = [](double y) {
+    DrawList list = one_line();
+    for (Vec3& p : list.panels[0].polylines[0].points) p.y() = 0.007;
+    list.panels[0].labels = {label_at(Vec3(0, y, 0), Anchor::below, 2)};
+    return list;
+  };
   const auto halo_at = [](const Label& l, const SeenFigure& f) {
     const Vec2 o = label_origin(l, label_anchor_px(l, f.views[0].view), f.px_per_pt());
     return std::pair(LabelHalo(l, label_ink(l, o), f.px_per_pt()), label_ink(l, o));
@@ -88,22 +98,19 @@ TEST(LabelPlacement, ALabelWhoseHaloWouldCutAnotherItemsLineTakesAnotherSide) {
   // anchor hides more of it than lint allows.
   std::optional<double> height;
   for (double y = 0.4; y > 0 && !height; y -= 0.002) {
-    DrawList list = one_line();
-    list.panels[0].labels = {label_at(Vec3(0, y, 0), Anchor::below, 2)};
-    const SeenFigure f = see_figure(list);
+    const SeenFigure f = see_figure(scene(y));
     const auto [halo, ink] = halo_at(f.list.panels[0].labels[0], f);
     if (halo_hides_ink(f.list, f.list.panels[0].labels[0], halo, panel_ink(f.list.panels[0], f.views[0], 1.0).strokes[0], 1.0)) {
       height = y;
     }
   }
   ASSERT_TRUE(height);
-  DrawList list = one_line();
-  list.panels[0].labels = {label_at(Vec3(0, *height, 0), Anchor::below, 2)};
-  SeenFigure figure = see_figure(list);
+  SeenFigure figure = see_figure(scene(*height));
   const InkStroke line = panel_ink(figure.list.panels[0], figure.views[0], 1.0).strokes[0];
-  // There no glyph is on the line: only the halo would flaw it.
+  // There no glyph is on the line, nor within its halo's width of it: only the halo would flaw it.
+  const float halo_px = figure.list.panels[0].labels[0].halo_pt;
   for (const auto& [x, y] : halo_at(figure.list.panels[0].labels[0], figure).second.pixels) {
-    ASSERT_GT(line.distance(Vec2(x + 0.5, y + 0.5)), line.half_width);
+    ASSERT_GT(line.distance(Vec2(x + 0.5, y + 0.5)), line.half_width + halo_px);
   }
   place_labels(figure);
   const Label& placed = figure.list.panels[0].labels[0];
