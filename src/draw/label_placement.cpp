@@ -172,7 +172,7 @@ class Grid {
 void place_panel(const DrawList& list, Panel& panel, const ViewGeometry& seen, double px_per_pt) {
   if (panel.viewport.width <= 0 || panel.viewport.height <= 0) return;
   if (std::none_of(panel.labels.begin(), panel.labels.end(), [](const Label& l) { return l.movable; })) return;
-  // Where any movable label may go: its anchor, its size and three offsets round it.
+  // Where any movable label may go: its anchor, its size and its farthest offsets round it.
   int x0 = 1 << 30, y0 = 1 << 30, x1 = -(1 << 30), y1 = -(1 << 30);
   for (const Label& l : panel.labels) {
     if (!l.movable) continue;
