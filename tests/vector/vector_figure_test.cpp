@@ -660,7 +660,8 @@ TEST(VectorFigure, AFaintItemsGroupKeepsThePaintersOrderOfOtherInk) {
   render::Renderer renderer(render::Backend::osmesa);
   const auto pdf = pdf_raster(list, renderer);
   if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-  const draw::ViewTransform& view = draw::see_figure(list).views[0].view;
+  const draw::SeenFigure seen = draw::see_figure(list);  // held: the view is a reference into it
+  const draw::ViewTransform& view = seen.views[0].view;
   const Vec2 at = 0.5 * (view.world_to_pixel(Vec3(0.5, 0, 0.1)).head<2>() + view.world_to_pixel(Vec3(0.5, 0, 0.2)).head<2>());
   const uint8_t* c = &pdf->rgba[(size_t(at.y()) * size_t(pdf->width) + size_t(at.x())) * 4];
   // The near faint segment over the red line: 255 * 0.7 red; under it, pure red.
