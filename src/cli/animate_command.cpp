@@ -20,6 +20,7 @@
 #include "cli/video_encoding.h"
 #include "cli/whole_numbers.h"
 #include "base/limits.h"
+#include "base/process_profile.h"
 #include "render/atomic_file.h"
 #include "render/png.h"
 #include "scene/loader.h"
@@ -247,8 +248,12 @@ int render_frames(const scene::SceneDocument& doc, const AnimateOptions& a, cons
     return f;
   };
   try {
+    base::ProfiledPhase fonts("fonts");
     const typeset::Typesetter typesetter;
+    fonts.stop();
+    base::ProfiledPhase gl("GL set-up in all");
     render::Renderer renderer(o.backend);
+    gl.stop();
     std::string key;
     render::FrameWriter writer;
     Progress progress(total);

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "base/process_profile.h"
 #include "cli/commands.h"
 #include "render/huge_pages.h"
 #include "scene/diagnostic.h"
@@ -68,6 +69,7 @@ int run_command(const std::string& name, const geofig::cli::Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  geofig::base::ProcessProfile::get();  // "since main" starts here
   geofig::render::back_the_heap_with_huge_pages();
   const std::vector<std::string> args(argv + 1, argv + argc);
   // `geofig help` is the overview, `geofig help CMD` is `geofig CMD --help`, as git's.
@@ -88,5 +90,7 @@ int main(int argc, char** argv) {
     }
     return run_command(args[1], {"--help"});
   }
-  return run_command(args[0], geofig::cli::Args(args.begin() + 1, args.end()));
+  const int status = run_command(args[0], geofig::cli::Args(args.begin() + 1, args.end()));
+  geofig::base::ProcessProfile::get().print(args[0].c_str());  // a command that returns (render exits on its own)
+  return status;
 }

@@ -5,10 +5,12 @@
 #include <cstdlib>
 
 #include "base/limits.h"
+#include "base/process_profile.h"
 #include "cli/commands.h"
 #include "cli/depfile.h"
 #include "cli/options.h"
 #include "cli/output_files.h"
+#include "cli/quick_exit.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
 #include "render/atomic_file.h"
@@ -167,12 +169,17 @@ int render_command(const Args& args) {
   }
   if (!prepare_output_directory("render", o.out_dir)) return 2;
   try {
+    base::ProfiledPhase fonts("fonts");
     const typeset::Typesetter typesetter;
+    fonts.stop();
+    base::ProfiledPhase gl("GL set-up in all");
     render::Renderer renderer(o.backend);
+    gl.stop();
     for (const auto& w : renderer.info().warnings) std::fprintf(stderr, "geofig render: warning: %s\n", w.c_str());
     render::FrameWriter writer;
     int status = 0;
     std::string rules;
+    base::ProfiledPhase figures("figures");
     for (const auto& s : *scenes) {
       std::vector<std::string> loaded;
       std::vector<std::filesystem::path> outputs;
@@ -186,10 +193,13 @@ int render_command(const Args& args) {
         case Outcome::environment: status = 2; break;
       }
     }
+    figures.stop();
+    base::ProfiledPhase last_png("waiting for the last PNG");
     writer.finish();
+    last_png.stop();
     // Only once every figure is in place: a build that failed re-runs, and finds no stale rule.
     if (depfile && status == 0) render::write_file_atomically(*depfile, std::vector<uint8_t>(rules.begin(), rules.end()));
-    return status;
+    exit_without_teardown("render", status);
   } catch (const std::exception& e) {  // no context, no fonts, unwritable output
     report_error("render", e.what());
     return 2;

@@ -2,11 +2,21 @@
 
 #include <dlfcn.h>
 
+#include "base/process_profile.h"
 #include "render/context.h"
 
 namespace geofig::render {
 
-DynamicLibrary::DynamicLibrary(const char* soname) : handle_(dlopen(soname, RTLD_NOW | RTLD_LOCAL)) {
+namespace {
+// dlopen, timed for GEOFIG_PROFILE: libOSMesa brings LLVM, whose relocations
+// are a good part of a one-figure process.
+void* open_library(const char* soname) {
+  const base::ProfiledPhase phase(std::string("load ") + soname);
+  return dlopen(soname, RTLD_NOW | RTLD_LOCAL);
+}
+}  // namespace
+
+DynamicLibrary::DynamicLibrary(const char* soname) : handle_(open_library(soname)) {
   if (!handle_) {
     const char* why = dlerror();
     throw RenderError(std::string("cannot load ") + soname + ": " + (why ? why : "unknown error"));

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "base/process_profile.h"
+
 namespace geofig::render {
 
 namespace {
@@ -65,7 +67,12 @@ void FrameWriter::run() {
       auto fault = [this] {
         if (kill_after_ >= 0 && long(written()) >= kill_after_) std::raise(SIGKILL);
       };
-      write_file_atomically(job.path, encode_png(job.image, job.dpi, job.text), fault);
+      base::ProfiledPhase encoding("png encode");
+      const std::vector<uint8_t> png = encode_png(job.image, job.dpi, job.text);
+      encoding.stop();
+      base::ProfiledPhase writing("png write");
+      write_file_atomically(job.path, png, fault);
+      writing.stop();
       {
         std::lock_guard lock(mutex_);
         ++written_;

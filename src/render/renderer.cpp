@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdio>
 
+#include "base/process_profile.h"
 #include "draw/screen_ink.h"
 #include "render/canvas.h"
 #include "render/gpu_resources.h"
@@ -50,6 +51,7 @@ PassCounts pass_counts() { return {raster_passes.load(), surface_passes.load()};
 
 Renderer::Renderer(Backend backend, RenderSettings settings, bool allow_gpu)
     : context_(create_context(backend, allow_gpu)), settings_(settings) {
+  const base::ProfiledPhase phase("GL programs");
   resources_ = std::make_unique<GpuResources>(context_->gl());
 }
 
