@@ -22,6 +22,7 @@
 #include "base/limits.h"
 #include "base/process_profile.h"
 #include "render/atomic_file.h"
+#include "render/context.h"
 #include "render/png.h"
 #include "scene/loader.h"
 
@@ -379,6 +380,8 @@ int animate_command(const Args& args) {
   }
   if (!prepare_output_directory("animate", o.out_dir)) return 2;
   if (a.pdf) return write_animation_pdf(doc, o, path, a.first, last);
+  // In this process only: --jobs leaves the rendering to its children.
+  if (a.jobs <= 1) render::start_loading_gl_library(o.backend);
   const std::string stem = path.stem().string();
   const int status = a.jobs > 1 ? run_jobs(given, a) : render_frames(doc, a, o, path, last);
   if (status == 0 && !a.video.empty()) return write_video(a, o, stem, doc.animation->fps, doc.animation->loop, last);

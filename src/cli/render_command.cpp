@@ -14,6 +14,7 @@
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
 #include "render/atomic_file.h"
+#include "render/context.h"
 #include "scene/page_length.h"
 
 namespace geofig::cli {
@@ -160,6 +161,8 @@ int render_command(const Args& args) {
     report_error("render", "--depfile names the files a figure was made from, and standard input is none; give the scene's file");
     return 1;
   }
+  // Loading GL (LLVM with it) overlaps the fonts and the first scene.
+  render::start_loading_gl_library(o.backend);
   const auto scenes = collect_scenes(given.operands, true);
   if (!scenes) return 1;
   if (!resolve_output("render", scenes->size(), o)) return 1;

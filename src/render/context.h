@@ -54,6 +54,17 @@ class GlContext {
 // Throws RenderError when no context can be made.
 std::unique_ptr<GlContext> create_context(Backend backend, bool allow_gpu = false);
 
+// Starts loading the back end's library (libOSMesa brings LLVM: about 60 ms
+// of relocations on these machines) on a thread of its own, so that the load
+// overlaps what a command does before its first context — the fonts, the
+// scene, the DrawList; create_context then finds the library loaded, or waits
+// for it. Pins the environment as create_context does first (its warnings
+// are the first context's), with the `allow_gpu` the context will have.
+void start_loading_gl_library(Backend backend, bool allow_gpu = false);
+
+// The shared library that `backend`'s context is made through.
+const char* library_of(Backend backend);
+
 // Implementations, one per back end.
 std::unique_ptr<GlContext> create_osmesa_context(std::vector<std::string> warnings);
 std::unique_ptr<GlContext> create_egl_context(std::vector<std::string> warnings, bool allow_gpu);

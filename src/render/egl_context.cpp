@@ -49,7 +49,7 @@ using GetErrorFn = EGLint (*)();
 
 class EglContext final : public GlContext {
  public:
-  EglContext(std::vector<std::string> warnings, bool allow_gpu) : lib_("libEGL.so.1") {
+  EglContext(std::vector<std::string> warnings, bool allow_gpu) : lib_(library_of(Backend::egl)) {
     (void)allow_gpu;  // the driver choice was made through the environment
     auto get_proc = lib_.function<GetProcAddressFn>("eglGetProcAddress");
     auto get_display = lib_.function<GetPlatformDisplay>("eglGetPlatformDisplay");

@@ -21,7 +21,7 @@ using GetProc = OSMESAproc (*)(const char*);
 
 class OsMesaContext final : public GlContext {
  public:
-  explicit OsMesaContext(std::vector<std::string> warnings) : lib_("libOSMesa.so.8") {
+  explicit OsMesaContext(std::vector<std::string> warnings) : lib_(library_of(Backend::osmesa)) {
     auto create = lib_.function<CreateContextAttribs>("OSMesaCreateContextAttribs");
     auto make_current = lib_.function<MakeCurrent>("OSMesaMakeCurrent");
     destroy_ = lib_.function<DestroyContext>("OSMesaDestroyContext");
