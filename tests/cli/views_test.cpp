@@ -117,3 +117,25 @@ TEST(Views, AFigureTooLargeForVectorOutputIsRefusedNamingTheLimit) {
   EXPECT_FALSE(fs::exists(d / "big.pdf"));
   EXPECT_FALSE(fs::exists(d / "big.png")) << "nothing of a refused figure is written";
 }
+
+// The process line names every fixed cost of a run outside the figure's own
+// phases (names and counts, not times), once; and render, which ends without
+// tearing down, still writes its file and its "->" line first.
+TEST(Views, TheProcessProfileNamesTheCostsOutsideTheFigure) {
+  const fs::path d = scratch("views-process");
+  std::ofstream(d / "two.yaml") << kTwoPanels;
+  std::ofstream(d / "one.yaml") << "figure: {size: [200, 150], dpi: 72}\ndraw:\n  - vector: [1, 0, 0]\n";
+  const Outcome o = geofig("render " + (d / "two.yaml").string() + " " + (d / "one.yaml").string() + " -o " +
+                               (d / "out").string(),
+                           "env -u CI GEOFIG_PROFILE=1");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::regex line(
+      R"(geofig render: process profile: before main [0-9.]+ ms cpu, .*fonts [0-9.]+ ms.*load libOSMesa\.so\.8 [0-9.]+ ms.*)"
+      R"(GL programs [0-9.]+ ms.*png encode [0-9.]+ ms \(2x\).*; since main [0-9.]+ ms wall, process [0-9.]+ ms cpu\n)");
+  const auto lines = std::distance(std::sregex_iterator(o.err.begin(), o.err.end(), line), std::sregex_iterator());
+  EXPECT_EQ(lines, 1) << o.err;
+  EXPECT_TRUE(fs::exists(d / "out" / "two.png") && fs::exists(d / "out" / "one.png"));
+  EXPECT_NE(o.out.find("one.yaml -> "), std::string::npos) << "printed before the quick exit:\n" << o.out;
+  const Outcome quiet = geofig("render " + (d / "one.yaml").string() + " -o " + (d / "out").string(), "env -u CI -u GEOFIG_PROFILE");
+  EXPECT_EQ(quiet.err.find("profile"), std::string::npos) << quiet.err;
+}
