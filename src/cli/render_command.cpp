@@ -161,8 +161,6 @@ int render_command(const Args& args) {
     report_error("render", "--depfile names the files a figure was made from, and standard input is none; give the scene's file");
     return 1;
   }
-  // Loading GL (LLVM with it) overlaps the fonts and the first scene.
-  render::start_loading_gl_library(o.backend);
   const auto scenes = collect_scenes(given.operands, true);
   if (!scenes) return 1;
   if (!resolve_output("render", scenes->size(), o)) return 1;
@@ -171,6 +169,10 @@ int render_command(const Args& args) {
     return 0;
   }
   if (!prepare_output_directory("render", o.out_dir)) return 2;
+  // Loading GL (LLVM with it) overlaps the fonts and the first scene; once
+  // the options and the paths are known good, so that a refused command
+  // exits without waiting for it.
+  render::start_loading_gl_library(o.backend);
   try {
     base::ProfiledPhase fonts("fonts");
     const typeset::Typesetter typesetter;
