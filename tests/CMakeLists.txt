@@ -85,7 +85,7 @@ geofig_warnings(scene_tests)
 gtest_discover_tests(scene_tests PROPERTIES LABELS "scene")
 
 # The notes' figures through the whole pipeline (needs GL).
-add_executable(figure_tests scene/figures_test.cpp scene/steps_test.cpp)
+add_executable(figure_tests scene/figures_test.cpp scene/steps_test.cpp scene/plane_view_test.cpp)
 target_link_libraries(figure_tests PRIVATE geofig::scene geofig::figure geofig::render geofig::golden GTest::gtest_main)
 target_compile_definitions(figure_tests PRIVATE GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(figure_tests)

@@ -8,6 +8,7 @@
 #include "cli/output_files.h"
 #include "figure/figure_drawlist.h"
 #include "render/atomic_file.h"
+#include "scene/plane_view.h"
 #include "vector/vector_figure.h"
 
 namespace geofig::cli {
@@ -29,6 +30,7 @@ std::vector<draw::SeenFigure> see_build_steps(const scene::SceneDocument& doc, c
       if (o) apply_overrides(steps.back(), *o);
     }
     k = 0;  // a label or a mesh: the same text in every step
+    scene::agree_default_views(steps);  // one framing for every step: the plane's view in all or none
     std::vector<draw::SeenFigure> seen = figure::see_scene_steps(steps, typesetter);
     if (figures) *figures = std::move(steps);
     return seen;

@@ -38,6 +38,7 @@ add_library(geofig_scene STATIC
   item_kinds_robots.cpp
   item_kinds_measures.cpp
   page_length.cpp
+  plane_view.cpp
   alt_text.cpp
   loader.cpp
   style.cpp

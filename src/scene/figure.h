@@ -124,7 +124,16 @@ enum class ProjectionKind { perspective, orthographic };
 // each its own, those of its row, or those of the whole figure that ask for it.
 enum class FitShare { none, row, figure };
 
+// Where a panel's camera comes from: written in the scene, or the default a
+// panel without one takes (scene/plane_view.h): the view of space, or the
+// plane's when everything the panel draws lies in z = 0.
+enum class CameraChoice { written, space_default, plane_default };
+
+// The margin fit: content keeps free at a panel's edges unless told (2 mm), in pixels at `dpi`.
+inline double default_fit_margin_px(double dpi) { return 2.0 / 25.4 * dpi; }
+
 struct CameraSpec {
+  CameraChoice choice = CameraChoice::written;
   ProjectionKind projection = ProjectionKind::perspective;
   Vec3 eye{4.5, -6, 3.2}, target{0, 0, 0}, up{0, 0, 1};
   double fov_deg = 28;

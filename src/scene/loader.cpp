@@ -17,6 +17,7 @@
 #include "scene/label_numbers.h"
 #include "scene/loops.h"
 #include "scene/objects.h"
+#include "scene/plane_view.h"
 #include "scene/step_range.h"
 #include "scene/style.h"
 #include "typeset/font.h"
@@ -313,7 +314,7 @@ CameraSpec read_camera(Reader& r, const YAML::Node& n, double dpi, bool animated
     for (const char* key : {"distance", "height"}) {
       if (n[key]) r.fail(n[key], std::string("fit: content chooses the camera's ") + key + "; leave it out");
     }
-    c.fit_margin_px = n["margin"] ? length_in_pixels(r, n["margin"], dpi) : 2.0 / 25.4 * dpi;
+    c.fit_margin_px = n["margin"] ? length_in_pixels(r, n["margin"], dpi) : default_fit_margin_px(dpi);
     if (!(*c.fit_margin_px >= 0 && *c.fit_margin_px <= base::kMaxImageSide)) {
       r.fail(n["margin"], "the margin is a length from 0 to the image's size");
     }
@@ -503,7 +504,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
     return std::vector<Vec3>(pts.begin(), pts.begin() + frame + 1);
   };
   const bool animated = bool(doc["animate"]);
-  const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"], f.dpi, animated) : CameraSpec{};
+  const CameraSpec camera = doc["camera"] ? read_camera(r, doc["camera"], f.dpi, animated) : space_default_camera();
   if (doc["panels"]) {
     if (doc["draw"]) r.fail(doc["draw"], "a scene has either draw (one panel) or panels, not both");
     const YAML::Node panels = doc["panels"];
@@ -538,6 +539,7 @@ Figure load(const SceneDocument& scene, const std::map<std::string, double>& ove
     read_draw(r, doc["draw"], f.style, spec, f);
     f.panels.push_back(std::move(spec));
   }
+  choose_default_views(f, animated);
   return f;
 }
 
