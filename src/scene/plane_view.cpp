@@ -2,24 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace geofig::scene {
 
 namespace {
 
-// What the panel draws, reduced to the z of its points and the directions
+// What the panel draws, reduced to the box of its points and the directions
 // that must lie along ez (the normals of its flat round shapes): the plane
-// takes the panel only where every z is 0 and every normal is ±ez.
+// takes the panel where the box is flat — as thin in z as 1 % of its width in
+// x or y, a backdrop laid a hair below the ink included — and every normal is ±ez.
 struct PlaneTest {
-  double largest = 0;  // the largest coordinate seen, the scale of the tolerance
-  double worst_z = 0;  // the largest |z| of a point drawn
-  bool depth = false;  // something drawn has depth of its own (a sphere, a mesh) or a normal off ez
+  Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 high = -low;
+  bool depth = false;  // a normal off ez
 
   void point(const Vec3& p) {
-    largest = std::max(largest, p.cwiseAbs().maxCoeff());
-    worst_z = std::max(worst_z, std::abs(p.z()));
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
   }
-  // A unit-free direction that must be ±ez: its part in the plane, relative to its length.
+  // A direction that must be ±ez: its part in the plane, relative to its length.
   void normal(const Vec3& n) {
     const double len = n.norm();
     if (!(len > 0) || n.head<2>().norm() > 1e-9 * len) depth = true;
@@ -27,7 +29,12 @@ struct PlaneTest {
   void label(const std::optional<Vec3>& anchor) {
     if (anchor) point(*anchor);
   }
-  bool in_plane() const { return !depth && worst_z <= 1e-9 * largest; }
+  bool flat() const {
+    const Vec3 extent = high - low;
+    const double width = std::max(extent.x(), extent.y());
+    return !depth && width > 0 && extent.z() <= kFlatness * width;
+  }
+  static constexpr double kFlatness = 0.01;
 };
 
 bool draws_nothing(const PanelSpec& p) {
@@ -64,7 +71,10 @@ bool lies_in_plane(const PanelSpec& panel) {
         t.point(s.origin + s.v);
         break;
       case Shape::disc:
-        t.point(s.center);
+        for (const Vec3& d : {Vec3(0, 0, 0), Vec3(s.radius, 0, 0), Vec3(-s.radius, 0, 0), Vec3(0, s.radius, 0),
+                              Vec3(0, -s.radius, 0)}) {
+          t.point(s.center + d);  // its box, about ez
+        }
         t.normal(s.axis);
         break;
       case Shape::sphere:
@@ -75,7 +85,7 @@ bool lies_in_plane(const PanelSpec& panel) {
     }
   }
   for (const TextMark& x : panel.texts) t.point(x.at);
-  return t.in_plane();
+  return t.flat();
 }
 
 CameraSpec space_default_camera() {

@@ -14,11 +14,11 @@
 namespace geofig::scene {
 
 // Whether the panel draws something and everything it draws lies in the
-// plane z = 0: points, ends of arrows and lines, arcs about ez in z = 0,
-// parallelograms and discs in z = 0, label anchors; a sphere, band, cone or
-// mesh has depth and never does. Within 1e-9 of the largest coordinate
-// drawn, so that rounding in a computed value of space (a rotation about ez
-// applied to a vector of the plane) does not tip the view into space.
+// plane: points, ends of arrows and lines, arcs about ez, parallelograms
+// spanned in xy and discs about ez, label anchors, all within a z range of
+// 1 % of their width in x or y (a backdrop a hair below the ink, as Fig. 3.10
+// lays its discs, is of the plane). A sphere, band, cone or mesh has depth and
+// never does; nor does a panel whose drawing is a single point (nothing to frame).
 bool lies_in_plane(const PanelSpec& panel);
 
 // The default camera of space: a perspective view from (4.5, −6, 3.2) at the origin.

@@ -104,11 +104,12 @@ TEST(PlaneView, WhatIsDrawnDecidesNotHowItIsWritten) {
             CameraChoice::plane_default);
   EXPECT_EQ(choice_of("draw:\n  - {plane: {span: [[1, 0], [0, 1]]}}\n  - {disc: {center: [0, 0], normal: ez, radius: 1}}\n"),
             CameraChoice::plane_default);
-  // A disc standing up in z = 0 has depth; so does a vector lifted by a hair beyond rounding.
+  // A backdrop a hair below the ink is of the plane (1 % of the drawing's width: 0.01 of 1)...
+  EXPECT_EQ(choice_of("draw:\n  - {vector: [1, 0]}\n  - {disc: {center: [0, 0, -0.01], normal: ez, radius: 0.5}}\n"),
+            CameraChoice::plane_default);
+  // ... and not farther; a disc standing up has depth.
+  EXPECT_EQ(choice_of("draw:\n  - {vector: [1, 0, 0.02]}\n"), CameraChoice::space_default);
   EXPECT_EQ(choice_of("draw:\n  - {disc: {center: [0, 0], normal: ex, radius: 1}}\n"), CameraChoice::space_default);
-  EXPECT_EQ(choice_of("draw:\n  - {vector: [1, 0, 1e-6]}\n"), CameraChoice::space_default);
-  // Nothing drawn: nothing to frame, space as before.
-  EXPECT_EQ(choice_of("let:\n  v: {vector: [1, 0]}\ndraw: []\n"), CameraChoice::space_default);
 }
 
 TEST(PlaneView, AWrittenCameraIsKept) {
@@ -150,6 +151,10 @@ TEST(PlaneView, ABuildTakesThePlanesViewInEveryStepOrInNone) {
             CameraChoice::plane_default)
       << "alone, step 1 is of the plane";
   for (const Figure& s : space) EXPECT_EQ(s.panels[0].camera.choice, CameraChoice::space_default);
+  // A step that draws nothing (nothing to frame: space, alone) has no say.
+  const std::string late = "figure: {steps: 2}\ndraw:\n  - {vector: [1, 0], show: 2}\n";
+  EXPECT_EQ(figure_of(late, 1).panels[0].camera.choice, CameraChoice::space_default);
+  for (const Figure& s : steps_of(late)) EXPECT_EQ(s.panels[0].camera.choice, CameraChoice::plane_default);
 }
 
 }  // namespace
