@@ -110,6 +110,9 @@ TEST(PlaneView, WhatIsDrawnDecidesNotHowItIsWritten) {
   // ... and not farther; a disc standing up has depth.
   EXPECT_EQ(choice_of("draw:\n  - {vector: [1, 0, 0.02]}\n"), CameraChoice::space_default);
   EXPECT_EQ(choice_of("draw:\n  - {disc: {center: [0, 0], normal: ex, radius: 1}}\n"), CameraChoice::space_default);
+  // A drawing flat at another height is seen from above the same.
+  EXPECT_EQ(choice_of("draw:\n  - {segment: [[0, 0, 2], [1, 1, 2]]}\n  - {point: [1, 0, 2]}\n"),
+            CameraChoice::plane_default);
 }
 
 TEST(PlaneView, AWrittenCameraIsKept) {
