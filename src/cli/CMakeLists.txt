@@ -1,5 +1,5 @@
 # geofig::cli — the geofig executable (build/geofig).
-add_executable(geofig main.cpp render_command.cpp inspect_command.cpp watch_command.cpp animate_command.cpp check_command.cpp accept_command.cpp report_command.cpp sheet_command.cpp lint_command.cpp figure_lint.cpp lint_faces.cpp
+add_executable(geofig main.cpp render_command.cpp inspect_command.cpp watch_command.cpp animate_command.cpp check_command.cpp accept_command.cpp report_command.cpp sheet_command.cpp lint_command.cpp figure_lint.cpp lint_faces.cpp framing_warnings.cpp
   output_files.cpp scene_render.cpp build_steps.cpp vector_raster.cpp install_hint.cpp whole_numbers.cpp subprocess.cpp options.cpp
   save_watch.cpp stop_signal.cpp serve_command.cpp serve_page.cpp serve_routes.cpp serve_session.cpp
   video_encoding.cpp animation_pages.cpp depfile.cpp)

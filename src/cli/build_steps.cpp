@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <set>
 
+#include "cli/framing_warnings.h"
 #include "cli/output_files.h"
 #include "figure/figure_drawlist.h"
 #include "render/atomic_file.h"
@@ -158,9 +160,17 @@ Outcome render_build(const std::filesystem::path& path, const scene::SceneDocume
       return Outcome::bad_input;
     }
   }
+  // A label no framing shows whole: the fit's note, once, in the first step
+  // that shows it cut (the steps share one framing), and for it no step's
+  // "is clipped" besides.
+  const std::set<int> framed = framed_labels(steps);
+  const auto step_suffix = [&](size_t k) { return steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : std::string(); };
   const auto warn = [&](const std::vector<std::string>& warnings, size_t k) {
-    for (const auto& w : warnings) std::fprintf(stderr, "%s: warning: %s (step %zu)\n", shown.c_str(), w.c_str(), k + 1);
+    for (const auto& w : without_framed_clips(warnings, steps[k].list, framed)) {
+      std::fprintf(stderr, "%s: warning: %s%s\n", shown.c_str(), w.c_str(), step_suffix(k).c_str());
+    }
   };
+  for (size_t k = 0; k < steps.size(); ++k) print_framing_notes(steps[k], shown, step_suffix(k), stderr);
   std::vector<std::filesystem::path> pdf_file, png_files;
   try {
     // The page every step shares: rasterised when a PNG is asked for or the

@@ -25,8 +25,8 @@ bool same_look(const draw::InkStroke& a, const draw::InkStroke& b) {
 class PanelLint {
  public:
   PanelLint(const draw::DrawList& list, const draw::Panel& panel, const draw::ViewGeometry& seen,
-            std::vector<LintFinding>& out)
-      : list_(list), panel_(panel), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)), seen_(seen),
+            const std::set<int>& framed, std::vector<LintFinding>& out)
+      : list_(list), panel_(panel), framed_(framed), out_(out), px_per_pt_(draw::points_to_pixels(1.0, list.dpi)), seen_(seen),
         ink_(draw::panel_ink(panel, seen_, px_per_pt_)),
         faces_(panel, seen, [this](int id) {
           const std::string* item = item_of(id);
@@ -76,7 +76,7 @@ class PanelLint {
   void collect_labels() {
     for (const draw::Label& l : panel_.labels) {
       const Vec2 o = draw::label_origin(l, draw::label_anchor_px(l, seen_.view), px_per_pt_);
-      if (!render::label_fits(panel_.viewport, list_.width_px, list_.height_px, l, o)) {
+      if (!framed_.count(l.object_id) && !render::label_fits(panel_.viewport, list_.width_px, list_.height_px, l, o)) {
         report(l.object_id, render::clipped_label_warning(l));
       }
       // The label as a reader sees it, one region: a stroke between two of its glyphs is on it.
@@ -194,6 +194,7 @@ class PanelLint {
 
   const draw::DrawList& list_;
   const draw::Panel& panel_;
+  const std::set<int>& framed_;  // labels the fit's note names
   std::vector<LintFinding>& out_;
   double px_per_pt_;
   const draw::ViewGeometry& seen_;
@@ -205,14 +206,18 @@ class PanelLint {
 
 }  // namespace
 
-std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure) {
+std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure, const std::set<int>& framed_elsewhere) {
   std::vector<LintFinding> out;
   // What no framing shows, as the fit found it (draw/camera_fit_loop.h).
-  for (const draw::FramingNote& n : figure.framing) out.push_back({n.object_id, n.message});
+  std::set<int> framed = framed_elsewhere;
+  for (const draw::FramingNote& n : figure.framing) {
+    out.push_back({n.object_id, n.message});
+    framed.insert(n.object_id);
+  }
   for (size_t i = 0; i < figure.list.panels.size(); ++i) {
     const draw::Panel& panel = figure.list.panels[i];
     if (panel.viewport.width <= 0 || panel.viewport.height <= 0) continue;
-    PanelLint(figure.list, panel, figure.views[i], out).run();
+    PanelLint(figure.list, panel, figure.views[i], framed, out).run();
   }
   return out;
 }

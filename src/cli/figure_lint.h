@@ -7,6 +7,7 @@
 // along the edge they share), an arc of no length.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,9 @@ struct LintFinding {
   std::string message;  // what is wrong, in words
 };
 
-// In the order of the panels and their objects.
-std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure);
+// In the order of the panels and their objects. A label the fit's framing
+// note names (in `figure`, or in `framed`: the labels another step of its
+// build named) is reported by that note alone, not as clipped besides.
+std::vector<LintFinding> lint_figure(const draw::SeenFigure& figure, const std::set<int>& framed = {});
 
 }  // namespace geofig::cli

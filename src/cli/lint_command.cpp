@@ -1,9 +1,11 @@
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "cli/build_steps.h"
 #include "cli/commands.h"
 #include "cli/figure_lint.h"
+#include "cli/framing_warnings.h"
 #include "cli/options.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
@@ -70,8 +72,8 @@ int lint_command(const Args& args) {
         }
         // The findings of one view of the figure: frame k of an animation, or
         // a step of a build (`step` names it after each message).
-        const auto note = [&](const draw::SeenFigure& seen, int k, const std::string& step) {
-          for (const LintFinding& f : lint_figure(seen)) {
+        const auto note = [&](const draw::SeenFigure& seen, int k, const std::string& step, const std::set<int>& framed) {
+          for (const LintFinding& f : lint_figure(seen, framed)) {
             const auto at = seen.list.object_at.find(f.object_id);
             const std::pair<std::string, std::string> key{at == seen.list.object_at.end() ? file : at->second,
                                                           f.message + step};
@@ -86,14 +88,15 @@ int lint_command(const Args& args) {
           std::vector<scene::Figure> figures;
           const std::vector<draw::SeenFigure> steps = see_build_steps(doc, o.params, nullptr, typesetter, &figures);
           lacks_alt = scene::lacks_alt_text(figures.front());
+          const std::set<int> framed = framed_labels(steps);  // said once, in the first step that shows it
           for (size_t k = 0; k < steps.size(); ++k) {
-            note(steps[k], int(k), steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : "");
+            note(steps[k], int(k), steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : "", framed);
           }
         } else {
           for (int k = first; k <= last; ++k) {
             const scene::Figure figure = scene::evaluate_scene(doc, o.params, k);
             lacks_alt = scene::lacks_alt_text(figure);
-            note(figure::see_scene_figure(figure, typesetter), k, "");
+            note(figure::see_scene_figure(figure, typesetter), k, "", {});
           }
         }
       } catch (const scene::SceneError& e) {

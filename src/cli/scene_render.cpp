@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "cli/build_steps.h"
+#include "cli/framing_warnings.h"
 #include "cli/output_files.h"
 #include "figure/figure_drawlist.h"
 #include "render/atomic_file.h"
@@ -229,15 +231,14 @@ Outcome render_figure(const scene::Figure& figure, const std::vector<FrameTarget
       if (t.format == scene::OutputFormat::pdf_tex) vector_options.pdf_name = pdf_beside(t.file).filename().string();
     }
   }
+  // A label no framing shows whole: the fit's note, at the place of its item, for it.
+  const std::set<int> framed = framed_labels({&seen, 1});
   const auto warn = [&](const std::vector<std::string>& warnings) {
-    for (const auto& w : warnings) std::fprintf(messages, "%s: warning: %s\n", scene.c_str(), w.c_str());
+    for (const auto& w : without_framed_clips(warnings, seen.list, framed)) {
+      std::fprintf(messages, "%s: warning: %s\n", scene.c_str(), w.c_str());
+    }
   };
-  // A label no framing shows whole, at the place of its item.
-  for (const draw::FramingNote& n : seen.framing) {
-    const auto at = seen.list.object_at.find(n.object_id);
-    std::fprintf(messages, "%s: warning: %s%s\n", at == seen.list.object_at.end() ? scene.c_str() : at->second.c_str(),
-                 n.message.c_str(), context.c_str());
-  }
+  print_framing_notes(seen, scene, context, messages);
   std::vector<std::pair<std::string, double>> phases;
   try {
     std::optional<render::PixelBox> crop;

@@ -52,6 +52,37 @@ TEST(Fit, ALabelNoFramingShowsIsNamedWithWhatWouldFit) {
   const Outcome render = geofig("render " + (d / "none.yaml").string() + " -o " + d.string());
   EXPECT_EQ(render.status, 0) << render.err;
   EXPECT_NE(render.err.find("none.yaml:5:12: warning: label 'a label far wider"), std::string::npos) << render.err;
+  // One finding for the label, the one that says what would fit.
+  EXPECT_EQ(lint.out.find("is clipped"), std::string::npos) << lint.out;
+  EXPECT_EQ(render.err.find("is clipped"), std::string::npos) << render.err;
+}
+
+// A build's steps share one framing: render says what no framing shows as lint
+// does, once, in the first step that shows the label (not once per step).
+TEST(Fit, ABuildsRenderSaysWhatNoFramingShowsOnceAsLintDoes) {
+  const fs::path d = scratch("fit-steps");
+  std::ofstream(d / "steps.yaml") << "figure: {size: [250, 200], dpi: 100, steps: 3}\n"
+                                     "camera: {projection: orthographic, fit: content}\n"
+                                     "draw:\n"
+                                     "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
+                                     "  - label: 'a label far wider than the whole of its little panel, wider still'\n"
+                                     "    at: [1, 0, 0]\n"
+                                     "    placement: right\n"
+                                     "    show: 2-\n";
+  const std::string note = "steps.yaml:5:12: warning: label 'a label far wider";
+  const Outcome lint = geofig("lint " + (d / "steps.yaml").string());
+  EXPECT_EQ(lint.status, 1);
+  const size_t at = lint.out.find(note);
+  ASSERT_NE(at, std::string::npos) << lint.out;
+  EXPECT_EQ(lint.out.find(note, at + 1), std::string::npos) << "once:\n" << lint.out;
+  EXPECT_EQ(lint.out.find("is clipped"), std::string::npos) << lint.out;
+  const Outcome render = geofig("render " + (d / "steps.yaml").string() + " -o " + d.string());
+  EXPECT_EQ(render.status, 0) << render.err;
+  const size_t said = render.err.find(note);
+  ASSERT_NE(said, std::string::npos) << render.err;
+  EXPECT_EQ(render.err.find(note, said + 1), std::string::npos) << "once:\n" << render.err;
+  EXPECT_NE(render.err.find("(step 2)", said), std::string::npos) << render.err;
+  EXPECT_EQ(render.err.find("is clipped"), std::string::npos) << render.err;
 }
 
 TEST(Fit, ShareIsRowOrFigureAndAnythingElseIsRefusedAtItsPlace) {
