@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draw/look.h"
+#include "draw/opaque_depth.h"
 #include "draw/screen_shapes.h"
 
 namespace geofig::draw {
@@ -31,20 +33,52 @@ PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_p
     if (std::find(ink.cut.begin(), ink.cut.end(), id) == ink.cut.end()) ink.cut.push_back(id);
   };
   const LineArt art = line_art(panel, seen);
+  // What the opaque surfaces hide, and how each item draws what they hide:
+  // ink a reader does not see is not ink here.
+  const OpaqueDepth depth(panel, seen);
+  const auto hidden = [&](const ScreenPoint& p, HiddenStyle style) {
+    return style != HiddenStyle::on_top && depth.hides(p.xy, p.z);
+  };
+  const std::vector<double> dash = look::hidden_dash_px(px_per_pt);
   for (const Polyline* l : art.strokes) {
-    InkStroke s;
-    s.half_width = 0.5 * l->width_pt * px_per_pt;
-    s.color = l->color;
-    s.object_id = l->object_id;
+    InkStroke s, faded;  // as drawn; its hidden parts in the faded style
+    s.half_width = faded.half_width = 0.5 * l->width_pt * px_per_pt;
+    s.color = faded.color = l->color;
+    faded.color.a *= look::kHiddenFade;
+    s.object_id = faded.object_id = l->object_id;
     s.band = l->color.a < 0.5f && l->width_pt > 2.5f;
+    faded.band = faded.color.a < 0.5f && l->width_pt > 2.5f;
     const size_t n = l->closed ? l->points.size() : l->points.size() - (l->points.empty() ? 0 : 1);
+    double along = 0;  // the path's length on screen so far: the hidden dashes go on along it
     for (size_t i = 0; i < n; ++i) {
       ScreenPoint a, b;
       if (!project_segment(seen.view, l->points[i], l->points[(i + 1) % l->points.size()], a, b)) continue;
-      s.add(a.xy, b.xy);
       if (!inside(a.xy) || !inside(b.xy)) cut(l->object_id);
+      const double len = (b.xy - a.xy).norm();
+      if (depth.empty() || l->hidden == HiddenStyle::on_top) {
+        s.add(a.xy, b.xy);
+        along += len;
+        continue;
+      }
+      // Decided every half pixel along the centre line, as the vector back end samples it.
+      const int steps = std::max(1, int(std::ceil(2 * len)));
+      for (int k = 0; k < steps; ++k) {
+        const double t0 = double(k) / steps, t1 = double(k + 1) / steps, tm = 0.5 * (t0 + t1);
+        const Vec2 p = a.xy + (b.xy - a.xy) * t0, q = a.xy + (b.xy - a.xy) * t1;
+        const ScreenPoint m{a.xy + (b.xy - a.xy) * tm, a.z + (b.z - a.z) * tm};
+        const double at = along + len * tm;
+        along += len / steps;
+        if (!hidden(m, l->hidden)) {
+          s.add(p, q);
+        } else if (l->hidden == HiddenStyle::faded) {
+          faded.add(p, q);
+        } else if (l->hidden == HiddenStyle::dashed && std::fmod(at, dash[0] + dash[1]) < dash[0]) {
+          s.add(p, q);
+        }  // hide: not drawn
+      }
     }
     if (!s.segments.empty()) ink.strokes.push_back(std::move(s));
+    if (!faded.segments.empty()) ink.strokes.push_back(std::move(faded));
   }
   // A cone arrow's silhouette is, near enough, the flat arrow of its sizes.
   std::vector<Arrow> cones;
@@ -69,18 +103,28 @@ PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_p
     s.half_width = 0.5 * a->shaft_width_pt * px_per_pt;
     s.color = a->color;
     s.object_id = a->object_id;
-    if (shape->has_shaft) s.add(shape->from.xy, shape->shaft_end.xy);
-    s.add(shape->tip.xy, shape->base_left);
-    s.add(shape->base_left, shape->base_right);
-    s.add(shape->base_right, shape->tip.xy);
     for (const Vec2& p : {shape->from.xy, shape->tip.xy}) {
       if (!inside(p)) cut(a->object_id);
     }
-    ink.strokes.push_back(std::move(s));
+    // A cone arrow's own mesh is its ink; a flat one is decided by parts, as
+    // it is drawn: the head as a whole at its centroid, the shaft at its middle.
+    const bool flat = a->head == ArrowHead::flat;
+    const auto gone = [&](const ScreenPoint& p) { return flat && a->hidden == HiddenStyle::hide && hidden(p, a->hidden); };
+    const ScreenPoint shaft_middle{0.5 * (shape->from.xy + shape->shaft_end.xy), 0.5 * (shape->from.z + shape->shaft_end.z)};
+    if (shape->has_shaft && !gone(shaft_middle)) s.add(shape->from.xy, shape->shaft_end.xy);
+    if (!gone(shape->head_centroid)) {
+      s.add(shape->tip.xy, shape->base_left);
+      s.add(shape->base_left, shape->base_right);
+      s.add(shape->base_right, shape->tip.xy);
+    }
+    if (!s.segments.empty()) ink.strokes.push_back(std::move(s));
   }
   for (const Point* p : art.points) {
     const Vec2 q = pixel_of(panel.camera, panel.viewport, p->position);
     if (!inside(q)) cut(p->object_id);
+    if (p->hidden == HiddenStyle::hide && hidden({q, point_decision_depth(*p, panel.camera, seen.view, px_per_pt)}, p->hidden)) {
+      continue;  // behind a surface, not drawn
+    }
     InkStroke s;
     s.half_width = p->radius_pt * px_per_pt;
     s.color = p->color;

@@ -662,6 +662,26 @@ TEST(Lint, FacesSharingOnlyAnEdgeAreNotDrawnOnTop) {
                                       "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    at: [0.3, 0.3, 0]\n    opacity: 0.3\n");
   EXPECT_EQ(apart.status, 0) << apart.out;
 }
+
+// Lint sees what the reader sees: an opaque box's edge behind it, drawn
+// `hidden: hide`, is not there, so a label on its face over that edge is
+// clean; drawn dashed (the default) or faded, it is there, and the label lies on it.
+TEST(Lint, InkASurfaceHidesIsJudgedAsItIsDrawn) {
+  const fs::path d = scratch("lint-hidden");
+  const auto lint = [&](const std::string& name, const std::string& hidden) {
+    return lint_scene(d, name, "figure: {size: [400, 300], dpi: 100}\n"
+                      "camera: {projection: orthographic, target: [0.5, 0.5, 0.5], elevation: 30, azimuth: -60, height: 2.6}\n",
+                      "  - box: {span: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n    opacity: 1\n" + hidden +
+                      "  - label: 'q'\n    at: [0, 1, 0.5]\n    placement: center\n");
+  };
+  const Outcome omitted = lint("omitted", "    hidden: hide\n");
+  EXPECT_EQ(omitted.status, 0) << omitted.out;
+  EXPECT_EQ(omitted.out, "");
+  const Outcome dashed = lint("dashed", "");
+  EXPECT_NE(dashed.out.find("dashed.yaml:6:12: warning: label 'q' lies on box at "), std::string::npos) << dashed.out;
+  const Outcome faded = lint("faded", "    hidden: faded\n");
+  EXPECT_NE(faded.out.find("label 'q' lies on box at"), std::string::npos) << faded.out;
+}
 }  // namespace
 
 // What -o names, and what a command says when it cannot write there: no file

@@ -120,6 +120,29 @@ TEST(LabelPlacement, ALabelWhoseHaloWouldCutAnotherItemsLineTakesAnotherSide) {
   EXPECT_LE(halo.hidden_pixels(line), halo_hidden_threshold_px(1.0));
 }
 
+// Placement sees what the reader sees: a line behind an opaque square, drawn
+// `hidden: hide`, is not there, so a label keeps its preferred side on it; the
+// same line drawn on top (or dashed, its dashes there) still moves it.
+TEST(LabelPlacement, InkAnOpaqueSurfaceHidesAndThatIsNotDrawnIsNotThere) {
+  const auto placed = [](HiddenStyle style) {
+    DrawList list = one_line();
+    list.panels[0].polylines[0].hidden = style;
+    Mesh square;  // in front of the line, all over it
+    square.positions = {Vec3(-2.5, -2, 1), Vec3(2.5, -2, 1), Vec3(2.5, 2, 1), Vec3(-2.5, 2, 1)};
+    square.indices = {0, 1, 2, 0, 2, 3};
+    square.color = Rgba{0.8f, 0.8f, 0.8f, 1.0f};
+    square.object_id = 9;
+    list.panels[0].meshes.push_back(square);
+    list.panels[0].labels = {label_at(Vec3(0, 0, 0), Anchor::right, 2)};
+    SeenFigure figure = see_figure(list);
+    place_labels(figure);
+    return figure.list.panels[0].labels[0].placement;
+  };
+  EXPECT_EQ(placed(HiddenStyle::hide), Anchor::right) << "the line is not drawn there";
+  EXPECT_NE(placed(HiddenStyle::on_top), Anchor::right) << "drawn over the square, the line is there";
+  EXPECT_NE(placed(HiddenStyle::dashed), Anchor::right) << "its dashes are there";
+}
+
 // Two glyphs with a gap between them, "y =" as a reader sees it: one label.
 Label two_glyphs() {
   Label l;
