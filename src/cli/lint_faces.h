@@ -33,14 +33,21 @@ class PanelFaces {
     draw::Vec3 world[3];
     draw::Vec2 screen[3];
     double depth[3];  // NDC depth, affine across the triangle on screen
+    bool opaque = false;  // of a surface of full opacity: what it covers is hidden
   };
   const std::vector<Triangle>* faces(int id) const;
   // The triangles of `faces` that cover the screen point `q`.
   static std::vector<const Triangle*> covering(const std::vector<Triangle>& faces, const draw::Vec2& q);
+  static double depth_at(const Triangle& t, const draw::Vec2& q);  // NDC, on its plane
+  // Of `faces` (two items' at `q`), those the reader sees there: not behind
+  // an opaque one (a wall two solids share lies inside them, seen by nobody).
+  std::vector<const Triangle*> seen_at(const std::vector<const Triangle*>& faces, const std::vector<const Triangle*>& others,
+                                       const draw::Vec2& q) const;
   static draw::Vec3 normal(const Triangle& t);  // of its plane, of unit length
   bool coplanar(const Triangle& s, const Triangle& t) const;
   double px_per_unit(const draw::Vec3& p) const;
-  void add(const std::string& item, const std::vector<draw::Vec3>& positions, const std::vector<uint32_t>& indices);
+  void add(const std::string& item, const std::vector<draw::Vec3>& positions, const std::vector<uint32_t>& indices,
+           bool opaque);
 
   const draw::Panel& panel_;
   const draw::ViewGeometry& seen_;
@@ -57,5 +64,8 @@ inline constexpr double kFaceProbePx = 2.0;
 // on screen (px, at the figure's dpi) are one: less than half a pixel apart
 // they cannot be told apart in the figure.
 inline constexpr double kSamePlacePx = 0.5;
+// Two faces' NDC depths at one point closer than this are one depth (a face
+// in the plane of the opaque face in front is seen with it, not behind it).
+inline constexpr double kSameDepthNdc = 1e-6;
 
 }  // namespace geofig::cli

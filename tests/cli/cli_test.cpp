@@ -661,6 +661,20 @@ TEST(Lint, FacesSharingOnlyAnEdgeAreNotDrawnOnTop) {
   const Outcome apart = lint("apart", "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    opacity: 0.3\n"
                                       "  - plane: {span: [[1, 0, 0], [0, 1, 0]]}\n    at: [0.3, 0.3, 0]\n    opacity: 0.3\n");
   EXPECT_EQ(apart.status, 0) << apart.out;
+  // Two opaque boxes sharing a face: the shared wall lies inside them, its
+  // edges are where they meet. Two glass boxes so show the wall twice, darker,
+  // and its edges in both boxes' looks: drawn on top, as the reader sees it.
+  const std::string two = "  - box: {span: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n    opacity: OP\n"
+                          "  - box: {origin: [1, 0, 0], span: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n    opacity: OP\n";
+  const auto boxes = [&](const std::string& name, const std::string& opacity) {
+    std::string draw = two;
+    for (size_t at; (at = draw.find("OP")) != std::string::npos;) draw.replace(at, 2, opacity);
+    return lint(name, draw);
+  };
+  const Outcome solids = boxes("solids", "1");
+  EXPECT_EQ(solids.status, 0) << solids.out;
+  const Outcome glass = boxes("glass", "0.3");
+  EXPECT_NE(glass.out.find("is drawn on top of box at "), std::string::npos) << glass.out;
 }
 
 // Lint sees what the reader sees: an opaque box's edge behind it, drawn
