@@ -36,9 +36,6 @@ panels:
         motion: m * n
         scale: 0.7
         color: red
-      # Beside its origin the identity's x-arrow ends under the label's halo:
-      # the label stands in the wedge between this frame's arrows.
-      - label: 'm\,n'
-        at: [0.9, 0.2, 0.55]
-        color: red
-        placement: center
+        # The frame's own label, as n m in (a): placement sets it right of the
+        # origin between the frame's own arrows, clear of the identity's x-arrow.
+        origin_label: 'm\,n'
