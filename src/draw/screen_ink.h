@@ -1,7 +1,9 @@
 // A panel's ink as it lands on screen, for what reasons about where things
 // are drawn without drawing them (label placement, geofig lint): each stroke,
 // head and point as capsules of its width, each label's glyph ink as pixels
-// at the place it is set.
+// at the place it is set. Ink as the reader sees it: what an opaque surface
+// hides (draw/opaque_depth.h) is left out where its item draws it `hide`,
+// only its dashes where dashed, a faint stroke where faded.
 #pragma once
 
 #include <algorithm>
