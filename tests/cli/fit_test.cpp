@@ -22,6 +22,18 @@ const char* kWideLabel =
     "  - vector: x\n"
     "    label: {text: '\\vec{x} = 1.23\\,\\vec{b}_1 + 0.80\\,\\vec{b}_2 + 0.50\\,\\vec{b}_3', placement: right}\n";
 
+// A label no framing of its little panel shows whole: `figure` adds to the
+// figure's keys, `label` to the label's lines.
+std::string too_wide_label(const std::string& figure, const std::string& label) {
+  return "figure: {size: [250, 200], dpi: 100" + figure + "}\n"
+         "camera: {projection: orthographic, fit: content}\n"
+         "draw:\n"
+         "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
+         "  - label: 'a label far wider than the whole of its little panel, wider still'\n"
+         "    at: [1, 0, 0]\n"
+         "    placement: right\n" + label;
+}
+
 }  // namespace
 
 TEST(Fit, APrintedLabelMoreThanHalfThePanelWideIsFramedBesideTheDrawing) {
@@ -37,13 +49,7 @@ TEST(Fit, APrintedLabelMoreThanHalfThePanelWideIsFramedBesideTheDrawing) {
 
 TEST(Fit, ALabelNoFramingShowsIsNamedWithWhatWouldFit) {
   const fs::path d = scratch("fit-none");
-  std::ofstream(d / "none.yaml") << "figure: {size: [250, 200], dpi: 100}\n"
-                                    "camera: {projection: orthographic, fit: content}\n"
-                                    "draw:\n"
-                                    "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
-                                    "  - label: 'a label far wider than the whole of its little panel, wider still'\n"
-                                    "    at: [1, 0, 0]\n"
-                                    "    placement: right\n";
+  std::ofstream(d / "none.yaml") << too_wide_label("", "");
   const Outcome lint = geofig("lint " + (d / "none.yaml").string());
   EXPECT_EQ(lint.status, 1);
   EXPECT_NE(lint.out.find("none.yaml:5:12: warning: label 'a label far wider"), std::string::npos) << lint.out;
@@ -61,14 +67,7 @@ TEST(Fit, ALabelNoFramingShowsIsNamedWithWhatWouldFit) {
 // does, once, in the first step that shows the label (not once per step).
 TEST(Fit, ABuildsRenderSaysWhatNoFramingShowsOnceAsLintDoes) {
   const fs::path d = scratch("fit-steps");
-  std::ofstream(d / "steps.yaml") << "figure: {size: [250, 200], dpi: 100, steps: 3}\n"
-                                     "camera: {projection: orthographic, fit: content}\n"
-                                     "draw:\n"
-                                     "  - segment: [[0, 0, 0], [1, 0, 0]]\n"
-                                     "  - label: 'a label far wider than the whole of its little panel, wider still'\n"
-                                     "    at: [1, 0, 0]\n"
-                                     "    placement: right\n"
-                                     "    show: 2-\n";
+  std::ofstream(d / "steps.yaml") << too_wide_label(", steps: 3", "    show: 2-\n");
   const std::string note = "steps.yaml:5:12: warning: label 'a label far wider";
   const Outcome lint = geofig("lint " + (d / "steps.yaml").string());
   EXPECT_EQ(lint.status, 1);
