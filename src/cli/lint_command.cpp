@@ -1,9 +1,11 @@
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "cli/build_steps.h"
 #include "cli/commands.h"
 #include "cli/figure_lint.h"
+#include "cli/framing_warnings.h"
 #include "cli/options.h"
 #include "cli/scene_render.h"
 #include "cli/whole_numbers.h"
@@ -21,7 +23,9 @@ constexpr const char* kLintHelp =
     "file:line:col: warning: … each label that lies on a stroke or a point or overprints another\n"
     "label or lies in its halo, each label whose halo hides more than 1 pt² of another item's ink, each label or\n"
     "object cut at the edge of its panel, each stroke drawn on top of another of the same colour and width (not two\n"
-    "faces' outlines along the edge they share), each arc of no length on the figure. An animated scene is looked\n"
+    "faces' outlines along the edge they share, nor two opaque solids' shared wall), each arc of no length on the figure,\n"
+    "all of it ink as the reader sees it (a line an opaque surface hides counts as it is drawn: not at all with hidden: hide).\n"
+    "An animated scene is looked\n"
     "at in every frame, trails included, and a build in every step, each finding once with the first\n"
     "frame that shows it and how many do (--frames A:B looks at frames A to B only, for a long one). --alt reports each figure with no alt text\n"
     "(figure: {alt: …}, or an alt on every panel), the words a screen reader gives for it. Exit 0 when it found nothing, 1 when it found\n"
@@ -70,8 +74,8 @@ int lint_command(const Args& args) {
         }
         // The findings of one view of the figure: frame k of an animation, or
         // a step of a build (`step` names it after each message).
-        const auto note = [&](const draw::SeenFigure& seen, int k, const std::string& step) {
-          for (const LintFinding& f : lint_figure(seen)) {
+        const auto note = [&](const draw::SeenFigure& seen, int k, const std::string& step, const std::set<int>& framed) {
+          for (const LintFinding& f : lint_figure(seen, framed)) {
             const auto at = seen.list.object_at.find(f.object_id);
             const std::pair<std::string, std::string> key{at == seen.list.object_at.end() ? file : at->second,
                                                           f.message + step};
@@ -86,14 +90,15 @@ int lint_command(const Args& args) {
           std::vector<scene::Figure> figures;
           const std::vector<draw::SeenFigure> steps = see_build_steps(doc, o.params, nullptr, typesetter, &figures);
           lacks_alt = scene::lacks_alt_text(figures.front());
+          const std::set<int> framed = framed_labels(steps);  // said once, in the first step that shows it
           for (size_t k = 0; k < steps.size(); ++k) {
-            note(steps[k], int(k), steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : "");
+            note(steps[k], int(k), steps.size() > 1 ? " (step " + std::to_string(k + 1) + ")" : "", framed);
           }
         } else {
           for (int k = first; k <= last; ++k) {
             const scene::Figure figure = scene::evaluate_scene(doc, o.params, k);
             lacks_alt = scene::lacks_alt_text(figure);
-            note(figure::see_scene_figure(figure, typesetter), k, "");
+            note(figure::see_scene_figure(figure, typesetter), k, "", {});
           }
         }
       } catch (const scene::SceneError& e) {
