@@ -53,7 +53,7 @@ gtest_discover_tests(render_cpu_tests PROPERTIES LABELS "render-cpu")
 
 # Tests that need a GL context (llvmpipe): label `gl`. Each test is its own
 # process, so the OSMesa and EGL back ends never share one.
-add_executable(render_tests render/renderer_test.cpp render/box_edges_test.cpp)
+add_executable(render_tests render/renderer_test.cpp render/box_edges_test.cpp render/mesh_opacity_test.cpp)
 target_link_libraries(render_tests PRIVATE geofig::render geofig::figure geofig::golden GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE
   GEOFIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}" GEOFIG_EXE="$<TARGET_FILE:geofig>")

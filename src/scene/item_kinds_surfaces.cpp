@@ -32,6 +32,19 @@ Vec3 patch_label_anchor(const Reader& r, const Common& c, const Vec3& o, const V
   return o + st[0] * u + st[1] * v;
 }
 
+// A surface's label in the surface's colour darkened to half: in the colour
+// itself it would lie on the surface's own tint (orange on orange, about
+// 1.7:1), too faint to read; the darker shade keeps it the surface's and
+// legible (orange 4.5:1 and more). Uncoloured, it is the ink's black.
+Color surface_label_color(const Common& c) {
+  if (!c.has_color) return c.color;
+  Color dark = c.color;
+  dark.r *= 0.5f;
+  dark.g *= 0.5f;
+  dark.b *= 0.5f;
+  return dark;
+}
+
 void build_plane(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   r.check_keys(spec, {"span"}, kind.c_str());
@@ -56,7 +69,8 @@ void build_plane(ItemContext& x) {
     l.label.reset();  // a label of its own, where the plane's stands
     panel.lines.push_back(l);
   }
-  if (c.label) panel.texts.push_back(text_mark(patch_label_anchor(r, c, o, uv[0], uv[1]), *c.label, c.color));
+  if (c.label) panel.texts.push_back(text_mark(patch_label_anchor(r, c, o, uv[0], uv[1]), *c.label,
+                                               kind == "plane" ? surface_label_color(c) : c.color));  // a parallelogram is lines only
 }
 
 void build_parallelepiped(ItemContext& x) {
@@ -103,7 +117,7 @@ void build_disc(ItemContext& x) {
   m.lit = false;
   m.outline = c.outline;
   panel.surfaces.push_back(m);
-  if (c.label) panel.texts.push_back(text_mark(m.center, *c.label, c.color));  // at its centre
+  if (c.label) panel.texts.push_back(text_mark(m.center, *c.label, surface_label_color(c)));  // at its centre
 }
 
 void build_mesh(ItemContext& x) {
@@ -123,7 +137,9 @@ void build_mesh(ItemContext& x) {
     m.t = mo.o_prime;
   }
   m.scale = spec["scale"] ? r.number(spec["scale"]) : 1.0;
-  m.color = c.has_color ? c.color : Color{0.78f, 0.74f, 0.68f, 1};
+  // Opaque unless `opacity` is given: then glass like a translucent sphere,
+  // its faces peeled in depth order by the renderer (a mesh need not be convex).
+  m.color = with_alpha(c.has_color ? c.color : Color{0.78f, 0.74f, 0.68f, 1}, c.opacity.value_or(1.0));
   m.outline = c.outline;
   panel.meshes.push_back(m);
   figure.loaded_files.push_back(m.file);

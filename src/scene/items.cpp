@@ -61,6 +61,17 @@ bool listed(const std::string& key, const std::vector<const char*>& keys) {
   r.fail(key, std::string(vowel ? "an " : "a ") + kind + " cannot use '" + key.Scalar() + "' (it is for " + takers + ")");
 }
 
+// The options of a label itself (`label: {text, size}`), written beside it
+// instead of inside: named as such, not taken for a kind or a field of the item.
+bool label_option_beside_label(const YAML::Node& item, const std::string& key) {
+  return item["label"] && (key == "size" || key == "text");
+}
+
+[[noreturn]] void refuse_label_option_beside(const Reader& r, const YAML::Node& key) {
+  r.fail(key, "'" + key.Scalar() + "' is an option of the label, written inside it: label: {text: '...', " +
+                  key.Scalar() + ": ...}");
+}
+
 Common read_common(Reader& r, const YAML::Node& item, const StyleSpec& s) {
   Common c;
   if (item["color"]) {
@@ -234,6 +245,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
       if (std::find_if(kMarkKeys.begin(), kMarkKeys.end(), [&](const char* k) { return key == k; }) != kMarkKeys.end()) {
         refuse_mark_key(r, kv.first, kind);
       }
+      if (label_option_beside_label(item, key)) refuse_label_option_beside(r, kv.first);
       r.fail_unknown_field(kv.first, kind, std::vector<std::string>(all.begin(), all.end()));
     }
   };
@@ -241,6 +253,7 @@ void add_item_marks(Reader& r, const YAML::Node& item, const StyleSpec& s, Panel
 
   const ItemKind* k = find_item_kind(kind);
   if (!k) {
+    if (label_option_beside_label(item, kind)) refuse_label_option_beside(r, kind_node);
     const std::string guess = closest(kind, item_kinds());
     r.fail(kind_node, "unknown item '" + kind + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
   }

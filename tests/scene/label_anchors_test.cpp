@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "figure/figure_drawlist.h"
+#include "figure/theme.h"
 #include "scene/loader.h"
 #include "scene_refusal.h"
 
@@ -74,6 +75,29 @@ TEST(LabelAnchors, PlaneAndDiscAtTheCentreOrACorner) {
   expect_at("{disc: {center: [0, 0, 1], radius: 0.5}, label: D}", Vec3(0, 0, 1));
 }
 
+// The one label of a one-item scene and the item's first surface, through the DrawList.
+draw::DrawList list_of(const std::string& item) {
+  static const typeset::Typesetter t;
+  return figure::figure_to_drawlist(load_scene_text("draw:\n  - " + item + "\n", kFile), t);
+}
+
+// A plane's or disc's label stands on the surface's own tint: in the
+// surface's colour it would hardly show (orange on orange, 1.7:1), so it takes
+// a darker shade, legible; a parallelogram, lines on the paper, keeps its colour.
+TEST(LabelAnchors, ASurfacesLabelIsLegibleOnItsTint) {
+  for (const std::string item : {"{plane: {span: [ex, ey]}, color: orange, opacity: 0.5, label: p}",
+                                 "{disc: {radius: 1}, color: orange, opacity: 0.5, label: p}"}) {
+    const draw::DrawList list = list_of(item);
+    const draw::Rgba fill = list.panels.at(0).surfaces.at(0).color;
+    const draw::Rgba tint{1 - fill.a * (1 - fill.r), 1 - fill.a * (1 - fill.g), 1 - fill.a * (1 - fill.b), 1};
+    const draw::Rgba ink = list.panels.at(0).labels.at(0).color;
+    EXPECT_GE(figure::contrast_ratio(ink, tint), 4.5) << item;
+    EXPECT_GT(ink.r, ink.b) << item << ": still a shade of the surface's orange";
+  }
+  const draw::DrawList lines = list_of("{parallelogram: {span: [ex, ey]}, color: orange, label: p}");
+  EXPECT_EQ(lines.panels.at(0).labels.at(0).color, lines.panels.at(0).polylines.at(0).color);
+}
+
 TEST(LabelAnchors, OptionsAnItemCannotUseAreRefusedWhereTheyStand) {
   EXPECT_EQ(refusal("draw:\n  - sphere: {radius: 1}\n    label: S\n"),
             kFile + ":3:5: error: a sphere cannot use 'label' (it is for vector, arrow, point, segment, polyline, "
@@ -88,6 +112,18 @@ TEST(LabelAnchors, OptionsAnItemCannotUseAreRefusedWhereTheyStand) {
   EXPECT_EQ(labels.rfind(kFile + ":5:25: error: an axis_of_motion cannot use 'labels' (it is for basis, frame, ellipsoid)", 0),
             0u)
       << labels;
+}
+
+// A label's own options written beside it, not inside it: named for what
+// they are, not taken for an unknown kind of item ("did you mean 'line'?").
+TEST(LabelAnchors, ALabelsSizeBesideItIsRefusedAsMisplaced) {
+  EXPECT_EQ(refusal("draw:\n  - label: \"y' = y''\"\n    at: [0, 0]\n    size: 20\n"),
+            kFile + ":4:5: error: 'size' is an option of the label, written inside it: label: {text: '...', size: ...}");
+  EXPECT_EQ(refusal("draw:\n  - vector: [1, 0, 0]\n    label: v\n    size: 20\n"),
+            kFile + ":4:5: error: 'size' is an option of the label, written inside it: label: {text: '...', size: ...}");
+  // Without a label beside it, an unknown key is still an unknown item or field.
+  const std::string alone = refusal("draw:\n  - size: 20\n    at: [0, 0]\n");
+  EXPECT_EQ(alone.rfind(kFile + ":2:5: error: unknown item 'size'", 0), 0u) << alone;
 }
 
 TEST(LabelAnchors, LabelAtOutOfRangeIsRefused) {
