@@ -45,6 +45,24 @@ Color surface_label_color(const Common& c) {
   return dark;
 }
 
+// Where a disc's label stands, by `label_at`: its centre (the default), or
+// the point of its rim towards a direction d, d's part in the disc's plane
+// (d less its part along the unit normal n, d - (d . n) n) scaled to the
+// radius: no basis of the plane to choose, the reader's own directions.
+Vec3 disc_label_anchor(const Reader& r, const Common& c, const Vec3& center, const Vec3& normal, double radius) {
+  if (!c.label_at || (c.label_at->IsScalar() && (c.label_at->Scalar() == "center" || c.label_at->Scalar() == "middle"))) {
+    return center;
+  }
+  const Vec3 n = normal.normalized();
+  const Vec3 d = r.vector(*c.label_at);
+  const Vec3 in_plane = d - d.dot(n) * n;
+  if (in_plane.norm() < g::kZeroLength * std::max(1.0, d.norm())) {
+    r.fail(*c.label_at, "label_at is center or a direction in the disc's plane, towards the point of its rim where "
+                        "the label stands (this one is along the disc's normal, or zero)");
+  }
+  return center + radius * in_plane.normalized();
+}
+
 void build_plane(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   r.check_keys(spec, {"span"}, kind.c_str());
@@ -117,7 +135,9 @@ void build_disc(ItemContext& x) {
   m.lit = false;
   m.outline = c.outline;
   panel.surfaces.push_back(m);
-  if (c.label) panel.texts.push_back(text_mark(m.center, *c.label, surface_label_color(c)));  // at its centre
+  if (c.label) {
+    panel.texts.push_back(text_mark(disc_label_anchor(r, c, m.center, m.axis, m.radius), *c.label, surface_label_color(c)));
+  }
 }
 
 void build_mesh(ItemContext& x) {
@@ -153,7 +173,7 @@ std::vector<ItemKind> surface_kinds() {
       {"parallelogram", {"centered", "label", "label_at"}, build_plane},
       {"parallelepiped", {}, build_parallelepiped},
       {"sphere", {}, build_sphere},
-      {"disc", {"label"}, build_disc},
+      {"disc", {"label", "label_at"}, build_disc},
       {"mesh", {}, build_mesh},
   };
 }

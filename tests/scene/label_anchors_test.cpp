@@ -73,6 +73,11 @@ TEST(LabelAnchors, PlaneAndDiscAtTheCentreOrACorner) {
   expect_at("{plane: {span: [[2, 0, 0], [0, 2, 0]]}, centered: true, label: '\\pi', label_at: [1, 1]}", Vec3(1, 1, 0));
   expect_at("{parallelogram: {span: [[2, 0, 0], [0, 2, 0]]}, label: P, label_at: [1, 0]}", Vec3(2, 0, 0));
   expect_at("{disc: {center: [0, 0, 1], radius: 0.5}, label: D}", Vec3(0, 0, 1));
+  // On its rim, towards a direction: its part in the disc's plane, scaled to the radius.
+  expect_at("{disc: {center: [0, 0, 1], radius: 0.5}, label: D, label_at: [3, 0, 7]}", Vec3(0.5, 0, 1));
+  expect_at("{disc: {center: [1, 0, 0], normal: ex, radius: 2}, label: D, label_at: [0, 1, 1]}",
+            Vec3(1, std::sqrt(2.0), std::sqrt(2.0)));
+  expect_at("{disc: {radius: 1}, label: D, label_at: center}", Vec3(0, 0, 0));
 }
 
 // The one label of a one-item scene and the item's first surface, through the DrawList.
@@ -127,6 +132,9 @@ TEST(LabelAnchors, ALabelsSizeBesideItIsRefusedAsMisplaced) {
 }
 
 TEST(LabelAnchors, LabelAtOutOfRangeIsRefused) {
+  EXPECT_EQ(refusal("draw:\n  - disc: {radius: 1}\n    label: D\n    label_at: [0, 0, 2]\n"),
+            kFile + ":4:15: error: label_at is center or a direction in the disc's plane, towards the point of its rim "
+                    "where the label stands (this one is along the disc's normal, or zero)");
   EXPECT_EQ(refusal("draw:\n  - segment: [[0, 0, 0], [1, 0, 0]]\n    label: s\n    label_at: 1.5\n"),
             kFile + ":4:15: error: label_at is a fraction of the item's length, from 0 (its start) to 1 (its end)");
   EXPECT_EQ(refusal("draw:\n  - curve: {point: '[t, 0, 0]', over: {t: [0, 1]}}\n    label: c\n    label_at: 2\n"),
