@@ -157,10 +157,10 @@ void build_mesh(ItemContext& x) {
     m.t = mo.o_prime;
   }
   m.scale = spec["scale"] ? r.number(spec["scale"]) : 1.0;
-  // Opaque unless `opacity` is given: then glass like a translucent sphere,
-  // its faces peeled in depth order by the renderer (a mesh need not be convex).
+  // Opaque unless `opacity` is given, which add_item applies to every mesh an
+  // item draws (a robot's too): glass, its faces peeled in depth order by the
+  // renderer (a mesh need not be convex).
   m.color = c.has_color ? c.color : Color{0.78f, 0.74f, 0.68f, 1};
-  if (c.opacity) m.color = with_alpha(m.color, *c.opacity);
   m.outline = c.outline;
   panel.meshes.push_back(m);
   figure.loaded_files.push_back(m.file);

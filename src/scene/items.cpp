@@ -151,9 +151,11 @@ void add_item(Reader& r, const YAML::Node& item, const StyleSpec& s, PanelSpec& 
     for (size_t i = lines; i < panel.lines.size(); ++i) panel.lines[i].hidden_behind_translucent = true;
   }
   // `opacity` of an item of line art fades all it draws, labels included (an
-  // item that draws a surface uses it for the surface).
+  // item that draws a surface uses it for the surface); the meshes it reads
+  // from files (a mesh's, a robot's links) turn to glass by it.
   if (c.opacity && panel.surfaces.size() == surfaces) {
     const float o = float(*c.opacity);
+    for (size_t i = meshes; i < panel.meshes.size(); ++i) panel.meshes[i].color.a *= o;
     for (size_t i = arrows; i < panel.arrows.size(); ++i) panel.arrows[i].color.a *= o;
     for (size_t i = points; i < panel.points.size(); ++i) panel.points[i].color.a *= o;
     for (size_t i = lines; i < panel.lines.size(); ++i) panel.lines[i].color.a *= o;

@@ -53,5 +53,19 @@ TEST(MeshOpacity, ATranslucentMeshLetsThePaperThrough) {
   EXPECT_GT(glass, opaque + 60) << "the paper shows through the glass cube";
 }
 
+// A robot's link meshes take the robot's `opacity` with the rest of what it draws.
+TEST(MeshOpacity, ARobotsLinksTurnToGlassWithTheRobot) {
+  const std::string urdf = std::string(GEOFIG_SOURCE_DIR) + "/scenes/robots/six-axis-arm.urdf";
+  const typeset::Typesetter t;
+  for (const double opacity : {1.0, 0.4}) {
+    const scene::Figure f = scene::load_scene_text("draw:\n  - robot: {urdf: " + urdf + "}\n    opacity: " +
+                                                       std::to_string(opacity) + "\n",
+                                                   (kDir / "robot.yaml").string());
+    const draw::DrawList list = figure::figure_to_drawlist(f, t);
+    ASSERT_FALSE(list.panels.at(0).meshes.empty());
+    for (const draw::Mesh& m : list.panels.at(0).meshes) EXPECT_FLOAT_EQ(m.color.a, float(opacity));
+  }
+}
+
 }  // namespace
 }  // namespace geofig::render
