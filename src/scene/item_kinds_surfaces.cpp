@@ -32,6 +32,37 @@ Vec3 patch_label_anchor(const Reader& r, const Common& c, const Vec3& o, const V
   return o + st[0] * u + st[1] * v;
 }
 
+// A surface's label in the surface's colour darkened to half: in the colour
+// itself it would lie on the surface's own tint (orange on orange, about
+// 1.7:1), too faint to read; the darker shade keeps it the surface's and
+// legible (orange 4.5:1 and more). Uncoloured, it is the ink's black.
+Color surface_label_color(const Common& c) {
+  if (!c.has_color) return c.color;
+  Color dark = c.color;
+  dark.r *= 0.5f;
+  dark.g *= 0.5f;
+  dark.b *= 0.5f;
+  return dark;
+}
+
+// Where a disc's label stands, by `label_at`: its centre (the default), or
+// the point of its rim towards a direction d, d's part in the disc's plane
+// (d less its part along the unit normal n, d - (d . n) n) scaled to the
+// radius: no basis of the plane to choose, the reader's own directions.
+Vec3 disc_label_anchor(const Reader& r, const Common& c, const Vec3& center, const Vec3& normal, double radius) {
+  if (!c.label_at || (c.label_at->IsScalar() && (c.label_at->Scalar() == "center" || c.label_at->Scalar() == "middle"))) {
+    return center;
+  }
+  const Vec3 n = normal.normalized();
+  const Vec3 d = r.vector(*c.label_at);
+  const Vec3 in_plane = d - d.dot(n) * n;
+  if (in_plane.norm() < g::kZeroLength * std::max(1.0, d.norm())) {
+    r.fail(*c.label_at, "label_at is center or a direction in the disc's plane, towards the point of its rim where "
+                        "the label stands (this one is along the disc's normal, or zero)");
+  }
+  return center + radius * in_plane.normalized();
+}
+
 void build_plane(ItemContext& x) {
   [[maybe_unused]] auto& [r, item, spec, kind, c, s, panel, figure, at] = x;
   r.check_keys(spec, {"span"}, kind.c_str());
@@ -56,7 +87,8 @@ void build_plane(ItemContext& x) {
     l.label.reset();  // a label of its own, where the plane's stands
     panel.lines.push_back(l);
   }
-  if (c.label) panel.texts.push_back(text_mark(patch_label_anchor(r, c, o, uv[0], uv[1]), *c.label, c.color));
+  if (c.label) panel.texts.push_back(text_mark(patch_label_anchor(r, c, o, uv[0], uv[1]), *c.label,
+                                               kind == "plane" ? surface_label_color(c) : c.color));  // a parallelogram is lines only
 }
 
 void build_parallelepiped(ItemContext& x) {
@@ -103,7 +135,9 @@ void build_disc(ItemContext& x) {
   m.lit = false;
   m.outline = c.outline;
   panel.surfaces.push_back(m);
-  if (c.label) panel.texts.push_back(text_mark(m.center, *c.label, c.color));  // at its centre
+  if (c.label) {
+    panel.texts.push_back(text_mark(disc_label_anchor(r, c, m.center, m.axis, m.radius), *c.label, surface_label_color(c)));
+  }
 }
 
 void build_mesh(ItemContext& x) {
@@ -123,6 +157,9 @@ void build_mesh(ItemContext& x) {
     m.t = mo.o_prime;
   }
   m.scale = spec["scale"] ? r.number(spec["scale"]) : 1.0;
+  // Opaque unless `opacity` is given, which add_item applies to every mesh an
+  // item draws (a robot's too): glass, its faces peeled in depth order by the
+  // renderer (a mesh need not be convex).
   m.color = c.has_color ? c.color : Color{0.78f, 0.74f, 0.68f, 1};
   m.outline = c.outline;
   panel.meshes.push_back(m);
@@ -137,7 +174,7 @@ std::vector<ItemKind> surface_kinds() {
       {"parallelogram", {"centered", "label", "label_at"}, build_plane},
       {"parallelepiped", {}, build_parallelepiped},
       {"sphere", {}, build_sphere},
-      {"disc", {"label"}, build_disc},
+      {"disc", {"label", "label_at"}, build_disc},
       {"mesh", {}, build_mesh},
   };
 }
