@@ -11,8 +11,8 @@ LabelHalo::LabelHalo(const Label& label, const LabelInk& glyphs, double px_per_p
   if (glyphs.pixels.empty() || r == 0) return;
   x0_ = glyphs.x0 - r, y0_ = glyphs.y0 - r;
   width_ = glyphs.x1 - glyphs.x0 + 1 + 2 * r, height_ = glyphs.y1 - glyphs.y0 + 1 + 2 * r;
-  mask_.assign(size_t(width_) * size_t(height_), 0);
-  const auto at = [&](int x, int y) -> unsigned char& { return mask_[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)]; };
+  auto mask = std::make_shared<std::vector<unsigned char>>(size_t(width_) * size_t(height_), 0);
+  const auto at = [&](int x, int y) -> unsigned char& { return (*mask)[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)]; };
   for (const auto& [x, y] : glyphs.pixels) {
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
@@ -21,17 +21,29 @@ LabelHalo::LabelHalo(const Label& label, const LabelInk& glyphs, double px_per_p
     }
   }
   for (const auto& [x, y] : glyphs.pixels) at(x, y) = 2;
+  mask_ = std::move(mask);
 }
 
 bool LabelHalo::covers(int x, int y) const {
   if (x < x0_ || y < y0_ || x >= x0_ + width_ || y >= y0_ + height_) return false;
-  return mask_[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)] == 1;
+  return (*mask_)[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)] == 1;
+}
+
+LabelHalo::Box LabelHalo::pixels_under(const InkStroke& s) const {
+  // Clamped before the conversion: a stroke with no points has bounds of 1e300.
+  const auto px = [](double v) { return int(std::clamp(v, -1e8, 1e8)); };
+  return {std::max(x0_, px(std::floor(s.x0))), std::max(y0_, px(std::floor(s.y0))),
+          std::min(x0_ + width_ - 1, px(std::ceil(s.x1))), std::min(y0_ + height_ - 1, px(std::ceil(s.y1)))};
+}
+
+bool LabelHalo::meets(const InkStroke& s) const {
+  const Box b = pixels_under(s);
+  return mask_ && b.xa <= b.xb && b.ya <= b.yb;
 }
 
 int LabelHalo::hidden_pixels(const InkStroke& s) const {
-  if (mask_.empty()) return 0;
-  const int xa = std::max(x0_, int(std::floor(s.x0))), xb = std::min(x0_ + width_ - 1, int(std::ceil(s.x1)));
-  const int ya = std::max(y0_, int(std::floor(s.y0))), yb = std::min(y0_ + height_ - 1, int(std::ceil(s.y1)));
+  if (!mask_) return 0;
+  const auto [xa, ya, xb, yb] = pixels_under(s);
   const double reach = std::max(0.5, s.half_width);
   int hidden = 0;
   for (int y = ya; y <= yb; ++y) {
@@ -58,7 +70,7 @@ const std::string* drawing_item(const DrawList& list, int id) {
 
 bool halo_hides_ink(const DrawList& list, const Label& label, const LabelHalo& halo, const InkStroke& stroke,
                     double px_per_pt) {
-  if (stroke.band || stroke.object_id == label.object_id) return false;
+  if (stroke.band || stroke.object_id == label.object_id || !halo.meets(stroke)) return false;
   const std::string *mine = drawing_item(list, label.object_id), *its = drawing_item(list, stroke.object_id);
   if (mine && its && *mine == *its) return false;
   return halo.hidden_pixels(stroke) > halo_hidden_threshold_px(px_per_pt);

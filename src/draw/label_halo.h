@@ -6,6 +6,7 @@
 // ink below one whose halo does not, and geofig lint reports a halo that does.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,21 @@ class LabelHalo {
 
   // The same halo `dx`, `dy` whole pixels on (label_ink rounds a label's
   // origin to whole pixels, so the halo at another place is this one moved).
+  // Shares this one's mask: placement moves a halo to every place it tries.
   LabelHalo moved(int dx, int dy) const;
 
+  // Whether the halo's bounds meet the stroke's: where not, it hides none of it.
+  bool meets(const InkStroke& stroke) const;
+
  private:
+  // The pixels of the halo's bounds within the stroke's (empty: xa > xb or ya > yb).
+  struct Box {
+    int xa, ya, xb, yb;
+  };
+  Box pixels_under(const InkStroke& stroke) const;
   bool covers(int x, int y) const;
   int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;  // the halo's bounds
-  std::vector<unsigned char> mask_;               // 1: halo, 2: glyph
+  std::shared_ptr<const std::vector<unsigned char>> mask_;  // 1: halo, 2: glyph; null: no halo
 };
 
 // The most pixels of another item's ink a halo may hide: a halo grazing a

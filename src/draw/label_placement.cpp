@@ -72,13 +72,31 @@ struct Cost {
   }
 };
 
+// A label's pixels as runs along its rows: (row, first and last column).
+// label_ink and label_region give them row by row, left to right, so
+// neighbours on a row are one run; a candidate place costs a run at a time,
+// not a pixel at a time.
+struct Run {
+  int y, x0, x1;
+};
+std::vector<Run> runs_of(const LabelInk& ink) {
+  std::vector<Run> runs;
+  const auto& px = ink.pixels;
+  for (size_t i = 0; i < px.size();) {
+    size_t j = i + 1;
+    while (j < px.size() && px[j].second == px[i].second && px[j].first == px[j - 1].first + 1) ++j;
+    runs.push_back({px[i].second, px[i].first, px[j - 1].first});
+    i = j;
+  }
+  return runs;
+}
+
 class Grid {
  public:
   Grid(const Viewport& v, int x0, int y0, int x1, int y1)
       : v_(v), rx0_(std::max(v.x, x0)), ry0_(std::max(v.y, y0)), rx1_(std::min(v.x + v.width - 1, x1)),
         ry1_(std::min(v.y + v.height - 1, y1)), w_(std::max(0, rx1_ - rx0_ + 1)), h_(std::max(0, ry1_ - ry0_ + 1)),
         cells_(size_t(w_) * size_t(h_), 0) {}
-  bool inside(int x, int y) const { return x >= v_.x && y >= v_.y && x < v_.x + v_.width && y < v_.y + v_.height; }
 
   // Pixels within `on` of the stroke's edge are on it; within `near`, near it.
   void mark_stroke(const InkStroke& s, double on, double near) {
@@ -125,13 +143,26 @@ class Grid {
     dilate(ink, disc, kNear);
     dilate(ink, {1, 1, 1}, kOn | kNear);
   }
-  // The ink's pixels, moved by (dx, dy), that are taken or outside the panel, and near ink.
-  Cost cost(const LabelInk& ink, int dx, int dy) const {
+  // The ink's pixels (its runs), moved by (dx, dy), that are taken or
+  // outside the panel, and near ink; a pixel of the panel outside the kept
+  // rectangle is neither.
+  Cost cost(const std::vector<Run>& ink, int dx, int dy) const {
     Cost c;
-    for (const auto& [x, y] : ink.pixels) {
-      const uint8_t m = inside(x + dx, y + dy) ? get(x + dx, y + dy) : kOn;
-      c.on += (m & kOn) != 0;
-      c.near += (m & kNear) != 0;
+    for (const Run& r : ink) {
+      const int y = r.y + dy, a = r.x0 + dx, b = r.x1 + dx;
+      const long n = long(b) - a + 1;
+      if (y < v_.y || y >= v_.y + v_.height) {
+        c.on += n;
+        continue;
+      }
+      const int ia = std::max(a, v_.x), ib = std::min(b, v_.x + v_.width - 1);
+      c.on += n - std::max(0L, long(ib) - ia + 1);
+      if (w_ <= 0 || y < ry0_ || y > ry1_) continue;
+      const uint8_t* row = &cells_[size_t(y - ry0_) * size_t(w_)];
+      for (int x = std::max(ia, rx0_), x1 = std::min(ib, rx1_); x <= x1; ++x) {
+        c.on += row[x - rx0_] & kOn;
+        c.near += (row[x - rx0_] & kNear) >> 1;
+      }
     }
     return c;
   }
@@ -144,25 +175,18 @@ class Grid {
   void dilate(const LabelInk& ink, const std::vector<int>& half, uint8_t marks) {
     if (w_ <= 0 || h_ <= 0) return;
     const int r = int(half.size() / 2);
-    const auto& px = ink.pixels;  // row by row, left to right (label_ink's order)
-    for (size_t i = 0; i < px.size();) {
-      const int y = px[i].second, a = px[i].first;
-      size_t j = i + 1;
-      while (j < px.size() && px[j].second == y && px[j].first == px[j - 1].first + 1) ++j;
-      const int b = px[j - 1].first;
+    for (const auto& [y, a, b] : runs_of(ink)) {
       for (int dy = -r; dy <= r; ++dy) {
         const int w = half[size_t(dy + r)], row = y + dy;
         if (w < 0 || row < ry0_ || row > ry1_) continue;
         uint8_t* cells = &cells_[size_t(row - ry0_) * size_t(w_)];
         for (int x = std::max(rx0_, a - w), x1 = std::min(rx1_, b + w); x <= x1; ++x) cells[x - rx0_] |= marks;
       }
-      i = j;
     }
   }
   void set(int x, int y, uint8_t marks) {
     if (kept(x, y)) cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] |= marks;
   }
-  uint8_t get(int x, int y) const { return kept(x, y) ? cells_[size_t(y - ry0_) * size_t(w_) + size_t(x - rx0_)] : 0; }
 
   Viewport v_;
   int rx0_, ry0_, rx1_, ry1_, w_, h_;
@@ -214,7 +238,7 @@ void place_panel(const DrawList& list, Panel& panel, const ViewGeometry& seen, d
     std::optional<Cost> best, preferred_cost;
     // The label as one region, its glyphs joined: a stroke between two of
     // them is on the label. The same pixels at every candidate, moved.
-    const LabelInk glyphs = label_region(l, Vec2::Zero());
+    const std::vector<Run> glyphs = runs_of(label_region(l, Vec2::Zero()));
     const LabelHalo halo(l, label_ink(l, Vec2::Zero()), px_per_pt);
     const auto cost_at = [&](const Candidate& k) {
       l.placement = kSides[size_t((preferred + k.step + 8) % 8)];
