@@ -15,12 +15,17 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
 [ $# -gt 0 ] && shift
+all=(scene expression tex otf png_text mesh)
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scene expression tex otf png_text mesh)
+[ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
+for t in "${targets[@]}"; do
+  [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz: no target '$t'" >&2; exit 2; }
+done
 
 bash scripts/setup.sh >/dev/null
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DGEOFIG_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build-fuzz -j"$(nproc)" -- --no-print-directory >/dev/null
+# Only the targets asked for: one target needs a few of geofig's libraries, not all of them.
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" -- --no-print-directory >/dev/null
 
 status=0
 for t in "${targets[@]}"; do
