@@ -32,12 +32,12 @@ while IFS= read -r -d '' f; do
   cp "$f" "$work/kept/always-$i-$(basename "$f")"
   i=$((i + 1))
 done < <(find "${always[@]}" -type f ! -name .gitkeep -print0 2>/dev/null)
-find "$corpus" -maxdepth 1 -type f ! -regex '.*/[0-9a-f]\{40\}$' -exec cp {} "$work/kept/" \;
+find "$corpus" -maxdepth 1 -regextype posix-extended -type f ! -regex '.*/[0-9a-f]{40}' -exec cp {} "$work/kept/" \;
 
 # Each hashed candidate's time, one run each (libFuzzer runs files given by name once).
 candidates=()
 while IFS= read -r -d '' f; do candidates+=("$f"); done < <(
-  find "$corpus" "build-fuzz/corpus/$t" -maxdepth 1 -type f -regex '.*/[0-9a-f]\{40\}$' -print0 2>/dev/null)
+  find "$corpus" "build-fuzz/corpus/$t" -maxdepth 1 -regextype posix-extended -type f -regex '.*/[0-9a-f]{40}' -print0 2>/dev/null)
 [ ${#candidates[@]} -gt 0 ] || { echo "fuzz_merge: no inputs to merge in $corpus" >&2; exit 2; }
 "$exe" -timeout=10 -rss_limit_mb=4096 "${candidates[@]}" 2>&1 | sed -n 's/^Executed \(.*\) in \([0-9]*\) ms$/\2 \1/p' >"$work/times"
 lo=0
@@ -51,6 +51,6 @@ for tier in 10 100 1000 0; do  # 0: no upper bound
 done
 
 before=$(find "$corpus" -maxdepth 1 -type f | wc -l)
-find "$corpus" -maxdepth 1 -type f -regex '.*/[0-9a-f]\{40\}$' -delete
-find "$work/kept" -maxdepth 1 -type f -regex '.*/[0-9a-f]\{40\}$' -exec cp {} "$corpus/" \;
+find "$corpus" -maxdepth 1 -regextype posix-extended -type f -regex '.*/[0-9a-f]{40}' -delete
+find "$work/kept" -maxdepth 1 -regextype posix-extended -type f -regex '.*/[0-9a-f]{40}' -exec cp {} "$corpus/" \;
 echo "fuzz_merge $t: $before seeds before, $(find "$corpus" -maxdepth 1 -type f | wc -l) after ($corpus)"
