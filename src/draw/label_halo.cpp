@@ -5,6 +5,18 @@
 
 namespace geofig::draw {
 
+std::vector<InkRun> ink_runs(const LabelInk& ink) {
+  std::vector<InkRun> runs;
+  const auto& px = ink.pixels;
+  for (size_t i = 0; i < px.size();) {
+    size_t j = i + 1;
+    while (j < px.size() && px[j].second == px[i].second && px[j].first == px[j - 1].first + 1) ++j;
+    runs.push_back({px[i].second, px[i].first, px[j - 1].first});
+    i = j;
+  }
+  return runs;
+}
+
 LabelHalo::LabelHalo(const Label& label, const LabelInk& glyphs, double px_per_pt) {
   // render/label_compositor.cpp: the coverage dilated by a disc of this radius.
   const int r = std::max(0, int(std::lround(label.halo_pt * px_per_pt)));
@@ -13,11 +25,20 @@ LabelHalo::LabelHalo(const Label& label, const LabelInk& glyphs, double px_per_p
   width_ = glyphs.x1 - glyphs.x0 + 1 + 2 * r, height_ = glyphs.y1 - glyphs.y0 + 1 + 2 * r;
   auto mask = std::make_shared<std::vector<unsigned char>>(size_t(width_) * size_t(height_), 0);
   const auto at = [&](int x, int y) -> unsigned char& { return (*mask)[size_t(y - y0_) * size_t(width_) + size_t(x - x0_)]; };
-  for (const auto& [x, y] : glyphs.pixels) {
+  // The disc's half width on each of its rows; a run of glyph pixels along a
+  // row (label_ink gives them row by row, left to right) then covers, on the
+  // row dy from it, the span from its first pixel less that half width to its
+  // last plus it: the union of the discs of its pixels, a span at a time.
+  std::vector<int> half(size_t(2 * r + 1));
+  for (int dy = -r; dy <= r; ++dy) {
+    int w = 0;
+    while ((w + 1) * (w + 1) + dy * dy <= r * r) ++w;
+    half[size_t(dy + r)] = w;
+  }
+  for (const auto& [y, a, b] : ink_runs(glyphs)) {
     for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx) {
-        if (dx * dx + dy * dy <= r * r) at(x + dx, y + dy) = std::max<unsigned char>(at(x + dx, y + dy), 1);
-      }
+      const int w = half[size_t(dy + r)];
+      std::fill(&at(a - w, y + dy), &at(b + w, y + dy) + 1, 1);
     }
   }
   for (const auto& [x, y] : glyphs.pixels) at(x, y) = 2;

@@ -15,6 +15,15 @@
 
 namespace geofig::draw {
 
+// A label's pixels as runs along its rows: (row, first and last column).
+// label_ink and label_region give them row by row, left to right, so the
+// neighbours on a row are one run, and what is done round each pixel (a disc,
+// a candidate place) can be done a span at a time.
+struct InkRun {
+  int y, x0, x1;
+};
+std::vector<InkRun> ink_runs(const LabelInk& ink);
+
 // The halo as the label compositor paints it: every pixel within the halo's
 // radius (halo_pt at the figure's dpi, rounded as the compositor rounds it)
 // of a glyph pixel, the glyph pixels themselves left out (ink there is the

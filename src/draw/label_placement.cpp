@@ -72,25 +72,6 @@ struct Cost {
   }
 };
 
-// A label's pixels as runs along its rows: (row, first and last column).
-// label_ink and label_region give them row by row, left to right, so
-// neighbours on a row are one run; a candidate place costs a run at a time,
-// not a pixel at a time.
-struct Run {
-  int y, x0, x1;
-};
-std::vector<Run> runs_of(const LabelInk& ink) {
-  std::vector<Run> runs;
-  const auto& px = ink.pixels;
-  for (size_t i = 0; i < px.size();) {
-    size_t j = i + 1;
-    while (j < px.size() && px[j].second == px[i].second && px[j].first == px[j - 1].first + 1) ++j;
-    runs.push_back({px[i].second, px[i].first, px[j - 1].first});
-    i = j;
-  }
-  return runs;
-}
-
 class Grid {
  public:
   Grid(const Viewport& v, int x0, int y0, int x1, int y1)
@@ -146,9 +127,9 @@ class Grid {
   // The ink's pixels (its runs), moved by (dx, dy), that are taken or
   // outside the panel, and near ink; a pixel of the panel outside the kept
   // rectangle is neither.
-  Cost cost(const std::vector<Run>& ink, int dx, int dy) const {
+  Cost cost(const std::vector<InkRun>& ink, int dx, int dy) const {
     Cost c;
-    for (const Run& r : ink) {
+    for (const InkRun& r : ink) {
       const int y = r.y + dy, a = r.x0 + dx, b = r.x1 + dx;
       const long n = long(b) - a + 1;
       if (y < v_.y || y >= v_.y + v_.height) {
@@ -175,7 +156,7 @@ class Grid {
   void dilate(const LabelInk& ink, const std::vector<int>& half, uint8_t marks) {
     if (w_ <= 0 || h_ <= 0) return;
     const int r = int(half.size() / 2);
-    for (const auto& [y, a, b] : runs_of(ink)) {
+    for (const auto& [y, a, b] : ink_runs(ink)) {
       for (int dy = -r; dy <= r; ++dy) {
         const int w = half[size_t(dy + r)], row = y + dy;
         if (w < 0 || row < ry0_ || row > ry1_) continue;
@@ -238,7 +219,7 @@ void place_panel(const DrawList& list, Panel& panel, const ViewGeometry& seen, d
     std::optional<Cost> best, preferred_cost;
     // The label as one region, its glyphs joined: a stroke between two of
     // them is on the label. The same pixels at every candidate, moved.
-    const std::vector<Run> glyphs = runs_of(label_region(l, Vec2::Zero()));
+    const std::vector<InkRun> glyphs = ink_runs(label_region(l, Vec2::Zero()));
     const LabelHalo halo(l, label_ink(l, Vec2::Zero()), px_per_pt);
     const auto cost_at = [&](const Candidate& k) {
       l.placement = kSides[size_t((preferred + k.step + 8) % 8)];
