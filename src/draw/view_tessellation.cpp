@@ -48,6 +48,9 @@ Mesh cone_arrow_mesh(const Arrow& a, const Camera& cam, const ViewTransform& vt,
     head->anchor = p->base + (p->tip - p->base) / 3;
     // The farthest of the head from its anchor: its tip or its base's rim.
     head->radius = std::max(2 * head_len / 3, std::hypot(head_len / 3, p->head_radius));
+    head->shaft_from = p->from;
+    head->shaft_to = p->shaft_end;
+    head->shaft_radius = p->shaft_radius;
   }
   append(m, cone(p->base, p->tip, p->head_radius, p->segments, true));
   m.color = a.color;

@@ -23,6 +23,10 @@ struct ConeHead {
   size_t first_index = 0;
   Vec3 anchor = Vec3::Zero();
   double radius = 0;
+  // The shaft, the mesh's indices before `first_index`: a cylinder of
+  // `shaft_radius` about the segment from `shaft_from` to `shaft_to`.
+  Vec3 shaft_from = Vec3::Zero(), shaft_to = Vec3::Zero();
+  double shaft_radius = 0;
 };
 
 struct ViewGeometry {

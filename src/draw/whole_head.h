@@ -40,6 +40,27 @@ struct HeadDecision {
 HeadDecision cone_head_across_glass(const ConeHead& head, const Camera& camera,
                                     const std::vector<const Mesh*>& translucent);
 
+// A cone arrow's shaft lying in glass (a vector in a glass plane) decided as
+// a whole, as a stroke lying on a surface is across its width: a translucent
+// surface that cuts the shaft's cylinder wherever the line of sight through a
+// point of its axis meets it, and stands at each such point on the axis or
+// behind it (within draw::look::kInkDepthBias of its eye depth), is behind
+// all of the shaft; one in front of the axis there by more, in front of all
+// of it. A surface the axis crosses (it cuts the shaft at some points and is
+// clear of it at others) leaves the shaft uncut: it is decided pixel by
+// pixel, the part of it behind the surface behind it.
+struct ShaftDecision {
+  HeadAcrossGlass across = HeadAcrossGlass::uncut;
+  Vec3 sight = Vec3::UnitZ();  // the line of sight's direction at the shaft's middle
+  // How far in eye depth the shaft may move towards the side decided and
+  // stay on its side of every surface that does not cut it (infinity: none
+  // is there), from its cylinder's near or far side.
+  double clear = 0;
+};
+
+ShaftDecision cone_shaft_across_glass(const ConeHead& arrow, const Camera& camera,
+                                      const std::vector<const Mesh*>& translucent);
+
 // The direction the camera looks, along which eye depth is measured.
 Vec3 view_direction(const Camera& camera);
 

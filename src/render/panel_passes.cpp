@@ -267,7 +267,7 @@ void PanelPasses::nearest_translucent() {
 
 // Over the pixels of each cone head that a translucent surface cuts, the one
 // depth the translucent surfaces are held against there instead of the
-// opaque depth (shaders/decided_depth.frag, draw/whole_head.h): the surface
+// opaque depth (a shaft lying in glass: its own depth moved by one offset) (shaders/decided_depth.frag, draw/whole_head.h): the surface
 // is then over the whole head or none of it, as it stands at the head's
 // anchor, never cutting it in two tones. 1 elsewhere: the opaque depth holds.
 void PanelPasses::decided_heads() {
@@ -289,6 +289,7 @@ void PanelPasses::decided_heads() {
   gl_.BindVertexArray(r_.mesh_vao.id());
   for (const DecidedHead& h : work_.decided_heads) {
     u.decided_depth.set(h.depth);
+    u.shift.set(Eigen::Vector4f(float(h.shift.x()), float(h.shift.y()), float(h.shift.z()), h.shifted ? 1.0f : 0.0f));
     gl_.DrawElementsBaseVertex(GL_TRIANGLES, h.index_count, GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(h.index_offset * sizeof(uint32_t)), h.base_vertex);
   }

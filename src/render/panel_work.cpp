@@ -114,6 +114,26 @@ void decide_head(PanelWork& w, const draw::ConeHead& head, const draw::Camera& c
                              arrow.base_vertex, depth});
 }
 
+// Its shaft, when it lies in glass, decided whole: moved along the line of
+// sight halfway to the nearest glass that does not cut it on the side
+// decided, or in front of or behind everything where there is none.
+void decide_shaft(PanelWork& w, const draw::ConeHead& arrow, const draw::Camera& camera,
+                  const std::vector<const draw::Mesh*>& translucent) {
+  const draw::ShaftDecision d = draw::cone_shaft_across_glass(arrow, camera, translucent);
+  if (d.across == draw::HeadAcrossGlass::uncut || arrow.first_index == 0) return;
+  const MeshDraw& mesh = w.opaque.back();
+  DecidedHead shaft{GLsizei(arrow.first_index), mesh.index_offset, mesh.base_vertex, 0};
+  const bool in_front = d.across == draw::HeadAcrossGlass::in_front;
+  if (std::isfinite(d.clear)) {
+    const double per_unit = std::max(d.sight.dot(draw::view_direction(camera)), 1e-6);
+    shaft.shifted = true;
+    shaft.shift = d.sight * ((in_front ? -0.5 : 0.5) * d.clear / per_unit);
+  } else {
+    shaft.depth = in_front ? 0.0f : std::nextafter(1.0f, 0.0f);
+  }
+  w.decided_heads.push_back(shaft);
+}
+
 // The panel's view and its surfaces as mesh draws, its cone arrows as asked;
 // no ink yet.
 PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& seen, int factor, ConeArrows arrows) {
@@ -137,8 +157,10 @@ PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& see
     for (size_t i = 0; i < seen.arrow_meshes.size(); ++i) {
       const draw::Mesh& m = seen.arrow_meshes[i];
       add_mesh(work, tiles, m, arrows == ConeArrows::depth_only);
-      if (!translucent.empty() && !m.indices.empty() && m.color.a >= 1.0f && i < seen.cone_heads.size())
+      if (!translucent.empty() && !m.indices.empty() && m.color.a >= 1.0f && i < seen.cone_heads.size()) {
         decide_head(work, seen.cone_heads[i], panel.camera, translucent);
+        decide_shaft(work, seen.cone_heads[i], panel.camera, translucent);
+      }
     }
   }
   // Whole tiles may reach past the rectangle, which is all the multisampled

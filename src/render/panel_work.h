@@ -39,11 +39,17 @@ struct MeshDraw {
 // An opaque cone head that a translucent surface cuts, decided whole
 // (draw/whole_head.h): its triangles, and the one window depth the
 // translucent surfaces are held against over its pixels.
+// A shaft lying in glass is decided so too (draw::cone_shaft_across_glass),
+// its depth moved by `shift` (a world offset along the line of sight) rather
+// than made one: it is long, and other glass must stay in front of it or
+// behind it along its length.
 struct DecidedHead {
   GLsizei index_count;
   size_t index_offset;  // in indices
   GLint base_vertex;
   float depth;  // in front of the glass through it or behind it, and of no other glass at its anchor
+  bool shifted = false;  // its own depth moved by `shift` instead of `depth`
+  draw::Vec3 shift = draw::Vec3::Zero();
 };
 
 struct PanelWork {

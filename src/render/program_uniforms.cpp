@@ -12,7 +12,8 @@ PeelUniforms::PeelUniforms(const Program& p)
       decided_depth(p, "u_decided_depth"), has_decided(p, "u_has_decided") {}
 
 DecidedDepthUniforms::DecidedDepthUniforms(const Program& p)
-    : world_to_clip(p, "u_world_to_clip"), opaque_depth(p, "u_opaque_depth"), decided_depth(p, "u_decided_depth") {}
+    : world_to_clip(p, "u_world_to_clip"), opaque_depth(p, "u_opaque_depth"), decided_depth(p, "u_decided_depth"),
+      shift(p, "u_shift") {}
 
 InkUniforms::InkUniforms(const Program& p)
     : id_mode(p, "u_id_mode"), viewport(p, "u_viewport"), pass(p, "u_pass"), near(p, "u_near"), far(p, "u_far"),

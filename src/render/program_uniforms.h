@@ -39,6 +39,7 @@ struct DecidedDepthUniforms {
   Uniform<Eigen::Matrix4f> world_to_clip;
   Uniform<int> opaque_depth;  // a texture unit
   Uniform<float> decided_depth;
+  Uniform<Eigen::Vector4f> shift;  // xyz: a world offset moving the fragment's own depth; w: 1 to use it
 };
 
 struct InkUniforms {
