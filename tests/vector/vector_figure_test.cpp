@@ -312,21 +312,19 @@ draw::DrawList cone_arrow_at_tilted_glass(double lift) {
 // would give composited over every one of them (`over`) or over none
 // (`none`, the figure without the plane): a head decided as a whole is within
 // a few levels of one of the two, a head cut in two tones of neither.
-int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over) {
-  const draw::SeenFigure seen = draw::see_figure(list);
-  const draw::ViewTransform& view = seen.views[0].view;
-  const draw::Arrow& arrow = list.panels[0].arrows[0];
-  const draw::ConeHead& head = seen.views[0].cone_heads.at(0);
-  const Vec3 dir = (arrow.to - arrow.from).normalized();
-  const Vec3 base = head.anchor - dir * (0.5 * (arrow.to - head.anchor).norm());
-  const Vec2 anchor_px = view.world_to_pixel(head.anchor).head<2>(), base_px = view.world_to_pixel(base).head<2>();
-  const double section_px = (2.0 / 3.0) * 0.5 * arrow.head_width_pt * seen.px_per_pt();
-  const double r = 0.8 * std::min((base_px - anchor_px).norm(), section_px) - 1;
+// The largest difference, over the pixels whose centres `inside` accepts,
+// between `img` and what the glass plane of `list` would give composited over
+// every one of them (`over`) or over none (`none`, the figure without the
+// plane): ink decided as a whole is within a few levels of one of the two,
+// ink cut in two tones of neither.
+template <class Inside>
+int off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over,
+                 Inside inside) {
   const draw::Rgba glass = list.panels[0].meshes[0].color;
   int worst = -1;
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
-      if ((Vec2(x + 0.5, y + 0.5) - anchor_px).norm() > r) continue;
+      if (!inside(Vec2(x + 0.5, y + 0.5))) continue;
       const size_t i = (size_t(y) * size_t(img.width) + size_t(x)) * 4;
       for (int k = 0; k < 3; ++k) {
         const double under = none.rgba[i + size_t(k)];
@@ -337,6 +335,38 @@ int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none
     }
   }
   return worst;
+}
+
+// Over the pixels of a disc about the cone head's anchor well inside the
+// head (draw::ConeHead: the head's section there has two thirds of its base's
+// radius, and the base is half the anchor's distance to the tip behind it).
+int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const draw::Arrow& arrow = list.panels[0].arrows[0];
+  const draw::ConeHead& head = seen.views[0].cone_heads.at(0);
+  const Vec3 dir = (arrow.to - arrow.from).normalized();
+  const Vec3 base = head.anchor - dir * (0.5 * (arrow.to - head.anchor).norm());
+  const Vec2 anchor_px = view.world_to_pixel(head.anchor).head<2>(), base_px = view.world_to_pixel(base).head<2>();
+  const double section_px = (2.0 / 3.0) * 0.5 * arrow.head_width_pt * seen.px_per_pt();
+  const double r = 0.8 * std::min((base_px - anchor_px).norm(), section_px) - 1;
+  return off_one_tone(img, none, list, over, [&](const Vec2& q) { return (q - anchor_px).norm() <= r; });
+}
+
+// Over the pixels of the middle of the cone arrow's shaft: from a fifth to
+// four fifths of its length, across all of its width but a pixel and a half
+// at each edge (anti-aliased, and shaded darkest there).
+int cone_shaft_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list,
+                            bool over) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const draw::ConeHead& arrow = seen.views[0].cone_heads.at(0);
+  const Vec2 a = view.world_to_pixel(arrow.shaft_from).head<2>(), b = view.world_to_pixel(arrow.shaft_to).head<2>();
+  const double half_width = 0.5 * list.panels[0].arrows[0].shaft_width_pt * seen.px_per_pt() - 1.5;
+  return off_one_tone(img, none, list, over, [&](const Vec2& q) {
+    const double t = (q - a).dot(b - a) / (b - a).squaredNorm();
+    return t >= 0.2 && t <= 0.8 && (q - (a + t * (b - a))).norm() <= half_width;
+  });
 }
 
 // A shaded cone head is decided as a whole against the glass that cuts it
@@ -361,6 +391,33 @@ TEST(VectorFigure, AConeHeadThroughAGlassPlaneIsOneTone) {
     const auto bare_pdf = pdf_raster(bare, renderer);
     ASSERT_TRUE(bare_pdf);
     EXPECT_LE(cone_head_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
+  }
+}
+
+// A cone arrow's shaft lying in a glass plane is decided as a whole across
+// its width (draw::cone_shaft_across_glass), in the PNG and in the rasterised
+// PDF: lying in it, the plane is over none of the shaft; sunk a little behind
+// it (by a third of the shaft's radius), over all of it. Decided pixel by
+// pixel, the plane tinted the half of the cylinder behind it, a band along
+// the shaft.
+TEST(VectorFigure, AConeShaftLyingInAGlassPlaneIsOneTone) {
+  render::Renderer renderer(render::Backend::osmesa);
+  for (const double lift : {0.0, -0.012}) {
+    draw::DrawList list = cone_arrow_at_tilted_glass(lift);
+    list.panels[0].arrows[0].shaft_width_pt = 12;
+    draw::DrawList bare = list;
+    bare.panels[0].meshes.clear();
+    const bool over = lift < 0;
+    const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+    EXPECT_LE(cone_shaft_off_one_tone(golden::Pixels{png.width, png.height, png.rgba},
+                                      golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list, over),
+              4)
+        << "PNG, lift " << lift;
+    const auto pdf = pdf_raster(list, renderer);
+    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+    const auto bare_pdf = pdf_raster(bare, renderer);
+    ASSERT_TRUE(bare_pdf);
+    EXPECT_LE(cone_shaft_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
   }
 }
 
