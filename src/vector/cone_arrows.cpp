@@ -429,6 +429,121 @@ void clip_cone_arrows(std::vector<std::vector<ConeArrowShape>>& arrows, const dr
   }
 }
 
+namespace {
+
+// Whole pixels of a rectangle, each marked or not.
+struct PixelMask {
+  render::PixelRect r;
+  std::vector<uint8_t> on;
+  PixelMask(const render::PixelRect& rect, bool value)
+      : r(rect), on(rect.empty() ? 0 : size_t(rect.x1 - rect.x0) * size_t(rect.y1 - rect.y0), value ? 1 : 0) {}
+  bool inside(int x, int y) const { return x >= r.x0 && y >= r.y0 && x < r.x1 && y < r.y1; }
+  uint8_t& at(int x, int y) { return on[size_t(y - r.y0) * size_t(r.x1 - r.x0) + size_t(x - r.x0)]; }
+  bool get(int x, int y) const { return inside(x, y) && on[size_t(y - r.y0) * size_t(r.x1 - r.x0) + size_t(x - r.x0)]; }
+  // The pixels of `spans` marked (none given: all of them, a clip's "empty: all").
+  static PixelMask of_spans(const render::PixelRect& rect, const std::vector<PixelSpan>& spans) {
+    PixelMask m(rect, spans.empty());
+    for (const PixelSpan& s : spans) {
+      for (int y = std::max(s.y, rect.y0); y < std::min(s.y + s.rows, rect.y1); ++y) {
+        for (int x = std::max(s.x0, rect.x0); x < std::min(s.x1, rect.x1); ++x) m.at(x, y) = 1;
+      }
+    }
+    return m;
+  }
+  // The marked pixels as spans, row by row.
+  std::vector<PixelSpan> spans() const {
+    std::vector<PixelSpan> out;
+    for (int y = r.y0; y < r.y1; ++y) {
+      int start = -1;
+      for (int x = r.x0; x <= r.x1; ++x) {
+        const bool o = x < r.x1 && get(x, y);
+        if (o && start < 0) start = x;
+        if (!o && start >= 0) {
+          add_pixel_span(out, {y, start, x, 1});
+          start = -1;
+        }
+      }
+    }
+    return out;
+  }
+};
+
+}  // namespace
+
+void cut_fills_at_cone_arrows(const std::vector<std::vector<ConeArrowShape>>& arrows,
+                              std::vector<std::vector<FlatFill>>& fills, const draw::SeenFigure& figure,
+                              const render::SurfaceLayers& layers) {
+  for (size_t i = 0; i < fills.size() && i < arrows.size(); ++i) {
+    if (arrows[i].empty() || fills[i].empty()) continue;
+    const render::PanelDepth& d = layers.panels.at(i);
+    const draw::Viewport& vp = d.viewport;
+    std::vector<ArrowDepth> depth;
+    for (const ConeArrowShape& s : arrows[i]) depth.push_back(rasterise(figure.views[i].arrow_meshes.at(s.mesh), d.view, vp));
+    for (FlatFill& f : fills[i]) {
+      if (f.clip.empty()) continue;  // hidden nowhere
+      const render::PixelRect box = fill_pixels(f, vp);
+      PixelMask shown = PixelMask::of_spans(box, f.clip);
+      PixelMask beside(box, false);
+      for (size_t k = 0; k < arrows[i].size(); ++k) {
+        const ArrowDepth& a = depth[k];
+        const render::PixelRect around =
+            render::PixelRect{a.x0 - 1, a.y0 - 1, a.x0 + a.w + 1, a.y0 + a.h + 1}.clipped(vp).clipped(box);
+        if (around.empty()) continue;
+        const PixelMask arrow_shown = PixelMask::of_spans(around, arrows[i][k].clip);
+        // The cut pixels within a pixel of the arrow's own, where it is seen:
+        // the depth it was cut by is the arrow's there (the renderer's
+        // samples reach a little past the pixel centres rasterised here).
+        bool any = false;
+        for (int y = around.y0; y < around.y1; ++y) {
+          for (int x = around.x0; x < around.x1; ++x) {
+            if (shown.get(x, y) || beside.get(x, y)) continue;
+            bool near = false;
+            for (int j = -1; j <= 1 && !near; ++j) {
+              for (int q = -1; q <= 1 && !near; ++q) near = std::isfinite(a.at(x + q, y + j)) && arrow_shown.get(x + q, y + j);
+            }
+            if (near) beside.at(x, y) = 1, any = true;
+          }
+        }
+        if (any) f.arrows.push_back(k);
+      }
+      if (f.arrows.empty()) continue;
+      // And the pixels it is seen on beside those, where the arrow's rim
+      // lies over them: there too the fill goes up to the arrow's outline
+      // and not over its rim.
+      PixelMask rim = beside;
+      for (int y = box.y0; y < box.y1; ++y) {
+        for (int x = box.x0; x < box.x1; ++x) {
+          if (!shown.get(x, y)) continue;
+          bool near = false;
+          for (int j = -1; j <= 1 && !near; ++j) {
+            for (int q = -1; q <= 1 && !near; ++q) near = beside.get(x + q, y + j);
+          }
+          if (near) rim.at(x, y) = 1, shown.at(x, y) = 0;
+        }
+      }
+      f.beside_arrows = rim.spans();
+      f.clip = shown.spans();
+      if (f.clip.empty()) f.clip = {{box.y0, box.x0, box.x0, 1}};  // seen nowhere else
+    }
+  }
+}
+
+void clip_outside_cone_arrow(cairo_t* cr, const ConeArrowShape& arrow, const render::PixelRect& box) {
+  // Each part's outline with the box around it, by the even-odd rule: the
+  // box but the part; the clips of its parts intersect.
+  for (const ShadedStrip& part : arrow.parts) {
+    cairo_new_path(cr);
+    cairo_rectangle(cr, box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+    cairo_new_sub_path(cr);
+    for (const Vec2& p : part.a) cairo_line_to(cr, p.x(), p.y());
+    for (auto p = part.b.rbegin(); p != part.b.rend(); ++p) cairo_line_to(cr, p->x(), p->y());
+    cairo_close_path(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    cairo_clip(cr);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+}
+
 void draw_cone_arrows(cairo_t* cr, const std::vector<ConeArrowShape>& arrows) {
   const bool svg = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_SVG;
   for (const ConeArrowShape& s : arrows) {

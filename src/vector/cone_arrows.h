@@ -14,6 +14,7 @@
 #include "draw/draw_list.h"
 #include "draw/seen_figure.h"
 #include "render/renderer.h"
+#include "vector/flat_fills.h"
 #include "vector/ink_pieces.h"
 
 typedef struct _cairo cairo_t;
@@ -55,6 +56,20 @@ std::vector<std::vector<ConeArrowShape>> plan_cone_arrows(const draw::SeenFigure
 // that passes in front of it.
 void clip_cone_arrows(std::vector<std::vector<ConeArrowShape>>& arrows, const draw::SeenFigure& figure,
                       const render::SurfaceLayers& layers);
+
+// Where a flat fill is cut away on whole pixels because an arrow lies in
+// front of it (a vector lying in the glass plane): the cut pixels beside the
+// arrow and the arrows there (FlatFill::beside_arrows), where the fill is
+// painted again outside the arrows' outlines, so the arrow's smooth edge and
+// not whole pixels bound it (at 1200 dpi the pixels showed as a staircase of
+// paper between the fill and the arrow).
+void cut_fills_at_cone_arrows(const std::vector<std::vector<ConeArrowShape>>& arrows,
+                              std::vector<std::vector<FlatFill>>& fills, const draw::SeenFigure& figure,
+                              const render::SurfaceLayers& layers);
+
+// Narrows the clip to what lies outside the arrow's outline (within `box`,
+// which holds the arrow).
+void clip_outside_cone_arrow(cairo_t* cr, const ConeArrowShape& arrow, const render::PixelRect& box);
 
 // Paints the arrows, in their order: on a PDF each part as one mesh
 // gradient, a patch between each two lines (exact, no seams); SVG has no mesh

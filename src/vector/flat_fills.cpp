@@ -107,6 +107,13 @@ struct PlaneDepth {
 
 }  // namespace
 
+render::PixelRect fill_pixels(const FlatFill& f, const draw::Viewport& vp) {
+  const Box b = fill_box(f);
+  return render::PixelRect{std::max(vp.x, int(std::floor(b.x0)) - 2), std::max(vp.y, int(std::floor(b.y0)) - 2),
+                           std::min(vp.x + vp.width, int(std::ceil(b.x1)) + 2),
+                           std::min(vp.y + vp.height, int(std::ceil(b.y1)) + 2)};
+}
+
 std::vector<std::vector<FlatFill>> plan_flat_fills(const draw::SeenFigure& figure) {
   const draw::DrawList& list = figure.list;
   std::vector<std::vector<FlatFill>> out(list.panels.size());
@@ -182,9 +189,8 @@ void place_flat_fills(std::vector<std::vector<FlatFill>>& fills, const render::S
       // An opaque surface in front of the fill hides it on whole pixels, as
       // the peel discards its fragments: the clip is every pixel of its box
       // but those.
-      const Box b = fill_box(f);
-      const int x0 = std::max(vp.x, int(std::floor(b.x0)) - 2), x1 = std::min(vp.x + vp.width, int(std::ceil(b.x1)) + 2);
-      const int y0 = std::max(vp.y, int(std::floor(b.y0)) - 2), y1 = std::min(vp.y + vp.height, int(std::ceil(b.y1)) + 2);
+      const render::PixelRect box = fill_pixels(f, vp);
+      const int x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
       bool hidden_somewhere = false;
       std::vector<PixelSpan> spans;
       for (int y = y0; y < y1; ++y) {

@@ -15,6 +15,7 @@
 
 #include "draw/draw_list.h"
 #include "draw/seen_figure.h"
+#include "render/pixel_rect.h"
 #include "render/renderer.h"
 #include "vector/ink_pieces.h"
 
@@ -31,6 +32,13 @@ struct FlatFill {
   // (surface) or panel.meshes[index].
   bool surface = true;
   size_t index = 0;
+  // Where it is cut away on whole pixels beside the opaque cone arrows in
+  // front of it (a vector lying in the glass plane), it is painted again on
+  // those pixels (`beside_arrows`) outside the outlines of those arrows (their
+  // panel's cone arrows `arrows`, vector/cone_arrows.h): bounded by the
+  // arrows' own smooth edges, not by whole pixels.
+  std::vector<PixelSpan> beside_arrows;
+  std::vector<size_t> arrows;
 };
 
 inline constexpr int kAfterLayers = 1 << 20;
@@ -48,5 +56,9 @@ draw::SeenFigure without_fill_colours(const draw::SeenFigure& figure, const std:
 // its depth is found in, for a fill alone on screen) and the pixels where an
 // opaque surface hides it.
 void place_flat_fills(std::vector<std::vector<FlatFill>>& fills, const render::SurfaceLayers& layers);
+
+// The pixels a fill's clip is decided over: its box on screen and two pixels
+// around it (the PNG's anti-aliasing), within the viewport.
+render::PixelRect fill_pixels(const FlatFill& f, const draw::Viewport& viewport);
 
 }  // namespace geofig::vector

@@ -476,9 +476,11 @@ LabelWords label_words(const draw::Label& l, double x0, double y0, const render:
 }
 
 // Each panel's translucent layer `pass` and the flat fills that go with it
-// (the forced fills after a panel's last layer, back to front).
+// (the forced fills after a panel's last layer, back to front), each cut
+// at the outlines of the cone arrows in front of it (`arrows`).
 void draw_layer_surfaces(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
-                         const std::vector<std::vector<FlatFill>>& fills, int pass, ImageSources& images) {
+                         const std::vector<std::vector<FlatFill>>& fills, int pass, ImageSources& images,
+                         const std::vector<std::vector<ConeArrowShape>>& arrows) {
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const auto& d = layers.panels[i];
     const int count = int(d.layers.size());
@@ -486,8 +488,23 @@ void draw_layer_surfaces(cairo_t* cr, const draw::DrawList& list, const render::
     paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y, &images);
     if (i >= fills.size()) continue;
     clip_to(cr, d.viewport);
+    const auto fill = [&](const FlatFill& f) {
+      draw_fill(cr, f);
+      if (f.beside_arrows.empty()) return;
+      // Beside the arrows it was cut at, up to their outlines.
+      cairo_save(cr);
+      cairo_new_path(cr);
+      for (const PixelSpan& span : f.beside_arrows) cairo_rectangle(cr, span.x0, span.y, span.x1 - span.x0, span.rows);
+      cairo_clip(cr);
+      const render::PixelRect page{d.viewport.x, d.viewport.y, d.viewport.x + d.viewport.width, d.viewport.y + d.viewport.height};
+      for (const size_t k : f.arrows) clip_outside_cone_arrow(cr, arrows.at(i).at(k), page);
+      FlatFill beside = f;
+      beside.clip.clear();
+      draw_fill(cr, beside);
+      cairo_restore(cr);
+    };
     for (const FlatFill& f : fills[i]) {
-      if (f.pass == pass) draw_fill(cr, f);
+      if (f.pass == pass) fill(f);
     }
     if (pass == count - 1) {
       std::vector<const FlatFill*> late;
@@ -495,7 +512,7 @@ void draw_layer_surfaces(cairo_t* cr, const draw::DrawList& list, const render::
         if (f.pass == kAfterLayers) late.push_back(&f);
       }
       std::stable_sort(late.begin(), late.end(), [](const FlatFill* a, const FlatFill* b) { return a->depth > b->depth; });
-      for (const FlatFill* f : late) draw_fill(cr, *f);
+      for (const FlatFill* f : late) fill(*f);
     }
     cairo_reset_clip(cr);
   }
@@ -527,7 +544,8 @@ render::PixelRect covered_rect(const render::Image& image, int x, int y) {
 }
 
 HaloSource halo_source(cairo_t* cr, const draw::DrawList& list, const render::SurfaceLayers& layers,
-                       const std::vector<std::vector<FlatFill>>& fills, ImageSources& images) {
+                       const std::vector<std::vector<FlatFill>>& fills,
+                       const std::vector<std::vector<ConeArrowShape>>& arrows, ImageSources& images) {
   HaloSource h;
   if (list.background.a <= 0) return h;  // no halo on a transparent paper
   bool labels = false;
@@ -558,7 +576,7 @@ HaloSource halo_source(cairo_t* cr, const draw::DrawList& list, const render::Su
   cairo_push_group(cr);
   paint_paper(cr, list.background);
   paint_image(cr, layers.opaque, 0, 0, &images);
-  for (int pass = 0; pass < passes; ++pass) draw_layer_surfaces(cr, list, layers, fills, pass, images);
+  for (int pass = 0; pass < passes; ++pass) draw_layer_surfaces(cr, list, layers, fills, pass, images, arrows);
   h.pattern.reset(cairo_pop_group(cr));
   cairo_restore(cr);
   return h;
@@ -590,9 +608,9 @@ void draw_figure(cairo_t* cr, const draw::DrawList& list, const VectorPlan& plan
     }
     cairo_reset_clip(cr);
     if (pass < 0) continue;
-    draw_layer_surfaces(cr, list, layers, fills, pass, images);
+    draw_layer_surfaces(cr, list, layers, fills, pass, images, plan.cone_arrows);
   }
-  const HaloSource halo = halo_source(cr, list, layers, fills, images);
+  const HaloSource halo = halo_source(cr, list, layers, fills, plan.cone_arrows, images);
   for (size_t i = 0; i < list.panels.size(); ++i) {
     const draw::Panel& panel = list.panels[i];
     clip_to(cr, panel.viewport);
@@ -650,7 +668,10 @@ VectorPlan plan_vector_figure(const draw::SeenFigure& figure, render::Renderer& 
   plan.layers = renderer.render_surface_layers(any ? without_fill_colours(figure, plan.fills) : figure, cone_shapes);
   mark("surfaces");
   place_flat_fills(plan.fills, plan.layers);
-  if (cone_shapes) clip_cone_arrows(plan.cone_arrows, figure, plan.layers);
+  if (cone_shapes) {
+    clip_cone_arrows(plan.cone_arrows, figure, plan.layers);
+    cut_fills_at_cone_arrows(plan.cone_arrows, plan.fills, figure, plan.layers);
+  }
   const double px_per_pt = figure.px_per_pt();
   plan.pieces.resize(list.panels.size());
   for (size_t i = 0; i < list.panels.size(); ++i) {
