@@ -14,7 +14,9 @@ namespace geofig::vector {
 
 // The figure's PDF or SVG (`format`) at its dpi, the PNG's size; nullopt where
 // the rasterizer is missing.
-std::optional<golden::Pixels> vector_raster(const draw::DrawList& list, render::Renderer& renderer, Format format);
+// `scale` times the dpi: the page zoomed in, as a reader zooms a PDF.
+std::optional<golden::Pixels> vector_raster(const draw::DrawList& list, render::Renderer& renderer, Format format,
+                                            int scale = 1);
 
 // The figure's PDF, as vector_raster rasterises it.
 std::optional<golden::Pixels> pdf_raster(const draw::DrawList& list, render::Renderer& renderer);

@@ -421,6 +421,40 @@ TEST(VectorFigure, AConeShaftLyingInAGlassPlaneIsOneTone) {
   }
 }
 
+// A glass plane's flat fill beside an opaque cone arrow lying in it, on the
+// PDF rasterised at four times its dpi (1200 for a figure at 300, as a reader
+// zooms in): no pixel along the shaft's edges, from a fifth to four fifths of
+// its length and up to six pixels either side of each edge, lighter than the
+// fill, whose green the arrow's red and the fill only darken. Cut on the
+// figure's whole pixels, the fill left a staircase of paper along the arrow.
+TEST(VectorFigure, AFillBesideAConeArrowLyingInItHasASmoothEdge) {
+  render::Renderer renderer(render::Backend::osmesa);
+  draw::DrawList list = cone_arrow_at_tilted_glass(0);
+  list.panels[0].arrows[0].shaft_width_pt = 6;
+  constexpr int kZoom = 4;
+  const auto pdf = vector_raster(list, renderer, Format::pdf, kZoom);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ConeHead& arrow = seen.views[0].cone_heads.at(0);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const Vec2 a = kZoom * view.world_to_pixel(arrow.shaft_from).head<2>(), b = kZoom * view.world_to_pixel(arrow.shaft_to).head<2>();
+  const double edge = kZoom * 0.5 * list.panels[0].arrows[0].shaft_width_pt * seen.px_per_pt();
+  const draw::Rgba glass = list.panels[0].meshes[0].color;
+  const double fill_green = 255.0 * (glass.a * glass.g + (1 - glass.a));
+  int lighter = 0, looked = 0;
+  for (int y = 0; y < pdf->height; ++y) {
+    for (int x = 0; x < pdf->width; ++x) {
+      const Vec2 q(x + 0.5, y + 0.5);
+      const double t = (q - a).dot(b - a) / (b - a).squaredNorm();
+      if (t < 0.2 || t > 0.8 || std::abs((q - (a + t * (b - a))).norm() - edge) > 6) continue;
+      ++looked;
+      if (pdf->rgba[(size_t(y) * size_t(pdf->width) + size_t(x)) * 4 + 1] > fill_green + 8) ++lighter;
+    }
+  }
+  EXPECT_GT(looked, 1000);
+  EXPECT_EQ(lighter, 0) << "of " << looked << " pixels along the shaft's edges";
+}
+
 // A closed curve on the front of a glass sphere, sampled coarsely (14
 // chords, each passing up to 0.02 inside the sphere, four times the relative
 // bias there), drawn dashed where it is behind glass.
