@@ -522,8 +522,8 @@ void cut_fills_at_cone_arrows(const std::vector<std::vector<ConeArrowShape>>& ar
         }
       }
       f.beside_arrows = rim.spans();
-      f.clip = shown.spans();
-      if (f.clip.empty()) f.clip = {{box.y0, box.x0, box.x0, 1}};  // seen nowhere else
+      f.clip_off_arrows = shown.spans();
+      if (f.clip_off_arrows.empty()) f.clip_off_arrows = {{box.y0, box.x0, box.x0, 1}};  // seen nowhere else
     }
   }
 }

@@ -36,9 +36,11 @@ struct FlatFill {
   // front of it (a vector lying in the glass plane), it is painted again on
   // those pixels (`beside_arrows`) outside the outlines of those arrows (their
   // panel's cone arrows `arrows`, vector/cone_arrows.h): bounded by the
-  // arrows' own smooth edges, not by whole pixels.
+  // arrows' own smooth edges, not by whole pixels. A PDF only: rsvg drew the
+  // fill over the arrow through those clips, so an SVG keeps `clip`.
   std::vector<PixelSpan> beside_arrows;
   std::vector<size_t> arrows;
+  std::vector<PixelSpan> clip_off_arrows;  // `clip` but those pixels, where it is painted so (PDF)
 };
 
 inline constexpr int kAfterLayers = 1 << 20;

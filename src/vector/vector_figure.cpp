@@ -488,9 +488,15 @@ void draw_layer_surfaces(cairo_t* cr, const draw::DrawList& list, const render::
     paint_image(cr, d.layers[size_t(pass)], d.viewport.x, d.viewport.y, &images);
     if (i >= fills.size()) continue;
     clip_to(cr, d.viewport);
+    const bool svg = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_SVG;
     const auto fill = [&](const FlatFill& f) {
-      draw_fill(cr, f);
-      if (f.beside_arrows.empty()) return;
+      if (svg || f.beside_arrows.empty()) {
+        draw_fill(cr, f);
+        return;
+      }
+      FlatFill off = f;
+      off.clip = f.clip_off_arrows;
+      draw_fill(cr, off);
       // Beside the arrows it was cut at, up to their outlines.
       cairo_save(cr);
       cairo_new_path(cr);
