@@ -369,6 +369,25 @@ int cone_shaft_off_one_tone(const golden::Pixels& img, const golden::Pixels& non
   });
 }
 
+// Measures `off` (one of the *_off_one_tone above) on the PNG and on the
+// rasterised PDF of `list`, each against the same figure without its plane:
+// at most 4 levels in the PNG, 6 in the PDF.
+template <class Off>
+void expect_one_tone(render::Renderer& renderer, const draw::DrawList& list, bool over, Off off, const std::string& what) {
+  draw::DrawList bare = list;
+  bare.panels[0].meshes.clear();
+  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+  EXPECT_LE(off(golden::Pixels{png.width, png.height, png.rgba}, golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba},
+                list, over),
+            4)
+      << "PNG, " << what;
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const auto bare_pdf = pdf_raster(bare, renderer);
+  ASSERT_TRUE(bare_pdf);
+  EXPECT_LE(off(*pdf, *bare_pdf, list, over), 6) << "PDF, " << what;
+}
+
 // A shaded cone head is decided as a whole against the glass that cuts it
 // (draw/whole_head.h), in the PNG and in the rasterised PDF (whose surface
 // layers the same passes give): lying in a glass plane, the plane is over
@@ -377,20 +396,8 @@ int cone_shaft_off_one_tone(const golden::Pixels& img, const golden::Pixels& non
 TEST(VectorFigure, AConeHeadThroughAGlassPlaneIsOneTone) {
   render::Renderer renderer(render::Backend::osmesa);
   for (const double lift : {0.0, -0.02}) {
-    const draw::DrawList list = cone_arrow_at_tilted_glass(lift);
-    draw::DrawList bare = list;
-    bare.panels[0].meshes.clear();
-    const bool over = lift < 0;
-    const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
-    EXPECT_LE(cone_head_off_one_tone(golden::Pixels{png.width, png.height, png.rgba},
-                                     golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list, over),
-              4)
-        << "PNG, lift " << lift;
-    const auto pdf = pdf_raster(list, renderer);
-    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-    const auto bare_pdf = pdf_raster(bare, renderer);
-    ASSERT_TRUE(bare_pdf);
-    EXPECT_LE(cone_head_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
+    expect_one_tone(renderer, cone_arrow_at_tilted_glass(lift), lift < 0, cone_head_off_one_tone,
+                    "lift " + std::to_string(lift));
   }
 }
 
@@ -405,19 +412,7 @@ TEST(VectorFigure, AConeShaftLyingInAGlassPlaneIsOneTone) {
   for (const double lift : {0.0, -0.012}) {
     draw::DrawList list = cone_arrow_at_tilted_glass(lift);
     list.panels[0].arrows[0].shaft_width_pt = 12;
-    draw::DrawList bare = list;
-    bare.panels[0].meshes.clear();
-    const bool over = lift < 0;
-    const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
-    EXPECT_LE(cone_shaft_off_one_tone(golden::Pixels{png.width, png.height, png.rgba},
-                                      golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list, over),
-              4)
-        << "PNG, lift " << lift;
-    const auto pdf = pdf_raster(list, renderer);
-    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-    const auto bare_pdf = pdf_raster(bare, renderer);
-    ASSERT_TRUE(bare_pdf);
-    EXPECT_LE(cone_shaft_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
+    expect_one_tone(renderer, list, lift < 0, cone_shaft_off_one_tone, "lift " + std::to_string(lift));
   }
 }
 
