@@ -312,21 +312,19 @@ draw::DrawList cone_arrow_at_tilted_glass(double lift) {
 // would give composited over every one of them (`over`) or over none
 // (`none`, the figure without the plane): a head decided as a whole is within
 // a few levels of one of the two, a head cut in two tones of neither.
-int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over) {
-  const draw::SeenFigure seen = draw::see_figure(list);
-  const draw::ViewTransform& view = seen.views[0].view;
-  const draw::Arrow& arrow = list.panels[0].arrows[0];
-  const draw::ConeHead& head = seen.views[0].cone_heads.at(0);
-  const Vec3 dir = (arrow.to - arrow.from).normalized();
-  const Vec3 base = head.anchor - dir * (0.5 * (arrow.to - head.anchor).norm());
-  const Vec2 anchor_px = view.world_to_pixel(head.anchor).head<2>(), base_px = view.world_to_pixel(base).head<2>();
-  const double section_px = (2.0 / 3.0) * 0.5 * arrow.head_width_pt * seen.px_per_pt();
-  const double r = 0.8 * std::min((base_px - anchor_px).norm(), section_px) - 1;
+// The largest difference, over the pixels whose centres `inside` accepts,
+// between `img` and what the glass plane of `list` would give composited over
+// every one of them (`over`) or over none (`none`, the figure without the
+// plane): ink decided as a whole is within a few levels of one of the two,
+// ink cut in two tones of neither.
+template <class Inside>
+int off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over,
+                 Inside inside) {
   const draw::Rgba glass = list.panels[0].meshes[0].color;
   int worst = -1;
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
-      if ((Vec2(x + 0.5, y + 0.5) - anchor_px).norm() > r) continue;
+      if (!inside(Vec2(x + 0.5, y + 0.5))) continue;
       const size_t i = (size_t(y) * size_t(img.width) + size_t(x)) * 4;
       for (int k = 0; k < 3; ++k) {
         const double under = none.rgba[i + size_t(k)];
@@ -339,6 +337,57 @@ int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none
   return worst;
 }
 
+// Over the pixels of a disc about the cone head's anchor well inside the
+// head (draw::ConeHead: the head's section there has two thirds of its base's
+// radius, and the base is half the anchor's distance to the tip behind it).
+int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list, bool over) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const draw::Arrow& arrow = list.panels[0].arrows[0];
+  const draw::ConeHead& head = seen.views[0].cone_heads.at(0);
+  const Vec3 dir = (arrow.to - arrow.from).normalized();
+  const Vec3 base = head.anchor - dir * (0.5 * (arrow.to - head.anchor).norm());
+  const Vec2 anchor_px = view.world_to_pixel(head.anchor).head<2>(), base_px = view.world_to_pixel(base).head<2>();
+  const double section_px = (2.0 / 3.0) * 0.5 * arrow.head_width_pt * seen.px_per_pt();
+  const double r = 0.8 * std::min((base_px - anchor_px).norm(), section_px) - 1;
+  return off_one_tone(img, none, list, over, [&](const Vec2& q) { return (q - anchor_px).norm() <= r; });
+}
+
+// Over the pixels of the middle of the cone arrow's shaft: from a fifth to
+// four fifths of its length, across all of its width but a pixel and a half
+// at each edge (anti-aliased, and shaded darkest there).
+int cone_shaft_off_one_tone(const golden::Pixels& img, const golden::Pixels& none, const draw::DrawList& list,
+                            bool over) {
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const draw::ConeHead& arrow = seen.views[0].cone_heads.at(0);
+  const Vec2 a = view.world_to_pixel(arrow.shaft_from).head<2>(), b = view.world_to_pixel(arrow.shaft_to).head<2>();
+  const double half_width = 0.5 * list.panels[0].arrows[0].shaft_width_pt * seen.px_per_pt() - 1.5;
+  return off_one_tone(img, none, list, over, [&](const Vec2& q) {
+    const double t = (q - a).dot(b - a) / (b - a).squaredNorm();
+    return t >= 0.2 && t <= 0.8 && (q - (a + t * (b - a))).norm() <= half_width;
+  });
+}
+
+// Measures `off` (one of the *_off_one_tone above) on the PNG and on the
+// rasterised PDF of `list`, each against the same figure without its plane:
+// at most 4 levels in the PNG, 6 in the PDF.
+template <class Off>
+void expect_one_tone(render::Renderer& renderer, const draw::DrawList& list, bool over, Off off, const std::string& what) {
+  draw::DrawList bare = list;
+  bare.panels[0].meshes.clear();
+  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+  EXPECT_LE(off(golden::Pixels{png.width, png.height, png.rgba}, golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba},
+                list, over),
+            4)
+      << "PNG, " << what;
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const auto bare_pdf = pdf_raster(bare, renderer);
+  ASSERT_TRUE(bare_pdf);
+  EXPECT_LE(off(*pdf, *bare_pdf, list, over), 6) << "PDF, " << what;
+}
+
 // A shaded cone head is decided as a whole against the glass that cuts it
 // (draw/whole_head.h), in the PNG and in the rasterised PDF (whose surface
 // layers the same passes give): lying in a glass plane, the plane is over
@@ -347,21 +396,58 @@ int cone_head_off_one_tone(const golden::Pixels& img, const golden::Pixels& none
 TEST(VectorFigure, AConeHeadThroughAGlassPlaneIsOneTone) {
   render::Renderer renderer(render::Backend::osmesa);
   for (const double lift : {0.0, -0.02}) {
-    const draw::DrawList list = cone_arrow_at_tilted_glass(lift);
-    draw::DrawList bare = list;
-    bare.panels[0].meshes.clear();
-    const bool over = lift < 0;
-    const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
-    EXPECT_LE(cone_head_off_one_tone(golden::Pixels{png.width, png.height, png.rgba},
-                                     golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list, over),
-              4)
-        << "PNG, lift " << lift;
-    const auto pdf = pdf_raster(list, renderer);
-    if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-    const auto bare_pdf = pdf_raster(bare, renderer);
-    ASSERT_TRUE(bare_pdf);
-    EXPECT_LE(cone_head_off_one_tone(*pdf, *bare_pdf, list, over), 6) << "PDF, lift " << lift;
+    expect_one_tone(renderer, cone_arrow_at_tilted_glass(lift), lift < 0, cone_head_off_one_tone,
+                    "lift " + std::to_string(lift));
   }
+}
+
+// A cone arrow's shaft lying in a glass plane is decided as a whole across
+// its width (draw::cone_shaft_across_glass), in the PNG and in the rasterised
+// PDF: lying in it, the plane is over none of the shaft; sunk a little behind
+// it (by a third of the shaft's radius), over all of it. Decided pixel by
+// pixel, the plane tinted the half of the cylinder behind it, a band along
+// the shaft.
+TEST(VectorFigure, AConeShaftLyingInAGlassPlaneIsOneTone) {
+  render::Renderer renderer(render::Backend::osmesa);
+  for (const double lift : {0.0, -0.012}) {
+    draw::DrawList list = cone_arrow_at_tilted_glass(lift);
+    list.panels[0].arrows[0].shaft_width_pt = 12;
+    expect_one_tone(renderer, list, lift < 0, cone_shaft_off_one_tone, "lift " + std::to_string(lift));
+  }
+}
+
+// A glass plane's flat fill beside an opaque cone arrow lying in it, on the
+// PDF rasterised at four times its dpi (1200 for a figure at 300, as a reader
+// zooms in): no pixel along the shaft's edges, from a fifth to four fifths of
+// its length and up to six pixels either side of each edge, lighter than the
+// fill, whose green the arrow's red and the fill only darken. Cut on the
+// figure's whole pixels, the fill left a staircase of paper along the arrow.
+TEST(VectorFigure, AFillBesideAConeArrowLyingInItHasASmoothEdge) {
+  render::Renderer renderer(render::Backend::osmesa);
+  draw::DrawList list = cone_arrow_at_tilted_glass(0);
+  list.panels[0].arrows[0].shaft_width_pt = 6;
+  constexpr int kZoom = 4;
+  const auto pdf = vector_raster(list, renderer, Format::pdf, kZoom);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const draw::SeenFigure seen = draw::see_figure(list);
+  const draw::ConeHead& arrow = seen.views[0].cone_heads.at(0);
+  const draw::ViewTransform& view = seen.views[0].view;
+  const Vec2 a = kZoom * view.world_to_pixel(arrow.shaft_from).head<2>(), b = kZoom * view.world_to_pixel(arrow.shaft_to).head<2>();
+  const double edge = kZoom * 0.5 * list.panels[0].arrows[0].shaft_width_pt * seen.px_per_pt();
+  const draw::Rgba glass = list.panels[0].meshes[0].color;
+  const double fill_green = 255.0 * (glass.a * glass.g + (1 - glass.a));
+  int lighter = 0, looked = 0;
+  for (int y = 0; y < pdf->height; ++y) {
+    for (int x = 0; x < pdf->width; ++x) {
+      const Vec2 q(x + 0.5, y + 0.5);
+      const double t = (q - a).dot(b - a) / (b - a).squaredNorm();
+      if (t < 0.2 || t > 0.8 || std::abs((q - (a + t * (b - a))).norm() - edge) > 6) continue;
+      ++looked;
+      if (pdf->rgba[(size_t(y) * size_t(pdf->width) + size_t(x)) * 4 + 1] > fill_green + 8) ++lighter;
+    }
+  }
+  EXPECT_GT(looked, 1000);
+  EXPECT_EQ(lighter, 0) << "of " << looked << " pixels along the shaft's edges";
 }
 
 // A closed curve on the front of a glass sphere, sampled coarsely (14
