@@ -82,6 +82,74 @@ bool farther_than_layer(float z, sampler2D layer, ivec2 px) {
   return z > texelFetch(layer, px, 0).r && z > layer_depth_at(layer, px);
 }
 
+// Ink's window depth for the hidden test: its eye depth moved towards the
+// camera by the relative bias draw::look::kInkDepthBias (1e-3), a stroke's
+// segment also by its chord's sagitta (draw/chord_sag.h).
+float biased_depth(float z_ndc, float lies_within) {
+  return window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3) - lies_within);
+}
+
+// Whether the point at target pixel `q` and NDC depth `z_ndc` of a stroke is
+// drawn in its hidden style, as the passes decide it: behind the opaque
+// surfaces, or, for a stroke hidden behind glass too, behind the nearest
+// translucent surface (known after the hidden pass). `p`: the fragment's
+// own target pixel, from which `q`'s window pixel is found.
+bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_translucent_too, vec2 p) {
+  ivec2 size = textureSize(u_opaque_depth, 0) - 1;
+  ivec2 px = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (q - p))), ivec2(0), size);
+  float z = biased_depth(z_ndc, lies_within);
+  if (u_has_opaque == 1 && z >= occluder_depth(px)) return true;
+  return behind_translucent_too && u_has_nearest == 1 && texelFetch(u_nearest_depth, px, 0).r < 1.0 &&
+         !nearer_than_layer(z, u_nearest_depth, px);
+}
+
+// The hidden dash where a stroke switches between seen and hidden
+// (draw/dash_switch.h, docs/decisions.md "Clean dash switches"): the
+// pattern's phase runs on along the path, and a dash or a gap of it that a
+// switch cuts is decided as a whole by how much of it is hidden: a dash less
+// than half hidden is left out, a gap less than half hidden is inked, so no
+// sliver of either is left at the switch. The interval of the pattern this
+// fragment lies in is sampled along the segment's line every half pixel
+// (its two ends first: most intervals are hidden whole). Points before the
+// path's start count as hidden: a path's own end is no switch.
+float hidden_dash_coverage(float along, vec4 dash, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+  float c = dash_coverage(along, dash);
+  float period = dash.x + dash.y + dash.z + dash.w;
+  if (dash.x <= 0.0 || period <= 0.0) return c;
+  float m = mod(along, period);
+  float lo = 0.0, len = dash.x;
+  bool on = true;
+  if (m >= dash.x) {
+    lo = dash.x; len = dash.y; on = false;
+    if (dash.z > 0.0 && m >= dash.x + dash.y) {
+      lo = dash.x + dash.y; len = dash.z; on = true;
+      if (m >= lo + dash.z) { lo += dash.z; len = dash.w; on = false; }
+    }
+  }
+  if (len <= 0.0) return c;
+  vec2 a = v_geom0.xy, b = v_geom0.zw;
+  float seg_len = max(length(b - a), 1e-6);
+  float s0 = along - m + lo;  // the interval's start, in arc length along the path
+  int n = clamp(int(ceil(len / 0.5)), 2, 64);
+  float step_len = len / float(n);
+  int hidden_samples = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < n; ++i) {
+      bool end = i == 0 || i == n - 1;
+      if ((pass == 0) != end) continue;
+      float s = s0 + (float(i) + 0.5) * step_len;
+      float t = (s - seg_arc0) / seg_len;
+      if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p))
+        ++hidden_samples;
+    }
+    if (pass == 0 && hidden_samples == 2) return c;  // hidden at both ends: no switch cuts it
+  }
+  if (hidden_samples == n) return c;
+  bool mostly_hidden = 2 * hidden_samples >= n;
+  if (on) return mostly_hidden ? c : 0.0;
+  return mostly_hidden ? c : 1.0;
+}
+
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
   vec2 d = normalize(b - a);
   return (p - a).x * d.y - (p - a).y * d.x;
@@ -130,7 +198,7 @@ void main() {
   // A relative eye-depth bias of 1e-3 towards the camera (draw::look::kInkDepthBias),
   // and a stroke's segment also its chord's sagitta (geom1.w, draw/chord_sag.h).
   float lies_within = kind == KIND_STROKE ? v_geom1.w : 0.0;
-  float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3) - lies_within);
+  float z = biased_depth(z_ndc, lies_within);
 
   // Target pixels are y down and window pixels y up: the same offset from this
   // fragment, mirrored in y.
@@ -140,10 +208,11 @@ void main() {
   // A stroke's own dash; where it is drawn in the dashed hidden style the
   // hidden dash replaces it (draw/look.h), the phase running on along the path.
   vec4 dash = v_dash;
+  bool hidden_dashed = false;
   if (u_pass == INK_PASS_HIDDEN) {
     // Only the parts behind an opaque surface, in their hidden style.
     if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
-    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
+    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
@@ -163,11 +232,14 @@ void main() {
     // there is in front of every surface of the pixel, drawn as it is.
     if (u_pass == INK_PASS_BETWEEN_LAYERS && behind_translucent_too && texelFetch(u_layer_depth, px, 0).r > 0.0) {
       if (hidden == HIDDEN_HIDE) discard;
-      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
+      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
       else color.a *= u_hidden_fade;
     }
   }
-  if (kind == KIND_STROKE) coverage *= dash_coverage(along, dash);
+  if (hidden_dashed)
+    coverage *= hidden_dash_coverage(along, u_hidden_dash, v_geom1.x, lies_within, behind_translucent_too, p);
+  else if (kind == KIND_STROKE)
+    coverage *= dash_coverage(along, dash);
   vec3 rgb = color.rgb;
   if (kind == KIND_POINT && v_geom0.w > 0.0) {
     // hollow: paper inside the ring

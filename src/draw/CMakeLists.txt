@@ -9,6 +9,7 @@ add_library(geofig_draw STATIC
   draw_list.cpp
   tessellate.cpp
   mesh_outline.cpp
+  dash_switch.cpp
   view_tessellation.cpp
   seen_figure.cpp
   screen_shapes.cpp

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "draw/chord_sag.h"
+#include "draw/dash_switch.h"
 #include "draw/look.h"
 #include "draw/screen_shapes.h"
 
@@ -52,6 +53,42 @@ Styled style_for(const ItemLook& look, const Sight& sight, int layers, bool stro
   return s;
 }
 
+// Whether a stroke seen so is drawn in the hidden dash (which replaces its own, draw/look.h).
+bool dashed_as_hidden(const ItemLook& look, const Sight& sight) {
+  return look.hidden == HiddenStyle::dashed && sight.seen != Seen::front &&
+         (sight.seen == Seen::hidden || look.hidden_behind_translucent);
+}
+
+// A stretch of a path seen one way, and whether the path switches to
+// another way of being seen right before or after it (not a path's end,
+// nor a break where it leaves the view).
+struct PathRun {
+  StrokeRun run;
+  Sight sight;
+  bool after_switch = false, before_switch = false;
+};
+
+double path_length(const std::vector<Vec2>& pts) {
+  double length = 0;
+  for (size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+  return length;
+}
+
+// The part of a path between arc lengths `from` and `to` from its start.
+std::vector<Vec2> sub_path(const std::vector<Vec2>& pts, double from, double to) {
+  std::vector<Vec2> out;
+  double at = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const double len = (pts[i] - pts[i - 1]).norm(), next = at + len;
+    if (next >= from && at <= to && len > 0) {
+      if (out.empty()) out.push_back(pts[i - 1] + (pts[i] - pts[i - 1]) * (std::max(from, at) - at) / len);
+      out.push_back(pts[i - 1] + (pts[i] - pts[i - 1]) * (std::min(to, next) - at) / len);
+    }
+    at = next;
+  }
+  return out;
+}
+
 // One primitive's pieces, with the key it is sorted by.
 struct Primitive {
   double depth = 0;  // mean NDC depth: larger is farther
@@ -71,25 +108,15 @@ class Builder {
     double z_sum = 0;
     int z_count = 0;
     double arc = 0;
-    std::optional<StrokeRun> run;
-    Sight run_sight{Seen::front, 0};
+    std::vector<PathRun> runs;
+    bool open = false;  // the last run goes on: the next segment starts where it stopped
     const double width_px = width_pt * px_per_pt_;
-    const auto finish = [&](bool at_path_end) {
-      if (!run) return;
-      run->round_end = at_path_end;
-      const Styled st = style_for(look, run_sight, oracle_.layers(), true, px_per_pt_);
-      if (st.drawn && run->points.size() >= 2) {
-        run->dash_px = st.dash_px;
-        prim.pieces.push_back({st.pass, st.color, std::move(*run), {}});
-      }
-      run.reset();
-    };
     const size_t n = closed ? pts.size() : pts.size() - 1;
     const std::vector<double> sags = draw::chord_sags(pts, closed);  // as the PNG's ink builder
     for (size_t i = 0; i < n; ++i) {
       draw::ScreenPoint a, b;
       if (!draw::project_segment(view_, pts[i], pts[(i + 1) % pts.size()], a, b)) {
-        finish(false);
+        open = false;
         continue;
       }
       z_sum += a.z + b.z;
@@ -97,16 +124,46 @@ class Builder {
       const double len = (b.xy - a.xy).norm();
       for (const Run& r : runs_along(oracle_, a, b, sags[i])) {
         const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
-        if (run && !(run_sight == r.sight)) finish(false);
-        if (!run) {
-          run = StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0 && !closed, false};
-          run_sight = r.sight;
+        const bool switches = open && !(runs.back().sight == r.sight);
+        if (!open || switches) {
+          if (switches) runs.back().before_switch = true;
+          runs.push_back({StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0 && !closed, false}, r.sight,
+                          switches});
+          open = true;
         }
-        run->points.push_back(p1);
+        runs.back().run.points.push_back(p1);
       }
       arc += len;
     }
-    finish(!closed);
+    if (!runs.empty() && open) runs.back().run.round_end = !closed;
+    for (size_t k = 0; k < runs.size(); ++k) {
+      PathRun& r = runs[k];
+      const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
+      if (!st.drawn || r.run.points.size() < 2) continue;
+      r.run.dash_px = st.dash_px;
+      if (!dashed_as_hidden(look, r.sight)) {
+        prim.pieces.push_back({st.pass, st.color, std::move(r.run), {}});
+        continue;
+      }
+      // Where the hidden pattern meets a seen part, no sliver of dash or gap
+      // (draw/dash_switch.h); between two hidden parts it runs on.
+      const bool at_start = r.after_switch && !dashed_as_hidden(look, runs[k - 1].sight);
+      const bool at_end = r.before_switch && !dashed_as_hidden(look, runs[k + 1].sight);
+      const double from = r.run.dash_offset_px, to = from + path_length(r.run.points);
+      const draw::CleanDashedRun clean = draw::clean_dash_switches({from, to}, st.dash_px, at_start, at_end);
+      if (!clean.dashed.empty()) {
+        StrokeRun dashed = r.run;
+        dashed.points = sub_path(r.run.points, clean.dashed.from - from, clean.dashed.to - from);
+        dashed.dash_offset_px = clean.dashed.from;
+        dashed.round_start = r.run.round_start && clean.dashed.from == from;
+        dashed.round_end = r.run.round_end && clean.dashed.to == to;
+        prim.pieces.push_back({st.pass, st.color, std::move(dashed), {}});
+      }
+      for (const draw::ArcSpan& span : clean.solid) {
+        StrokeRun solid{sub_path(r.run.points, span.from - from, span.to - from), width_px, {}, span.from, false, false};
+        prim.pieces.push_back({st.pass, st.color, std::move(solid), {}});
+      }
+    }
     prim.depth = z_count ? z_sum / z_count : 0;
     add(std::move(prim), look.object_id);
   }
