@@ -103,51 +103,66 @@ bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_transl
          !nearer_than_layer(z, u_nearest_depth, px);
 }
 
-// The hidden dash where a stroke switches between seen and hidden
-// (draw/dash_switch.h, docs/decisions.md "Clean dash switches"): the
-// pattern's phase runs on along the path, and a dash or a gap of it that a
-// switch cuts is decided as a whole by how much of it is hidden: a dash less
-// than half hidden is left out, a gap less than half hidden is inked, so no
-// sliver of either is left at the switch. The interval of the pattern this
-// fragment lies in is sampled along the segment's line every half pixel
-// (its two ends first: most intervals are hidden whole). Points before the
-// path's start count as hidden: a path's own end is no switch.
-float hidden_dash_coverage(float along, vec4 dash, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
-  float c = dash_coverage(along, dash);
-  float period = dash.x + dash.y + dash.z + dash.w;
-  if (dash.x <= 0.0 || period <= 0.0) return c;
-  float m = mod(along, period);
-  float lo = 0.0, len = dash.x;
-  bool on = true;
-  if (m >= dash.x) {
-    lo = dash.x; len = dash.y; on = false;
-    if (dash.z > 0.0 && m >= dash.x + dash.y) {
-      lo = dash.x + dash.y; len = dash.z; on = true;
-      if (m >= lo + dash.z) { lo += dash.z; len = dash.w; on = false; }
-    }
-  }
-  if (len <= 0.0) return c;
+// Whether the interval [s0, s0 + len] of the hidden dash (arc length along
+// the path; `on`: a dash, else a gap) is inked where this stroke is hidden,
+// a switch between seen and hidden taken into account (draw/dash_switch.h,
+// docs/decisions.md "Clean dash switches"): the pattern's phase runs on along
+// the path, and a dash or gap that a switch cuts is decided as a whole by how
+// much of it is hidden — a dash less than half hidden is left out, a gap less
+// than half hidden inked — so no sliver of either is left at the switch.
+// Sampled along the segment's line every half pixel, its two ends first (most
+// intervals are hidden whole); points before the path's start count as
+// hidden (a path's own end is no switch).
+bool hidden_interval_inked(float s0, float len, bool on, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
   vec2 a = v_geom0.xy, b = v_geom0.zw;
   float seg_len = max(length(b - a), 1e-6);
-  float s0 = along - m + lo;  // the interval's start, in arc length along the path
   int n = clamp(int(ceil(len / 0.5)), 2, 64);
   float step_len = len / float(n);
   int hidden_samples = 0;
-  for (int pass = 0; pass < 2; ++pass) {
+  for (int sweep = 0; sweep < 2; ++sweep) {
     for (int i = 0; i < n; ++i) {
-      bool end = i == 0 || i == n - 1;
-      if ((pass == 0) != end) continue;
+      if ((sweep == 0) != (i == 0 || i == n - 1)) continue;
       float s = s0 + (float(i) + 0.5) * step_len;
       float t = (s - seg_arc0) / seg_len;
       if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p))
         ++hidden_samples;
     }
-    if (pass == 0 && hidden_samples == 2) return c;  // hidden at both ends: no switch cuts it
+    if (sweep == 0 && hidden_samples == 2) return on;  // hidden at both ends: no switch cuts it
+    // seen at both ends: a hidden run inside it (a line passing behind a thin
+    // edge) is gap, never ink that would read as the line passing in front
+    if (sweep == 0 && hidden_samples == 0) return false;
   }
-  if (hidden_samples == n) return c;
+  if (hidden_samples == n) return on;
   bool mostly_hidden = 2 * hidden_samples >= n;
-  if (on) return mostly_hidden ? c : 0.0;
-  return mostly_hidden ? c : 1.0;
+  return on == mostly_hidden;
+}
+
+// The hidden dash's coverage at arc length `along`: the inked part of the
+// pixel-wide window about it, over the interval it lies in and the ones
+// next to it (a left-out dash leaves no anti-aliased rim in the gap beside it).
+float hidden_dash_coverage(float along, vec4 dash, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+  float period = dash.x + dash.y + dash.z + dash.w;
+  if (dash.x <= 0.0 || period <= 0.0) return 1.0;
+  float lengths[4] = float[4](dash.x, dash.y, dash.z, dash.w);
+  int count = dash.z > 0.0 ? 4 : 2;
+  float m = mod(along, period);
+  int k = 0;
+  float lo = 0.0;
+  while (k < count - 1 && m >= lo + lengths[k]) { lo += lengths[k]; ++k; }
+  float coverage = 0.0;
+  // this interval, then the one before and the one after
+  for (int j = 0; j < 3; ++j) {
+    int offset = j == 0 ? 0 : (j == 1 ? -1 : 1);
+    int kk = k;
+    float start = along - m + lo;
+    if (offset == -1) { kk = (k + count - 1) % count; start -= lengths[kk]; }
+    if (offset == 1) { start += lengths[k]; kk = (k + 1) % count; }
+    float len = lengths[kk];
+    float overlap = clamp(min(start + len, along + 0.5) - max(start, along - 0.5), 0.0, 1.0);
+    if (overlap <= 0.0 || len <= 0.0) continue;
+    if (hidden_interval_inked(start, len, kk % 2 == 0, seg_arc0, lies_within, behind_translucent_too, p)) coverage += overlap;
+  }
+  return clamp(coverage, 0.0, 1.0);
 }
 
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)

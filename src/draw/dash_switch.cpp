@@ -35,7 +35,14 @@ CleanDashedRun clean_dash_switches(const ArcSpan& run, const std::vector<double>
   // The interval a switch cuts, the part of it inside the run decides it.
   const auto decide = [&](const PatternInterval& iv, bool at_start) {
     const ArcSpan inside{std::max(iv.from, run.from), std::min(iv.from + iv.length, run.to)};
-    if (inside.empty() || 2 * (inside.to - inside.from) >= iv.length) return;
+    if (inside.empty()) return;
+    if (switch_at_start && switch_at_end && iv.from < run.from && iv.from + iv.length > run.to) {
+      // The whole run inside one dash or gap (a line passing behind a thin
+      // edge): gap, never ink that would read as the line passing in front.
+      if (iv.on) out.dashed = {run.to, run.from};
+      return;
+    }
+    if (2 * (inside.to - inside.from) >= iv.length) return;
     if (iv.on) {
       // Less than half a dash: left out, the run's pattern begins or ends past it.
       if (at_start) out.dashed.from = std::max(out.dashed.from, iv.from + iv.length);

@@ -4,9 +4,10 @@
 // decided as a whole by how much of it lies hidden — a dash less than half
 // hidden is left out (drawn as gap), a gap less than half hidden is inked
 // (drawn as dash) — so the hidden part starts and ends with at least half a
-// dash or half a gap, never a sliver of either. A hidden run shorter than a
-// dash is thus one piece of dash when it holds half a dash of the pattern,
-// else gap (docs/decisions.md, "Clean dash switches"). The PNG's ink shader
+// dash or half a gap, never a sliver of either. A hidden run that lies inside
+// one dash or gap (a line passing behind a thin edge) is gap: ink there would
+// read as the line passing in front (docs/decisions.md, "Clean dash
+// switches"). The PNG's ink shader
 // (shaders/ink.frag, hidden_dash_coverage) decides each fragment so; the
 // vector pages cut their runs so.
 #pragma once

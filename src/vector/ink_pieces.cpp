@@ -136,34 +136,7 @@ class Builder {
       arc += len;
     }
     if (!runs.empty() && open) runs.back().run.round_end = !closed;
-    for (size_t k = 0; k < runs.size(); ++k) {
-      PathRun& r = runs[k];
-      const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
-      if (!st.drawn || r.run.points.size() < 2) continue;
-      r.run.dash_px = st.dash_px;
-      if (!dashed_as_hidden(look, r.sight)) {
-        prim.pieces.push_back({st.pass, st.color, std::move(r.run), {}});
-        continue;
-      }
-      // Where the hidden pattern meets a seen part, no sliver of dash or gap
-      // (draw/dash_switch.h); between two hidden parts it runs on.
-      const bool at_start = r.after_switch && !dashed_as_hidden(look, runs[k - 1].sight);
-      const bool at_end = r.before_switch && !dashed_as_hidden(look, runs[k + 1].sight);
-      const double from = r.run.dash_offset_px, to = from + path_length(r.run.points);
-      const draw::CleanDashedRun clean = draw::clean_dash_switches({from, to}, st.dash_px, at_start, at_end);
-      if (!clean.dashed.empty()) {
-        StrokeRun dashed = r.run;
-        dashed.points = sub_path(r.run.points, clean.dashed.from - from, clean.dashed.to - from);
-        dashed.dash_offset_px = clean.dashed.from;
-        dashed.round_start = r.run.round_start && clean.dashed.from == from;
-        dashed.round_end = r.run.round_end && clean.dashed.to == to;
-        prim.pieces.push_back({st.pass, st.color, std::move(dashed), {}});
-      }
-      for (const draw::ArcSpan& span : clean.solid) {
-        StrokeRun solid{sub_path(r.run.points, span.from - from, span.to - from), width_px, {}, span.from, false, false};
-        prim.pieces.push_back({st.pass, st.color, std::move(solid), {}});
-      }
-    }
+    add_runs(prim, runs, look);
     prim.depth = z_count ? z_sum / z_count : 0;
     add(std::move(prim), look.object_id);
   }
@@ -219,14 +192,47 @@ class Builder {
   // A segment already on screen (an arrow's shaft).
   void stroke_screen(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double width_pt, const ItemLook& look) {
     Primitive prim;
+    std::vector<PathRun> runs;
+    const double len = (b.xy - a.xy).norm();
     for (const Run& r : runs_along(oracle_, a, b)) {
-      const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
-      if (!st.drawn) continue;
       const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
-      const double len = (b.xy - a.xy).norm();
-      prim.pieces.push_back({st.pass, st.color, StrokeRun{{p0, p1}, width_pt * px_per_pt_, st.dash_px, r.t0 * len, r.t0 == 0, false}, {}});
+      if (!runs.empty()) runs.back().before_switch = true;
+      runs.push_back({StrokeRun{{p0, p1}, width_pt * px_per_pt_, {}, r.t0 * len, r.t0 == 0, false}, r.sight, !runs.empty()});
     }
+    add_runs(prim, runs, look);
     add(std::move(prim), look.object_id);
+  }
+
+  // A path's runs as pieces, each in the look it is seen with; where the
+  // hidden pattern meets a seen part, no sliver of dash or gap
+  // (draw/dash_switch.h); between two hidden parts it runs on.
+  void add_runs(Primitive& prim, std::vector<PathRun>& runs, const ItemLook& look) {
+    for (size_t k = 0; k < runs.size(); ++k) {
+      PathRun& r = runs[k];
+      const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
+      if (!st.drawn || r.run.points.size() < 2) continue;
+      r.run.dash_px = st.dash_px;
+      if (!dashed_as_hidden(look, r.sight)) {
+        prim.pieces.push_back({st.pass, st.color, std::move(r.run), {}});
+        continue;
+      }
+      const bool at_start = r.after_switch && !dashed_as_hidden(look, runs[k - 1].sight);
+      const bool at_end = r.before_switch && !dashed_as_hidden(look, runs[k + 1].sight);
+      const double from = r.run.dash_offset_px, to = from + path_length(r.run.points);
+      const draw::CleanDashedRun clean = draw::clean_dash_switches({from, to}, st.dash_px, at_start, at_end);
+      if (!clean.dashed.empty()) {
+        StrokeRun dashed = r.run;
+        dashed.points = sub_path(r.run.points, clean.dashed.from - from, clean.dashed.to - from);
+        dashed.dash_offset_px = clean.dashed.from;
+        dashed.round_start = r.run.round_start && clean.dashed.from == from;
+        dashed.round_end = r.run.round_end && clean.dashed.to == to;
+        prim.pieces.push_back({st.pass, st.color, std::move(dashed), {}});
+      }
+      for (const draw::ArcSpan& span : clean.solid) {
+        StrokeRun solid{sub_path(r.run.points, span.from - from, span.to - from), r.run.width_px, {}, span.from, false, false};
+        prim.pieces.push_back({st.pass, st.color, std::move(solid), {}});
+      }
+    }
   }
 
   // A filled shape over the pixels lo..hi, all at depth z: one piece when
