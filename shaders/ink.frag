@@ -103,8 +103,9 @@ bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_transl
          !nearer_than_layer(z, u_nearest_depth, px);
 }
 
-// Whether the interval [s0, s0 + len] of the hidden dash (arc length along
-// the path; `on`: a dash, else a gap) is inked where this stroke is hidden,
+// Whether the interval [s0, s0 + len] of a dash pattern (arc length along
+// the path; `on`: a dash, else a gap) is inked where this stroke is drawn
+// in it — hidden (`hidden_self`) in the hidden dash, or seen in its own —
 // a switch between seen and hidden taken into account (draw/dash_switch.h,
 // docs/decisions.md "Clean dash switches"): the pattern's phase runs on along
 // the path, and a dash or gap that a switch cuts is decided as a whole by how
@@ -113,34 +114,35 @@ bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_transl
 // Sampled along the segment's line every half pixel, its two ends first (most
 // intervals are hidden whole); points before the path's start count as
 // hidden (a path's own end is no switch).
-bool hidden_interval_inked(float s0, float len, bool on, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+bool interval_inked(float s0, float len, bool on, bool hidden_self, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
   vec2 a = v_geom0.xy, b = v_geom0.zw;
   float seg_len = max(length(b - a), 1e-6);
   int n = clamp(int(ceil(len / 0.5)), 2, 64);
   float step_len = len / float(n);
-  int hidden_samples = 0;
+  int alike = 0;  // samples drawn in the same style as this fragment
   for (int sweep = 0; sweep < 2; ++sweep) {
     for (int i = 0; i < n; ++i) {
       if ((sweep == 0) != (i == 0 || i == n - 1)) continue;
       float s = s0 + (float(i) + 0.5) * step_len;
       float t = (s - seg_arc0) / seg_len;
-      if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p))
-        ++hidden_samples;
+      if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p) == hidden_self)
+        ++alike;
     }
-    if (sweep == 0 && hidden_samples == 2) return on;  // hidden at both ends: no switch cuts it
-    // seen at both ends: a hidden run inside it (a line passing behind a thin
-    // edge) is gap, never ink that would read as the line passing in front
-    if (sweep == 0 && hidden_samples == 0) return false;
+    if (sweep == 0 && alike == 2) return on;  // alike at both ends: no switch cuts it
+    // drawn otherwise at both ends: a run inside it (a line passing behind a
+    // thin edge) is gap, never ink that would read as the line passing in front
+    if (sweep == 0 && alike == 0) return false;
   }
-  if (hidden_samples == n) return on;
-  bool mostly_hidden = 2 * hidden_samples >= n;
-  return on == mostly_hidden;
+  if (alike == n) return on;
+  bool mostly_alike = 2 * alike >= n;
+  return on == mostly_alike;
 }
 
-// The hidden dash's coverage at arc length `along`: the inked part of the
-// pixel-wide window about it, over the interval it lies in and the ones
-// next to it (a left-out dash leaves no anti-aliased rim in the gap beside it).
-float hidden_dash_coverage(float along, vec4 dash, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+// A dash pattern's coverage at arc length `along`, switches taken into
+// account: the inked part of the pixel-wide window about it, over the
+// interval it lies in and the ones next to it (a left-out dash leaves no
+// anti-aliased rim in the gap beside it).
+float switch_dash_coverage(float along, vec4 dash, bool hidden_self, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
   float period = dash.x + dash.y + dash.z + dash.w;
   if (dash.x <= 0.0 || period <= 0.0) return 1.0;
   float lengths[4] = float[4](dash.x, dash.y, dash.z, dash.w);
@@ -160,7 +162,7 @@ float hidden_dash_coverage(float along, vec4 dash, float seg_arc0, float lies_wi
     float len = lengths[kk];
     float overlap = clamp(min(start + len, along + 0.5) - max(start, along - 0.5), 0.0, 1.0);
     if (overlap <= 0.0 || len <= 0.0) continue;
-    if (hidden_interval_inked(start, len, kk % 2 == 0, seg_arc0, lies_within, behind_translucent_too, p)) coverage += overlap;
+    if (interval_inked(start, len, kk % 2 == 0, hidden_self, seg_arc0, lies_within, behind_translucent_too, p)) coverage += overlap;
   }
   return clamp(coverage, 0.0, 1.0);
 }
@@ -251,8 +253,13 @@ void main() {
       else color.a *= u_hidden_fade;
     }
   }
+  // A stroke's own dash cut where it goes behind a surface (it is then
+  // drawn in the hidden dash or not at all) is cleaned up at the switch as
+  // the hidden dash is; a faded hidden part goes on in the same pattern.
   if (hidden_dashed)
-    coverage *= hidden_dash_coverage(along, u_hidden_dash, v_geom1.x, lies_within, behind_translucent_too, p);
+    coverage *= switch_dash_coverage(along, u_hidden_dash, true, v_geom1.x, lies_within, behind_translucent_too, p);
+  else if (kind == KIND_STROKE && dash.x > 0.0 && (hidden == HIDDEN_DASHED || hidden == HIDDEN_HIDE))
+    coverage *= switch_dash_coverage(along, dash, false, v_geom1.x, lies_within, behind_translucent_too, p);
   else if (kind == KIND_STROKE)
     coverage *= dash_coverage(along, dash);
   vec3 rgb = color.rgb;

@@ -53,10 +53,24 @@ Styled style_for(const ItemLook& look, const Sight& sight, int layers, bool stro
   return s;
 }
 
+// Whether ink seen so is drawn in its item's hidden style.
+bool in_hidden_style(const ItemLook& look, const Sight& sight) {
+  return look.hidden != HiddenStyle::on_top && sight.seen != Seen::front &&
+         (sight.seen == Seen::hidden || look.hidden_behind_translucent);
+}
+
 // Whether a stroke seen so is drawn in the hidden dash (which replaces its own, draw/look.h).
 bool dashed_as_hidden(const ItemLook& look, const Sight& sight) {
-  return look.hidden == HiddenStyle::dashed && sight.seen != Seen::front &&
-         (sight.seen == Seen::hidden || look.hidden_behind_translucent);
+  return look.hidden == HiddenStyle::dashed && in_hidden_style(look, sight);
+}
+
+// Whether a run seen so has its dash pattern cleaned up where it switches
+// (draw/dash_switch.h): the hidden dash, and a stroke's own dash where its
+// hidden part is dashed or left out (a faded one goes on in the same pattern).
+bool cleaned_at_switches(const ItemLook& look, const Sight& sight, const std::vector<double>& dash) {
+  if (dash.empty()) return false;
+  return dashed_as_hidden(look, sight) || look.hidden == HiddenStyle::hide ||
+         (look.hidden == HiddenStyle::dashed && !in_hidden_style(look, sight));
 }
 
 // A stretch of a path seen one way, and whether the path switches to
@@ -212,12 +226,13 @@ class Builder {
       const Styled st = style_for(look, r.sight, oracle_.layers(), true, px_per_pt_);
       if (!st.drawn || r.run.points.size() < 2) continue;
       r.run.dash_px = st.dash_px;
-      if (!dashed_as_hidden(look, r.sight)) {
+      if (!cleaned_at_switches(look, r.sight, st.dash_px)) {
         prim.pieces.push_back({st.pass, st.color, std::move(r.run), {}});
         continue;
       }
-      const bool at_start = r.after_switch && !dashed_as_hidden(look, runs[k - 1].sight);
-      const bool at_end = r.before_switch && !dashed_as_hidden(look, runs[k + 1].sight);
+      const bool hidden = in_hidden_style(look, r.sight);
+      const bool at_start = r.after_switch && in_hidden_style(look, runs[k - 1].sight) != hidden;
+      const bool at_end = r.before_switch && in_hidden_style(look, runs[k + 1].sight) != hidden;
       const double from = r.run.dash_offset_px, to = from + path_length(r.run.points);
       const draw::CleanDashedRun clean = draw::clean_dash_switches({from, to}, st.dash_px, at_start, at_end);
       if (!clean.dashed.empty()) {
