@@ -26,8 +26,10 @@ constexpr double kDpi = 300;
 // An opaque light ball at the origin seen from the front, and horizontal
 // lines behind it, dashed where hidden, each starting a little farther left
 // so that the dash pattern's phase at the silhouette sweeps a whole period.
-// With `lines` false, the ball alone.
-draw::DrawList lines_behind_a_ball(bool lines) {
+// With `lines` false, the ball alone; with `own_dash`, the lines dashed
+// where seen too (3 pt on, 2 off), the hidden dash replacing it behind.
+constexpr float kOwnOnPt = 3, kOwnOffPt = 2;
+draw::DrawList lines_behind_a_ball(bool lines, bool own_dash = false) {
   draw::DrawList list;
   list.width_px = 840;
   list.height_px = 600;
@@ -49,6 +51,7 @@ draw::DrawList lines_behind_a_ball(bool lines) {
     l.points = {Vec3(-1.9 - 0.0137 * k, 0.6, z), Vec3(1.9, 0.6, z)};
     l.width_pt = 1;
     l.hidden = draw::HiddenStyle::dashed;
+    if (own_dash) l.dash = {kOwnOnPt, kOwnOffPt};
     p.polylines.push_back(l);
   }
   return list;
@@ -82,11 +85,14 @@ double shortest_inner_run(const golden::Pixels& img, const golden::Pixels& bare,
   return shortest;
 }
 
-// Half the shorter of the hidden dash's dash and gap, less a pixel for the
-// anti-aliased ends read at one threshold.
-double half_a_dash_px() {
+// Half the shortest dash or gap of the hidden dash (and of the lines' own,
+// with `own_dash`), less a pixel for the anti-aliased ends read at one
+// threshold.
+double half_a_dash_px(bool own_dash = false) {
   const std::vector<double> dash = draw::look::hidden_dash_px(kDpi / 72.0);
-  return 0.5 * std::min(dash[0], dash[1]) - 1.0;
+  double shortest = std::min(dash[0], dash[1]);
+  if (own_dash) shortest = std::min(shortest, std::min(kOwnOnPt, kOwnOffPt) * kDpi / 72.0);
+  return 0.5 * shortest - 1.0;
 }
 
 // The pattern's phase running on along the path left slivers of 1 px at the
@@ -104,6 +110,30 @@ TEST(DashSwitch, AHiddenLineLeavesNoSliverAtABallsSilhouetteInPngAndPdf) {
   const auto bare_pdf = pdf_raster(bare, renderer);
   ASSERT_TRUE(bare_pdf);
   EXPECT_GE(shortest_inner_run(*pdf, *bare_pdf, list), half_a_dash_px()) << "PDF";
+}
+
+}  // namespace
+}  // namespace geofig::vector
+
+namespace geofig::vector {
+namespace {
+
+// A line dashed where seen left a stub of its own dash at the silhouette
+// where the hidden dash took over (3 px at 300 dpi); now neither pattern
+// leaves one.
+TEST(DashSwitch, ADashedLineLeavesNoStubOfItsOwnDashAtTheSilhouetteInPngAndPdf) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList list = lines_behind_a_ball(true, true), bare = lines_behind_a_ball(false);
+  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+  EXPECT_GE(shortest_inner_run(golden::Pixels{png.width, png.height, png.rgba},
+                               golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list),
+            half_a_dash_px(true))
+      << "PNG";
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const auto bare_pdf = pdf_raster(bare, renderer);
+  ASSERT_TRUE(bare_pdf);
+  EXPECT_GE(shortest_inner_run(*pdf, *bare_pdf, list), half_a_dash_px(true)) << "PDF";
 }
 
 }  // namespace
