@@ -23,7 +23,7 @@ target_link_libraries(geometry_tests PRIVATE geofig::geometry GTest::gtest_main)
 geofig_warnings(geometry_tests)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS "geometry")
 
-add_executable(draw_tests draw/dump_test.cpp draw/tessellate_test.cpp draw/label_placement_test.cpp draw/camera_fit_test.cpp draw/camera_fit_loop_test.cpp compare/compare_test.cpp compare/manifest_test.cpp
+add_executable(draw_tests draw/dump_test.cpp draw/dash_switch_test.cpp draw/tessellate_test.cpp draw/label_placement_test.cpp draw/camera_fit_test.cpp draw/camera_fit_loop_test.cpp compare/compare_test.cpp compare/manifest_test.cpp
   compare/objects_test.cpp)
 target_link_libraries(draw_tests PRIVATE geofig::draw geofig::golden GTest::gtest_main)
 target_compile_definitions(draw_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
