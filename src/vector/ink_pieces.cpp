@@ -150,6 +150,7 @@ class Builder {
       arc += len;
     }
     if (!runs.empty() && open) runs.back().run.round_end = !closed;
+    merge_flicker(runs, look, width_px);
     add_runs(prim, runs, look);
     prim.depth = z_count ? z_sum / z_count : 0;
     add(std::move(prim), look.object_id);
@@ -215,6 +216,33 @@ class Builder {
     }
     add_runs(prim, runs, look);
     add(std::move(prim), look.object_id);
+  }
+
+  // A line lying along a glass body's silhouette (its own outline) is seen
+  // in front of the body at one sample and behind its near face at the next:
+  // runs a few pixels long, drawn alike but before and after the layer in
+  // turn, chop it into a barcode over whatever lies between (a dot). A run
+  // shorter than the line's width between two runs seen alike, drawn in the
+  // same style as they are (only its place among the layers differs), is
+  // taken as seen as they are: the line's width cannot show it. A change of
+  // style (hidden, dashed) is never merged away.
+  void merge_flicker(std::vector<PathRun>& runs, const ItemLook& look, double width_px) const {
+    for (size_t k = 1; k + 1 < runs.size();) {
+      PathRun& before = runs[k - 1];
+      const PathRun& mid = runs[k];
+      const PathRun& after = runs[k + 1];
+      const bool between_alike = mid.after_switch && mid.before_switch && before.sight == after.sight &&
+                                 in_hidden_style(look, mid.sight) == in_hidden_style(look, before.sight);
+      if (!between_alike || path_length(mid.run.points) >= width_px) {
+        ++k;
+        continue;
+      }
+      before.run.points.insert(before.run.points.end(), mid.run.points.begin() + 1, mid.run.points.end());
+      before.run.points.insert(before.run.points.end(), after.run.points.begin() + 1, after.run.points.end());
+      before.before_switch = after.before_switch;
+      before.run.round_end = after.run.round_end;
+      runs.erase(runs.begin() + long(k), runs.begin() + long(k) + 2);
+    }
   }
 
   // A path's runs as pieces, each in the look it is seen with; where the
