@@ -95,46 +95,30 @@ double half_a_dash_px(bool own_dash = false) {
   return 0.5 * shortest - 1.0;
 }
 
+// The shortest inner run along the lines, in the PNG and the rasterised PDF,
+// is at least half a dash.
+void expect_no_sliver(bool own_dash) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList list = lines_behind_a_ball(true, own_dash), bare = lines_behind_a_ball(false);
+  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
+  EXPECT_GE(shortest_inner_run(golden::Pixels{png.width, png.height, png.rgba},
+                               golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list),
+            half_a_dash_px(own_dash))
+      << "PNG";
+  const auto pdf = pdf_raster(list, renderer);
+  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
+  const auto bare_pdf = pdf_raster(bare, renderer);
+  ASSERT_TRUE(bare_pdf);
+  EXPECT_GE(shortest_inner_run(*pdf, *bare_pdf, list), half_a_dash_px(own_dash)) << "PDF";
+}
+
 // The pattern's phase running on along the path left slivers of 1 px at the
 // silhouette in both (half a gap is 3.75 px here); now 5 px at the least.
-TEST(DashSwitch, AHiddenLineLeavesNoSliverAtABallsSilhouetteInPngAndPdf) {
-  render::Renderer renderer(render::Backend::osmesa);
-  const draw::DrawList list = lines_behind_a_ball(true), bare = lines_behind_a_ball(false);
-  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
-  EXPECT_GE(shortest_inner_run(golden::Pixels{png.width, png.height, png.rgba},
-                               golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list),
-            half_a_dash_px())
-      << "PNG";
-  const auto pdf = pdf_raster(list, renderer);
-  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-  const auto bare_pdf = pdf_raster(bare, renderer);
-  ASSERT_TRUE(bare_pdf);
-  EXPECT_GE(shortest_inner_run(*pdf, *bare_pdf, list), half_a_dash_px()) << "PDF";
-}
-
-}  // namespace
-}  // namespace geofig::vector
-
-namespace geofig::vector {
-namespace {
+TEST(DashSwitch, AHiddenLineLeavesNoSliverAtABallsSilhouetteInPngAndPdf) { expect_no_sliver(false); }
 
 // A line dashed where seen left a stub of its own dash at the silhouette
-// where the hidden dash took over (3 px at 300 dpi); now neither pattern
-// leaves one.
-TEST(DashSwitch, ADashedLineLeavesNoStubOfItsOwnDashAtTheSilhouetteInPngAndPdf) {
-  render::Renderer renderer(render::Backend::osmesa);
-  const draw::DrawList list = lines_behind_a_ball(true, true), bare = lines_behind_a_ball(false);
-  const render::Image png = renderer.render(list).image, bare_png = renderer.render(bare).image;
-  EXPECT_GE(shortest_inner_run(golden::Pixels{png.width, png.height, png.rgba},
-                               golden::Pixels{bare_png.width, bare_png.height, bare_png.rgba}, list),
-            half_a_dash_px(true))
-      << "PNG";
-  const auto pdf = pdf_raster(list, renderer);
-  if (!pdf) GTEST_SKIP() << "pdftocairo (poppler-utils) is not installed";
-  const auto bare_pdf = pdf_raster(bare, renderer);
-  ASSERT_TRUE(bare_pdf);
-  EXPECT_GE(shortest_inner_run(*pdf, *bare_pdf, list), half_a_dash_px(true)) << "PDF";
-}
+// where the hidden dash took over (1 px); now neither pattern leaves one.
+TEST(DashSwitch, ADashedLineLeavesNoStubOfItsOwnDashAtTheSilhouetteInPngAndPdf) { expect_no_sliver(true); }
 
 }  // namespace
 }  // namespace geofig::vector
