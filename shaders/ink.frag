@@ -82,6 +82,91 @@ bool farther_than_layer(float z, sampler2D layer, ivec2 px) {
   return z > texelFetch(layer, px, 0).r && z > layer_depth_at(layer, px);
 }
 
+// Ink's window depth for the hidden test: its eye depth moved towards the
+// camera by the relative bias draw::look::kInkDepthBias (1e-3), a stroke's
+// segment also by its chord's sagitta (draw/chord_sag.h).
+float biased_depth(float z_ndc, float lies_within) {
+  return window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3) - lies_within);
+}
+
+// Whether the point at target pixel `q` and NDC depth `z_ndc` of a stroke is
+// drawn in its hidden style, as the passes decide it: behind the opaque
+// surfaces, or, for a stroke hidden behind glass too, behind the nearest
+// translucent surface (known after the hidden pass). `p`: the fragment's
+// own target pixel, from which `q`'s window pixel is found.
+bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_translucent_too, vec2 p) {
+  ivec2 size = textureSize(u_opaque_depth, 0) - 1;
+  ivec2 px = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (q - p))), ivec2(0), size);
+  float z = biased_depth(z_ndc, lies_within);
+  if (u_has_opaque == 1 && z >= occluder_depth(px)) return true;
+  return behind_translucent_too && u_has_nearest == 1 && texelFetch(u_nearest_depth, px, 0).r < 1.0 &&
+         !nearer_than_layer(z, u_nearest_depth, px);
+}
+
+// Whether the interval [s0, s0 + len] of a dash pattern (arc length along
+// the path; `on`: a dash, else a gap) is inked where this stroke is drawn
+// in it — hidden (`hidden_self`) in the hidden dash, or seen in its own —
+// a switch between seen and hidden taken into account (draw/dash_switch.h,
+// docs/decisions.md "Clean dash switches"): the pattern's phase runs on along
+// the path, and a dash or gap that a switch cuts is decided as a whole by how
+// much of it is hidden — a dash less than half hidden is left out, a gap less
+// than half hidden inked — so no sliver of either is left at the switch.
+// Sampled along the segment's line every half pixel, its two ends first (most
+// intervals are hidden whole); points before the path's start count as
+// hidden (a path's own end is no switch).
+bool interval_inked(float s0, float len, bool on, bool hidden_self, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+  vec2 a = v_geom0.xy, b = v_geom0.zw;
+  float seg_len = max(length(b - a), 1e-6);
+  int n = clamp(int(ceil(len / 0.5)), 2, 64);
+  float step_len = len / float(n);
+  int alike = 0;  // samples drawn in the same style as this fragment
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    for (int i = 0; i < n; ++i) {
+      if ((sweep == 0) != (i == 0 || i == n - 1)) continue;
+      float s = s0 + (float(i) + 0.5) * step_len;
+      float t = (s - seg_arc0) / seg_len;
+      if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p) == hidden_self)
+        ++alike;
+    }
+    if (sweep == 0 && alike == 2) return on;  // alike at both ends: no switch cuts it
+    // drawn otherwise at both ends: a run inside it (a line passing behind a
+    // thin edge) is gap, never ink that would read as the line passing in front
+    if (sweep == 0 && alike == 0) return false;
+  }
+  if (alike == n) return on;
+  bool mostly_alike = 2 * alike >= n;
+  return on == mostly_alike;
+}
+
+// A dash pattern's coverage at arc length `along`, switches taken into
+// account: the inked part of the pixel-wide window about it, over the
+// interval it lies in and the ones next to it (a left-out dash leaves no
+// anti-aliased rim in the gap beside it).
+float switch_dash_coverage(float along, vec4 dash, bool hidden_self, float seg_arc0, float lies_within, bool behind_translucent_too, vec2 p) {
+  float period = dash.x + dash.y + dash.z + dash.w;
+  if (dash.x <= 0.0 || period <= 0.0) return 1.0;
+  float lengths[4] = float[4](dash.x, dash.y, dash.z, dash.w);
+  int count = dash.z > 0.0 ? 4 : 2;
+  float m = mod(along, period);
+  int k = 0;
+  float lo = 0.0;
+  while (k < count - 1 && m >= lo + lengths[k]) { lo += lengths[k]; ++k; }
+  float coverage = 0.0;
+  // this interval, then the one before and the one after
+  for (int j = 0; j < 3; ++j) {
+    int offset = j == 0 ? 0 : (j == 1 ? -1 : 1);
+    int kk = k;
+    float start = along - m + lo;
+    if (offset == -1) { kk = (k + count - 1) % count; start -= lengths[kk]; }
+    if (offset == 1) { start += lengths[k]; kk = (k + 1) % count; }
+    float len = lengths[kk];
+    float overlap = clamp(min(start + len, along + 0.5) - max(start, along - 0.5), 0.0, 1.0);
+    if (overlap <= 0.0 || len <= 0.0) continue;
+    if (interval_inked(start, len, kk % 2 == 0, hidden_self, seg_arc0, lies_within, behind_translucent_too, p)) coverage += overlap;
+  }
+  return clamp(coverage, 0.0, 1.0);
+}
+
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
   vec2 d = normalize(b - a);
   return (p - a).x * d.y - (p - a).y * d.x;
@@ -130,7 +215,7 @@ void main() {
   // A relative eye-depth bias of 1e-3 towards the camera (draw::look::kInkDepthBias),
   // and a stroke's segment also its chord's sagitta (geom1.w, draw/chord_sag.h).
   float lies_within = kind == KIND_STROKE ? v_geom1.w : 0.0;
-  float z = window_depth(eye_depth(0.5 * z_ndc + 0.5) * (1.0 - 1e-3) - lies_within);
+  float z = biased_depth(z_ndc, lies_within);
 
   // Target pixels are y down and window pixels y up: the same offset from this
   // fragment, mirrored in y.
@@ -140,10 +225,11 @@ void main() {
   // A stroke's own dash; where it is drawn in the dashed hidden style the
   // hidden dash replaces it (draw/look.h), the phase running on along the path.
   vec4 dash = v_dash;
+  bool hidden_dashed = false;
   if (u_pass == INK_PASS_HIDDEN) {
     // Only the parts behind an opaque surface, in their hidden style.
     if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
-    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
+    if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
@@ -163,11 +249,19 @@ void main() {
     // there is in front of every surface of the pixel, drawn as it is.
     if (u_pass == INK_PASS_BETWEEN_LAYERS && behind_translucent_too && texelFetch(u_layer_depth, px, 0).r > 0.0) {
       if (hidden == HIDDEN_HIDE) discard;
-      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) dash = u_hidden_dash;
+      if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
       else color.a *= u_hidden_fade;
     }
   }
-  if (kind == KIND_STROKE) coverage *= dash_coverage(along, dash);
+  // A stroke's own dash cut where it goes behind a surface (it is then
+  // drawn in the hidden dash or not at all) is cleaned up at the switch as
+  // the hidden dash is; a faded hidden part goes on in the same pattern.
+  if (hidden_dashed)
+    coverage *= switch_dash_coverage(along, u_hidden_dash, true, v_geom1.x, lies_within, behind_translucent_too, p);
+  else if (kind == KIND_STROKE && dash.x > 0.0 && (hidden == HIDDEN_DASHED || hidden == HIDDEN_HIDE))
+    coverage *= switch_dash_coverage(along, dash, false, v_geom1.x, lies_within, behind_translucent_too, p);
+  else if (kind == KIND_STROKE)
+    coverage *= dash_coverage(along, dash);
   vec3 rgb = color.rgb;
   if (kind == KIND_POINT && v_geom0.w > 0.0) {
     // hollow: paper inside the ring

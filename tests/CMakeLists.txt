@@ -23,7 +23,7 @@ target_link_libraries(geometry_tests PRIVATE geofig::geometry GTest::gtest_main)
 geofig_warnings(geometry_tests)
 gtest_discover_tests(geometry_tests PROPERTIES LABELS "geometry")
 
-add_executable(draw_tests draw/dump_test.cpp draw/tessellate_test.cpp draw/label_placement_test.cpp draw/camera_fit_test.cpp draw/camera_fit_loop_test.cpp compare/compare_test.cpp compare/manifest_test.cpp
+add_executable(draw_tests draw/dump_test.cpp draw/dash_switch_test.cpp draw/tessellate_test.cpp draw/label_placement_test.cpp draw/camera_fit_test.cpp draw/camera_fit_loop_test.cpp compare/compare_test.cpp compare/manifest_test.cpp
   compare/objects_test.cpp)
 target_link_libraries(draw_tests PRIVATE geofig::draw geofig::golden GTest::gtest_main)
 target_compile_definitions(draw_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -67,7 +67,7 @@ add_executable(vector_cpu_tests vector/stroke_visibility_test.cpp)
 target_link_libraries(vector_cpu_tests PRIVATE geofig::vector GTest::gtest_main)
 geofig_warnings(vector_cpu_tests)
 gtest_discover_tests(vector_cpu_tests PROPERTIES LABELS "vector")
-add_executable(vector_tests vector/vector_figure_test.cpp vector/pdf_raster.cpp vector/cone_arrows_test.cpp)
+add_executable(vector_tests vector/vector_figure_test.cpp vector/dash_switch_test.cpp vector/pdf_raster.cpp vector/cone_arrows_test.cpp)
 target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure geofig::golden GTest::gtest_main)
 geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")

@@ -10,6 +10,7 @@ add_library(geofig_draw STATIC
   tessellate.cpp
   mesh_outline.cpp
   opaque_depth.cpp
+  dash_switch.cpp
   view_tessellation.cpp
   seen_figure.cpp
   screen_shapes.cpp
