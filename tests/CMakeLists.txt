@@ -45,7 +45,8 @@ gtest_discover_tests(tex_comparison_tests PROPERTIES LABELS "typeset")
 
 # The renderer's halves that need no GL: PNG files and atomic writes, the
 # InkBuilder and prepare_panel.
-add_executable(render_cpu_tests render/png_file_test.cpp render/panel_work_test.cpp render/canvas_test.cpp render/opaque_tiles_test.cpp)
+add_executable(render_cpu_tests render/png_file_test.cpp render/panel_work_test.cpp render/canvas_test.cpp render/opaque_tiles_test.cpp
+               render/ink_stages_test.cpp)
 target_link_libraries(render_cpu_tests PRIVATE geofig::render GTest::gtest_main)
 target_compile_definitions(render_cpu_tests PRIVATE GEOFIG_BINARY_DIR="${PROJECT_BINARY_DIR}")
 geofig_warnings(render_cpu_tests)
@@ -67,7 +68,8 @@ add_executable(vector_cpu_tests vector/stroke_visibility_test.cpp)
 target_link_libraries(vector_cpu_tests PRIVATE geofig::vector GTest::gtest_main)
 geofig_warnings(vector_cpu_tests)
 gtest_discover_tests(vector_cpu_tests PROPERTIES LABELS "vector")
-add_executable(vector_tests vector/vector_figure_test.cpp vector/pdf_raster.cpp vector/cone_arrows_test.cpp)
+add_executable(vector_tests vector/vector_figure_test.cpp vector/pdf_raster.cpp vector/cone_arrows_test.cpp
+               vector/one_coverage_test.cpp)
 target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure geofig::golden GTest::gtest_main)
 geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")

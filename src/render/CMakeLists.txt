@@ -18,6 +18,7 @@ add_library(geofig_render STATIC
   program.cpp
   program_uniforms.cpp
   shader_contract.cpp
+  ink_stages.cpp
   ink_builder.cpp
   label_compositor.cpp
   render_targets.cpp

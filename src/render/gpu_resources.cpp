@@ -30,7 +30,8 @@ GpuResources::GpuResources(const GlApi& g)
       resolve(g, "resolve", shader_sources::fullscreen_vert, shader_sources::resolve_frag),
       downsample(g, "downsample", shader_sources::fullscreen_vert, shader_sources::downsample_frag),
       decided_depth(g, "decided depth", shader_sources::mesh_vert, shader_sources::decided_depth_frag),
-      opaque_mesh_u(opaque_mesh), mesh_u(mesh), peel_u(mesh), decided_depth_u(decided_depth), ink_u(ink), resolve_u(resolve), downsample_u(downsample),
+      ink_composite(g, "ink composite", shader_sources::fullscreen_vert, shader_sources::ink_composite_frag),
+      opaque_mesh_u(opaque_mesh), mesh_u(mesh), peel_u(mesh), decided_depth_u(decided_depth), ink_u(ink), resolve_u(resolve), downsample_u(downsample), ink_composite_u(ink_composite),
       mesh_vao(make_vertex_array(g)), mesh_vbo(make_buffer(g)), mesh_ibo(make_buffer(g)),
       ink_vao(make_vertex_array(g)), ink_vbo(make_buffer(g)), empty_vao(make_vertex_array(g)),
       query(make_query(g)) {

@@ -94,7 +94,7 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
     segment_quad(a, b, hw, arc, style, col, dsh, sags[i]);
     arc += (b.xy - a.xy).norm();
   }
-  close_primitive(start);
+  close_primitive(start, object_id, color);
 }
 
 void InkBuilder::polyline(const draw::Polyline& l) { polyline(l, l.object_id); }
@@ -117,7 +117,7 @@ void InkBuilder::point(const draw::Point& p) {
   const double e = r + kAaMargin;
   const size_t start = vertices_.size();
   quad(q.head<2>() - Vec2(e, e), q.head<2>() + Vec2(e, e), q.z(), v);
-  close_primitive(start);
+  close_primitive(start, p.object_id, p.color);
 }
 
 void InkBuilder::flat_arrow(const draw::Arrow& a) {
@@ -140,10 +140,10 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
   const Vec2 lo = p0.cwiseMin(p1).cwiseMin(p2) - Vec2(kAaMargin, kAaMargin);
   const Vec2 hi = p0.cwiseMax(p1).cwiseMax(p2) + Vec2(kAaMargin, kAaMargin);
   quad(lo, hi, shape->tip.z, v);
-  close_primitive(start);
+  close_primitive(start, a.object_id, a.color);
 }
 
-std::vector<InkVertex> InkBuilder::sorted_vertices() const {
+std::vector<InkBuilder::Range> InkBuilder::painters_order() const {
   std::vector<std::pair<double, Range>> keyed;
   keyed.reserve(ranges_.size());
   for (const Range& r : ranges_) {
@@ -152,10 +152,37 @@ std::vector<InkVertex> InkBuilder::sorted_vertices() const {
     keyed.push_back({z / double(r.end - r.begin), r});
   }
   std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Range> out;
+  out.reserve(keyed.size());
+  for (const auto& kr : keyed) out.push_back(kr.second);
+  return out;
+}
+
+std::vector<InkVertex> InkBuilder::sorted_vertices() const {
   std::vector<InkVertex> out;
   out.reserve(vertices_.size());
-  for (const auto& [z, r] : keyed) out.insert(out.end(), vertices_.begin() + long(r.begin), vertices_.begin() + long(r.end));
+  for (const Range& r : painters_order()) out.insert(out.end(), vertices_.begin() + long(r.begin), vertices_.begin() + long(r.end));
   return out;
+}
+
+InkSchedule InkBuilder::schedule() const {
+  std::vector<InkPrimitive> prims;
+  for (const Range& r : painters_order()) {
+    // The pixels its quads reach, whole pixels all round.
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (size_t i = r.begin; i < r.end; ++i) {
+      x0 = std::min(x0, double(vertices_[i].pixel[0]));
+      y0 = std::min(y0, double(vertices_[i].pixel[1]));
+      x1 = std::max(x1, double(vertices_[i].pixel[0]));
+      y1 = std::max(y1, double(vertices_[i].pixel[1]));
+    }
+    const PixelRect box{int(std::floor(x0)), int(std::floor(y0)), int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1};
+    prims.push_back({r.begin, r.end, r.object_id, r.color, box});
+  }
+  // Of no object (0), a primitive is an item alone.
+  int alone = 0;
+  for (InkPrimitive& p : prims) if (p.item == 0) p.item = --alone;
+  return schedule_ink(vertices_, prims);
 }
 
 }  // namespace geofig::render

@@ -10,18 +10,11 @@
 #include "draw/camera.h"
 #include "draw/primitives.h"
 #include "draw/screen_shapes.h"
+#include "render/ink_stages.h"
+#include "render/ink_vertex.h"
 #include "render/shader_contract.h"
 
 namespace geofig::render {
-
-struct InkVertex {
-  float pixel[3];  // x, y in target pixels (y down), NDC depth
-  float geom0[4];
-  float geom1[4];
-  float style[4];  // kind, half width px, hidden style, object id (exact in a float below 2^24)
-  float color[4];
-  float dash[4];
-};
 
 class InkBuilder {
  public:
@@ -40,6 +33,9 @@ class InkBuilder {
   // (stable, so coplanar 2D ink keeps its draw order): ink is composited in
   // painter's order, and anti-aliased edges blend without halos.
   std::vector<InkVertex> sorted_vertices() const;
+  // The same vertices in stages, so that an item that draws several quads
+  // composites once (render/ink_stages.h).
+  InkSchedule schedule() const;
   size_t primitives() const { return ranges_.size(); }
 
  private:
@@ -52,14 +48,19 @@ class InkBuilder {
   draw::ViewTransform view_;
   draw::Camera camera_;
   double px_per_pt_;
-  // Marks the vertices added since `start` as one primitive.
-  void close_primitive(size_t start) {
-    if (vertices_.size() > start) ranges_.push_back({start, vertices_.size()});
+  // Marks the vertices added since `start` as one primitive of the item
+  // `object_id` (0: an item alone) in `color`.
+  void close_primitive(size_t start, int object_id, const draw::Rgba& color) {
+    if (vertices_.size() > start) ranges_.push_back({start, vertices_.size(), object_id, color});
   }
+  struct Range;
+  std::vector<Range> painters_order() const;
 
   std::vector<InkVertex> vertices_;
   struct Range {
     size_t begin, end;
+    int object_id;
+    draw::Rgba color;
   };
   std::vector<Range> ranges_;
 };

@@ -82,6 +82,10 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
 
 void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode) {
   if (work_.ink.empty()) return;
+  // Made before the ink's textures are bound: making it binds a texture unit.
+  if (id_mode == IdMode::color && std::any_of(work_.ink_stages.begin(), work_.ink_stages.end(),
+                                              [](const InkStage& s) { return s.one_coverage; }))
+    ensure_ink_scratch(gl_, t_);
   const InkUniforms& u = r_.ink_u;
   r_.ink.use();
   u.id_mode.set(id_mode);
@@ -110,7 +114,58 @@ void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, 
   gl_.ActiveTexture(GL_TEXTURE2);
   gl_.BindTexture(GL_TEXTURE_2D, layer_depth);
   gl_.BindVertexArray(r_.ink_vao.id());
-  gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(work_.ink.size()));
+  if (id_mode == IdMode::object_id) {
+    gl_.DrawArrays(GL_TRIANGLES, 0, GLsizei(work_.ink.size()));  // ids are written, not blended: one draw
+    return;
+  }
+  for (const InkStage& stage : work_.ink_stages) {
+    if (stage.one_coverage) draw_one_coverage(stage);
+    else gl_.DrawArrays(GL_TRIANGLES, GLsizei(stage.begin), GLsizei(stage.end - stage.begin));
+  }
+}
+
+void PanelPasses::scissor_box(const PixelRect& box) {
+  const PixelRect b = box.clipped(vp_);
+  gl_.Scissor(b.x0, target_height_ - b.y1, std::max(0, b.x1 - b.x0), std::max(0, b.y1 - b.y0));
+}
+
+// A stage of items that draw several quads (render/ink_stages.h): their
+// quads into the scratch target with MAX blending, so each pixel holds the
+// largest coverage of its item there (the items of a stage lie apart), then
+// the scratch laid down once over each item's box with the pass's blending.
+// The ink program is bound, its textures and the pass's target and blending set.
+void PanelPasses::draw_one_coverage(const InkStage& stage) {
+  GLint target = 0, src_rgb = 0, dst_rgb = 0, src_a = 0, dst_a = 0;
+  gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+  gl_.GetIntegerv(GL_BLEND_SRC_RGB, &src_rgb);
+  gl_.GetIntegerv(GL_BLEND_DST_RGB, &dst_rgb);
+  gl_.GetIntegerv(GL_BLEND_SRC_ALPHA, &src_a);
+  gl_.GetIntegerv(GL_BLEND_DST_ALPHA, &dst_a);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_ink_scratch.id());
+  gl_.ClearColor(0, 0, 0, 0);
+  for (const PixelRect& box : stage.boxes) {
+    scissor_box(box);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+  }
+  gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
+  gl_.BlendEquation(GL_MAX);
+  gl_.DrawArrays(GL_TRIANGLES, GLsizei(stage.begin), GLsizei(stage.end - stage.begin));
+  gl_.BlendEquation(GL_FUNC_ADD);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+  gl_.BlendFuncSeparate(GLenum(src_rgb), GLenum(dst_rgb), GLenum(src_a), GLenum(dst_a));
+  r_.ink_composite.use();
+  r_.ink_composite_u.scratch.set(5);
+  gl_.ActiveTexture(GL_TEXTURE5);
+  gl_.BindTexture(GL_TEXTURE_2D, t_.ink_scratch.id());
+  gl_.ActiveTexture(GL_TEXTURE0);
+  gl_.BindVertexArray(r_.empty_vao.id());
+  for (const PixelRect& box : stage.boxes) {
+    scissor_box(box);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);  // the viewport, as far as the scissor lets it
+  }
+  gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
+  r_.ink.use();
+  gl_.BindVertexArray(r_.ink_vao.id());
 }
 
 void PanelPasses::opaque(int msaa_samples) {

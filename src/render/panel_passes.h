@@ -63,6 +63,8 @@ class PanelPasses {
   void resolve_multisampled(const PixelRect& window_tile);
   void draw_meshes(const std::vector<MeshDraw>& draws);
   void draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode = IdMode::color);
+  void draw_one_coverage(const InkStage& stage);
+  void scissor_box(const PixelRect& box);  // of the target (top-down), within the panel
   bool peel_layer(int cur, double clear, GLenum pick, bool first, Faces faces);
   bool convex_and_apart() const;
   void nearest_translucent();

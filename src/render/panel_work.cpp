@@ -158,7 +158,9 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
   for (const draw::Arrow* a : art.arrows) ink.flat_arrow(*a);
   for (const draw::Point* p : art.points) ink.point(*p);
-  work.ink = ink.sorted_vertices();
+  InkSchedule schedule = ink.schedule();
+  work.ink = std::move(schedule.vertices);
+  work.ink_stages = std::move(schedule.stages);
   return work;
 }
 

@@ -54,6 +54,7 @@ struct PanelWork {
   PixelRect opaque_rect;                     // on screen, all opaque draws
   std::vector<PixelRect> opaque_tiles;       // within it, the tiles their triangles touch (render/opaque_tiles.h)
   std::vector<InkVertex> ink;
+  std::vector<InkStage> ink_stages;  // over `ink`, in order (render/ink_stages.h)
   std::vector<DecidedHead> decided_heads;
   double near = 0.1, far = 100;
   draw::ViewTransform view;  // into the supersampled target

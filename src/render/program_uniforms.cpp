@@ -24,6 +24,7 @@ InkUniforms::InkUniforms(const Program& p)
 ResolveUniforms::ResolveUniforms(const Program& p)
     : color(p, "u_color"), depth(p, "u_depth"), origin(p, "u_origin"), samples(p, "u_samples") {}
 
+InkCompositeUniforms::InkCompositeUniforms(const Program& p) : scratch(p, "u_scratch") {}
 DownsampleUniforms::DownsampleUniforms(const Program& p) : source(p, "u_source"), factor(p, "u_factor") {}
 
 }  // namespace geofig::render

@@ -63,6 +63,12 @@ struct ResolveUniforms {
   Uniform<int> samples;
 };
 
+// shaders/ink_composite.frag
+struct InkCompositeUniforms {
+  explicit InkCompositeUniforms(const Program& p);
+  Uniform<int> scratch;  // a texture unit
+};
+
 struct DownsampleUniforms {
   explicit DownsampleUniforms(const Program& p);
   Uniform<int> source;  // a texture unit

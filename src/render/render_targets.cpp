@@ -125,4 +125,10 @@ void ensure_downsampled(const GlApi& gl, RenderTargets& t) {
   t.fbo_final = framebuffer(gl, &t.final_color, nullptr, "final");
 }
 
+void ensure_ink_scratch(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_ink_scratch) return;
+  t.ink_scratch = texture(gl, GL_RGBA8, t.width * t.factor, t.height * t.factor, GL_RGBA, GL_UNSIGNED_BYTE);
+  t.fbo_ink_scratch = framebuffer(gl, &t.ink_scratch, nullptr, "ink scratch");
+}
+
 }  // namespace geofig::render

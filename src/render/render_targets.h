@@ -25,6 +25,7 @@ struct RenderTargets {
   GlObject nearest_depth, fbo_nearest;                   // the nearest translucent surface, for ink decided whole
   GlObject decided_depth, fbo_decided;                   // cone heads decided whole against glass (only where a panel has one)
   GlObject final_color, fbo_final;                       // the downsampled image
+  GlObject ink_scratch, fbo_ink_scratch;                 // an item's ink before it is composited once (render/ink_stages.h)
   bool with_ids = false;
   GlObject ids_color, ids_depth, fbo_ids;                // the object-id pass
 };
@@ -40,5 +41,7 @@ void ensure_peeling(const GlApi& gl, RenderTargets& t);
 void ensure_nearest(const GlApi& gl, RenderTargets& t);
 void ensure_decided_depth(const GlApi& gl, RenderTargets& t);
 void ensure_downsampled(const GlApi& gl, RenderTargets& t);
+// Its contents are not kept: each use clears the boxes it draws into first.
+void ensure_ink_scratch(const GlApi& gl, RenderTargets& t);
 
 }  // namespace geofig::render

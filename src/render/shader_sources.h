@@ -11,4 +11,5 @@ extern const char* const ink_frag;
 extern const char* const fullscreen_vert;
 extern const char* const resolve_frag;
 extern const char* const downsample_frag;
+extern const char* const ink_composite_frag;
 }  // namespace geofig::render::shader_sources
