@@ -31,6 +31,9 @@ void PanelPasses::upload() {
   gl_.BindVertexArray(r_.ink_vao.id());
   gl_.BindBuffer(GL_ARRAY_BUFFER, r_.ink_vbo.id());
   gl_.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(work_.ink.size() * sizeof(InkVertex)), work_.ink.data(), GL_STREAM_DRAW);
+  // Made before any pass: making it binds a texture and a framebuffer.
+  if (std::any_of(work_.ink_stages.begin(), work_.ink_stages.end(), [](const InkStage& s) { return s.one_coverage; }))
+    ensure_ink_scratch(gl_, t_);
   gl_.Enable(GL_SCISSOR_TEST);
   gl_.Scissor(vp_.x, gl_y_, vp_.width, vp_.height);
   gl_.Viewport(vp_.x, gl_y_, vp_.width, vp_.height);
@@ -82,10 +85,6 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
 
 void PanelPasses::draw_ink(InkPass pass, GLuint prev_depth, GLuint layer_depth, IdMode id_mode) {
   if (work_.ink.empty()) return;
-  // Made before the ink's textures are bound: making it binds a texture unit.
-  if (id_mode == IdMode::color && std::any_of(work_.ink_stages.begin(), work_.ink_stages.end(),
-                                              [](const InkStage& s) { return s.one_coverage; }))
-    ensure_ink_scratch(gl_, t_);
   const InkUniforms& u = r_.ink_u;
   r_.ink.use();
   u.id_mode.set(id_mode);

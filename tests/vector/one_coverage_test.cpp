@@ -96,9 +96,10 @@ int darkest(const std::vector<uint8_t>& rgba) {
   return lo;
 }
 
-int largest_difference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+// How much darker `b` is than `a` at most, in any channel.
+int most_darker(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
   int d = 0;
-  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) d = std::max(d, std::abs(int(a[k]) - int(b[k])));
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) d = std::max(d, int(a[k]) - int(b[k]));
   return d;
 }
 
@@ -139,8 +140,11 @@ TEST(OneCoverage, AnOpaqueStrokeCutIntoSegmentsHasTheEdgesOfOneSegment) {
   const auto one = both(slanted_stroke(1), renderer);
   const auto cut = both(slanted_stroke(40), renderer);
   ASSERT_EQ(one.size(), cut.size());
+  // Laid down twice, an edge pixel of half coverage would be 3/4 covered:
+  // about 60 levels darker. poppler draws a round join as a polygon, a few
+  // levels off the one segment's edge.
   for (size_t i = 0; i < one.size(); ++i)
-    EXPECT_LE(largest_difference(one[i].second, cut[i].second), 3)
+    EXPECT_LE(most_darker(one[i].second, cut[i].second), one[i].first == "PNG" ? 3 : 16)
         << one[i].first << ": the anti-aliased edges add up where two segments meet";
 }
 
