@@ -166,18 +166,22 @@ std::vector<InkVertex> InkBuilder::sorted_vertices() const {
 }
 
 InkSchedule InkBuilder::schedule() const {
-  std::vector<InkPrimitive> prims;
-  for (const Range& r : painters_order()) {
-    // The pixels its quads reach, whole pixels all round.
+  // The pixels the vertices [begin, end) reach, whole pixels all round.
+  const auto box_of = [&](size_t begin, size_t end) {
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-    for (size_t i = r.begin; i < r.end; ++i) {
+    for (size_t i = begin; i < end; ++i) {
       x0 = std::min(x0, double(vertices_[i].pixel[0]));
       y0 = std::min(y0, double(vertices_[i].pixel[1]));
       x1 = std::max(x1, double(vertices_[i].pixel[0]));
       y1 = std::max(y1, double(vertices_[i].pixel[1]));
     }
-    const PixelRect box{int(std::floor(x0)), int(std::floor(y0)), int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1};
-    prims.push_back({r.begin, r.end, r.object_id, r.color, box});
+    return PixelRect{int(std::floor(x0)), int(std::floor(y0)), int(std::ceil(x1)) + 1, int(std::ceil(y1)) + 1};
+  };
+  std::vector<InkPrimitive> prims;
+  for (const Range& r : painters_order()) {
+    InkPrimitive p{r.begin, r.end, r.object_id, r.color, box_of(r.begin, r.end), {}};
+    for (size_t q = r.begin; q < r.end; q += 6) p.quad_boxes.push_back(box_of(q, q + 6));
+    prims.push_back(std::move(p));
   }
   // Of no object (0), a primitive is an item alone.
   int alone = 0;

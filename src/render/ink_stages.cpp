@@ -19,6 +19,18 @@ struct Unit {
   size_t quads = 0;
 };
 
+// Whether two primitives can put ink on one pixel: some quad of each meets
+// one of the other's (their boxes first, which settles most).
+bool primitives_meet(const InkPrimitive& a, const InkPrimitive& b) {
+  if (!a.box.overlaps(b.box)) return false;
+  for (const PixelRect& qa : a.quad_boxes) {
+    if (!qa.overlaps(b.box)) continue;
+    for (const PixelRect& qb : b.quad_boxes)
+      if (qa.overlaps(qb)) return true;
+  }
+  return false;
+}
+
 // The units in the order of their first primitives. A later primitive of the
 // item joins the unit only where no primitive passed over on the way (drawn
 // between them in painter's order) meets it: moving it earlier then changes
@@ -40,12 +52,13 @@ std::vector<Unit> units_of(const std::vector<InkPrimitive>& prims) {
       --left[key];
     };
     take(k);
-    std::vector<PixelRect> between;
+    std::vector<size_t> between;  // the primitives passed over
     for (size_t j = k + 1; j < prims.size() && left[key] > 0; ++j) {
       if (done[j]) continue;
-      const bool meets_between = std::any_of(between.begin(), between.end(), [&](const PixelRect& b) { return b.overlaps(prims[j].box); });
+      const bool meets_between =
+          std::any_of(between.begin(), between.end(), [&](size_t b) { return primitives_meet(prims[b], prims[j]); });
       if (item_key(prims[j]) == key && !meets_between) take(j);
-      else between.push_back(prims[j].box);
+      else between.push_back(j);
     }
     units.push_back(std::move(u));
   }

@@ -37,6 +37,7 @@ struct InkPrimitive {
   int item = 0;               // the object id; a primitive of no object is an item alone
   draw::Rgba color;
   PixelRect box;
+  std::vector<PixelRect> quad_boxes;  // within it, each quad's (a long curve's box is most of the panel)
   size_t quads() const { return (end - begin) / 6; }
 };
 

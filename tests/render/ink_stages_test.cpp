@@ -21,7 +21,14 @@ struct Ink {
       v.style[3] = float(prims.size());  // which primitive, to follow it through the schedule
       vertices.push_back(v);
     }
-    prims.push_back({begin, vertices.size(), item, color, box});
+    prims.push_back({begin, vertices.size(), item, color, box, std::vector<PixelRect>(size_t(quads), box)});
+  }
+  // A primitive of one quad per box: a long path whose box holds far more than its quads.
+  void add_path(int item, const std::vector<PixelRect>& quad_boxes) {
+    PixelRect box;
+    for (const PixelRect& q : quad_boxes) box.add(q);
+    add(item, int(quad_boxes.size()), box);
+    prims.back().quad_boxes = quad_boxes;
   }
 };
 
@@ -84,6 +91,14 @@ TEST(InkStages, AnItemsPiecesJoinOnlyPastInkTheyDoNotMeet) {
   ink.add(1, 1, {5, 0, 15, 10});    // the outline's next segment, apart from the line: joins the first
   ink.add(1, 1, {18, 0, 25, 10});   // and one that meets the line: stays after it, drawn directly
   EXPECT_EQ(stages(ink), (Stages{{true, {0, 2}}, {false, {1, 3}}}));
+}
+
+TEST(InkStages, AHeadJoinsItsCurvePastInkInsideTheCurvesBoxThatNoneOfItsQuadsMeets) {
+  Ink ink;
+  ink.add_path(1, {{0, 0, 10, 10}, {90, 90, 100, 100}});  // a curve's first and last segments
+  ink.add(2, 1, {40, 40, 50, 50});                          // within the curve's box, on none of its quads
+  ink.add(1, 1, {95, 95, 105, 105});                        // the curve's head
+  EXPECT_EQ(stages(ink), (Stages{{true, {0, 2}}, {false, {1}}}));
 }
 
 TEST(InkStages, PiecesOfOneItemInAnotherColourAreAnotherCoverage) {
