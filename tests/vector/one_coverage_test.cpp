@@ -51,14 +51,12 @@ draw::Polyline stroke(std::vector<Vec3> points, const draw::Rgba& color, int obj
 // A faint arrow whose shaft runs on under its head.
 draw::DrawList faint_arrow() {
   draw::DrawList list = seen_from_above();
-  draw::Arrow a;
+  draw::Arrow a;  // the head's default width, its length longer
   a.from = Vec3(-1.2, -0.6, 0);
   a.to = Vec3(0.9, 0.7, 0);
   a.shaft_width_pt = 3;
   a.head_length_pt = 12;
-  a.head_width_pt = 9;
   a.color = kFaint;
-  a.object_id = 1;
   list.panels[0].arrows.push_back(a);
   return list;
 }
