@@ -103,6 +103,15 @@ bool hidden_styled_at(vec2 q, float z_ndc, float lies_within, bool behind_transl
          !nearer_than_layer(z, u_nearest_depth, px);
 }
 
+// Whether sample `i` of an interval (starting at arc length `s0`, samples
+// `step_len` apart, at their middles) is drawn in the style of this fragment;
+// a point before the path's start counts as alike (a path's own end is no switch).
+bool sample_alike(int i, float s0, float step_len, float seg_arc0, float seg_len, vec2 a, vec2 b, bool hidden_self, float lies_within, bool behind_translucent_too, vec2 p) {
+  float s = s0 + (float(i) + 0.5) * step_len;
+  float t = (s - seg_arc0) / seg_len;
+  return s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p) == hidden_self;
+}
+
 // Whether the interval [s0, s0 + len] of a dash pattern (arc length along
 // the path; `on`: a dash, else a gap) is inked where this stroke is drawn
 // in it — hidden (`hidden_self`) in the hidden dash, or seen in its own —
@@ -120,19 +129,17 @@ bool interval_inked(float s0, float len, bool on, bool hidden_self, float seg_ar
   int n = clamp(int(ceil(len / 0.5)), 2, 64);
   float step_len = len / float(n);
   int alike = 0;  // samples drawn in the same style as this fragment
-  for (int sweep = 0; sweep < 2; ++sweep) {
-    for (int i = 0; i < n; ++i) {
-      if ((sweep == 0) != (i == 0 || i == n - 1)) continue;
-      float s = s0 + (float(i) + 0.5) * step_len;
-      float t = (s - seg_arc0) / seg_len;
-      if (s < 0.0 || hidden_styled_at(mix(a, b, t), mix(v_geom1.y, v_geom1.z, t), lies_within, behind_translucent_too, p) == hidden_self)
-        ++alike;
-    }
-    if (sweep == 0 && alike == 2) return on;  // alike at both ends: no switch cuts it
-    // drawn otherwise at both ends: a run inside it (a line passing behind a
-    // thin edge) is gap, never ink that would read as the line passing in front
-    if (sweep == 0 && alike == 0) return false;
-  }
+  // The two ends first, on their own: most intervals are alike at both, and
+  // a loop over every sample that skips all but two still costs llvmpipe
+  // each of its iterations for every fragment.
+  for (int e = 0; e < 2; ++e)
+    if (sample_alike(e == 0 ? 0 : n - 1, s0, step_len, seg_arc0, seg_len, a, b, hidden_self, lies_within, behind_translucent_too, p)) ++alike;
+  if (alike == 2) return on;  // alike at both ends: no switch cuts it
+  // drawn otherwise at both ends: a run inside it (a line passing behind a
+  // thin edge) is gap, never ink that would read as the line passing in front
+  if (alike == 0) return false;
+  for (int i = 1; i < n - 1; ++i)
+    if (sample_alike(i, s0, step_len, seg_arc0, seg_len, a, b, hidden_self, lies_within, behind_translucent_too, p)) ++alike;
   if (alike == n) return on;
   bool mostly_alike = 2 * alike >= n;
   return on == mostly_alike;
