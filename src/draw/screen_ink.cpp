@@ -60,22 +60,35 @@ PanelInk panel_ink(const Panel& panel, const ViewGeometry& seen, double px_per_p
         along += len;
         continue;
       }
-      // Decided every half pixel along the centre line, as the vector back end samples it.
+      // Decided every half pixel along the centre line, as the vector back end
+      // samples it; the pieces that go alike are joined into one segment (the
+      // same ink, and placement and lint measure distances to each segment).
       const int steps = std::max(1, int(std::ceil(2 * len)));
+      InkStroke* run = nullptr;  // where the current run of pieces goes
+      double run_t0 = 0;
+      const auto flush = [&](double t_end) {
+        if (run) run->add(a.xy + (b.xy - a.xy) * run_t0, a.xy + (b.xy - a.xy) * t_end);
+      };
       for (int k = 0; k < steps; ++k) {
         const double t0 = double(k) / steps, t1 = double(k + 1) / steps, tm = 0.5 * (t0 + t1);
-        const Vec2 p = a.xy + (b.xy - a.xy) * t0, q = a.xy + (b.xy - a.xy) * t1;
         const ScreenPoint m{a.xy + (b.xy - a.xy) * tm, a.z + (b.z - a.z) * tm};
         const double at = along + len * tm;
         along += len / steps;
+        InkStroke* to = nullptr;  // hide: not drawn
         if (!hidden(m, l->hidden)) {
-          s.add(p, q);
+          to = &s;
         } else if (l->hidden == HiddenStyle::faded) {
-          faded.add(p, q);
+          to = &faded;
         } else if (l->hidden == HiddenStyle::dashed && std::fmod(at, dash[0] + dash[1]) < dash[0]) {
-          s.add(p, q);
-        }  // hide: not drawn
+          to = &s;
+        }
+        if (to != run || k == 0) {
+          if (k > 0) flush(t0);
+          run = to;
+          run_t0 = t0;
+        }
       }
+      flush(1.0);
     }
     if (!s.segments.empty()) ink.strokes.push_back(std::move(s));
     if (!faded.segments.empty()) ink.strokes.push_back(std::move(faded));
