@@ -11,6 +11,7 @@ flat in vec4 v_geom1;
 flat in vec4 v_style;
 flat in vec4 v_color;
 flat in vec4 v_dash;
+flat in vec4 v_whole;  // w > 0: a stroke drawn as a whole (render/ink_vertex.h)
 uniform int u_pass;            // 0: hidden parts; 1: between two translucent layers; 2: in front of all
 uniform sampler2D u_opaque_depth;
 uniform int u_has_opaque;         // 0: no opaque surface in the panel, nothing can hide ink (saves 9 fetches)
@@ -174,6 +175,35 @@ float switch_dash_coverage(float along, vec4 dash, bool hidden_self, float seg_a
   return clamp(coverage, 0.0, 1.0);
 }
 
+// The path of a stroke drawn as a whole (draw/whole_mark.h), in target
+// pixels and NDC depth: this segment and the point v_whole carries before or
+// after it. Returns how many points it has (2 or 3).
+int whole_path(out vec3 q[3]) {
+  vec3 a = vec3(v_geom0.xy, v_geom1.y), b = vec3(v_geom0.zw, v_geom1.z), c = v_whole.xyz;
+  int where = int(v_whole.w + 0.5);
+  q[0] = where == 2 ? c : a;
+  q[1] = where == 2 ? a : b;
+  q[2] = where == 1 ? c : b;
+  return where == 3 ? 2 : 3;
+}
+
+// Whether a mark drawn as a whole is in its hidden style: more than half of
+// its samples (the middles of WHOLE_MARK_SAMPLES equal lengths of its path,
+// draw::WholeMarkPath::samples) behind an opaque surface, each asked as a
+// stroke's centre line is.
+bool whole_mark_hidden(vec3 q[3], int n, vec2 p) {
+  if (u_has_opaque == 0) return false;
+  float l0 = length(q[1].xy - q[0].xy), l1 = n == 3 ? length(q[2].xy - q[1].xy) : 0.0;
+  float total = l0 + l1;
+  int hidden_samples = 0;
+  for (int k = 0; k < WHOLE_MARK_SAMPLES; ++k) {
+    float s = (float(k) + 0.5) * total / float(WHOLE_MARK_SAMPLES);
+    vec3 x = (n == 2 || s <= l0) ? mix(q[0], q[1], l0 > 0.0 ? s / l0 : 0.0) : mix(q[1], q[2], l1 > 0.0 ? (s - l0) / l1 : 0.0);
+    if (hidden_styled_at(x.xy, x.z, 0.0, false, p)) ++hidden_samples;
+  }
+  return 2 * hidden_samples > WHOLE_MARK_SAMPLES;
+}
+
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)
   vec2 d = normalize(b - a);
   return (p - a).x * d.y - (p - a).y * d.x;
@@ -228,20 +258,39 @@ void main() {
   // fragment, mirrored in y.
   ivec2 size = textureSize(u_opaque_depth, 0) - 1;
   ivec2 px = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (decided_at - p))), ivec2(0), size);
+  // A mark drawn as a whole (a right-angle square, draw/whole_mark.h): its
+  // style decided by how much of it is hidden, its place among the
+  // translucent layers at its middle; seen, its parts behind a surface are
+  // still covered by it (the occluder test below, at each fragment).
+  bool whole = kind == KIND_STROKE && v_whole.w > 0.5 && hidden != HIDDEN_ON_TOP;
+  bool whole_hidden = false;
+  float z_layers = z;      // where the layers are asked
+  ivec2 px_layers = px;
+  if (whole) {
+    vec3 q[3];
+    int n = whole_path(q);
+    whole_hidden = whole_mark_hidden(q, n, p);
+    vec3 middle = mix(q[0], q[n - 1], 0.5);
+    z_layers = biased_depth(middle.z, 0.0);
+    px_layers = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (middle.xy - p))), ivec2(0), size);
+  }
   vec4 color = v_color;
   // A stroke's own dash; where it is drawn in the dashed hidden style the
   // hidden dash replaces it (draw/look.h), the phase running on along the path.
   vec4 dash = v_dash;
   bool hidden_dashed = false;
   if (u_pass == INK_PASS_HIDDEN) {
-    // Only the parts behind an opaque surface, in their hidden style.
-    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || z < occluder_depth(px)) discard;
+    // Only the parts behind an opaque surface, in their hidden style (a
+    // whole mark all of it, or none).
+    if (hidden == HIDDEN_HIDE || hidden == HIDDEN_ON_TOP || (whole ? !whole_hidden : z < occluder_depth(px))) discard;
     if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
     else color.a *= u_hidden_fade;
   } else if (hidden == HIDDEN_ON_TOP) {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
   } else {
-    if (u_has_opaque == 1 && z >= occluder_depth(px)) discard;
+    if (whole_hidden || (u_has_opaque == 1 && z >= occluder_depth(px))) discard;
+    z = z_layers;
+    px = px_layers;
     // Ink in front of every translucent surface where it is decided goes
     // after every layer (the front pass), not into the first pass whose layer
     // has no surface there: its other pixels may lie inside a layer's
@@ -263,7 +312,9 @@ void main() {
   // A stroke's own dash cut where it goes behind a surface (it is then
   // drawn in the hidden dash or not at all) is cleaned up at the switch as
   // the hidden dash is; a faded hidden part goes on in the same pattern.
-  if (hidden_dashed)
+  if (whole)  // one style all along: no switch to clean up
+    coverage *= dash_coverage(along, hidden_dashed ? u_hidden_dash : dash);
+  else if (hidden_dashed)
     coverage *= switch_dash_coverage(along, u_hidden_dash, true, v_geom1.x, lies_within, behind_translucent_too, p);
   else if (kind == KIND_STROKE && dash.x > 0.0 && (hidden == HIDDEN_DASHED || hidden == HIDDEN_HIDE))
     coverage *= switch_dash_coverage(along, dash, false, v_geom1.x, lies_within, behind_translucent_too, p);

@@ -16,6 +16,7 @@ add_library(geofig_draw STATIC
   screen_shapes.cpp
   screen_ink.cpp
   whole_head.cpp
+  whole_mark.cpp
   label_halo.cpp
   label_placement.cpp
   dump.cpp

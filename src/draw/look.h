@@ -27,7 +27,8 @@ inline constexpr float kHiddenFade = 0.3f;
 // as a whole at its centre (taken as a ball of its radius,
 // draw::point_decision_depth), a head as a whole at its centroid
 // (draw::FlatArrowShape::head_centroid), a stroke across its whole width at
-// its centre line. Ink lies on a surface, and is drawn in front of it, when
+// its centre line, a right-angle mark by how much of it is hidden
+// (draw/whole_mark.h). Ink lies on a surface, and is drawn in front of it, when
 // its eye depth there is at most kInkDepthBias of itself behind the
 // surface's (and a surface, opaque or translucent, counts at its farthest
 // within one pixel, so a silhouette drawn on its own body stays seen and a
@@ -35,6 +36,24 @@ inline constexpr float kHiddenFade = 0.3f;
 // surface where it is decided is drawn after every translucent layer, so a
 // layer whose silhouette crosses it does not dim the part of it inside.
 inline constexpr double kInkDepthBias = 1e-3;
+
+// The painter's order of ink within one pass among the translucent layers
+// (any two inks of a pass are on the same side of every surface where they
+// are decided): a surface's own outline first, then line art (lines, curves,
+// arrows), then points, each group far to near. Ink lying along a surface's
+// edge is drawn over the edge, not pinstriped by it; a point is drawn over
+// the lines that start, end or pass at it, as a reader expects of a dot.
+// The price: a line passing in front of a point, nearer to the eye, is drawn
+// under it too; within a pass that is a point at a line's end or beside it
+// far more often than one behind it.
+enum class PaintGroup { surface_outline = 0, line_art = 1, point = 2 };
+inline PaintGroup paint_group(const Polyline& l) { return l.surface_outline ? PaintGroup::surface_outline : PaintGroup::line_art; }
+// Whether ink of group `a` at mean NDC depth `za` is painted before ink of
+// group `b` at `zb`.
+inline bool painted_before(PaintGroup a, double za, PaintGroup b, double zb) {
+  if (a != b) return int(a) < int(b);
+  return za > zb;
+}
 
 // A label's halo: as wide as the label's halo_pt all round its glyphs, it
 // knocks out the ink under them at this opacity and leaves the surfaces as

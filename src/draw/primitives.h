@@ -49,6 +49,13 @@ struct Polyline : StrokeStyle {
   std::vector<Vec3> points;
   bool closed = false;
   CurveHead head;
+  // A mark that reads as one thing (a right-angle square, two or three
+  // points, open): drawn hidden or seen as a whole by how much of it is
+  // hidden, never switching style inside (draw/whole_mark.h).
+  bool whole = false;
+  // A surface's own outline (its silhouette and boundary edges): painted
+  // before the other ink of its pass (draw::look::PaintGroup).
+  bool surface_outline = false;
 };
 
 // A circular arc, analytic: center + radius (cos t from + sin t axis x from)

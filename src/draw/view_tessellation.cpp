@@ -215,6 +215,7 @@ ViewGeometry tessellate(const Panel& panel, double px_per_pt) {
       l.color = m.outline_color;
       l.hidden = m.outline_hidden;
       l.object_id = m.object_id;
+      l.surface_outline = true;
       g.outlines.push_back(std::move(l));
     }
   };

@@ -198,6 +198,7 @@ class Builder {
         pl.points = l.points;
         pl.closed = l.closed;
         pl.head = head;
+        pl.whole = l.whole;
         p.polylines.push_back(std::move(pl));
         if (l.points.empty()) continue;
         middle = l.points.size() == 2 ? Vec3(0.5 * (l.points[0] + l.points[1])) : l.points[l.points.size() / 2];

@@ -16,7 +16,7 @@ static_assert(offsetof(MeshVertex, position) == 0 && offsetof(MeshVertex, normal
 static_assert(offsetof(InkVertex, pixel) == 0 && offsetof(InkVertex, geom0) == 3 * sizeof(float) &&
               offsetof(InkVertex, geom1) == 7 * sizeof(float) && offsetof(InkVertex, style) == 11 * sizeof(float) &&
               offsetof(InkVertex, color) == 15 * sizeof(float) && offsetof(InkVertex, dash) == 19 * sizeof(float) &&
-              sizeof(InkVertex) == 23 * sizeof(float));
+              offsetof(InkVertex, whole) == 23 * sizeof(float) && sizeof(InkVertex) == 27 * sizeof(float));
 
 namespace {
 const std::string opaque_mesh_common = std::string(shader_sources::common_glsl) + "\n#define MESH_OPAQUE_ONLY\n";
@@ -49,8 +49,9 @@ GpuResources::GpuResources(const GlApi& g)
     size_t offset;
   };
   const Attribute ink_layout[] = {{3, offsetof(InkVertex, pixel)}, {4, offsetof(InkVertex, geom0)}, {4, offsetof(InkVertex, geom1)},
-                           {4, offsetof(InkVertex, style)}, {4, offsetof(InkVertex, color)}, {4, offsetof(InkVertex, dash)}};
-  for (GLuint i = 0; i < 6; ++i) {
+                           {4, offsetof(InkVertex, style)}, {4, offsetof(InkVertex, color)}, {4, offsetof(InkVertex, dash)},
+                           {4, offsetof(InkVertex, whole)}};
+  for (GLuint i = 0; i < 7; ++i) {
     gl.EnableVertexAttribArray(i);
     gl.VertexAttribPointer(i, ink_layout[i].floats, GL_FLOAT, GL_FALSE, sizeof(InkVertex),
                           reinterpret_cast<void*>(ink_layout[i].offset));

@@ -6,6 +6,7 @@
 
 #include "draw/chord_sag.h"
 #include "draw/look.h"
+#include "draw/whole_mark.h"
 
 namespace geofig::render {
 
@@ -50,7 +51,7 @@ void InkBuilder::quad(const Vec2& lo, const Vec2& hi, double z, const InkVertex&
 }
 
 void InkBuilder::segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double hw, double arc0, const float style[4],
-                              const float color[4], const float dash[4], double lies_within) {
+                              const float color[4], const float dash[4], double lies_within, const float* whole) {
   InkVertex proto{};
   set4(proto.geom0, a.xy.x(), a.xy.y(), b.xy.x(), b.xy.y());
   // geom1.w: how much farther than the relative bias the segment may lie
@@ -59,6 +60,7 @@ void InkBuilder::segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoin
   std::copy(style, style + 4, proto.style);
   std::copy(color, color + 4, proto.color);
   std::copy(dash, dash + 4, proto.dash);
+  if (whole) std::copy(whole, whole + 4, proto.whole);
   // An oriented quad around the segment, extended by the half width and the
   // anti-aliasing margin on every side (the capsule's round ends fit inside).
   Vec2 d = b.xy - a.xy;
@@ -97,10 +99,35 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
   close_primitive(start, object_id, color);
 }
 
+// A mark drawn as a whole: each segment carries the path's other point, so
+// the shader samples the whole path (draw/whole_mark.h).
+void InkBuilder::whole_mark(const draw::WholeMarkPath& path, const draw::Polyline& l, int object_id) {
+  const size_t start = vertices_.size();
+  float style[4], col[4], dsh[4] = {0, 0, 0, 0};
+  const double hw = 0.5 * l.width_pt * px_per_pt_;
+  set4(style, double(InkKind::stroke), hw, hidden_style(l.hidden, l.hidden_behind_translucent), object_id);
+  set_color(col, l.color);
+  set_dash(dsh, l.dash, px_per_pt_);
+  const std::vector<draw::ScreenPoint>& p = path.points;
+  double arc = 0;
+  for (size_t i = 0; i + 1 < p.size(); ++i) {
+    float whole[4];
+    if (p.size() == 2) set4(whole, 0, 0, 0, 3);
+    else if (i == 0) set4(whole, p[2].xy.x(), p[2].xy.y(), p[2].z, 1);
+    else set4(whole, p[0].xy.x(), p[0].xy.y(), p[0].z, 2);
+    segment_quad(p[i], p[i + 1], hw, arc, style, col, dsh, 0, whole);
+    arc += (p[i + 1].xy - p[i].xy).norm();
+  }
+  close_primitive(start, object_id, l.color);
+}
+
 void InkBuilder::polyline(const draw::Polyline& l) { polyline(l, l.object_id); }
 void InkBuilder::polyline(const draw::Polyline& l, int object_id) {
-  stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, hidden_style(l.hidden, l.hidden_behind_translucent),
-              object_id);
+  const size_t first = ranges_.size();
+  if (const auto path = draw::whole_mark_path(l, view_)) whole_mark(*path, l, object_id);
+  else stroke_path(l.points, l.closed, l.width_pt, l.color, l.dash, hidden_style(l.hidden, l.hidden_behind_translucent),
+                   object_id);
+  for (size_t i = first; i < ranges_.size(); ++i) ranges_[i].group = draw::look::paint_group(l);
 }
 
 void InkBuilder::point(const draw::Point& p) {
@@ -118,6 +145,7 @@ void InkBuilder::point(const draw::Point& p) {
   const size_t start = vertices_.size();
   quad(q.head<2>() - Vec2(e, e), q.head<2>() + Vec2(e, e), q.z(), v);
   close_primitive(start, p.object_id, p.color);
+  if (ranges_.size() && ranges_.back().begin == start) ranges_.back().group = draw::look::PaintGroup::point;
 }
 
 void InkBuilder::flat_arrow(const draw::Arrow& a) {
@@ -151,7 +179,10 @@ std::vector<InkBuilder::Range> InkBuilder::painters_order() const {
     for (size_t i = r.begin; i < r.end; ++i) z += vertices_[i].pixel[2];
     keyed.push_back({z / double(r.end - r.begin), r});
   }
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // Outlines, line art, points, each far to near (draw::look::PaintGroup).
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    return draw::look::painted_before(a.second.group, a.first, b.second.group, b.first);
+  });
   std::vector<Range> out;
   out.reserve(keyed.size());
   for (const auto& kr : keyed) out.push_back(kr.second);

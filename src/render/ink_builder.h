@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "draw/camera.h"
+#include "draw/look.h"
 #include "draw/primitives.h"
 #include "draw/screen_shapes.h"
+#include "draw/whole_mark.h"
 #include "render/ink_stages.h"
 #include "render/ink_vertex.h"
 #include "render/shader_contract.h"
@@ -40,7 +42,9 @@ class InkBuilder {
 
  private:
   void segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double half_width, double arc0,
-                    const float style[4], const float color[4], const float dash[4], double lies_within = 0);
+                    const float style[4], const float color[4], const float dash[4], double lies_within = 0,
+                    const float* whole = nullptr);
+  void whole_mark(const draw::WholeMarkPath& path, const draw::Polyline& l, int object_id);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                    const draw::DashPattern& dash, double hidden, int object_id);
   void quad(const draw::Vec2& lo, const draw::Vec2& hi, double z, const InkVertex& proto);
@@ -61,6 +65,7 @@ class InkBuilder {
     size_t begin, end;
     int object_id;
     draw::Rgba color;
+    draw::look::PaintGroup group = draw::look::PaintGroup::line_art;  // its place in the painter's order
   };
   std::vector<Range> ranges_;
 };

@@ -12,6 +12,11 @@ struct InkVertex {
   float style[4];  // kind, half width px, hidden style, object id (exact in a float below 2^24)
   float color[4];
   float dash[4];
+  // A stroke drawn as a whole (draw/whole_mark.h): x, y (target pixels) and
+  // NDC depth of its path's other point, and w where it stands: 1 after this
+  // segment, 2 before it, 3 none (the path is this segment); w 0: an ordinary
+  // stroke, decided along its centre line.
+  float whole[4];
 };
 
 }  // namespace geofig::render

@@ -1,5 +1,7 @@
 #include "render/shader_contract.h"
 
+#include "draw/whole_mark.h"
+
 namespace geofig::render {
 
 namespace {
@@ -35,6 +37,7 @@ constexpr Constant kConstants[] = {
     {"FACES_EYE", int(Faces::facing_eye)},
     {"ID_MODE_COLOR", int(IdMode::color)},
     {"ID_MODE_OBJECT_ID", int(IdMode::object_id)},
+    {"WHOLE_MARK_SAMPLES", draw::kWholeMarkSamples},
 };
 
 }  // namespace

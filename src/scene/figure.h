@@ -79,6 +79,9 @@ struct LineMark {
   std::optional<LabelSpec> label;
   // Where the label stands (`label_at`); unset: the line's middle point.
   std::optional<Vec3> label_anchor;
+  // Drawn hidden or seen as a whole, never switching style inside (a
+  // right-angle square, draw/whole_mark.h).
+  bool whole = false;
   std::string source;  // the item that made it, "vector at file:line:col", for reports
   std::string name;    // what the scene calls it ("beta_star.b2"), when it draws a named object
 };

@@ -42,7 +42,11 @@ LineMark right_angle_mark(const Vec3& at, const Vec3& u, const Vec3& v, double s
   const Vec3 a = size * u.normalized(), b = size * v.normalized();
   Common rc = c;
   if (!c.width) rc.width = 0.6f;
-  return line({at + a, at + a + b, at + b}, rc, s);
+  LineMark mark = line({at + a, at + a + b, at + b}, rc, s);
+  // One mark, one look: a leg running into a shaft or through a plane does
+  // not leave it half dashed.
+  mark.whole = true;
+  return mark;
 }
 
 namespace {

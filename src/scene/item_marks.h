@@ -45,7 +45,7 @@ LineMark line(std::vector<Vec3> pts, const Common& c, const StyleSpec& s);
 // without its label.
 void add_broken_path(const std::vector<Vec3>& pts, double jump, const Common& c, const StyleSpec& s, PanelSpec& panel);
 // The square of a right-angle mark at `at` between the directions u and v
-// (non-zero), its sides `size` long.
+// (non-zero), its sides `size` long, drawn hidden or seen as a whole.
 LineMark right_angle_mark(const Vec3& at, const Vec3& u, const Vec3& v, double size, const Common& c, const StyleSpec& s);
 // `heads: [0.5]` of a line item, fractions of its length in (0, 1], onto the
 // lines it drew (several for a path broken at jumps, shared by their lengths):

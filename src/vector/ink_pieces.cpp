@@ -8,6 +8,7 @@
 #include "draw/dash_switch.h"
 #include "draw/look.h"
 #include "draw/screen_shapes.h"
+#include "draw/whole_mark.h"
 
 namespace geofig::vector {
 
@@ -106,6 +107,7 @@ std::vector<Vec2> sub_path(const std::vector<Vec2>& pts, double from, double to)
 // One primitive's pieces, with the key it is sorted by.
 struct Primitive {
   double depth = 0;  // mean NDC depth: larger is farther
+  draw::look::PaintGroup group = draw::look::PaintGroup::line_art;  // its place in the painter's order
   std::vector<Piece> pieces;
 };
 
@@ -116,9 +118,11 @@ class Builder {
 
   // A path, cut into runs where what hides it changes, the runs joined across
   // its vertices while they are seen alike.
-  void stroke(const std::vector<draw::Vec3>& pts, bool closed, double width_pt, const ItemLook& look) {
+  void stroke(const std::vector<draw::Vec3>& pts, bool closed, double width_pt, const ItemLook& look,
+              bool surface_outline = false) {
     if (pts.size() < 2) return;
     Primitive prim;
+    if (surface_outline) prim.group = draw::look::PaintGroup::surface_outline;
     double z_sum = 0;
     int z_count = 0;
     double arc = 0;
@@ -156,6 +160,47 @@ class Builder {
     add(std::move(prim), look.object_id);
   }
 
+  // A mark drawn as a whole (draw/whole_mark.h), as the PNG's ink shader
+  // draws it: in its hidden style all along when more than half of its
+  // samples are hidden; else in its own style, at the place among the
+  // layers its middle has, its parts behind a surface left out.
+  void whole_mark(const draw::WholeMarkPath& path, double width_pt, const ItemLook& look) {
+    int hidden_samples = 0;
+    for (const draw::ScreenPoint& s : path.samples()) hidden_samples += oracle_.classify(s.xy, s.z).seen == Seen::hidden;
+    const bool hidden = draw::whole_mark_hidden(hidden_samples);
+    const draw::ScreenPoint middle = path.middle();
+    const Sight seen_as = hidden ? Sight{Seen::hidden, -1} : oracle_.among_layers(middle.xy, middle.z);
+    const double width_px = width_pt * px_per_pt_;
+    Primitive prim;
+    std::vector<PathRun> runs;
+    bool open = false;
+    double arc = 0, z_sum = 0;
+    const std::vector<draw::ScreenPoint>& p = path.points;
+    for (size_t i = 0; i + 1 < p.size(); ++i) {
+      const draw::ScreenPoint &a = p[i], &b = p[i + 1];
+      z_sum += a.z + b.z;
+      const double len = (b.xy - a.xy).norm();
+      const std::vector<Run> seg_runs = hidden ? std::vector<Run>{{0, 1, seen_as}} : runs_along(oracle_, a, b);
+      for (const Run& r : seg_runs) {
+        if (r.sight.seen == Seen::hidden && !hidden) {  // covered by what is in front of it
+          if (open) runs.back().run.round_end = false;
+          open = false;
+          continue;
+        }
+        const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
+        if (!open) {
+          runs.push_back({StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0, true}, seen_as});
+          open = true;
+        }
+        runs.back().run.points.push_back(p1);
+      }
+      arc += len;
+    }
+    add_runs(prim, runs, look);
+    prim.depth = z_sum / double(2 * (p.size() - 1));
+    add(std::move(prim), look.object_id);
+  }
+
   void arrow(const draw::Arrow& a) {
     const auto shape = draw::flat_arrow_shape(a, view_, px_per_pt_);
     if (!shape) return;
@@ -183,6 +228,7 @@ class Builder {
     const ItemLook look{p.hidden, p.hidden_behind_translucent, p.color, {}, p.object_id};
     Primitive prim;
     prim.depth = q.z();
+    prim.group = draw::look::PaintGroup::point;
     const double r = p.radius_pt * px_per_pt_;
     add_area(prim, look, Disc{q.head<2>(), r, p.hollow ? (p.radius_pt - p.ring_pt) * px_per_pt_ : 0.0},
              q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r),
@@ -191,7 +237,10 @@ class Builder {
   }
 
   std::vector<Piece> sorted() {
-    std::stable_sort(primitives_.begin(), primitives_.end(), [](const Primitive& a, const Primitive& b) { return a.depth > b.depth; });
+    // Outlines, line art, points, each far to near, as the PNG's painter's order (draw::look::PaintGroup).
+    std::stable_sort(primitives_.begin(), primitives_.end(), [](const Primitive& a, const Primitive& b) {
+      return draw::look::painted_before(a.group, a.depth, b.group, b.depth);
+    });
     std::vector<Piece> out;
     for (int pass = -1; pass <= oracle_.layers(); ++pass) {
       for (const Primitive& p : primitives_) {
@@ -355,8 +404,11 @@ std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry
   Builder b(seen.view, panel.camera, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
   for (const draw::Polyline* l : art.strokes) {
-    b.stroke(l->points, l->closed, l->width_pt,
-             {l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt), l->object_id});
+    const ItemLook look{l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt),
+                        l->object_id};
+    const auto whole = draw::whole_mark_path(*l, seen.view);
+    if (whole && l->hidden != HiddenStyle::on_top) b.whole_mark(*whole, l->width_pt, look);
+    else b.stroke(l->points, l->closed, l->width_pt, look, l->surface_outline);
   }
   for (const draw::Arrow* a : art.arrows) b.arrow(*a);
   for (const draw::Point* p : art.points) b.point(*p);

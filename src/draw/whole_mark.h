@@ -1,0 +1,46 @@
+// A mark that reads as one thing — a right-angle square — is drawn in one
+// style: hidden all over or seen all over, never dashed on one leg and solid
+// on the other (docs/decisions.md, "A right-angle mark is one thing"). Both
+// back ends decide it from the same samples of its path on screen: the raster
+// ink shader (shaders/ink.frag, from the path its vertices carry) and the
+// vector back end (vector/ink_pieces.cpp, through its depth oracle).
+//
+// The rule: the mark is in its hidden style when more than half of its
+// samples lie behind an opaque surface (asked as a stroke's centre line is:
+// the lies-on bias of draw/look.h); seen, its parts behind a surface are left
+// out (something in front of it covers them) rather than drawn in the hidden
+// style. Where it goes among translucent layers (behind glass, or in front of
+// it) is asked once, at the middle of the chord between its ends — for a
+// square the middle of its diagonal, a point of its own plane.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "draw/primitives.h"
+#include "draw/screen_shapes.h"
+
+namespace geofig::draw {
+
+// How many samples of the path decide it, at the middles of equal lengths.
+inline constexpr int kWholeMarkSamples = 16;
+
+// A whole mark on screen: its two or three points, each in front of the eye.
+struct WholeMarkPath {
+  std::vector<ScreenPoint> points;
+  // The samples, in order along the path.
+  std::array<ScreenPoint, kWholeMarkSamples> samples() const;
+  // Where its place among the translucent layers is decided.
+  ScreenPoint middle() const;
+};
+
+// The path of `line` on screen when it is drawn as a whole (`whole`, two or
+// three points, open, all in front of the eye); none otherwise, and then it
+// is decided along its path as any stroke is.
+std::optional<WholeMarkPath> whole_mark_path(const Polyline& line, const ViewTransform& view);
+
+// Hidden when more than half of the samples are.
+inline bool whole_mark_hidden(int hidden_samples) { return 2 * hidden_samples > kWholeMarkSamples; }
+
+}  // namespace geofig::draw

@@ -1,0 +1,113 @@
+// The painter's order within a pass (draw::look::PaintGroup): a surface's
+// own outline is painted under the ink that lies on the surface, and a point
+// over the lines that meet it, in the PNG and in the rasterised PDF alike.
+// A vector lying along a glass plane's edge is its own colour down the
+// middle, not pinstriped by the edge, and a vector crossing the edge is not
+// crossed out by it. Before, the edge and the vector were ordered by
+// their mean depths, and the edge, nearer on average, went down the middle of
+// the vector along it (no pixel of its centre line was its own colour).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "draw/seen_figure.h"
+#include "golden/image.h"
+#include "pdf_raster.h"
+#include "render/renderer.h"
+#include "scene_raster.h"
+
+namespace geofig::vector {
+namespace {
+
+using draw::Vec2;
+using draw::Vec3;
+
+// The share of the samples of the arrow from `from` to `to` (world), at
+// fractions `t0` to `t1` of its length every quarter pixel, whose pixel on
+// its centre line is the arrow's own colour (within 0.06 in each channel).
+double own_colour_share(const golden::Pixels& img, const draw::ViewTransform& view, const draw::Arrow& arrow, double t0,
+                        double t1) {
+  const Vec2 a = view.world_to_pixel(arrow.from).head<2>(), b = view.world_to_pixel(arrow.to).head<2>();
+  const double len = (b - a).norm();
+  int all = 0, own = 0;
+  for (double s = t0 * len; s <= t1 * len; s += 0.25) {
+    const draw::Rgba c = pixel_at(img, a + (s / len) * (b - a));
+    ++all;
+    own += std::abs(c.r - arrow.color.r) <= 0.06f && std::abs(c.g - arrow.color.g) <= 0.06f &&
+           std::abs(c.b - arrow.color.b) <= 0.06f;
+  }
+  EXPECT_GT(all, 20);
+  return double(own) / std::max(all, 1);
+}
+
+TEST(PaintOrder, InkLyingAlongOrAcrossASurfacesEdgeIsDrawnOverTheEdge) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList list = scene_list(
+      "figure: {size: [1200, 900], dpi: 300}\n"
+      "camera: {elevation: 30, azimuth: -60, fov: 28, fit: content}\n"
+      "draw:\n"
+      "  - {plane: {span: [[1.5, 0, 0], [0, 1.5, 0]]}, opacity: 0.35, color: sky}\n"
+      "  - {vector: [1.5, 0, 0], at: [0, 1.5, 0], color: blue, width: 2}\n"
+      "  - {vector: [0, 1.2, 0], at: [0.75, 1.2, 0], color: red, width: 2}\n");
+  const auto& arrows = list.panels.at(0).arrows;
+  ASSERT_EQ(arrows.size(), 2u);
+  const draw::ViewTransform view = draw::see_figure(list).views[0].view;
+  // The red vector crosses the far edge (y = 1.5) at a quarter of its length,
+  // most of it beyond the plane: farther on average than the plane's outline.
+  const Vec2 ra = view.world_to_pixel(arrows[1].from).head<2>(), rb = view.world_to_pixel(arrows[1].to).head<2>();
+  const double around = 4 / (rb - ra).norm();  // 4 px each side of the crossing
+  std::vector<std::pair<std::string, golden::Pixels>> images;
+  const render::Image png = renderer.render(list).image;
+  images.push_back({"PNG", golden::Pixels{png.width, png.height, png.rgba}});
+  if (auto pdf = pdf_raster(list, renderer)) images.push_back({"PDF", std::move(*pdf)});
+  for (const auto& [format, img] : images) {
+    // Along the edge: the shaft from its tail to before its head.
+    EXPECT_GT(own_colour_share(img, view, arrows[0], 0.05, 0.8), 0.98) << format << ": the vector along the edge";
+    EXPECT_GT(own_colour_share(img, view, arrows[1], 0.25 - around, 0.25 + around), 0.98)
+        << format << ": the vector across the edge";
+  }
+}
+
+// A dot where two vectors start and a line ends, all lying in the plane z = 0
+// seen from above at a slant: the lines, nearer on average than the dot, were
+// painted over it. Inside the dot (away from its anti-aliased rim) every pixel
+// is the dot's colour.
+TEST(PaintOrder, APointIsDrawnOverTheLinesThatMeetIt) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const draw::DrawList list = scene_list(
+      "figure: {size: [900, 700], dpi: 300}\n"
+      "camera: {elevation: 35, azimuth: -60, target: [0, 0, 0], distance: 4, fov: 30}\n"
+      "draw:\n"
+      "  - {point: [0, 0, 0], color: red, radius: 4}\n"
+      "  - {vector: [1, 0, 0], color: blue, width: 2}\n"
+      "  - {vector: [0, 1, 0], color: blue, width: 2}\n"
+      "  - {segment: [[-1, -0.5, 0], [0, 0, 0]], color: black, width: 1.5}\n");
+  ASSERT_EQ(list.panels.at(0).points.size(), 1u);
+  const draw::Point& dot = list.panels[0].points[0];
+  const draw::ViewTransform view = draw::see_figure(list).views[0].view;
+  const Vec2 c = view.world_to_pixel(dot.position).head<2>();
+  const double inside = dot.radius_pt * list.dpi / 72.0 - 2;  // px, clear of the rim
+  ASSERT_GT(inside, 8);
+  std::vector<std::pair<std::string, golden::Pixels>> images;
+  const render::Image png = renderer.render(list).image;
+  images.push_back({"PNG", golden::Pixels{png.width, png.height, png.rgba}});
+  if (auto pdf = pdf_raster(list, renderer)) images.push_back({"PDF", std::move(*pdf)});
+  for (const auto& [format, img] : images) {
+    int all = 0, own = 0;
+    for (double y = -inside; y <= inside; y += 1) {
+      for (double x = -inside; x <= inside; x += 1) {
+        if (x * x + y * y > inside * inside) continue;
+        const draw::Rgba p = pixel_at(img, c + Vec2(x, y));
+        ++all;
+        own += std::abs(p.r - dot.color.r) <= 0.06f && std::abs(p.g - dot.color.g) <= 0.06f &&
+               std::abs(p.b - dot.color.b) <= 0.06f;
+      }
+    }
+    EXPECT_EQ(own, all) << format << ": pixels inside the dot not its colour";
+  }
+}
+
+}  // namespace
+}  // namespace geofig::vector
