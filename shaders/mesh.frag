@@ -21,6 +21,9 @@ uniform int u_depth_only;     // a peel depth pass: the colour is masked, skip s
 uniform int u_face;           // 0: every fragment; 1: only those facing away; 2: only those facing the eye
 uniform sampler2D u_decided_depth;  // below 1: a cone head's depth decided whole (decided_depth.frag), held instead of the opaque
 uniform int u_has_decided;
+uniform int u_once;                 // 1: composited once, at its nearest surface (a faint cone arrow)
+uniform sampler2D u_once_depth;     // the nearest surface of the draws composited once
+uniform sampler2D u_once_id;        // whose it is: its object id
 #endif
 uniform int u_id_mode;        // 1: write u_id instead of the colour
 uniform vec4 u_id;
@@ -43,6 +46,12 @@ void main() {
     }
     if (u_has_opaque == 1 && z >= occluder) discard;
     if (u_first_layer == 0 && z >= texelFetch(u_prev_depth, px, 0).r) discard;
+    // A faint cone arrow is one object at its opacity: its far side and the
+    // shaft inside its head are not laid over its near side where that near
+    // side is the nearest of the panel's faint cone arrows (render/panel_work.h).
+    if (u_once == 1 && z > texelFetch(u_once_depth, px, 0).r &&
+        all(lessThan(abs(texelFetch(u_once_id, px, 0) - u_id), vec4(0.5 / 255.0))))
+      discard;
     if (u_depth_only == 1) {
       o_color = vec4(0.0);
       return;

@@ -70,7 +70,7 @@ geofig_warnings(vector_cpu_tests)
 gtest_discover_tests(vector_cpu_tests PROPERTIES LABELS "vector")
 add_executable(vector_tests vector/vector_figure_test.cpp vector/dash_switch_test.cpp vector/pdf_raster.cpp vector/cone_arrows_test.cpp
                vector/one_coverage_test.cpp vector/scene_raster.cpp vector/whole_mark_test.cpp
-               vector/paint_order_test.cpp)
+               vector/paint_order_test.cpp vector/faint_cone_arrow_test.cpp)
 target_link_libraries(vector_tests PRIVATE geofig::vector geofig::figure geofig::golden GTest::gtest_main)
 geofig_warnings(vector_tests)
 gtest_discover_tests(vector_tests PROPERTIES LABELS "gl;vector")

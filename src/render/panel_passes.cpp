@@ -60,6 +60,13 @@ void PanelPasses::use_mesh_program(const MeshPassState& state) {
   p.prev_depth.set(1);
   p.decided_depth.set(4);
   p.has_decided.set(has_decided_ ? 1 : 0);
+  p.once.set(0);
+  p.once_depth.set(5);
+  p.once_id.set(6);
+  gl_.ActiveTexture(GL_TEXTURE5);
+  gl_.BindTexture(GL_TEXTURE_2D, has_once_ ? t_.once_depth.id() : t_.opaque_depth.id());
+  gl_.ActiveTexture(GL_TEXTURE6);
+  gl_.BindTexture(GL_TEXTURE_2D, has_once_ ? t_.once_id.id() : t_.color.id());
   gl_.ActiveTexture(GL_TEXTURE4);
   gl_.BindTexture(GL_TEXTURE_2D, has_decided_ ? t_.decided_depth.id() : t_.opaque_depth.id());
   gl_.ActiveTexture(GL_TEXTURE0);
@@ -76,6 +83,7 @@ void PanelPasses::draw_meshes(const std::vector<MeshDraw>& draws) {
                                     float((id >> 16) & 255u) / 255.0f, 1.0f));
     mesh_u_->color.set(Eigen::Vector4f(d.color.r, d.color.g, d.color.b, d.color.a));
     mesh_u_->shading.set(d.shading);
+    if (mesh_u_ == &r_.mesh_u) r_.peel_u.once.set(d.once && has_once_ ? 1 : 0);
     if (d.depth_only) gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl_.DrawElementsBaseVertex(GL_TRIANGLES, d.index_count, GL_UNSIGNED_INT,
                                reinterpret_cast<void*>(d.index_offset * sizeof(uint32_t)), d.base_vertex);
@@ -319,6 +327,31 @@ void PanelPasses::nearest_translucent() {
   has_nearest_ = true;
 }
 
+// The nearest surface of the faint cone arrows composited once
+// (MeshDraw::once) in front of the opaque surfaces, its depth and whose it is,
+// for the layers to leave out the rest of that arrow there.
+void PanelPasses::once_surfaces() {
+  std::vector<MeshDraw> once;
+  for (const MeshDraw& d : work_.translucent) {
+    if (d.once) once.push_back(d);
+  }
+  if (once.empty()) return;
+  ensure_once_depth(gl_, t_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, t_.fbo_once.id());
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthMask(GL_TRUE);
+  gl_.ClearDepth(1.0);
+  gl_.ClearColor(0, 0, 0, 0);  // no arrow: an id's alpha is 1
+  gl_.Clear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  gl_.DepthFunc(GL_LESS);
+  gl_.Disable(GL_BLEND);
+  use_mesh_program({MeshPass::peel, /*first_layer=*/true, prev_depth_, /*depth_only=*/false, Faces::all});
+  mesh_u_->id_mode.set(IdMode::object_id);
+  draw_meshes(once);
+  mesh_u_->id_mode.set(IdMode::color);
+  has_once_ = true;
+}
+
 // Over the pixels of each cone head that a translucent surface cuts, the one
 // depth the translucent surfaces are held against there instead of the
 // opaque depth (a shaft lying in glass: its own depth moved by one offset) (shaders/decided_depth.frag, draw/whole_head.h): the surface
@@ -357,6 +390,7 @@ int PanelPasses::translucent(int max_layers) {
   ensure_peeling(gl_, t_);
   if (!work_.decided_heads.empty()) decided_heads();
   if (!work_.ink.empty()) nearest_translucent();
+  once_surfaces();
   if (convex_and_apart()) {
     // Back faces: cleared to 1 so that where there is none, no ink lies behind one.
     peel_layer(0, 1.0, GL_LESS, true, Faces::facing_away);

@@ -69,6 +69,7 @@ class PanelPasses {
   bool convex_and_apart() const;
   void nearest_translucent();
   void decided_heads();
+  void once_surfaces();
 
   GpuResources& r_;
   const GlApi& gl_;
@@ -85,6 +86,7 @@ class PanelPasses {
   GLuint prev_depth_ = 0;  // the layer behind the next one (opaque depth at first)
   bool has_nearest_ = false;  // t_.nearest_depth holds this panel's nearest translucent depth
   bool has_decided_ = false;  // t_.decided_depth holds this panel's cone heads decided whole
+  bool has_once_ = false;     // t_.once_depth holds the nearest surface of this panel's faint cone arrows
   const MeshUniforms* mesh_u_ = nullptr;  // of the mesh program in use
 };
 

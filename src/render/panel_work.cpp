@@ -42,7 +42,8 @@ PixelRect bounds(const Points& points, const draw::Viewport& viewport) {
                    clampi(std::ceil(y1)) + 2}.clipped(viewport);
 }
 
-void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_only = false) {
+// `cone_arrow`: a translucent one is composited once (MeshDraw::once).
+void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_only = false, bool cone_arrow = false) {
   if (m.indices.empty()) return;
   MeshDraw d;
   d.object_id = m.object_id;
@@ -64,6 +65,7 @@ void add_mesh(PanelWork& w, OpaqueTiles& tiles, const draw::Mesh& m, bool depth_
   const auto px = project(m, w.view);
   const PixelRect rect = px ? bounds(*px, vp) : PixelRect{vp.x, vp.y, vp.x + vp.width, vp.y + vp.height};
   if (m.color.a < 1.0f) {
+    d.once = cone_arrow;
     w.translucent.push_back(d);
     w.translucent_rects.push_back(rect);
     return;
@@ -156,7 +158,7 @@ PanelWork prepare_meshes(const draw::Panel& panel, const draw::ViewGeometry& see
     }
     for (size_t i = 0; i < seen.arrow_meshes.size(); ++i) {
       const draw::Mesh& m = seen.arrow_meshes[i];
-      add_mesh(work, tiles, m, arrows == ConeArrows::depth_only);
+      add_mesh(work, tiles, m, arrows == ConeArrows::depth_only, /*cone_arrow=*/true);
       if (!translucent.empty() && !m.indices.empty() && m.color.a >= 1.0f && i < seen.cone_heads.size()) {
         decide_head(work, seen.cone_heads[i], panel.camera, translucent);
         decide_shaft(work, seen.cone_heads[i], panel.camera, translucent);

@@ -34,6 +34,14 @@ struct MeshDraw {
   bool convex;
   int object_id;
   bool depth_only = false;  // an opaque cone arrow a vector page paints itself: its depth, no colour
+  // A translucent cone arrow, composited once: only its nearest surface at
+  // each pixel is laid down, so a faint arrow reads at its opacity rather
+  // than its near and far sides (and its shaft inside its head) adding up
+  // darker, as flat ink at that opacity does (render/ink_stages.h). The
+  // panel's such arrows share one target of the nearest one's depth and id:
+  // where one is in front of another on screen, the one behind shows its
+  // near and far sides there, as before.
+  bool once = false;
 };
 
 // An opaque cone head that a translucent surface cuts, decided whole

@@ -9,7 +9,8 @@ MeshUniforms::MeshUniforms(const Program& p)
 PeelUniforms::PeelUniforms(const Program& p)
     : peel(p, "u_peel"), first_layer(p, "u_first_layer"), depth_only(p, "u_depth_only"), face(p, "u_face"),
       opaque_depth(p, "u_opaque_depth"), prev_depth(p, "u_prev_depth"), has_opaque(p, "u_has_opaque"),
-      decided_depth(p, "u_decided_depth"), has_decided(p, "u_has_decided") {}
+      decided_depth(p, "u_decided_depth"), has_decided(p, "u_has_decided"), once(p, "u_once"),
+      once_depth(p, "u_once_depth"), once_id(p, "u_once_id") {}
 
 DecidedDepthUniforms::DecidedDepthUniforms(const Program& p)
     : world_to_clip(p, "u_world_to_clip"), opaque_depth(p, "u_opaque_depth"), decided_depth(p, "u_decided_depth"),

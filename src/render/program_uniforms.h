@@ -31,6 +31,9 @@ struct PeelUniforms {
   Uniform<int> has_opaque;
   Uniform<int> decided_depth;  // a texture unit: the depth cone heads decided whole put in the opaque one's place
   Uniform<int> has_decided;
+  Uniform<int> once;        // 1: the draw is composited once, at its nearest surface (MeshDraw::once)
+  Uniform<int> once_depth;  // a texture unit: the nearest surface of the draws composited once
+  Uniform<int> once_id;     // a texture unit: whose surface that is (its object id)
 };
 
 // shaders/decided_depth.frag (with mesh.vert): a cone head's depth decided whole.

@@ -113,6 +113,14 @@ void ensure_nearest(const GlApi& gl, RenderTargets& t) {
   t.fbo_nearest = framebuffer(gl, &t.color, &t.nearest_depth, "nearest");
 }
 
+void ensure_once_depth(const GlApi& gl, RenderTargets& t) {
+  if (t.fbo_once) return;
+  const int W = t.width * t.factor, H = t.height * t.factor;
+  t.once_id = texture(gl, GL_RGBA8, W, H, GL_RGBA, GL_UNSIGNED_BYTE);
+  t.once_depth = texture(gl, GL_DEPTH_COMPONENT32F, W, H, GL_DEPTH_COMPONENT, GL_FLOAT);
+  t.fbo_once = framebuffer(gl, &t.once_id, &t.once_depth, "once");
+}
+
 void ensure_decided_depth(const GlApi& gl, RenderTargets& t) {
   if (t.fbo_decided) return;
   t.decided_depth = texture(gl, GL_DEPTH_COMPONENT32F, t.width * t.factor, t.height * t.factor, GL_DEPTH_COMPONENT, GL_FLOAT);

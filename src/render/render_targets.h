@@ -24,6 +24,7 @@ struct RenderTargets {
   GlObject peel_depth[2], fbo_peel[2];                   // translucent layers, alternating
   GlObject nearest_depth, fbo_nearest;                   // the nearest translucent surface, for ink decided whole
   GlObject decided_depth, fbo_decided;                   // cone heads decided whole against glass (only where a panel has one)
+  GlObject once_id, once_depth, fbo_once;                // the nearest faint cone arrow's id and depth (only where a panel has one)
   GlObject final_color, fbo_final;                       // the downsampled image
   GlObject ink_scratch, fbo_ink_scratch;                 // an item's ink before it is composited once (render/ink_stages.h)
   bool with_ids = false;
@@ -39,6 +40,7 @@ void ensure_multisampled(const GlApi& gl, RenderTargets& t, int w, int h);
 
 void ensure_peeling(const GlApi& gl, RenderTargets& t);
 void ensure_nearest(const GlApi& gl, RenderTargets& t);
+void ensure_once_depth(const GlApi& gl, RenderTargets& t);
 void ensure_decided_depth(const GlApi& gl, RenderTargets& t);
 void ensure_downsampled(const GlApi& gl, RenderTargets& t);
 // Its contents are not kept: each use clears the boxes it draws into first.
