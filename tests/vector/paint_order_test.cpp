@@ -14,7 +14,6 @@
 
 #include "draw/seen_figure.h"
 #include "golden/image.h"
-#include "pdf_raster.h"
 #include "render/renderer.h"
 #include "scene_raster.h"
 
@@ -33,10 +32,8 @@ double own_colour_share(const golden::Pixels& img, const draw::ViewTransform& vi
   const double len = (b - a).norm();
   int all = 0, own = 0;
   for (double s = t0 * len; s <= t1 * len; s += 0.25) {
-    const draw::Rgba c = pixel_at(img, a + (s / len) * (b - a));
     ++all;
-    own += std::abs(c.r - arrow.color.r) <= 0.06f && std::abs(c.g - arrow.color.g) <= 0.06f &&
-           std::abs(c.b - arrow.color.b) <= 0.06f;
+    own += same_colour(pixel_at(img, a + (s / len) * (b - a)), arrow.color);
   }
   EXPECT_GT(all, 20);
   return double(own) / std::max(all, 1);
@@ -58,11 +55,7 @@ TEST(PaintOrder, InkLyingAlongOrAcrossASurfacesEdgeIsDrawnOverTheEdge) {
   // most of it beyond the plane: farther on average than the plane's outline.
   const Vec2 ra = view.world_to_pixel(arrows[1].from).head<2>(), rb = view.world_to_pixel(arrows[1].to).head<2>();
   const double around = 4 / (rb - ra).norm();  // 4 px each side of the crossing
-  std::vector<std::pair<std::string, golden::Pixels>> images;
-  const render::Image png = renderer.render(list).image;
-  images.push_back({"PNG", golden::Pixels{png.width, png.height, png.rgba}});
-  if (auto pdf = pdf_raster(list, renderer)) images.push_back({"PDF", std::move(*pdf)});
-  for (const auto& [format, img] : images) {
+  for (const auto& [format, img] : png_and_pdf(list, renderer)) {
     // Along the edge: the shaft from its tail to before its head.
     EXPECT_GT(own_colour_share(img, view, arrows[0], 0.05, 0.8), 0.98) << format << ": the vector along the edge";
     EXPECT_GT(own_colour_share(img, view, arrows[1], 0.25 - around, 0.25 + around), 0.98)
@@ -90,19 +83,13 @@ TEST(PaintOrder, APointIsDrawnOverTheLinesThatMeetIt) {
   const Vec2 c = view.world_to_pixel(dot.position).head<2>();
   const double inside = dot.radius_pt * list.dpi / 72.0 - 2;  // px, clear of the rim
   ASSERT_GT(inside, 8);
-  std::vector<std::pair<std::string, golden::Pixels>> images;
-  const render::Image png = renderer.render(list).image;
-  images.push_back({"PNG", golden::Pixels{png.width, png.height, png.rgba}});
-  if (auto pdf = pdf_raster(list, renderer)) images.push_back({"PDF", std::move(*pdf)});
-  for (const auto& [format, img] : images) {
+  for (const auto& [format, img] : png_and_pdf(list, renderer)) {
     int all = 0, own = 0;
     for (double y = -inside; y <= inside; y += 1) {
       for (double x = -inside; x <= inside; x += 1) {
         if (x * x + y * y > inside * inside) continue;
-        const draw::Rgba p = pixel_at(img, c + Vec2(x, y));
         ++all;
-        own += std::abs(p.r - dot.color.r) <= 0.06f && std::abs(p.g - dot.color.g) <= 0.06f &&
-               std::abs(p.b - dot.color.b) <= 0.06f;
+        own += same_colour(pixel_at(img, c + Vec2(x, y)), dot.color);
       }
     }
     EXPECT_EQ(own, all) << format << ": pixels inside the dot not its colour";

@@ -29,6 +29,16 @@ std::vector<Rendered> render_with_and_without_line(const draw::DrawList& list, r
   return out;
 }
 
+std::vector<std::pair<std::string, golden::Pixels>> png_and_pdf(const draw::DrawList& list, render::Renderer& renderer) {
+  std::vector<std::pair<std::string, golden::Pixels>> out{{"PNG", pixels(renderer.render(list).image)}};
+  if (auto pdf = pdf_raster(list, renderer)) out.push_back({"PDF", std::move(*pdf)});
+  return out;
+}
+
+bool same_colour(const draw::Rgba& a, const draw::Rgba& b, float tolerance) {
+  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
+}
+
 bool inked(const golden::Pixels& img, const golden::Pixels& bare, const draw::Vec2& q) {
   for (int j = -1; j <= 1; ++j) {
     for (int i = -1; i <= 1; ++i) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "draw/draw_list.h"
@@ -23,6 +24,13 @@ struct Rendered {
 // The PNG's and (where pdftocairo is installed) the PDF's, without the first
 // panel's polyline `line` in `bare`.
 std::vector<Rendered> render_with_and_without_line(const draw::DrawList& list, render::Renderer& renderer, size_t line = 0);
+
+// The figure's pixels as the PNG draws it and (where pdftocairo is
+// installed) as its PDF does, each with its format's name.
+std::vector<std::pair<std::string, golden::Pixels>> png_and_pdf(const draw::DrawList& list, render::Renderer& renderer);
+
+// Whether `a` is `b` within `tolerance` in each of red, green and blue.
+bool same_colour(const draw::Rgba& a, const draw::Rgba& b, float tolerance = 0.06f);
 
 // Whether `img` has ink at `q` that `bare` has not: a pixel beside it differs
 // by more than 60 in a channel.
