@@ -187,8 +187,8 @@ int whole_path(out vec3 q[3]) {
   return where == 3 ? 2 : 3;
 }
 
-// Whether a mark drawn as a whole is in its hidden style: more than half of
-// its samples (the middles of WHOLE_MARK_SAMPLES equal lengths of its path,
+// Whether a mark drawn as a whole is in its hidden style: WHOLE_MARK_HIDDEN_FROM
+// or more of its samples (the middles of WHOLE_MARK_SAMPLES equal lengths of its path,
 // draw::WholeMarkPath::samples) behind an opaque surface, each asked as a
 // stroke's centre line is.
 bool whole_mark_hidden(vec3 q[3], int n, vec2 p) {
@@ -201,7 +201,7 @@ bool whole_mark_hidden(vec3 q[3], int n, vec2 p) {
     vec3 x = (n == 2 || s <= l0) ? mix(q[0], q[1], l0 > 0.0 ? s / l0 : 0.0) : mix(q[1], q[2], l1 > 0.0 ? (s - l0) / l1 : 0.0);
     if (hidden_styled_at(x.xy, x.z, 0.0, false, p)) ++hidden_samples;
   }
-  return 2 * hidden_samples > WHOLE_MARK_SAMPLES;
+  return hidden_samples >= WHOLE_MARK_HIDDEN_FROM;
 }
 
 float edge(vec2 a, vec2 b, vec2 p) {  // signed distance, positive inside (counter-clockwise in y-down)

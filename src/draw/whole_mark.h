@@ -5,8 +5,8 @@
 // ink shader (shaders/ink.frag, from the path its vertices carry) and the
 // vector back end (vector/ink_pieces.cpp, through its depth oracle).
 //
-// The rule: the mark is in its hidden style when more than half of its
-// samples lie behind an opaque surface (asked as a stroke's centre line is:
+// The rule: the mark is in its hidden style when more than three eighths of
+// its samples lie behind an opaque surface (asked as a stroke's centre line is:
 // the lies-on bias of draw/look.h); seen, its parts behind a surface are left
 // out (something in front of it covers them) rather than drawn in the hidden
 // style. Where it goes among translucent layers (behind glass, or in front of
@@ -40,7 +40,11 @@ struct WholeMarkPath {
 // is decided along its path as any stroke is.
 std::optional<WholeMarkPath> whole_mark_path(const Polyline& line, const ViewTransform& view);
 
-// Hidden when more than half of the samples are.
-inline bool whole_mark_hidden(int hidden_samples) { return 2 * hidden_samples > kWholeMarkSamples; }
+// Hidden from this many hidden samples on: more than three eighths of the
+// mark. Seen, a mark's covered parts are left out, and a square that has lost
+// close to half of itself (a whole leg behind a sphere) is no longer read as
+// a square but as a tick; in its hidden style it keeps its shape.
+inline constexpr int kWholeMarkHiddenFrom = kWholeMarkSamples * 3 / 8 + 1;
+inline bool whole_mark_hidden(int hidden_samples) { return hidden_samples >= kWholeMarkHiddenFrom; }
 
 }  // namespace geofig::draw

@@ -38,6 +38,7 @@ constexpr Constant kConstants[] = {
     {"ID_MODE_COLOR", int(IdMode::color)},
     {"ID_MODE_OBJECT_ID", int(IdMode::object_id)},
     {"WHOLE_MARK_SAMPLES", draw::kWholeMarkSamples},
+    {"WHOLE_MARK_HIDDEN_FROM", draw::kWholeMarkHiddenFrom},
 };
 
 }  // namespace
