@@ -17,6 +17,7 @@ add_library(geofig_draw STATIC
   screen_ink.cpp
   whole_head.cpp
   whole_mark.cpp
+  paint_order.cpp
   label_halo.cpp
   label_placement.cpp
   dump.cpp

@@ -39,14 +39,11 @@ inline constexpr double kInkDepthBias = 1e-3;
 
 // The painter's order of ink within one pass among the translucent layers
 // (any two inks of a pass are on the same side of every surface where they
-// are decided): a surface's own outline first, then line art (lines, curves,
-// arrows), then points, each group far to near. Ink lying along a surface's
-// edge is drawn over the edge, not pinstriped by it; a point is drawn over
-// the lines that start, end or pass at it, as a reader expects of a dot.
-// The price: a line passing in front of a point, nearer to the eye, is drawn
-// under it too; within a pass that is a point at a line's end or beside it
-// far more often than one behind it.
-enum class PaintGroup { surface_outline = 0, line_art = 1, point = 2 };
+// are decided): a surface's own outline first, then the rest of the ink,
+// each group far to near, a point after the line art that touches it
+// (draw/paint_order.h). Ink lying along a surface's edge is drawn over the
+// edge, not pinstriped by it.
+enum class PaintGroup { surface_outline = 0, line_art = 1 };
 inline PaintGroup paint_group(const Polyline& l) { return l.surface_outline ? PaintGroup::surface_outline : PaintGroup::line_art; }
 // Whether ink of group `a` at mean NDC depth `za` is painted before ink of
 // group `b` at `zb`.

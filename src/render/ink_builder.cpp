@@ -6,6 +6,7 @@
 
 #include "draw/chord_sag.h"
 #include "draw/look.h"
+#include "draw/paint_order.h"
 #include "draw/whole_mark.h"
 
 namespace geofig::render {
@@ -145,7 +146,6 @@ void InkBuilder::point(const draw::Point& p) {
   const size_t start = vertices_.size();
   quad(q.head<2>() - Vec2(e, e), q.head<2>() + Vec2(e, e), q.z(), v);
   close_primitive(start, p.object_id, p.color);
-  if (ranges_.size() && ranges_.back().begin == start) ranges_.back().group = draw::look::PaintGroup::point;
 }
 
 void InkBuilder::flat_arrow(const draw::Arrow& a) {
@@ -172,20 +172,19 @@ void InkBuilder::flat_arrow(const draw::Arrow& a) {
 }
 
 std::vector<InkBuilder::Range> InkBuilder::painters_order() const {
-  std::vector<std::pair<double, Range>> keyed;
-  keyed.reserve(ranges_.size());
+  std::vector<draw::look::PaintGroup> groups;
+  std::vector<double> depths;
+  std::vector<size_t> items;
   for (const Range& r : ranges_) {
     double z = 0;
     for (size_t i = r.begin; i < r.end; ++i) z += vertices_[i].pixel[2];
-    keyed.push_back({z / double(r.end - r.begin), r});
+    groups.push_back(r.group);
+    depths.push_back(z / double(r.end - r.begin));
+    items.push_back(r.item);
   }
-  // Outlines, line art, points, each far to near (draw::look::PaintGroup).
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
-    return draw::look::painted_before(a.second.group, a.first, b.second.group, b.first);
-  });
   std::vector<Range> out;
-  out.reserve(keyed.size());
-  for (const auto& kr : keyed) out.push_back(kr.second);
+  out.reserve(ranges_.size());
+  for (size_t i : draw::paint_order(groups, depths, items, painted_over_)) out.push_back(ranges_[i]);
   return out;
 }
 

@@ -9,6 +9,7 @@
 
 #include "draw/camera.h"
 #include "draw/look.h"
+#include "draw/paint_order.h"
 #include "draw/primitives.h"
 #include "draw/screen_shapes.h"
 #include "draw/whole_mark.h"
@@ -38,6 +39,10 @@ class InkBuilder {
   // The same vertices in stages, so that an item that draws several quads
   // composites once (render/ink_stages.h).
   InkSchedule schedule() const;
+  // The item of the panel's line art the next primitives draw (its index in
+  // draw::painted_over's order), and what each item is painted after.
+  void set_item(size_t item) { item_ = item; }
+  void set_painted_over(draw::PaintedOver over) { painted_over_ = std::move(over); }
   size_t primitives() const { return ranges_.size(); }
 
  private:
@@ -55,7 +60,7 @@ class InkBuilder {
   // Marks the vertices added since `start` as one primitive of the item
   // `object_id` (0: an item alone) in `color`.
   void close_primitive(size_t start, int object_id, const draw::Rgba& color) {
-    if (vertices_.size() > start) ranges_.push_back({start, vertices_.size(), object_id, color});
+    if (vertices_.size() > start) ranges_.push_back({start, vertices_.size(), object_id, color, draw::look::PaintGroup::line_art, item_});
   }
   struct Range;
   std::vector<Range> painters_order() const;
@@ -66,7 +71,10 @@ class InkBuilder {
     int object_id;
     draw::Rgba color;
     draw::look::PaintGroup group = draw::look::PaintGroup::line_art;  // its place in the painter's order
+    size_t item = 0;  // the line art it draws (draw::painted_over)
   };
+  size_t item_ = 0;
+  draw::PaintedOver painted_over_;
   std::vector<Range> ranges_;
 };
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <array>
 
+#include "draw/paint_order.h"
 #include "draw/view_tessellation.h"
 #include "draw/whole_head.h"
 #include "render/opaque_tiles.h"
@@ -179,9 +180,20 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
       prepare_meshes(panel, seen, factor, cone_arrows_depth_only ? ConeArrows::depth_only : ConeArrows::drawn);
   InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
-  for (const draw::Polyline* l : art.strokes) ink.polyline(*l);
-  for (const draw::Arrow* a : art.arrows) ink.flat_arrow(*a);
-  for (const draw::Point* p : art.points) ink.point(*p);
+  ink.set_painted_over(draw::painted_over(art, panel.camera, seen.view, px_per_pt));
+  size_t item = 0;
+  for (const draw::Polyline* l : art.strokes) {
+    ink.set_item(item++);
+    ink.polyline(*l);
+  }
+  for (const draw::Arrow* a : art.arrows) {
+    ink.set_item(item++);
+    ink.flat_arrow(*a);
+  }
+  for (const draw::Point* p : art.points) {
+    ink.set_item(item++);
+    ink.point(*p);
+  }
   InkSchedule schedule = ink.schedule();
   work.ink = std::move(schedule.vertices);
   work.ink_stages = std::move(schedule.stages);

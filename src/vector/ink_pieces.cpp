@@ -7,6 +7,7 @@
 #include "draw/chord_sag.h"
 #include "draw/dash_switch.h"
 #include "draw/look.h"
+#include "draw/paint_order.h"
 #include "draw/screen_shapes.h"
 #include "draw/whole_mark.h"
 
@@ -108,6 +109,7 @@ std::vector<Vec2> sub_path(const std::vector<Vec2>& pts, double from, double to)
 struct Primitive {
   double depth = 0;  // mean NDC depth: larger is farther
   draw::look::PaintGroup group = draw::look::PaintGroup::line_art;  // its place in the painter's order
+  size_t item = 0;  // the line art it draws (draw::painted_over)
   std::vector<Piece> pieces;
 };
 
@@ -228,7 +230,6 @@ class Builder {
     const ItemLook look{p.hidden, p.hidden_behind_translucent, p.color, {}, p.object_id};
     Primitive prim;
     prim.depth = q.z();
-    prim.group = draw::look::PaintGroup::point;
     const double r = p.radius_pt * px_per_pt_;
     add_area(prim, look, Disc{q.head<2>(), r, p.hollow ? (p.radius_pt - p.ring_pt) * px_per_pt_ : 0.0},
              q.head<2>() - Vec2(r, r), q.head<2>() + Vec2(r, r),
@@ -236,15 +237,26 @@ class Builder {
     add(std::move(prim), p.object_id);
   }
 
+  // The item of the panel's line art the next primitives draw, and what each
+  // item is painted after (draw::painted_over).
+  void set_item(size_t item) { item_ = item; }
+  void set_painted_over(draw::PaintedOver over) { painted_over_ = std::move(over); }
+
   std::vector<Piece> sorted() {
-    // Outlines, line art, points, each far to near, as the PNG's painter's order (draw::look::PaintGroup).
-    std::stable_sort(primitives_.begin(), primitives_.end(), [](const Primitive& a, const Primitive& b) {
-      return draw::look::painted_before(a.group, a.depth, b.group, b.depth);
-    });
+    // The PNG's painter's order (draw/paint_order.h).
+    std::vector<draw::look::PaintGroup> groups;
+    std::vector<double> depths;
+    std::vector<size_t> items;
+    for (const Primitive& p : primitives_) {
+      groups.push_back(p.group);
+      depths.push_back(p.depth);
+      items.push_back(p.item);
+    }
+    const std::vector<size_t> order = draw::paint_order(groups, depths, items, painted_over_);
     std::vector<Piece> out;
     for (int pass = -1; pass <= oracle_.layers(); ++pass) {
-      for (const Primitive& p : primitives_) {
-        for (const Piece& piece : p.pieces) {
+      for (const size_t i : order) {
+        for (const Piece& piece : primitives_[i].pieces) {
           if (piece.pass == pass) out.push_back(piece);
         }
       }
@@ -374,6 +386,7 @@ class Builder {
   // of no item is an item of its own.
   void add(Primitive p, int object_id) {
     if (p.pieces.empty()) return;
+    p.item = item_;
     const int ink = object_id != 0 ? object_id : --anonymous_;
     for (Piece& piece : p.pieces) piece.ink = ink;
     primitives_.push_back(std::move(p));
@@ -381,6 +394,8 @@ class Builder {
 
   const draw::ViewTransform& view_;
   const draw::Camera& camera_;
+  size_t item_ = 0;
+  draw::PaintedOver painted_over_;
   const DepthOracle& oracle_;
   double px_per_pt_;
   std::vector<Primitive> primitives_;
@@ -403,15 +418,24 @@ std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry
                               double px_per_pt) {
   Builder b(seen.view, panel.camera, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
+  b.set_painted_over(draw::painted_over(art, panel.camera, seen.view, px_per_pt));
+  size_t item = 0;
   for (const draw::Polyline* l : art.strokes) {
+    b.set_item(item++);
     const ItemLook look{l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt),
                         l->object_id};
     const auto whole = draw::whole_mark_path(*l, seen.view);
     if (whole && l->hidden != HiddenStyle::on_top) b.whole_mark(*whole, l->width_pt, look);
     else b.stroke(l->points, l->closed, l->width_pt, look, l->surface_outline);
   }
-  for (const draw::Arrow* a : art.arrows) b.arrow(*a);
-  for (const draw::Point* p : art.points) b.point(*p);
+  for (const draw::Arrow* a : art.arrows) {
+    b.set_item(item++);
+    b.arrow(*a);
+  }
+  for (const draw::Point* p : art.points) {
+    b.set_item(item++);
+    b.point(*p);
+  }
   return b.sorted();
 }
 

@@ -96,5 +96,36 @@ TEST(PaintOrder, APointIsDrawnOverTheLinesThatMeetIt) {
   }
 }
 
+// A line that only crosses a dot on screen, passing a third of the way from
+// the dot to the eye, keeps its place by depth: it covers the dot (the centre
+// pixel is the line's colour), while the dot still covers the line that ends
+// at it. Painting every point after all line art put the dot over the line in
+// front of it.
+TEST(PaintOrder, ALineInFrontOfAPointCoversIt) {
+  render::Renderer renderer(render::Backend::osmesa);
+  const std::string head =
+      "figure: {size: [900, 700], dpi: 300}\n"
+      "camera: {elevation: 35, azimuth: -60, target: [0, 0, 0], distance: 4, fov: 30}\n"
+      "draw:\n"
+      "  - {point: [0, 0, 0], color: red, radius: 4}\n"
+      "  - {segment: [[-1, -0.5, 0], [0, 0, 0]], color: black, width: 1.5}\n";
+  const Vec3 eye = scene_list(head).panels.at(0).camera.eye;
+  // Through the point a third of the way to the eye, across the line of sight.
+  const Vec3 c = eye / 3.0, across = eye.cross(Vec3::UnitZ()).normalized() * 0.4;
+  const auto xyz = [](const Vec3& v) {
+    return "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]";
+  };
+  const draw::DrawList list =
+      scene_list(head + "  - {segment: [" + xyz(c - across) + ", " + xyz(c + across) + "], color: blue, width: 3}\n");
+  const auto& lines = list.panels.at(0).polylines;
+  ASSERT_EQ(lines.size(), 2u);
+  const draw::ViewTransform view = draw::see_figure(list).views[0].view;
+  const Vec2 dot = view.world_to_pixel(Vec3::Zero()).head<2>();
+  ASSERT_LT((view.world_to_pixel(c).head<2>() - dot).norm(), 1.0);  // it crosses the dot's centre on screen
+  for (const auto& [format, img] : png_and_pdf(list, renderer)) {
+    EXPECT_TRUE(same_colour(pixel_at(img, dot), lines[1].color)) << format << ": the dot is painted over the line in front of it";
+  }
+}
+
 }  // namespace
 }  // namespace geofig::vector
