@@ -189,17 +189,17 @@ int whole_path(out vec3 q[3]) {
 
 // Whether a mark drawn as a whole is in its hidden style: WHOLE_MARK_HIDDEN_FROM
 // or more of its samples (the middles of WHOLE_MARK_SAMPLES equal lengths of its path,
-// draw::WholeMarkPath::samples) behind an opaque surface, each asked as a
-// stroke's centre line is.
-bool whole_mark_hidden(vec3 q[3], int n, vec2 p) {
-  if (u_has_opaque == 0) return false;
+// draw::WholeMarkPath::samples) behind an opaque surface — or, with
+// `behind_translucent_too`, behind the nearest translucent one too — each
+// asked as a stroke's centre line is.
+bool whole_mark_hidden(vec3 q[3], int n, vec2 p, bool behind_translucent_too) {
   float l0 = length(q[1].xy - q[0].xy), l1 = n == 3 ? length(q[2].xy - q[1].xy) : 0.0;
   float total = l0 + l1;
   int hidden_samples = 0;
   for (int k = 0; k < WHOLE_MARK_SAMPLES; ++k) {
     float s = (float(k) + 0.5) * total / float(WHOLE_MARK_SAMPLES);
     vec3 x = (n == 2 || s <= l0) ? mix(q[0], q[1], l0 > 0.0 ? s / l0 : 0.0) : mix(q[1], q[2], l1 > 0.0 ? (s - l0) / l1 : 0.0);
-    if (hidden_styled_at(x.xy, x.z, 0.0, false, p)) ++hidden_samples;
+    if (hidden_styled_at(x.xy, x.z, 0.0, behind_translucent_too, p)) ++hidden_samples;
   }
   return hidden_samples >= WHOLE_MARK_HIDDEN_FROM;
 }
@@ -259,20 +259,19 @@ void main() {
   ivec2 size = textureSize(u_opaque_depth, 0) - 1;
   ivec2 px = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (decided_at - p))), ivec2(0), size);
   // A mark drawn as a whole (a right-angle square, draw/whole_mark.h): its
-  // style decided by how much of it is hidden, its place among the
-  // translucent layers at its middle; seen, its parts behind a surface are
-  // still covered by it (the occluder test below, at each fragment).
+  // style decided by how much of it is hidden (behind the opaque surfaces,
+  // and with `hidden_behind: all` behind glass too, known after the hidden
+  // pass); seen, its parts behind a surface are still covered by it, and
+  // glass over a part of it still tints that part (the tests below, at each
+  // fragment).
   bool whole = kind == KIND_STROKE && v_whole.w > 0.5 && hidden != HIDDEN_ON_TOP;
-  bool whole_hidden = false;
-  float z_layers = z;      // where the layers are asked
-  ivec2 px_layers = px;
+  bool whole_hidden = false, whole_glass_hidden = false;
   if (whole) {
     vec3 q[3];
     int n = whole_path(q);
-    whole_hidden = whole_mark_hidden(q, n, p);
-    vec3 middle = mix(q[0], q[n - 1], 0.5);
-    z_layers = biased_depth(middle.z, 0.0);
-    px_layers = clamp(ivec2(floor(gl_FragCoord.xy + vec2(1.0, -1.0) * (middle.xy - p))), ivec2(0), size);
+    whole_hidden = u_has_opaque == 1 && whole_mark_hidden(q, n, p, false);
+    whole_glass_hidden = !whole_hidden && behind_translucent_too && u_pass != INK_PASS_HIDDEN && u_has_nearest == 1 &&
+                         whole_mark_hidden(q, n, p, true);
   }
   vec4 color = v_color;
   // A stroke's own dash; where it is drawn in the dashed hidden style the
@@ -289,8 +288,6 @@ void main() {
     if (u_pass == INK_PASS_BETWEEN_LAYERS) discard;  // drawn once, over everything, in the last pass
   } else {
     if (whole_hidden || (u_has_opaque == 1 && z >= occluder_depth(px))) discard;
-    z = z_layers;
-    px = px_layers;
     // Ink in front of every translucent surface where it is decided goes
     // after every layer (the front pass), not into the first pass whose layer
     // has no surface there: its other pixels may lie inside a layer's
@@ -303,7 +300,9 @@ void main() {
     // Behind a translucent layer, in the hidden style when the stroke asks for
     // it. Where a layer has no surface its depth is the cleared 0: the ink
     // there is in front of every surface of the pixel, drawn as it is.
-    if (u_pass == INK_PASS_BETWEEN_LAYERS && behind_translucent_too && texelFetch(u_layer_depth, px, 0).r > 0.0) {
+    // A mark drawn as a whole: in that style all along, or nowhere.
+    bool glass_styled = whole ? whole_glass_hidden : u_pass == INK_PASS_BETWEEN_LAYERS && texelFetch(u_layer_depth, px, 0).r > 0.0;
+    if (behind_translucent_too && glass_styled) {
       if (hidden == HIDDEN_HIDE) discard;
       if (hidden == HIDDEN_DASHED && kind == KIND_STROKE) hidden_dashed = true;
       else color.a *= u_hidden_fade;

@@ -29,11 +29,6 @@ std::array<ScreenPoint, kWholeMarkSamples> WholeMarkPath::samples() const {
   return out;
 }
 
-// Screen position and NDC depth are both affine on a plane seen in
-// perspective, so the middle of the projected chord is the projection of a
-// point of the mark's plane.
-ScreenPoint WholeMarkPath::middle() const { return lerp(points.front(), points.back(), 0.5); }
-
 std::optional<WholeMarkPath> whole_mark_path(const Polyline& line, const ViewTransform& view) {
   if (!line.whole || line.closed || line.points.size() < 2 || line.points.size() > 3) return std::nullopt;
   WholeMarkPath path;

@@ -6,12 +6,11 @@
 // vector back end (vector/ink_pieces.cpp, through its depth oracle).
 //
 // The rule: the mark is in its hidden style when more than three eighths of
-// its samples lie behind an opaque surface (asked as a stroke's centre line is:
-// the lies-on bias of draw/look.h); seen, its parts behind a surface are left
-// out (something in front of it covers them) rather than drawn in the hidden
-// style. Where it goes among translucent layers (behind glass, or in front of
-// it) is asked once, at the middle of the chord between its ends — for a
-// square the middle of its diagonal, a point of its own plane.
+// its samples lie behind an opaque surface (asked as a stroke's centre line
+// is: the lies-on bias of draw/look.h) — with `hidden_behind: all`, behind
+// glass too; seen, its parts behind a surface are left out (something in
+// front of it covers them) rather than drawn in the hidden style, and glass
+// over a part of it tints that part, as it tints any stroke.
 #pragma once
 
 #include <array>
@@ -31,8 +30,6 @@ struct WholeMarkPath {
   std::vector<ScreenPoint> points;
   // The samples, in order along the path.
   std::array<ScreenPoint, kWholeMarkSamples> samples() const;
-  // Where its place among the translucent layers is decided.
-  ScreenPoint middle() const;
 };
 
 // The path of `line` on screen when it is drawn as a whole (`whole`, two or

@@ -163,15 +163,24 @@ class Builder {
   }
 
   // A mark drawn as a whole (draw/whole_mark.h), as the PNG's ink shader
-  // draws it: in its hidden style all along when more than half of its
-  // samples are hidden; else in its own style, at the place among the
-  // layers its middle has, its parts behind a surface left out.
+  // draws it: in its hidden style all along when enough of its samples are
+  // hidden (with `hidden_behind: all`, behind glass too); else in its own
+  // style, its parts behind a surface left out, each part among the layers
+  // where it is, as a stroke's.
   void whole_mark(const draw::WholeMarkPath& path, double width_pt, const ItemLook& look) {
-    int hidden_samples = 0;
-    for (const draw::ScreenPoint& s : path.samples()) hidden_samples += oracle_.classify(s.xy, s.z).seen == Seen::hidden;
-    const bool hidden = draw::whole_mark_hidden(hidden_samples);
-    const draw::ScreenPoint middle = path.middle();
-    const Sight seen_as = hidden ? Sight{Seen::hidden, -1} : oracle_.among_layers(middle.xy, middle.z);
+    int behind_opaque = 0, behind_any = 0;
+    for (const draw::ScreenPoint& s : path.samples()) {
+      const Seen seen = oracle_.classify(s.xy, s.z).seen;
+      behind_opaque += seen == Seen::hidden;
+      behind_any += seen != Seen::front;
+    }
+    const bool hidden = draw::whole_mark_hidden(behind_opaque);
+    const bool glass_hidden = !hidden && look.hidden_behind_translucent && draw::whole_mark_hidden(behind_any);
+    // The style all along: a seen run keeps its place among the layers.
+    const auto styled = [&](const Sight& s) {
+      if (hidden) return Sight{Seen::hidden, -1};
+      return Sight{glass_hidden ? Seen::behind_translucent : Seen::front, s.pass};
+    };
     const double width_px = width_pt * px_per_pt_;
     Primitive prim;
     std::vector<PathRun> runs;
@@ -182,16 +191,22 @@ class Builder {
       const draw::ScreenPoint &a = p[i], &b = p[i + 1];
       z_sum += a.z + b.z;
       const double len = (b.xy - a.xy).norm();
-      const std::vector<Run> seg_runs = hidden ? std::vector<Run>{{0, 1, seen_as}} : runs_along(oracle_, a, b);
+      const std::vector<Run> seg_runs = hidden ? std::vector<Run>{{0, 1, Sight{Seen::hidden, -1}}} : runs_along(oracle_, a, b);
       for (const Run& r : seg_runs) {
         if (r.sight.seen == Seen::hidden && !hidden) {  // covered by what is in front of it
           if (open) runs.back().run.round_end = false;
           open = false;
           continue;
         }
+        const Sight sight = styled(r.sight);
         const Vec2 p0 = a.xy + (b.xy - a.xy) * r.t0, p1 = a.xy + (b.xy - a.xy) * r.t1;
+        if (open && !(runs.back().sight == sight)) {  // into another layer's pass: a square cut
+          runs.back().run.round_end = false;
+          open = false;
+        }
         if (!open) {
-          runs.push_back({StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, i == 0 && r.t0 == 0, true}, seen_as});
+          const bool path_start = i == 0 && r.t0 == 0;
+          runs.push_back({StrokeRun{{p0}, width_px, {}, arc + r.t0 * len, path_start, true}, sight});
           open = true;
         }
         runs.back().run.points.push_back(p1);
