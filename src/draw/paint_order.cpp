@@ -10,17 +10,17 @@ namespace geofig::draw {
 
 namespace {
 
-double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+double world_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
-double distance_to_path(const Vec3& p, const std::vector<Vec3>& pts, bool closed) {
+double world_distance_to_path(const Vec3& p, const std::vector<Vec3>& pts, bool closed) {
   double d = 1e300;
-  for (size_t i = 0; i + 1 < pts.size(); ++i) d = std::min(d, distance_to_segment(p, pts[i], pts[i + 1]));
-  if (closed && pts.size() > 2) d = std::min(d, distance_to_segment(p, pts.back(), pts.front()));
+  for (size_t i = 0; i + 1 < pts.size(); ++i) d = std::min(d, world_distance_to_segment(p, pts[i], pts[i + 1]));
+  if (closed && pts.size() > 2) d = std::min(d, world_distance_to_segment(p, pts.back(), pts.front()));
   if (pts.size() == 1) d = (p - pts[0]).norm();
   return d;
 }
@@ -51,12 +51,12 @@ PaintedOver painted_over(const LineArt& art, const Camera& camera, const ViewTra
     std::vector<size_t>& mine = over[strokes + arrows + k];
     for (size_t i = 0; i < strokes; ++i) {
       const Polyline& l = *art.strokes[i];
-      if (distance_to_path(dot.position, l.points, l.closed) <= (radius_px + 0.5 * l.width_pt * px_per_pt) * unit)
+      if (world_distance_to_path(dot.position, l.points, l.closed) <= (radius_px + 0.5 * l.width_pt * px_per_pt) * unit)
         mine.push_back(i);
     }
     for (size_t j = 0; j < arrows; ++j) {
       const Arrow& a = *art.arrows[j];
-      if (distance_to_segment(dot.position, a.from, a.to) <= (radius_px + 0.5 * a.shaft_width_pt * px_per_pt) * unit)
+      if (world_distance_to_segment(dot.position, a.from, a.to) <= (radius_px + 0.5 * a.shaft_width_pt * px_per_pt) * unit)
         mine.push_back(strokes + j);
     }
     for (size_t j = 0; j < art.points.size(); ++j) {

@@ -5,7 +5,7 @@
 namespace geofig::draw {
 
 namespace {
-ScreenPoint lerp(const ScreenPoint& a, const ScreenPoint& b, double t) {
+ScreenPoint point_along(const ScreenPoint& a, const ScreenPoint& b, double t) {
   return {a.xy + t * (b.xy - a.xy), a.z + t * (b.z - a.z)};
 }
 }  // namespace
@@ -24,7 +24,7 @@ std::array<ScreenPoint, kWholeMarkSamples> WholeMarkPath::samples() const {
       ++seg;
     }
     const double len = (points[seg].xy - points[seg - 1].xy).norm();
-    out[size_t(k)] = lerp(points[seg - 1], points[seg], len > 0 ? (s - seg_start) / len : 0.0);
+    out[size_t(k)] = point_along(points[seg - 1], points[seg], len > 0 ? (s - seg_start) / len : 0.0);
   }
   return out;
 }
