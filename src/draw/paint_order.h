@@ -28,6 +28,16 @@ struct PaintedOver {
 };
 PaintedOver painted_over(const LineArt& art, const Camera& camera, const ViewTransform& view, double px_per_pt);
 
+// Calls on_stroke, on_arrow or on_point with each item of `art` and its
+// index, in painted_over's order: how both back ends draw a panel's line art.
+template <class OnStroke, class OnArrow, class OnPoint>
+void for_each_item(const LineArt& art, OnStroke on_stroke, OnArrow on_arrow, OnPoint on_point) {
+  size_t item = 0;
+  for (const Polyline* l : art.strokes) on_stroke(item++, *l);
+  for (const Arrow* a : art.arrows) on_arrow(item++, *a);
+  for (const Point* p : art.points) on_point(item++, *p);
+}
+
 // The order to paint primitives in: each has its group, its mean NDC depth
 // (larger is farther) and the item it draws (`items`, indices of
 // painted_over; one primitive per item at most). Sorted by group and then

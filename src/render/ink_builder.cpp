@@ -79,15 +79,23 @@ void InkBuilder::segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoin
   }
 }
 
+// A stroke's vertex attributes: its style, colour and dashes; returns its half width in pixels.
+double InkBuilder::stroke_attributes(float width_pt, const draw::Rgba& color, const draw::DashPattern& dash, double hidden,
+                                     int object_id, float style[4], float col[4], float dsh[4]) const {
+  const double hw = 0.5 * width_pt * px_per_pt_;
+  set4(style, double(InkKind::stroke), hw, hidden, object_id);
+  set_color(col, color);
+  std::fill(dsh, dsh + 4, 0.0f);
+  set_dash(dsh, dash, px_per_pt_);
+  return hw;
+}
+
 void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                              const draw::DashPattern& dash, double hidden, int object_id) {
   if (pts.size() < 2) return;
   const size_t start = vertices_.size();
-  float style[4], col[4], dsh[4] = {0, 0, 0, 0};
-  const double hw = 0.5 * width_pt * px_per_pt_;
-  set4(style, double(InkKind::stroke), hw, hidden, object_id);
-  set_color(col, color);
-  set_dash(dsh, dash, px_per_pt_);
+  float style[4], col[4], dsh[4];
+  const double hw = stroke_attributes(width_pt, color, dash, hidden, object_id, style, col, dsh);
   double arc = 0;
   const size_t n = closed ? pts.size() : pts.size() - 1;
   const std::vector<double> sags = draw::chord_sags(pts, closed);
@@ -104,11 +112,9 @@ void InkBuilder::stroke_path(const std::vector<Vec3>& pts, bool closed, float wi
 // the shader samples the whole path (draw/whole_mark.h).
 void InkBuilder::whole_mark(const draw::WholeMarkPath& path, const draw::Polyline& l, int object_id) {
   const size_t start = vertices_.size();
-  float style[4], col[4], dsh[4] = {0, 0, 0, 0};
-  const double hw = 0.5 * l.width_pt * px_per_pt_;
-  set4(style, double(InkKind::stroke), hw, hidden_style(l.hidden, l.hidden_behind_translucent), object_id);
-  set_color(col, l.color);
-  set_dash(dsh, l.dash, px_per_pt_);
+  float style[4], col[4], dsh[4];
+  const double hw = stroke_attributes(l.width_pt, l.color, l.dash, hidden_style(l.hidden, l.hidden_behind_translucent),
+                                      object_id, style, col, dsh);
   const std::vector<draw::ScreenPoint>& p = path.points;
   double arc = 0;
   for (size_t i = 0; i + 1 < p.size(); ++i) {

@@ -49,6 +49,8 @@ class InkBuilder {
   void segment_quad(const draw::ScreenPoint& a, const draw::ScreenPoint& b, double half_width, double arc0,
                     const float style[4], const float color[4], const float dash[4], double lies_within = 0,
                     const float* whole = nullptr);
+  double stroke_attributes(float width_pt, const draw::Rgba& color, const draw::DashPattern& dash, double hidden,
+                           int object_id, float style[4], float col[4], float dsh[4]) const;
   void whole_mark(const draw::WholeMarkPath& path, const draw::Polyline& l, int object_id);
   void stroke_path(const std::vector<draw::Vec3>& pts, bool closed, float width_pt, const draw::Rgba& color,
                    const draw::DashPattern& dash, double hidden, int object_id);

@@ -181,19 +181,10 @@ PanelWork prepare_panel(const draw::Panel& panel, const draw::ViewGeometry& seen
   InkBuilder ink(work.view, panel.camera, px_per_pt * factor);
   const draw::LineArt art = draw::line_art(panel, seen);
   ink.set_painted_over(draw::painted_over(art, panel.camera, seen.view, px_per_pt));
-  size_t item = 0;
-  for (const draw::Polyline* l : art.strokes) {
-    ink.set_item(item++);
-    ink.polyline(*l);
-  }
-  for (const draw::Arrow* a : art.arrows) {
-    ink.set_item(item++);
-    ink.flat_arrow(*a);
-  }
-  for (const draw::Point* p : art.points) {
-    ink.set_item(item++);
-    ink.point(*p);
-  }
+  draw::for_each_item(
+      art, [&](size_t item, const draw::Polyline& l) { ink.set_item(item), ink.polyline(l); },
+      [&](size_t item, const draw::Arrow& a) { ink.set_item(item), ink.flat_arrow(a); },
+      [&](size_t item, const draw::Point& p) { ink.set_item(item), ink.point(p); });
   InkSchedule schedule = ink.schedule();
   work.ink = std::move(schedule.vertices);
   work.ink_stages = std::move(schedule.stages);

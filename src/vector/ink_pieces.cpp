@@ -434,23 +434,18 @@ std::vector<Piece> ink_pieces(const draw::Panel& panel, const draw::ViewGeometry
   Builder b(seen.view, panel.camera, oracle, px_per_pt);
   const draw::LineArt art = draw::line_art(panel, seen);
   b.set_painted_over(draw::painted_over(art, panel.camera, seen.view, px_per_pt));
-  size_t item = 0;
-  for (const draw::Polyline* l : art.strokes) {
-    b.set_item(item++);
-    const ItemLook look{l->hidden, l->hidden_behind_translucent, l->color, draw::look::dash_px(l->dash, px_per_pt),
-                        l->object_id};
-    const auto whole = draw::whole_mark_path(*l, seen.view);
-    if (whole && l->hidden != HiddenStyle::on_top) b.whole_mark(*whole, l->width_pt, look);
-    else b.stroke(l->points, l->closed, l->width_pt, look, l->surface_outline);
-  }
-  for (const draw::Arrow* a : art.arrows) {
-    b.set_item(item++);
-    b.arrow(*a);
-  }
-  for (const draw::Point* p : art.points) {
-    b.set_item(item++);
-    b.point(*p);
-  }
+  draw::for_each_item(
+      art,
+      [&](size_t item, const draw::Polyline& l) {
+        b.set_item(item);
+        const ItemLook look{l.hidden, l.hidden_behind_translucent, l.color, draw::look::dash_px(l.dash, px_per_pt),
+                            l.object_id};
+        const auto whole = draw::whole_mark_path(l, seen.view);
+        if (whole && l.hidden != HiddenStyle::on_top) b.whole_mark(*whole, l.width_pt, look);
+        else b.stroke(l.points, l.closed, l.width_pt, look, l.surface_outline);
+      },
+      [&](size_t item, const draw::Arrow& a) { b.set_item(item), b.arrow(a); },
+      [&](size_t item, const draw::Point& p) { b.set_item(item), b.point(p); });
   return b.sorted();
 }
 

@@ -30,18 +30,6 @@ Sight DepthOracle::classify(const draw::Vec2& px, double z_ndc, double lies_with
   // The farthest opaque depth within one pixel.
   if (d_.has_opaque && z >= far_within_a_pixel(x, y, [&](int i, int j) { return at(d_.opaque, i, j); }))
     return {Seen::hidden, -1};
-  return among_layers_at(x, y, z);
-}
-
-Sight DepthOracle::among_layers(const draw::Vec2& px, double z_ndc) const {
-  const int layers = int(d_.layers.size());
-  if (layers == 0 || d_.viewport.width <= 0 || d_.viewport.height <= 0) return {Seen::front, layers};
-  return among_layers_at(int(std::floor(px.x())) - d_.viewport.x, int(std::floor(px.y())) - d_.viewport.y,
-                         biased_window_depth(z_ndc, 0));
-}
-
-Sight DepthOracle::among_layers_at(int x, int y, double z) const {
-  const int layers = int(d_.layers.size());
   // The PNG draws ink between the layers, back to front: in the first pass
   // whose layer is in front of it, each layer taken at its farthest within
   // one pixel (so ink lying on a surface seen at a slant is in front of it

@@ -46,15 +46,10 @@ class DepthOracle {
   // `lies_within`: eye depth it may lie behind a surface beyond the relative
   // bias and still be on it (a chord's sagitta, draw/chord_sag.h).
   Sight classify(const draw::Vec2& px, double z_ndc, double lies_within = 0) const;
-  // Where that point goes among the translucent layers, whatever opaque
-  // surface is in front of it (a whole mark decided seen: draw/whole_mark.h).
-  Sight among_layers(const draw::Vec2& px, double z_ndc) const;
   int layers() const { return int(d_.layers.size()); }
 
  private:
   double biased_window_depth(double z_ndc, double lies_within) const;
-  // classify's part after the opaque test, at viewport pixel x, y and biased window depth z.
-  Sight among_layers_at(int x, int y, double z) const;
   float at(const std::vector<float>& depth, int x, int y) const;  // clamped to the viewport
   // The nearest translucent surface at a pixel, 1 where none (the PNG's nearest-layer depth).
   float nearest_translucent(int x, int y) const;

@@ -112,11 +112,8 @@ TEST(PaintOrder, ALineInFrontOfAPointCoversIt) {
   const Vec3 eye = scene_list(head).panels.at(0).camera.eye;
   // Through the point a third of the way to the eye, across the line of sight.
   const Vec3 c = eye / 3.0, across = eye.cross(Vec3::UnitZ()).normalized() * 0.4;
-  const auto xyz = [](const Vec3& v) {
-    return "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]";
-  };
-  const draw::DrawList list =
-      scene_list(head + "  - {segment: [" + xyz(c - across) + ", " + xyz(c + across) + "], color: blue, width: 3}\n");
+  const draw::DrawList list = scene_list(head + "  - {segment: [" + yaml_point(c - across) + ", " + yaml_point(c + across) +
+                                         "], color: blue, width: 3}\n");
   const auto& lines = list.panels.at(0).polylines;
   ASSERT_EQ(lines.size(), 2u);
   const draw::ViewTransform view = draw::see_figure(list).views[0].view;

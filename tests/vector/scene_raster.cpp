@@ -15,6 +15,10 @@ namespace {
 golden::Pixels pixels(const render::Image& image) { return golden::Pixels{image.width, image.height, image.rgba}; }
 }  // namespace
 
+std::string yaml_point(const draw::Vec3& v) {
+  return "[" + std::to_string(v.x()) + ", " + std::to_string(v.y()) + ", " + std::to_string(v.z()) + "]";
+}
+
 draw::DrawList scene_list(const std::string& text) {
   return figure::figure_to_drawlist(scene::load_scene_text(text, "test-scene.yaml"), typeset::Typesetter());
 }

@@ -13,6 +13,9 @@
 
 namespace geofig::vector {
 
+// `v` as the scene language writes a point: "[x, y, z]".
+std::string yaml_point(const draw::Vec3& v);
+
 // The DrawList of the scene `text` (a file of the scene language).
 draw::DrawList scene_list(const std::string& text);
 

@@ -104,8 +104,7 @@ TEST(WholeMark, AMarkMostlyInViewIsSolidAndCoveredWhereSomethingIsInFront) {
   // A ball halfway from `p` to the eye: it stands in front of `p`.
   const auto ball_before = [&](const Vec3& p) {
     const Vec3 c = p + 0.5 * (eye - p);
-    return "  - {sphere: {center: [" + std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " + std::to_string(c.z()) +
-           "], radius: " + std::to_string(radius) + "}, opacity: 1}\n";
+    return "  - {sphere: {center: " + yaml_point(c) + ", radius: " + std::to_string(radius) + "}, opacity: 1}\n";
   };
   const Vec3 centre(0.2, 0.2, 0), leg_middle(0.4, 0.2, 0);
   const draw::DrawList list = scene_list(head + ball_before(centre) + ball_before(leg_middle));
